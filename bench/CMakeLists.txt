@@ -1,0 +1,13 @@
+# bench/: speed programs that print ratios against a peer measured in the same run. Not tests.
+file(GLOB CORE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${CORE_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE inbetween::core)
+  if(name MATCHES "^bench_render" AND TARGET inbetween::render)
+    target_link_libraries(${name} PRIVATE inbetween::render)
+  endif()
+  target_compile_definitions(${name} PRIVATE INBETWEEN_TEST_DATA_DIR="${INBETWEEN_DATA_DIR}"
+                                             INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  inbetween_target_defaults(${name})
+endforeach()
