@@ -1,0 +1,17 @@
+// The `inbetween` subcommands. Each takes the arguments after its name, prints results on
+// stdout and errors on stderr, and returns the process exit code (0 = success).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace inbetween::cli {
+
+using Argv = std::vector<std::string>;
+
+int cmd_dataset(const Argv& args);   // Table-1 counts (cmd_dataset.cpp)
+int cmd_baseline(const Argv& args);  // INTER's Eq. 1 error (cmd_baseline.cpp)
+int cmd_demo(const Argv& args);      // quick-start demo (cmd_demo.cpp)
+int cmd_render(const Argv& args);    // PNG output through OSMesa (cmd_render.cpp)
+
+}  // namespace inbetween::cli
