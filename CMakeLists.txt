@@ -26,7 +26,8 @@ set(INBETWEEN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/cmu-aclstm"
     CACHE PATH "CMU acLSTM BVH folder (martial/, indian/)")
 
 add_subdirectory(core)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+option(INBETWEEN_BUILD_RENDER "Build render/ (OpenGL, OSMesa)" ON)
+if(INBETWEEN_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)

@@ -1,0 +1,73 @@
+// `inbetween dataset DIR...`: Table-1 counts (paper §6) for the given clips.
+#include <cstdio>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
+#include "core/json.hpp"
+
+namespace inbetween::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: inbetween dataset DIR_OR_BVH... [--frames F] [--stride 15] [--fps N] [--split window|file]\n"
+    "                         [--seed S] [--json]\n\n"
+    "Cuts every clip into windows of F frames (default 30) every --stride frames (Δ = 15), splits\n"
+    "them 90/10 with the seed (--split window: the paper's protocol; file: whole clips, so no frame\n"
+    "is shared) and augments the training windows ×4 by quarter turns about the vertical axis.\n"
+    "Prints the counts of the paper's Table 1. --fps resamples (default: native rate).\n"
+    "--json prints one object: {command, inputs, clips, frames_total, fps, frames, stride, split,\n"
+    "seed, windows, train, augmented, test}.\n";
+
+}  // namespace
+
+int cmd_dataset(const Argv& argv) {
+  auto parsed = Args::parse(argv, kDatasetFlags, {"--json", "--help"});
+  if (!parsed) return fail("dataset", parsed.message());
+  const Args& a = *parsed;
+  if (a.has("--help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  auto options = dataset_options(a);
+  if (!options) return fail("dataset", options.message());
+  auto paths = input_paths(a);
+  if (!paths) return fail("dataset", paths.message());
+  auto clips = load_clips(*paths, cmu_aclstm_22_names());
+  if (!clips) return fail("dataset", clips.message());
+  long frames_total = 0;
+  for (const auto& c : *clips) frames_total += c.frame_count();
+  const Dataset d = make_dataset(std::move(*clips), *options);
+  const double fps = d.clips.empty() ? 0 : d.clips.front().fps;
+  long resampled_frames = 0;
+  for (const auto& c : d.clips) resampled_frames += c.frame_count();
+
+  if (a.has("--json")) {
+    Json inputs = Json::array();
+    for (const auto& p : *paths) inputs.push_back(p.string());
+    Json j = Json::object();
+    j.set("command", "dataset");
+    j.set("inputs", inputs);
+    j.set("clips", static_cast<double>(d.clips.size()));
+    j.set("frames_total", static_cast<double>(resampled_frames));
+    j.set("fps", fps);
+    j.set("frames", d.options.frames);
+    j.set("stride", d.options.stride);
+    j.set("split", split_name(d.options.split));
+    j.set("seed", static_cast<double>(d.options.seed));
+    j.set("windows", d.window_count());
+    j.set("train", static_cast<double>(d.train.size()));
+    j.set("augmented", static_cast<double>(d.augmented.size()));
+    j.set("test", static_cast<double>(d.test.size()));
+    std::printf("%s\n", write_json(j).c_str());
+    return 0;
+  }
+  std::printf("%zu clips, %ld frames at %.6g fps; windows of f = %d frames (%.3g s), stride %d, %s-level split, seed %llu\n",
+              d.clips.size(), resampled_frames, fps, d.options.frames, d.options.frames / fps, d.options.stride,
+              split_name(d.options.split), static_cast<unsigned long long>(d.options.seed));
+  std::printf("\n| windows | training set | augmented training set | test set |\n|---:|---:|---:|---:|\n");
+  std::printf("| %d | %zu | %zu | %zu |\n", d.window_count(), d.train.size(), d.augmented.size(), d.test.size());
+  return 0;
+}
+
+}  // namespace inbetween::cli

@@ -1,0 +1,50 @@
+// Shared helpers of the `inbetween` subcommands (see common.hpp).
+#include "app/cli/common.hpp"
+
+#include <cstdlib>
+
+namespace inbetween::cli {
+
+std::filesystem::path default_data_dir() {
+  if (const char* env = std::getenv("INBETWEEN_DATA")) return env;
+  return INBETWEEN_DEFAULT_DATA_DIR;
+}
+
+Result<DatasetOptions> dataset_options(const Args& a) {
+  DatasetOptions o;
+  auto frames = a.get_int("--frames", 30, 3, 100000);
+  if (!frames) return frames.error();
+  auto stride = a.get_int("--stride", 15, 1, 100000);
+  if (!stride) return stride.error();
+  auto fps = a.get_real("--fps", 0, 0, 10000);
+  if (!fps) return fps.error();
+  auto seed = a.get_int("--seed", 1, 0, 1L << 62);
+  if (!seed) return seed.error();
+  const std::string split = a.get_or("--split", "window");
+  if (split == "window")
+    o.split = SplitMode::kWindow;
+  else if (split == "file")
+    o.split = SplitMode::kFile;
+  else
+    return Error{"flag --split: '" + split + "' is not one of window, file"};
+  o.frames = static_cast<int>(*frames);
+  o.stride = static_cast<int>(*stride);
+  o.fps = *fps;
+  o.seed = static_cast<std::uint64_t>(*seed);
+  if (auto s = validate(o); !s) return Error{s.message()};
+  return o;
+}
+
+Result<std::vector<std::filesystem::path>> input_paths(const Args& a) {
+  if (a.positionals().empty()) return Error{"no input: give one or more folders or .bvh files"};
+  return std::vector<std::filesystem::path>(a.positionals().begin(), a.positionals().end());
+}
+
+int fail(const char* command, const std::string& message) {
+  std::fprintf(stderr, "inbetween %s: %s\n", command, message.c_str());
+  return 1;
+}
+
+const char* split_name(SplitMode s) { return s == SplitMode::kWindow ? "window" : "file"; }
+
+}  // namespace inbetween::cli

@@ -1,0 +1,32 @@
+// Helpers shared by the `inbetween` subcommands: the default data folder, the dataset flags
+// (--frames --stride --fps --split --seed) and error printing. Not for: any one command.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/cli/args.hpp"
+#include "core/dataset.hpp"
+
+namespace inbetween::cli {
+
+// $INBETWEEN_DATA, else the folder configured at build time (../shared/data/cmu-aclstm).
+std::filesystem::path default_data_dir();
+
+// Flags every dataset-reading command accepts.
+inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed"};
+
+// Reads the dataset flags into options; errors name the flag.
+Result<DatasetOptions> dataset_options(const Args& a);
+
+// Positionals as paths; errors if none.
+Result<std::vector<std::filesystem::path>> input_paths(const Args& a);
+
+// "inbetween <command>: <message>" on stderr; returns the exit code 1.
+int fail(const char* command, const std::string& message);
+
+const char* split_name(SplitMode s);
+
+}  // namespace inbetween::cli

@@ -1,0 +1,186 @@
+// Windows, splits, augmentation and clip loading (see dataset.hpp).
+#include "core/dataset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+#include "core/bvh.hpp"
+#include "core/rng.hpp"
+
+namespace inbetween {
+
+namespace fs = std::filesystem;
+
+Result<std::vector<MotionClip>> load_clips(const std::vector<fs::path>& paths, const JointProfile& profile) {
+  std::vector<fs::path> files;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<fs::path> found;
+      for (const auto& e : fs::directory_iterator(p, ec)) {
+        auto ext = e.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+        if (e.is_regular_file() && ext == ".bvh") found.push_back(e.path());
+      }
+      if (ec) return Error{p.string() + ": cannot list folder: " + ec.message()};
+      if (found.empty()) return Error{p.string() + ": no .bvh files in this folder"};
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::exists(p, ec)) {
+      files.push_back(p);
+    } else {
+      return Error{p.string() + ": no such file or folder"};
+    }
+  }
+  std::vector<MotionClip> clips;
+  for (const auto& f : files) {
+    auto clip = read_bvh(f);
+    if (!clip) return clip.error();
+    auto mapping = map_profile(clip->skeleton, profile, f.string());
+    if (!mapping) return mapping.error();
+    MotionClip m;
+    m.source = f.string();
+    m.fps = clip->fps();
+    m.positions = select_joints(forward_kinematics(*clip), *mapping);
+    clips.push_back(std::move(m));
+  }
+  return clips;
+}
+
+MotionClip resample(const MotionClip& clip, double fps) {
+  MotionClip out;
+  out.source = clip.source;
+  out.fps = fps;
+  const int n = clip.frame_count();
+  if (n < 2 || std::abs(fps - clip.fps) < 1e-9) {
+    out.positions = clip.positions;
+    out.fps = clip.fps;
+    return out;
+  }
+  const double duration_s = (n - 1) / clip.fps;
+  const int m = static_cast<int>(std::floor(duration_s * fps + 1e-9)) + 1;
+  out.positions.resize(m, clip.positions.cols());
+  for (int k = 0; k < m; ++k) {
+    const double src = k * clip.fps / fps;  // fractional source frame
+    const int a = std::min(static_cast<int>(std::floor(src)), n - 1);
+    const int b = std::min(a + 1, n - 1);
+    const float w = static_cast<float>(src - a);
+    out.positions.row(k) = (1.0f - w) * clip.positions.row(a) + w * clip.positions.row(b);
+  }
+  return out;
+}
+
+Status validate(const DatasetOptions& o) {
+  if (o.frames < 3) return Error{"--frames: " + std::to_string(o.frames) + " is below 3"};
+  if (o.stride < 1) return Error{"--stride: " + std::to_string(o.stride) + " is below 1"};
+  if (o.fps < 0 || !std::isfinite(o.fps)) return Error{"--fps: must be positive (0 = native)"};
+  if (!(o.test_fraction >= 0 && o.test_fraction < 1)) return Error{"test fraction must be in [0, 1)"};
+  return Status::ok();
+}
+
+std::vector<Window> all_windows(const std::vector<MotionClip>& clips, int frames, int stride) {
+  std::vector<Window> w;
+  for (int c = 0; c < static_cast<int>(clips.size()); ++c)
+    for (int s = 0; s + frames <= clips[c].frame_count(); s += stride) w.push_back({c, s, 0});
+  return w;
+}
+
+namespace {
+
+// Fisher–Yates with our own generator, so a seed gives the same split on every platform.
+template <class T>
+void seeded_shuffle(std::vector<T>& v, std::uint64_t seed) {
+  Rng rng(seed);
+  for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
+}
+
+}  // namespace
+
+Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
+  Dataset d;
+  d.options = o;
+  if (o.fps > 0)
+    for (auto& c : clips) c = resample(c, o.fps);
+  d.clips = std::move(clips);
+  std::vector<Window> windows = all_windows(d.clips, o.frames, o.stride);
+  if (o.split == SplitMode::kWindow) {
+    // Paper §6: the windows themselves are split 90/10 (overlapping windows may straddle).
+    seeded_shuffle(windows, o.seed);
+    const size_t n_test = static_cast<size_t>(std::floor(o.test_fraction * windows.size()));
+    d.test.assign(windows.begin(), windows.begin() + n_test);
+    d.train.assign(windows.begin() + n_test, windows.end());
+  } else {
+    // File level: whole clips go to the test set until it holds test_fraction of the windows,
+    // so no frame is shared between training and test.
+    std::vector<int> order(d.clips.size());
+    std::iota(order.begin(), order.end(), 0);
+    seeded_shuffle(order, o.seed);
+    std::vector<bool> is_test(d.clips.size(), false);
+    size_t n_test = 0;
+    const double want = o.test_fraction * windows.size();
+    for (int c : order) {
+      if (n_test >= want || order.size() < 2) break;
+      is_test[c] = true;
+      n_test += std::count_if(windows.begin(), windows.end(), [&](const Window& w) { return w.clip == c; });
+    }
+    for (const auto& w : windows) (is_test[w.clip] ? d.test : d.train).push_back(w);
+  }
+  auto by_position = [](const Window& a, const Window& b) {
+    return a.clip != b.clip ? a.clip < b.clip : a.start < b.start;
+  };
+  std::sort(d.train.begin(), d.train.end(), by_position);
+  std::sort(d.test.begin(), d.test.end(), by_position);
+  for (int q = 0; q < (o.augment ? 4 : 1); ++q)
+    for (Window w : d.train) {
+      w.quarter_turns = q;
+      d.augmented.push_back(w);
+    }
+  return d;
+}
+
+JointPositions rotate_about_vertical(const JointPositions& p, int quarter_turns) {
+  const int q = ((quarter_turns % 4) + 4) % 4;
+  if (q == 0) return p;
+  JointPositions r(p.rows(), p.cols());
+  for (Eigen::Index j = 0; j < p.cols(); j += 3) {
+    auto x = p.col(j), z = p.col(j + 2);
+    r.col(j + 1) = p.col(j + 1);
+    // Exact quarter turns about +Y (right-handed): (x, z) -> (z, −x) per turn.
+    switch (q) {
+      case 1: r.col(j) = z; r.col(j + 2) = -x; break;
+      case 2: r.col(j) = -x; r.col(j + 2) = -z; break;
+      case 3: r.col(j) = -z; r.col(j + 2) = x; break;
+    }
+  }
+  return r;
+}
+
+JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames) {
+  return rotate_about_vertical(clips[w.clip].positions.middleRows(w.start, frames), w.quarter_turns);
+}
+
+JointPositions window_positions(const Dataset& d, const Window& w) {
+  return window_positions(d.clips, w, d.options.frames);
+}
+
+std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOptions& o) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  for (const auto& c : clips) {
+    const std::string name = fs::path(c.source).filename().string();
+    mix(name.data(), name.size());
+    mix(c.positions.data(), sizeof(float) * c.positions.size());
+  }
+  const int fields[] = {o.frames, o.stride, static_cast<int>(o.split), o.augment ? 1 : 0};
+  mix(fields, sizeof fields);
+  mix(&o.seed, sizeof o.seed);
+  mix(&o.fps, sizeof o.fps);
+  return h;
+}
+
+}  // namespace inbetween

@@ -1,0 +1,81 @@
+// Datasets of the paper (§5, §6, Table 1): clips -> windows of f frames at stride Δ, a seeded
+// 90/10 split (window level as in the paper, or file level), ×4 rotation augmentation.
+// Not for: features (features.hpp) or batching for training (core/train).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "core/profile.hpp"
+#include "core/result.hpp"
+
+namespace inbetween {
+
+// One clip as the model sees it: profile joints only, global positions in cm.
+struct MotionClip {
+  std::string source;       // file path
+  double fps = 120.0;
+  JointPositions positions;  // (frames, 3J)
+  int frame_count() const { return static_cast<int>(positions.rows()); }
+};
+
+// A window: `frames` consecutive frames of clip `clip` from `start`, rotated `quarter_turns`
+// × 90° about the vertical (Y) axis (augmentation, §5).
+struct Window {
+  int clip = 0;
+  int start = 0;
+  int quarter_turns = 0;
+};
+
+enum class SplitMode { kWindow, kFile };
+
+struct DatasetOptions {
+  int frames = 30;             // f ≥ 3
+  int stride = 15;             // Δ
+  double fps = 0;              // 0 = native; otherwise resample clips to this rate
+  SplitMode split = SplitMode::kWindow;
+  std::uint64_t seed = 1;
+  double test_fraction = 0.1;  // 90/10
+  bool augment = true;         // ×4 training windows (0°, 90°, 180°, 270°)
+};
+
+struct Dataset {
+  DatasetOptions options;
+  std::vector<MotionClip> clips;
+  std::vector<Window> train;      // original training windows (quarter_turns = 0)
+  std::vector<Window> augmented;  // train × 4 rotations (or = train without augmentation)
+  std::vector<Window> test;
+  int window_count() const { return static_cast<int>(train.size() + test.size()); }
+};
+
+// Every .bvh in each folder (sorted by name) or each file given, read, run through FK and
+// reduced to the profile's joints. Errors name the file (and line, from the reader).
+Result<std::vector<MotionClip>> load_clips(const std::vector<std::filesystem::path>& paths,
+                                           const JointProfile& profile);
+
+// Resamples positions linearly from the clip's rate to `fps`.
+MotionClip resample(const MotionClip& clip, double fps);
+
+Status validate(const DatasetOptions& o);
+
+// Windows, split and augmentation; clips are resampled first when options.fps > 0.
+Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& options);
+
+// Every window of every clip, no split (for --all evaluation and the INTER baseline).
+std::vector<Window> all_windows(const std::vector<MotionClip>& clips, int frames, int stride);
+
+// The window's global positions (frames, 3J), rotated as the window says.
+JointPositions window_positions(const Dataset& d, const Window& w);
+JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames);
+
+// Rotation of global positions by quarter_turns × 90° about the Y axis through the origin.
+JointPositions rotate_about_vertical(const JointPositions& p, int quarter_turns);
+
+// A stable 64-bit fingerprint of the clips' sources, frame counts and positions (FNV-1a),
+// stored in model files to tell which data a model was trained on.
+std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOptions& options);
+
+}  // namespace inbetween
