@@ -13,7 +13,7 @@ namespace inbetween {
 
 namespace fs = std::filesystem;
 
-Result<std::vector<MotionClip>> load_clips(const std::vector<fs::path>& paths, const JointProfile& profile) {
+Result<std::vector<fs::path>> list_bvh_files(const std::vector<fs::path>& paths) {
   std::vector<fs::path> files;
   for (const auto& p : paths) {
     std::error_code ec;
@@ -34,6 +34,26 @@ Result<std::vector<MotionClip>> load_clips(const std::vector<fs::path>& paths, c
       return Error{p.string() + ": no such file or folder"};
     }
   }
+  if (files.empty()) return Error{"no input files"};
+  return files;
+}
+
+Result<JointProfile> profile_for_clips(const std::vector<fs::path>& paths, const JointProfile& names) {
+  auto files = list_bvh_files(paths);
+  if (!files) return files.error();
+  auto clip = read_bvh(files->front());
+  if (!clip) return clip.error();
+  auto p = profile_from_skeleton(clip->skeleton, names.joint_names, names.name);
+  if (!p) return Error{files->front().string() + ": " + p.message()};
+  if (p->parents != names.parents)
+    return Error{files->front().string() + ": skeleton does not fit profile " + names.name + " (parents differ)"};
+  return p;
+}
+
+Result<std::vector<MotionClip>> load_clips(const std::vector<fs::path>& paths, const JointProfile& profile) {
+  auto listed = list_bvh_files(paths);
+  if (!listed) return listed.error();
+  const std::vector<fs::path>& files = *listed;
   std::vector<MotionClip> clips;
   for (const auto& f : files) {
     auto clip = read_bvh(f);

@@ -56,6 +56,13 @@ struct Dataset {
 Result<std::vector<MotionClip>> load_clips(const std::vector<std::filesystem::path>& paths,
                                            const JointProfile& profile);
 
+// The .bvh files named by `paths`: folders expand to their .bvh files sorted by name.
+Result<std::vector<std::filesystem::path>> list_bvh_files(const std::vector<std::filesystem::path>& paths);
+
+// The profile `names` (joint names and parents) with rest offsets from the skeleton of the
+// first clip in `paths`, so a model file can pose the skeleton without any BVH.
+Result<JointProfile> profile_for_clips(const std::vector<std::filesystem::path>& paths, const JointProfile& names);
+
 // Resamples positions linearly from the clip's rate to `fps`.
 MotionClip resample(const MotionClip& clip, double fps);
 

@@ -13,5 +13,8 @@ int cmd_dataset(const Argv& args);   // Table-1 counts (cmd_dataset.cpp)
 int cmd_baseline(const Argv& args);  // INTER's Eq. 1 error (cmd_baseline.cpp)
 int cmd_demo(const Argv& args);      // quick-start demo (cmd_demo.cpp)
 int cmd_render(const Argv& args);    // PNG output through OSMesa (cmd_render.cpp)
+int cmd_train(const Argv& args);     // ARTN training (cmd_train.cpp)
+int cmd_select(const Argv& args);    // ARTN+ Algorithm 1 (cmd_select.cpp)
+int cmd_generate(const Argv& args);  // one transition to CSV (cmd_generate.cpp)
 
 }  // namespace inbetween::cli

@@ -19,6 +19,9 @@ const Command kCommands[] = {
     {"demo", inbetween::cli::cmd_demo, "quick-start demo: dataset counts and INTER error on the real data"},
     {"dataset", inbetween::cli::cmd_dataset, "Table-1 counts: windows, split, augmentation"},
     {"baseline", inbetween::cli::cmd_baseline, "INTER's average Eq. 1 error over all windows, in every space"},
+    {"train", inbetween::cli::cmd_train, "train an ARTN model (checkpoints, --resume, CSV log)"},
+    {"select", inbetween::cli::cmd_select, "ARTN+ Algorithm 1: choose the switch index on the training set"},
+    {"generate", inbetween::cli::cmd_generate, "one transition (INTER, ARTN or ARTN+) from a clip to CSV"},
 #ifdef INBETWEEN_HAVE_RENDER
     {"render", inbetween::cli::cmd_render, "write PNGs offscreen: pose, film strip, side-by-side panel, MP4"},
 #endif

@@ -1,0 +1,84 @@
+// `inbetween generate --model M --clip F.bvh --start N`: one transition from a clip's keys
+// (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, ARTN or ARTN+, written as CSV of
+// global joint positions (cm).
+#include <cstdio>
+#include <fstream>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: inbetween generate --model MODEL.safetensors --clip FILE.bvh --start N\n"
+    "                          [--method inter|artn|artnplus] [--out out.csv] [--index K]\n\n"
+    "Takes the keys of Definition 3 from the clip: x_1 = frame N (0-based), g_2 = root of frame\n"
+    "N+1 minus root of frame N, x_f = frame N+f−1 (f from the model), and writes the generated\n"
+    "frames 1 … f as CSV: a header `frame,<joint>_x,<joint>_y,<joint>_z,...` then one row per frame,\n"
+    "global positions in cm, Y up. Default method artnplus; default output stdout. --index\n"
+    "overrides the model's ARTN+ index (1-based, in [2, f]).\n";
+
+}  // namespace
+
+int cmd_generate(const Argv& argv) {
+  auto parsed = Args::parse(argv, {"--model", "--clip", "--start", "--method", "--out", "--index"}, {"--help"});
+  if (!parsed) return fail("generate", parsed.message());
+  const Args& a = *parsed;
+  if (a.has("--help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!a.get("--model")) return fail("generate", "--model is required");
+  if (!a.get("--clip")) return fail("generate", "--clip is required");
+  const std::string method = a.get_or("--method", "artnplus");
+  if (method != "inter" && method != "artn" && method != "artnplus")
+    return fail("generate", "flag --method: '" + method + "' is not one of inter, artn, artnplus");
+  auto model = load_model(*a.get("--model"));
+  if (!model) return fail("generate", model.message());
+  auto clips = load_clips({*a.get("--clip")}, model->info.profile);
+  if (!clips) return fail("generate", clips.message());
+  const MotionClip& clip = clips->front();
+  const int f = model->info.frames;
+  auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - f));
+  if (!start) return fail("generate", start.message() + " (the clip has " + std::to_string(clip.frame_count()) +
+                                          " frames and f = " + std::to_string(f) + ")");
+  if (clip.frame_count() < f)
+    return fail("generate", *a.get("--clip") + " has " + std::to_string(clip.frame_count()) + " frames, fewer than f = " +
+                                std::to_string(f));
+  auto index = a.get_int("--index", 0, 2, f);
+  if (!index) return fail("generate", index.message());
+  const JointPositions window = clip.positions.middleRows(*start, f);
+  TransitionGenerator gen(*model);
+  const Transition t = gen.generate(keys_of(window), static_cast<int>(*index));
+  const JointPositions& out = method == "inter" ? t.inter : method == "artn" ? t.artn : t.artn_plus;
+
+  std::string csv = "frame";
+  for (const auto& n : model->info.profile.joint_names) csv += "," + n + "_x," + n + "_y," + n + "_z";
+  csv += "\n";
+  char buf[32];
+  for (int r = 0; r < out.rows(); ++r) {
+    csv += std::to_string(r + 1);
+    for (int c = 0; c < out.cols(); ++c) {
+      std::snprintf(buf, sizeof buf, ",%.4f", out(r, c));
+      csv += buf;
+    }
+    csv += "\n";
+  }
+  if (!a.get("--out")) {
+    std::fputs(csv.c_str(), stdout);
+    return 0;
+  }
+  const std::string path = *a.get("--out"), tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!(o << csv) || !o.flush()) return fail("generate", tmp + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return fail("generate", path + ": cannot rename " + tmp + " into place");
+  std::fprintf(stderr, "wrote %s: %s, %d frames (ARTN+ index %d)\n", path.c_str(), method.c_str(), f, t.index);
+  return 0;
+}
+
+}  // namespace inbetween::cli

@@ -1,0 +1,69 @@
+// Algorithm 1 (see artn_plus.hpp).
+#include "core/artn_plus.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/inter.hpp"
+#include "core/nn/threads.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween {
+
+FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                                  ErrorSpace space) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int f = d.options.frames, lo = f / 2;
+  FrameSelection sel;
+  sel.space = space;
+  sel.average_error.assign(f - lo + 1, 0.0);
+  TransitionGenerator gen(m);
+  constexpr int kBatch = 32;
+  std::vector<TransitionKeys> keys;
+  std::vector<JointPositions> truths, artn;
+  for (size_t start = 0; start < windows.size(); start += kBatch) {
+    keys.clear();
+    truths.clear();
+    for (size_t n = start; n < std::min(windows.size(), start + kBatch); ++n) {
+      truths.push_back(window_positions(d, windows[n]));
+      keys.push_back(keys_of(truths.back()));
+    }
+    gen.artn(keys, artn);  // one ARTN pass per animation (line 3 for every trans at once)
+    for (size_t b = 0; b < keys.size(); ++b) {
+      const FeatureMatrix truth = in_space(truths[b], space, &m.info.normalizer);
+      for (int trans = lo; trans <= f; ++trans) {  // lines 1, 4, 5
+        const JointPositions plus = artn_plus_from_artn(artn[b], keys[b].last, trans);
+        sel.average_error[trans - lo] += eq1_error(in_space(plus, space, &m.info.normalizer), truth);
+      }
+    }
+  }
+  sel.animations = static_cast<int>(windows.size());
+  for (double& e : sel.average_error) e /= std::max<size_t>(1, windows.size());  // line 8
+  int best = 0;
+  for (int k = 1; k < static_cast<int>(sel.average_error.size()); ++k)
+    if (sel.average_error[k] < sel.average_error[best]) best = k;  // line 12
+  sel.index = lo + best;
+  sel.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sel;
+}
+
+Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
+                                              const std::function<void(const std::string&)>& say) {
+  auto m = load_model(model_path);
+  if (!m) return m.error();
+  if (m->info.frames != d.options.frames)
+    return Error{model_path.string() + ": model is for f = " + std::to_string(m->info.frames) + ", data windows have " +
+                 std::to_string(d.options.frames)};
+  if (d.train.empty()) return Error{"Algorithm 1 needs training windows; none were given"};
+  nn::set_threads(threads);
+  const FrameSelection sel = select_frame_index(*m, d, d.train);
+  m->info.artn_plus_index = sel.index;
+  if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "ARTN+ index %d of f = %d (Algorithm 1 over %d training animations, %s, %.2f s)",
+                sel.index, d.options.frames, sel.animations, space_name(sel.space), sel.seconds);
+  if (say) say(buf);
+  return sel;
+}
+
+}  // namespace inbetween

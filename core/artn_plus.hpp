@@ -1,0 +1,34 @@
+// ARTN+ frame selection (paper §4, Algorithm 1): the switch index in [f/2, f] with the lowest
+// average Eq. 1 error over the training animations. One ARTN pass per animation; the
+// interpolated tails for every candidate index are cheap. Not for: generation (transition.hpp).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/dataset.hpp"
+#include "core/metrics.hpp"
+#include "core/model_file.hpp"
+
+namespace inbetween {
+
+struct FrameSelection {
+  int index = 0;                      // 1-based, f/2 ≤ index ≤ f
+  std::vector<double> average_error;  // per candidate trans = f/2 + k, in `space`
+  ErrorSpace space = ErrorSpace::kNormalized;
+  double seconds = 0;                 // wall time of the selection
+  int animations = 0;
+};
+
+// Algorithm 1 over `windows` of d (the original training windows). The error is Eq. 1 in
+// normalized features, î vs i, as the algorithm writes it.
+FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                                  ErrorSpace space = ErrorSpace::kNormalized);
+
+// Loads the model file, selects on d.train, writes the index back (atomically), reports.
+Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
+                                              const std::function<void(const std::string&)>& say);
+
+}  // namespace inbetween

@@ -1,0 +1,45 @@
+// Training and validation sequences in the network's space: every window of a dataset turned
+// into normalized features i_1 … i_f and its conditioning target c (docs/artn.md), stored in one
+// contiguous block so a minibatch is a gather of columns. Not for: the split (dataset.hpp).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/dataset.hpp"
+#include "core/features.hpp"
+#include "core/nn/batch.hpp"
+
+namespace inbetween {
+
+class SequenceSet {
+ public:
+  // Windows of `d` (augmented, train or test ones) through to_features + z.normalize, and c.
+  SequenceSet(const Dataset& d, const std::vector<Window>& windows, const Normalizer& z);
+
+  int size() const { return count_; }
+  int frames() const { return frames_; }
+  int feature_dim() const { return dim_; }
+
+  // Copies sequences ids[0 … B) into `batch` (resized to (D, f, B)); the mask is left as it is.
+  void gather(const int* ids, int batch_size, nn::SequenceBatch<float>& batch) const;
+
+  // Frame t (0-based) of sequence n, (D) normalized.
+  const float* frame(int n, int t) const { return truth_.data() + (static_cast<size_t>(n) * frames_ + t) * dim_; }
+  const float* target(int n) const { return target_.data() + static_cast<size_t>(n) * dim_; }
+
+ private:
+  int count_ = 0, frames_ = 0, dim_ = 0;
+  std::vector<float> truth_;   // (N, f, D) row-major
+  std::vector<float> target_;  // (N, D)
+};
+
+// The conditioning target c of one transition in normalized space (docs/artn.md).
+Eigen::RowVectorXf normalized_target(const Eigen::Ref<const Eigen::RowVectorXf>& first,
+                                     const Eigen::Ref<const Eigen::RowVectorXf>& last, int frames,
+                                     const Normalizer& z);
+
+// Fits μ, σ on the (augmented) training windows, the paper's protocol (§3.1).
+Normalizer fit_normalizer(const Dataset& d, const std::vector<Window>& windows);
+
+}  // namespace inbetween

@@ -1,0 +1,259 @@
+// The training loop (see trainer.hpp). Everything random is derived from (seed, epoch, batch), so
+// a run resumed from a checkpoint produces the same weights as an uninterrupted one.
+#include "core/train/trainer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+
+#include "core/json.hpp"
+#include "core/nn/optimizer.hpp"
+#include "core/nn/threads.hpp"
+#include "core/rng.hpp"
+#include "core/train/checkpoint.hpp"
+#include "core/train/sequence_set.hpp"
+
+namespace inbetween {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Seeds of the epoch's shuffle and of one minibatch's teacher mask.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  Rng r(seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full));
+  r.next();
+  return r.next();
+}
+
+std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch) {
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(epoch), 0xE90C));
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  return order;
+}
+
+// Free-running loss over every sequence of the set, in minibatches of B (last one smaller).
+double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B, nn::ArtnWorkspace<float>& ws) {
+  if (set.size() == 0) return 0;
+  nn::SequenceBatch<float> batch;
+  std::vector<int> ids(set.size());
+  std::iota(ids.begin(), ids.end(), 0);
+  double sum = 0;
+  for (int start = 0; start < set.size(); start += B) {
+    const int n = std::min(B, set.size() - start);
+    set.gather(ids.data() + start, n, batch);
+    sum += static_cast<double>(net.loss_only(batch, nn::Feedback::kFreeRunning, ws)) * n;
+  }
+  return sum / set.size();
+}
+
+Json options_json(const TrainOptions& o, const DatasetOptions& d) {
+  Json j = Json::object();
+  j.set("epochs", o.epochs);
+  j.set("batch", o.batch);
+  j.set("learning_rate", o.learning_rate);
+  j.set("optimizer", o.optimizer);
+  j.set("momentum", o.momentum);
+  j.set("clip_norm", o.clip_norm);
+  j.set("teacher_probability", o.teacher_probability);
+  j.set("seed", static_cast<double>(o.seed));
+  j.set("threads", o.threads);
+  j.set("patience", o.patience);
+  j.set("frames", d.frames);
+  j.set("stride", d.stride);
+  j.set("fps", d.fps);
+  j.set("split", d.split == SplitMode::kWindow ? "window" : "file");
+  j.set("split_seed", static_cast<double>(d.seed));
+  j.set("augment", d.augment);
+  return j;
+}
+
+}  // namespace
+
+Status validate(const TrainOptions& o) {
+  if (o.epochs < 1) return Error{"--epochs must be at least 1"};
+  if (o.batch < 1 || o.batch > 4096) return Error{"--batch must be in [1, 4096]"};
+  if (!(o.learning_rate > 0) || !std::isfinite(o.learning_rate)) return Error{"--lr must be positive"};
+  if (o.optimizer != "adam" && o.optimizer != "sgd") return Error{"--optimizer must be adam or sgd"};
+  if (o.momentum < 0 || o.momentum >= 1) return Error{"--momentum must be in [0, 1)"};
+  if (o.clip_norm < 0) return Error{"--clip must be ≥ 0"};
+  if (o.teacher_probability < 0 || o.teacher_probability > 1) return Error{"--teacher-p must be in [0, 1]"};
+  if (o.threads < 1 || o.threads > 256) return Error{"--threads must be in [1, 256]"};
+  if (o.checkpoint_every < 1) return Error{"--checkpoint-every must be at least 1"};
+  if (o.patience < 0) return Error{"--patience must be ≥ 0"};
+  if (o.out.empty()) return Error{"--out is required"};
+  return Status::ok();
+}
+
+Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, const TrainOptions& o,
+                           const TrainCallbacks& cb, const std::atomic<bool>* stop) {
+  if (auto s = validate(o); !s) return Error{s.message()};
+  if (d.augmented.size() < static_cast<size_t>(o.batch))
+    return Error{"only " + std::to_string(d.augmented.size()) + " training windows: fewer than one minibatch of " +
+                 std::to_string(o.batch)};
+  auto say = [&](const std::string& m) {
+    if (cb.on_message) cb.on_message(m);
+  };
+  nn::set_threads(o.threads);
+  const int f = d.options.frames, B = o.batch;
+
+  // Model description: profile with rest offsets from the first clip's skeleton is supplied by
+  // the caller (profile_names carries offsets already); μ, σ from the augmented training windows.
+  ModelInfo info;
+  info.style = o.style;
+  info.frames = f;
+  info.fps = d.clips.empty() ? 120.0 : d.clips.front().fps;
+  info.optimizer = o.optimizer;
+  info.training_command = o.command_line;
+  info.training_config = write_json(options_json(o, d.options));
+  info.data_fingerprint = fingerprint(d.clips, d.options);
+  info.profile = profile_names;
+  info.normalizer = fit_normalizer(d, d.augmented);
+  nn::ArtnShape shape = o.shape;
+  shape.feature_dim = profile_names.feature_dim();
+
+  const auto t_prep = Clock::now();
+  const SequenceSet train_set(d, d.augmented, info.normalizer);
+  const SequenceSet val_set(d, d.test, info.normalizer);
+  say("prepared " + std::to_string(train_set.size()) + " training and " + std::to_string(val_set.size()) +
+      " validation sequences of " + std::to_string(f) + " frames in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
+
+  Model model{info, nn::Artn<float>(shape)};
+  nn::Artn<float>& net = model.net;
+  net.init(o.seed);
+  nn::Optimizer<float> opt(o.optimizer == "adam" ? nn::OptimizerKind::kAdam : nn::OptimizerKind::kSgd,
+                           net.params().size(), static_cast<float>(o.learning_rate), static_cast<float>(o.momentum));
+
+  CheckpointState state;
+  if (o.resume) {
+    auto loaded = load_checkpoint(o.checkpoint, model, opt, state);
+    if (!loaded) return Error{loaded.message()};
+    if (model.info.data_fingerprint != info.data_fingerprint)
+      return Error{o.checkpoint.string() + ": checkpoint was made on other data or dataset options (fingerprint differs)"};
+    if (state.options_json != info.training_config) {
+      // Epoch count and thread count may change on resume; nothing else may.
+      auto a = parse_json(state.options_json);
+      auto b = parse_json(info.training_config);
+      if (a && b)
+        for (const auto& [key, value] : b->as_object())
+          if (key != "epochs" && key != "threads" && key != "patience" && a->find(key) && !(*a->find(key) == value))
+            return Error{o.checkpoint.string() + ": option " + key + " differs from the checkpoint (" +
+                         write_json(*a->find(key)) + " there, " + write_json(value) + " now)"};
+    }
+    model.info.training_config = info.training_config;
+    model.info.training_command = info.training_command;
+    say("resumed from " + o.checkpoint.string() + " at epoch " + std::to_string(state.epochs_done + 1) + ", batch " +
+        std::to_string(state.next_batch + 1));
+  } else {
+    state.best_val_loss = std::numeric_limits<double>::infinity();
+  }
+
+  std::ofstream log;
+  if (!o.log_csv.empty()) {
+    const bool fresh = !o.resume || !std::filesystem::exists(o.log_csv);
+    log.open(o.log_csv, fresh ? std::ios::trunc : std::ios::app);
+    if (!log) return Error{o.log_csv.string() + ": cannot open the training log for writing"};
+    if (fresh) log << "epoch,train_loss,val_loss,best_val_loss,samples_per_s,elapsed_s\n";
+  }
+
+  nn::ArtnWorkspace<float> ws, val_ws;
+  nn::SequenceBatch<float> batch;
+  batch.resize(shape.feature_dim, f, B);
+  const int batches = train_set.size() / B;  // the remainder is dropped; shuffles differ per epoch
+  const auto t_run = Clock::now();
+  long samples_run = 0;
+  TrainSummary summary;
+  summary.outcome = TrainOutcome::kFinished;
+
+  auto save_state = [&](const CheckpointState& s) -> Status {
+    model.info.epochs = s.epochs_done;
+    if (o.checkpoint.empty()) return Status::ok();
+    return save_checkpoint(o.checkpoint, model, opt, s);
+  };
+
+  for (int epoch = state.epochs_done; epoch < o.epochs; ++epoch) {
+    const auto t_epoch = Clock::now();
+    const std::vector<int> order = epoch_order(train_set.size(), o.seed, epoch);
+    for (int b = state.next_batch; b < batches; ++b) {
+      train_set.gather(order.data() + static_cast<size_t>(b) * B, B, batch);
+      nn::draw_teacher_mask(mix_seed(o.seed, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(b) + 1),
+                            o.teacher_probability, batch.teacher_mask);
+      net.zero_grad();
+      const float loss = net.forward_backward(batch, ws);
+      if (!std::isfinite(loss))
+        return Error{"training diverged: loss is " + std::to_string(loss) + " at epoch " + std::to_string(epoch + 1) +
+                     ", batch " + std::to_string(b + 1) + "; the last good checkpoint (" + o.checkpoint.string() +
+                     ") and model (" + o.out.string() + ") are kept. Try a lower --lr or --clip."};
+      if (o.clip_norm > 0) nn::clip_grad_norm(net.params(), static_cast<float>(o.clip_norm));
+      opt.step(net.params());
+      state.loss_sum += loss;
+      state.next_batch = b + 1;
+      samples_run += B;
+      if (cb.on_batch)
+        cb.on_batch({epoch + 1, o.epochs, b + 1, batches, loss, samples_run / std::max(1e-9, seconds_since(t_run))});
+      if (stop && stop->load()) {
+        if (auto s = save_state(state); !s) return Error{s.message()};
+        say("interrupted: checkpoint written to " + o.checkpoint.string() + " (epoch " + std::to_string(epoch + 1) +
+            ", batch " + std::to_string(b + 1) + "); continue with --resume");
+        summary.outcome = TrainOutcome::kInterrupted;
+        summary.epochs_done = state.epochs_done;
+        summary.best_epoch = state.best_epoch;
+        summary.best_val_loss = state.best_val_loss;
+        return summary;
+      }
+    }
+    const double train_loss = state.loss_sum / std::max(1, batches);
+    const double val = validation_loss(net, val_set, B, val_ws);
+    state.epochs_done = epoch + 1;
+    state.next_batch = 0;
+    state.loss_sum = 0;
+    if (!std::isfinite(val)) return Error{"validation loss is not finite at epoch " + std::to_string(epoch + 1)};
+    if (val < state.best_val_loss) {
+      state.best_val_loss = val;
+      state.best_epoch = epoch + 1;
+      state.epochs_since_best = 0;
+      model.info.best_epoch = epoch + 1;
+      model.info.val_loss = val;
+      model.info.epochs = epoch + 1;
+      if (auto s = save_model(o.out, model); !s) return Error{s.message()};
+    } else {
+      ++state.epochs_since_best;
+    }
+    EpochReport r;
+    r.epoch = epoch + 1;
+    r.epochs = o.epochs;
+    r.train_loss = train_loss;
+    r.val_loss = val;
+    r.best_val_loss = state.best_val_loss;
+    r.best_epoch = state.best_epoch;
+    r.elapsed_s = seconds_since(t_run);
+    r.samples_per_s = static_cast<double>(batches) * B / std::max(1e-9, seconds_since(t_epoch));
+    r.eta_s = seconds_since(t_epoch) * (o.epochs - epoch - 1);
+    if (log) log << r.epoch << ',' << r.train_loss << ',' << r.val_loss << ',' << r.best_val_loss << ',' << r.samples_per_s
+                 << ',' << r.elapsed_s << '\n' << std::flush;
+    if (cb.on_epoch) cb.on_epoch(r);
+    const bool last = epoch + 1 == o.epochs;
+    const bool patience_out = o.patience > 0 && state.epochs_since_best >= o.patience;
+    if (last || patience_out || (epoch + 1) % o.checkpoint_every == 0)
+      if (auto s = save_state(state); !s) return Error{s.message()};
+    if (patience_out) {
+      say("early stop: no better validation loss for " + std::to_string(o.patience) + " epochs (best " +
+          std::to_string(state.best_val_loss) + " at epoch " + std::to_string(state.best_epoch) + ")");
+      summary.outcome = TrainOutcome::kEarlyStopped;
+      break;
+    }
+  }
+  summary.epochs_done = state.epochs_done;
+  summary.best_epoch = state.best_epoch;
+  summary.best_val_loss = state.best_val_loss;
+  return summary;
+}
+
+}  // namespace inbetween

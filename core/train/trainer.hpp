@@ -1,0 +1,80 @@
+// ARTN training (issue 3 "Training"; paper §5.2–5.3): minibatches of 32, lr 5e-4, scheduled
+// sampling p = 0.2, validation loss each epoch, checkpoints that resume exactly, NaN/Inf stop,
+// early stopping on the validation loss. Not for: printing (the CLI draws the progress bar
+// from the callbacks) or the ARTN+ index (artn_plus.hpp).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "core/dataset.hpp"
+#include "core/model_file.hpp"
+#include "core/result.hpp"
+
+namespace inbetween {
+
+struct TrainOptions {
+  int epochs = 400;              // paper §5.3
+  int batch = 32;                // paper §5.3
+  double learning_rate = 5e-4;   // paper §5.3
+  std::string optimizer = "adam";  // "adam" or "sgd" (plain SGD, the paper's wording)
+  double momentum = 0;           // SGD only
+  double clip_norm = 5.0;        // gradient-norm clip (0 = off); a guard against LSTM blow-ups
+  double teacher_probability = 0.2;  // paper §5.2: p of feeding the ground truth
+  std::uint64_t seed = 1;        // weights, shuffles and masks
+  int threads = 1;
+  int checkpoint_every = 5;      // epochs
+  int patience = 0;              // stop after this many epochs without a better val loss (0 = off)
+  std::filesystem::path out;         // best model so far (by validation loss)
+  std::filesystem::path checkpoint;  // resumable state
+  std::filesystem::path log_csv;     // one row per epoch
+  bool resume = false;
+  nn::ArtnShape shape;           // feature_dim is set from the profile
+  std::string style;
+  std::string command_line;
+};
+
+Status validate(const TrainOptions& o);
+
+struct EpochReport {
+  int epoch = 0;          // 1-based, just finished
+  int epochs = 0;
+  double train_loss = 0;  // mean over the epoch's minibatches (teacher mask as drawn)
+  double val_loss = 0;    // free-running, over the test windows
+  double best_val_loss = 0;
+  int best_epoch = 0;
+  double samples_per_s = 0;
+  double elapsed_s = 0;   // this run
+  double eta_s = 0;
+};
+
+struct BatchReport {
+  int epoch = 0, epochs = 0, batch = 0, batches = 0;
+  double loss = 0, samples_per_s = 0;
+};
+
+struct TrainCallbacks {
+  std::function<void(const BatchReport&)> on_batch;
+  std::function<void(const EpochReport&)> on_epoch;
+  std::function<void(const std::string&)> on_message;
+};
+
+enum class TrainOutcome { kFinished, kEarlyStopped, kInterrupted };
+
+struct TrainSummary {
+  TrainOutcome outcome = TrainOutcome::kFinished;
+  int epochs_done = 0;
+  int best_epoch = 0;
+  double best_val_loss = 0;
+};
+
+// Trains on d.augmented, validates on d.test. `stop` (set by Ctrl-C) makes it checkpoint after
+// the current minibatch and return kInterrupted. A non-finite loss returns an error and leaves the
+// last good checkpoint and model untouched.
+Result<TrainSummary> train(const Dataset& d, const JointProfile& profile, const TrainOptions& o,
+                           const TrainCallbacks& cb, const std::atomic<bool>* stop);
+
+}  // namespace inbetween

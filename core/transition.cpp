@@ -1,0 +1,72 @@
+// INTER / ARTN / ARTN+ generation (see transition.hpp).
+#include "core/transition.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "core/inter.hpp"
+#include "core/train/sequence_set.hpp"
+
+namespace inbetween {
+
+TransitionKeys keys_of(const JointPositions& w) {
+  assert(w.rows() >= 2);
+  TransitionKeys k;
+  k.first = w.row(0);
+  k.last = w.row(w.rows() - 1);
+  k.root_velocity = (w.row(1).head<3>() - w.row(0).head<3>()).transpose();
+  k.frames = static_cast<int>(w.rows());
+  return k;
+}
+
+JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
+                                   int index) {
+  const int f = static_cast<int>(artn.rows());
+  assert(index >= 1 && index <= f);
+  JointPositions out = artn;
+  if (index < f) out.bottomRows(f - index + 1) = interpolate_linear(artn.row(index - 1), last, f - index + 1);
+  return out;
+}
+
+TransitionGenerator::TransitionGenerator(const Model& model) : model_(model) {}
+
+void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out) {
+  const int B = static_cast<int>(keys.size());
+  out.resize(B);
+  if (B == 0) return;
+  const int f = keys.front().frames, D = model_.net.shape().feature_dim;
+  const Normalizer& z = model_.info.normalizer;
+  first_.resize(D, B);
+  target_.resize(D, B);
+  out_.resize(D, static_cast<Eigen::Index>(f) * B);
+  for (int b = 0; b < B; ++b) {
+    const TransitionKeys& k = keys[b];
+    assert(k.frames == f && k.first.size() == D && k.last.size() == D);
+    // i_1 = normalized [g_1 = g_2 of Definition 3, joints relative to the root of x_1].
+    Eigen::RowVectorXf x1(D);
+    for (int j = 3; j < D; j += 3) x1.segment<3>(j) = k.first.segment<3>(j) - k.first.head<3>();
+    x1.head<3>() = k.root_velocity.transpose();
+    first_.col(b) = z.normalize_row(x1).transpose();
+    target_.col(b) = normalized_target(k.first, k.last, f, z).transpose();
+  }
+  model_.net.generate(first_, target_, f, ws_, out_);
+  for (int b = 0; b < B; ++b) {
+    FeatureMatrix i(f, D);
+    for (int t = 0; t < f; ++t) i.row(t) = out_.col(static_cast<Eigen::Index>(t) * B + b).transpose();
+    out[b] = from_features(z.denormalize(i), keys[b].first.head<3>().transpose());
+  }
+}
+
+Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) {
+  Transition t;
+  t.inter = interpolate_linear(keys.first, keys.last, keys.frames);
+  std::vector<JointPositions> artn;
+  this->artn({keys}, artn);
+  t.artn = std::move(artn.front());
+  if (index <= 0) index = model_.info.artn_plus_index > 0 ? model_.info.artn_plus_index : keys.frames;
+  t.index = std::clamp(index, 2, keys.frames);
+  t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index);
+  return t;
+}
+
+}  // namespace inbetween

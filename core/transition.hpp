@@ -1,0 +1,55 @@
+// Generating one or many transitions from their keys (Definition 3: x_1, g_2 = x_2 − x_1 at the
+// root, x_f) with INTER, ARTN and ARTN+ (Algorithm 2). Shared by `generate`, `eval`, Algorithm 1
+// and the studio's worker thread. Not for: training.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "core/model_file.hpp"
+
+namespace inbetween {
+
+// The inputs of Definition 3, global positions in cm.
+struct TransitionKeys {
+  Eigen::RowVectorXf first;        // x_1, (3J)
+  Eigen::Vector3f root_velocity;   // g_2 = j_r,2 − j_r,1 (cm per frame)
+  Eigen::RowVectorXf last;         // x_f, (3J)
+  int frames = 30;                 // f: the transition has frames 1 … f, keys included
+};
+
+// Keys of a ground-truth window (f, 3J): its first frame, root velocity and last frame.
+TransitionKeys keys_of(const JointPositions& window);
+
+struct Transition {
+  JointPositions inter, artn, artn_plus;  // each (f, 3J), global cm; row 0 = x_1
+  int index = 0;                          // 1-based ARTN+ switch frame used
+};
+
+// ARTN+ from an ARTN motion (Algorithm 2, as §4 and Algorithm 1 describe it): frames 1 … index
+// are ARTN's, frames index+1 … f interpolate linearly from ARTN's frame `index` to x_f. (Algorithm 2
+// line 2 says "with i_1 and i_f"; §4 and Algorithm 1 interpolate from î_index, which we follow.)
+// The interpolation runs on global positions, so x_f is reached exactly, root included.
+JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
+                                   int index);
+
+// Runs the model. One generator per thread (it owns the network workspace); the model must
+// outlive it. Allocation-free after the first call with the same batch size and f.
+class TransitionGenerator {
+ public:
+  explicit TransitionGenerator(const Model& model);
+
+  // ARTN for a batch of keys (all with the same f), global positions, one matrix per key.
+  void artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out);
+  // All three methods for one key; index 0 = the model's stored ARTN+ index (f when unset),
+  // clamped to [2, f].
+  Transition generate(const TransitionKeys& keys, int index = 0);
+
+ private:
+  const Model& model_;
+  nn::ArtnWorkspace<float> ws_;
+  nn::Matrix<float> first_, target_, out_;  // (D, B), (D, B), (D, f·B)
+};
+
+}  // namespace inbetween
