@@ -1,0 +1,164 @@
+// The trainer: a falling loss, exact resume after an interruption, a clear stop on divergence
+// with the last good files kept, and the model file written with every field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/artn_plus.hpp"
+#include "core/synthetic.hpp"
+#include "core/train/trainer.hpp"
+#include "test_support.hpp"
+
+namespace inbetween {
+namespace {
+
+// A small network and dataset so a few epochs run in about a second.
+struct Fixture {
+  Dataset data;
+  JointProfile profile;
+  TrainOptions options;
+};
+
+Fixture make_fixture(const std::string& name) {
+  const Clip clip = synthetic_clip(900);
+  Fixture fx;
+  fx.profile = *profile_from_skeleton(clip.skeleton, cmu_aclstm_22_names().joint_names, "cmu-aclstm-22");
+  auto m = map_profile(clip.skeleton, fx.profile, "synthetic");
+  MotionClip mc;
+  mc.source = "synthetic";
+  mc.fps = 120;
+  mc.positions = select_joints(forward_kinematics(clip), *m);
+  DatasetOptions d;
+  d.frames = 10;
+  d.stride = 15;
+  fx.data = make_dataset({mc}, d);
+  const auto dir = test::scratch_dir(name);
+  fx.options.epochs = 4;
+  fx.options.batch = 8;
+  fx.options.learning_rate = 1e-3;
+  fx.options.shape = {66, 16, 16, 12, 8};
+  fx.options.checkpoint_every = 1;
+  fx.options.out = dir / "model.safetensors";
+  fx.options.checkpoint = dir / "model.ckpt";
+  fx.options.log_csv = dir / "log.csv";
+  fx.options.style = "synthetic";
+  return fx;
+}
+
+std::vector<float> weights(const std::filesystem::path& p) {
+  auto m = load_model(p);
+  EXPECT_TRUE(m) << m.message();
+  const auto& v = m->net.params().values();
+  return std::vector<float>(v.data(), v.data() + v.size());
+}
+
+TEST(Train, LossFallsAndModelFileHoldsEveryField) {
+  Fixture fx = make_fixture("train-falls");
+  std::vector<double> losses;
+  TrainCallbacks cb;
+  cb.on_epoch = [&](const EpochReport& r) { losses.push_back(r.train_loss); };
+  fx.options.epochs = 6;
+  auto s = train(fx.data, fx.profile, fx.options, cb, nullptr);
+  ASSERT_TRUE(s) << s.message();
+  ASSERT_EQ(losses.size(), 6u);
+  EXPECT_LT(losses.back(), 0.5 * losses.front());
+  auto m = load_model(fx.options.out);
+  ASSERT_TRUE(m) << m.message();
+  EXPECT_EQ(m->info.frames, 10);
+  EXPECT_EQ(m->info.style, "synthetic");
+  EXPECT_EQ(m->info.profile.joint_count(), 22);
+  EXPECT_EQ(m->info.best_epoch, s->best_epoch);
+  EXPECT_EQ(m->info.data_fingerprint, fingerprint(fx.data.clips, fx.data.options));
+  EXPECT_NE(m->info.training_config.find("\"batch\":8"), std::string::npos) << m->info.training_config;
+  std::ifstream log(fx.options.log_csv);
+  std::string line;
+  int rows = 0;
+  while (std::getline(log, line)) ++rows;
+  EXPECT_EQ(rows, 7);  // header + one row per epoch
+}
+
+TEST(Train, ResumeAfterInterruptGivesTheSameWeights) {
+  Fixture straight = make_fixture("train-straight");
+  ASSERT_TRUE(train(straight.data, straight.profile, straight.options, {}, nullptr));
+  const auto w_straight = weights(straight.options.checkpoint);
+
+  Fixture split = make_fixture("train-split");
+  std::atomic<bool> stop{false};
+  TrainCallbacks cb;
+  cb.on_batch = [&](const BatchReport& r) {
+    if (r.epoch == 2 && r.batch == 3) stop = true;  // mid-epoch, as Ctrl-C would
+  };
+  auto first = train(split.data, split.profile, split.options, cb, &stop);
+  ASSERT_TRUE(first) << first.message();
+  ASSERT_EQ(first->outcome, TrainOutcome::kInterrupted);
+  split.options.resume = true;
+  auto second = train(split.data, split.profile, split.options, {}, nullptr);
+  ASSERT_TRUE(second) << second.message();
+  EXPECT_EQ(second->epochs_done, 4);
+  const auto w_split = weights(split.options.checkpoint);
+  ASSERT_EQ(w_split.size(), w_straight.size());
+  EXPECT_EQ(w_split, w_straight);  // bit for bit
+}
+
+TEST(Train, ResumeRefusesChangedOptions) {
+  Fixture fx = make_fixture("train-changed");
+  fx.options.epochs = 1;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  fx.options.resume = true;
+  fx.options.epochs = 2;
+  fx.options.learning_rate = 0.5;
+  auto r = train(fx.data, fx.profile, fx.options, {}, nullptr);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("learning_rate"), std::string::npos) << r.message();
+}
+
+TEST(Train, DivergenceStopsAndKeepsLastGoodFiles) {
+  Fixture fx = make_fixture("train-nan");
+  fx.options.epochs = 1;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  const auto good = weights(fx.options.out);
+  fx.options.resume = true;
+  fx.options.epochs = 3;
+  // An absurd SGD step overflows the weights to Inf within a few minibatches.
+  Fixture bad = fx;
+  bad.options.resume = false;
+  bad.options.optimizer = "sgd";
+  bad.options.learning_rate = 1e30;
+  bad.options.clip_norm = 0;
+  bad.options.out = fx.options.out;
+  bad.options.checkpoint = test::scratch_dir("train-nan-ckpt") / "bad.ckpt";
+  auto r = train(bad.data, bad.profile, bad.options, {}, nullptr);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("diverged"), std::string::npos) << r.message();
+  EXPECT_EQ(weights(fx.options.out), good);
+}
+
+TEST(Train, InvalidOptionsAreNamed) {
+  TrainOptions o;
+  o.out = "x";
+  o.optimizer = "rmsprop";
+  auto s = validate(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("--optimizer"), std::string::npos);
+}
+
+TEST(ArtnPlus, SelectionStoresIndexInRange) {
+  Fixture fx = make_fixture("train-select");
+  fx.options.epochs = 2;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  auto sel = select_and_store_index(fx.options.out, fx.data, 1, nullptr);
+  ASSERT_TRUE(sel) << sel.message();
+  EXPECT_GE(sel->index, 5);
+  EXPECT_LE(sel->index, 10);
+  ASSERT_EQ(sel->average_error.size(), 6u);
+  // The stored index is the arg-min of the averages (line 12 of Algorithm 1).
+  const int best = static_cast<int>(std::min_element(sel->average_error.begin(), sel->average_error.end()) -
+                                    sel->average_error.begin());
+  EXPECT_EQ(sel->index, 5 + best);
+  auto m = load_model(fx.options.out);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->info.artn_plus_index, sel->index);
+}
+
+}  // namespace
+}  // namespace inbetween
