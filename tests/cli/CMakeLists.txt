@@ -1,0 +1,30 @@
+# Command-line behaviour: exit codes and messages that name the flag or file.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+set(scratch ${PROJECT_BINARY_DIR}/test-scratch/cli)
+file(MAKE_DIRECTORY ${scratch})
+file(WRITE ${scratch}/broken.bvh "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.01\n0 0 0 0 0 0\n1 2\n")
+
+# inbetween_cli_test(<name> <exit|nonzero> <regex> <args...>)
+function(inbetween_cli_test name exit match)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:inbetween>;${ARGN}" -DEXIT=${exit} "-DMATCH=${match}"
+                   -DWORKDIR=${scratch} -P ${expect})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+inbetween_cli_test(help 0 "commands:" --help)
+inbetween_cli_test(no_command 2 "usage:")
+inbetween_cli_test(unknown_command 2 "unknown command 'frobnicate'" frobnicate)
+inbetween_cli_test(dataset_help 0 "Table 1" dataset --help)
+inbetween_cli_test(bad_frames_value nonzero "--frames: 'abc' is not a whole number" dataset --frames abc x)
+inbetween_cli_test(frames_out_of_range nonzero "--frames: 2 is out of range" dataset --frames 2 x)
+inbetween_cli_test(unknown_flag nonzero "unknown flag --bogus" baseline --bogus x)
+inbetween_cli_test(missing_value nonzero "flag --split needs a value" dataset x --split)
+inbetween_cli_test(bad_split nonzero "--split: 'half' is not one of window, file" dataset --split half x)
+inbetween_cli_test(missing_input nonzero "no such file or folder" dataset /nonexistent/folder)
+inbetween_cli_test(no_input nonzero "no input" baseline)
+inbetween_cli_test(broken_bvh_names_line nonzero "broken.bvh:11" dataset broken.bvh)
+inbetween_cli_test(train_needs_out nonzero "--out MODEL.safetensors is required" train x)
+inbetween_cli_test(generate_bad_model nonzero "nope.safetensors" generate --model nope.safetensors --clip x.bvh)
+inbetween_cli_test(generate_bad_method nonzero "--method: 'best' is not one of" generate --model m --clip c --method best)
+inbetween_cli_test(demo_synthetic 0 "synthetic \\(built-in\\)" demo --synthetic)

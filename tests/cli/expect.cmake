@@ -1,0 +1,15 @@
+# Runs one CLI invocation and checks its exit code and output:
+#   cmake -DCMD="prog;arg;..." -DEXIT=<code|nonzero> -DMATCH=<regex> [-DWORKDIR=dir] -P expect.cmake
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY ${WORKDIR})
+set(all "${out}${err}")
+if(EXIT STREQUAL "nonzero")
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "expected a non-zero exit, got 0\n${all}")
+  endif()
+elseif(NOT rc EQUAL EXIT)
+  message(FATAL_ERROR "expected exit ${EXIT}, got ${rc}\n${all}")
+endif()
+if(DEFINED MATCH AND NOT all MATCHES "${MATCH}")
+  message(FATAL_ERROR "output does not match '${MATCH}':\n${all}")
+endif()
