@@ -1,5 +1,8 @@
 # app/: the `inbetween` command-line tool (no window system) and, later, the studio.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(NOT TARGET inbetween::render_offscreen)
+  list(FILTER CLI_SOURCES EXCLUDE REGEX "cmd_render\\.cpp$")
+endif()
 add_executable(inbetween ${CLI_SOURCES})
 target_link_libraries(inbetween PRIVATE inbetween::core)
 if(TARGET inbetween::render_offscreen)
