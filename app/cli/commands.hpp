@@ -16,5 +16,6 @@ int cmd_render(const Argv& args);    // PNG output through OSMesa (cmd_render.cp
 int cmd_train(const Argv& args);     // ARTN training (cmd_train.cpp)
 int cmd_select(const Argv& args);    // ARTN+ Algorithm 1 (cmd_select.cpp)
 int cmd_generate(const Argv& args);  // one transition to CSV (cmd_generate.cpp)
+int cmd_eval(const Argv& args);      // Tables 2, 3 and figures (cmd_eval.cpp)
 
 }  // namespace inbetween::cli

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"baseline", inbetween::cli::cmd_baseline, "INTER's average Eq. 1 error over all windows, in every space"},
     {"train", inbetween::cli::cmd_train, "train an ARTN model (checkpoints, --resume, CSV log)"},
     {"select", inbetween::cli::cmd_select, "ARTN+ Algorithm 1: choose the switch index on the training set"},
+    {"eval", inbetween::cli::cmd_eval, "Tables 2 and 3 (INTER, ARTN, ARTN+) beside the paper's, reports and figures"},
     {"generate", inbetween::cli::cmd_generate, "one transition (INTER, ARTN or ARTN+) from a clip to CSV"},
 #ifdef INBETWEEN_HAVE_RENDER
     {"render", inbetween::cli::cmd_render, "write PNGs offscreen: pose, film strip, side-by-side panel, MP4"},

@@ -1,0 +1,88 @@
+// `inbetween eval --model M DIR...`: Tables 2 and 3 of the paper for INTER, ARTN and ARTN+ on the
+// model's test split (or every window with --all), in every named space, beside the paper's
+// numbers; --report writes Markdown, CSV (one row per animation) and the figures.
+#include <cstdio>
+#include <fstream>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
+#include "app/cli/eval_report.hpp"
+#include "app/cli/paper_numbers.hpp"
+#include "core/evaluation.hpp"
+#include "core/json.hpp"
+
+namespace inbetween::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
+    "                      [--all] [--report OUTDIR] [--json]\n\n"
+    "Evaluates INTER, ARTN and ARTN+ (the model's index) on the test windows of the model's own\n"
+    "split: frames, stride, split mode and seed come from the model's training configuration, so\n"
+    "the numbers match the README; --split/--seed override them. --all uses every window of the\n"
+    "given clips (for clips the model never saw). Prints Table 2 (average Eq. 1 error over whole\n"
+    "transitions) and Table 3 (frames index … f, still divided by f as Eq. 1) in unnormalized\n"
+    "features (cm, the headline), global positions (cm) and normalized features, with the paper's\n"
+    "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
+    "when built with render/, the figures boxplot.png and curves.png.\n"
+    "--json prints {command, model, style, frames, index, split, animations,\n"
+    "table2: {<space>: {inter, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.\n";
+
+}  // namespace
+
+int cmd_eval(const Argv& argv) {
+  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--report"}, {"--all", "--json", "--help"});
+  if (!parsed) return fail("eval", parsed.message());
+  const Args& a = *parsed;
+  if (a.has("--help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!a.get("--model")) return fail("eval", "--model is required");
+  auto model = load_model(*a.get("--model"));
+  if (!model) return fail("eval", model.message());
+  auto paths = input_paths(a);
+  if (!paths) return fail("eval", paths.message());
+
+  // The model's own dataset options, then overrides.
+  DatasetOptions o;
+  o.frames = model->info.frames;
+  if (auto cfg = parse_json(model->info.training_config); cfg && cfg->is_object()) {
+    if (const Json* v = cfg->find("stride"); v && v->is_number()) o.stride = static_cast<int>(v->as_number());
+    if (const Json* v = cfg->find("split_seed"); v && v->is_number()) o.seed = static_cast<std::uint64_t>(v->as_number());
+    if (const Json* v = cfg->find("split"); v && v->is_string()) o.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
+    if (const Json* v = cfg->find("fps"); v && v->is_number()) o.fps = v->as_number();
+  }
+  if (a.get("--split")) {
+    const std::string s = *a.get("--split");
+    if (s != "window" && s != "file") return fail("eval", "flag --split: '" + s + "' is not one of window, file");
+    o.split = s == "file" ? SplitMode::kFile : SplitMode::kWindow;
+  }
+  auto seed = a.get_int("--seed", static_cast<long>(o.seed), 0, 1L << 62);
+  if (!seed) return fail("eval", seed.message());
+  o.seed = static_cast<std::uint64_t>(*seed);
+
+  auto clips = load_clips(*paths, model->info.profile);
+  if (!clips) return fail("eval", clips.message());
+  const Dataset d = make_dataset(std::move(*clips), o);
+  const std::vector<Window> windows = a.has("--all") ? all_windows(d.clips, o.frames, o.stride) : d.test;
+  if (windows.empty()) return fail("eval", "no test windows of " + std::to_string(o.frames) + " frames in these clips");
+  const Evaluation ev = evaluate(*model, d, windows);
+  const std::string split = a.has("--all") ? "all" : split_name(o.split);
+  const PaperRow* paper = paper_row(model->info.style, model->info.frames);
+
+  if (a.get("--report")) {
+    auto s = write_eval_report(*a.get("--report"), *model, ev, split, paper);
+    if (!s) return fail("eval", s.message());
+  }
+  if (a.has("--json")) {
+    std::printf("%s\n", write_json(eval_json(*a.get("--model"), *model, ev, split, paper)).c_str());
+    return 0;
+  }
+  std::fputs(eval_markdown(*model, ev, split, paper).c_str(), stdout);
+  if (a.get("--report")) std::printf("\nreport written to %s\n", a.get("--report")->c_str());
+  return 0;
+}
+
+}  // namespace inbetween::cli

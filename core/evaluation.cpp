@@ -1,0 +1,77 @@
+// INTER / ARTN / ARTN+ evaluation over windows (see evaluation.hpp).
+#include "core/evaluation.hpp"
+
+#include "core/inter.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween {
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::kInter: return "INTER";
+    case Method::kArtn: return "ARTN";
+    case Method::kArtnPlus: return "ARTN+";
+  }
+  return "?";
+}
+
+const char* method_key(Method m) {
+  switch (m) {
+    case Method::kInter: return "inter";
+    case Method::kArtn: return "artn";
+    case Method::kArtnPlus: return "artnplus";
+  }
+  return "?";
+}
+
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows) {
+  Evaluation ev;
+  const int f = d.options.frames;
+  ev.frames = f;
+  ev.index = m.info.artn_plus_index > 0 ? m.info.artn_plus_index : f;
+  const Normalizer& z = m.info.normalizer;
+  TransitionGenerator gen(m);
+  constexpr int kBatch = 32;
+  std::vector<TransitionKeys> keys;
+  std::vector<JointPositions> truths, artn;
+  for (size_t start = 0; start < windows.size(); start += kBatch) {
+    keys.clear();
+    truths.clear();
+    const size_t end = std::min(windows.size(), start + kBatch);
+    for (size_t n = start; n < end; ++n) {
+      truths.push_back(window_positions(d, windows[n]));
+      keys.push_back(keys_of(truths.back()));
+    }
+    gen.artn(keys, artn);
+    for (size_t b = 0; b < keys.size(); ++b) {
+      AnimationErrors a;
+      a.window = windows[start + b];
+      a.source = d.clips[a.window.clip].source;
+      const JointPositions motions[3] = {interpolate_linear(keys[b].first, keys[b].last, f), artn[b],
+                                         artn_plus_from_artn(artn[b], keys[b].last, ev.index)};
+      for (int s = 0; s < 3; ++s) {
+        const FeatureMatrix truth = in_space(truths[b], kSpaces[s], &z);
+        for (int k = 0; k < 3; ++k) {
+          const FeatureMatrix pred = in_space(motions[k], kSpaces[s], &z);
+          a.whole[s][k] = eq1_error(pred, truth);
+          a.tail[s][k] = eq1_error(pred, truth, ev.index - 1, f - 1);  // Table 3: j = index … f
+          if (kSpaces[s] == ErrorSpace::kNormalized) a.curve[k] = frame_errors(pred, truth);
+        }
+      }
+      for (int k = 0; k < 3; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truths[b]);
+      ev.animations.push_back(std::move(a));
+    }
+  }
+  const double n = std::max<size_t>(1, ev.animations.size());
+  for (const auto& a : ev.animations)
+    for (int k = 0; k < 3; ++k) {
+      for (int s = 0; s < 3; ++s) {
+        ev.whole[s][k] += a.whole[s][k] / n;
+        ev.tail[s][k] += a.tail[s][k] / n;
+      }
+      ev.mpjpe_cm[k] += a.mpjpe_cm[k] / n;
+    }
+  return ev;
+}
+
+}  // namespace inbetween
