@@ -1,0 +1,11 @@
+# tools/: developer programs that are not part of the app. artn_parity_dump writes the fixtures
+# that tools/artn_torch.py compares with PyTorch; tests/torch registers that comparison.
+add_executable(artn_parity_dump artn_parity_dump.cpp)
+target_link_libraries(artn_parity_dump PRIVATE inbetween::core)
+target_compile_features(artn_parity_dump PRIVATE cxx_std_20)
+inbetween_target_defaults(artn_parity_dump)
+
+# Added from here (not from tests/) because the test needs the artn_parity_dump target.
+if(INBETWEEN_BUILD_TESTS)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../tests/torch ${CMAKE_BINARY_DIR}/tests/torch)
+endif()
