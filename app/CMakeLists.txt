@@ -11,3 +11,7 @@ if(TARGET inbetween::render_offscreen)
 endif()
 target_compile_definitions(inbetween PRIVATE INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}")
 inbetween_target_defaults(inbetween)
+
+if(TARGET inbetween::render)
+  add_subdirectory(studio)
+endif()

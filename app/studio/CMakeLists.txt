@@ -1,0 +1,64 @@
+# app/studio: the authoring studio.
+#   inbetween::studio_state — document, commands, undo, project file, generation worker (core only,
+#                             no GLFW/ImGui/GL: unit-tested without a window)
+#   inbetween::studio_view  — panes and figures built from the state (render/, no GL provider)
+#   inbetween-studio        — the GLFW + Dear ImGui window (links libGL through GLFW)
+#   inbetween-studio-offscreen — the same panes into a PNG through OSMesa (the no-display fallback)
+find_package(Threads REQUIRED)
+
+file(GLOB STUDIO_STATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp)
+add_library(inbetween_studio_state STATIC ${STUDIO_STATE_SOURCES})
+add_library(inbetween::studio_state ALIAS inbetween_studio_state)
+target_include_directories(inbetween_studio_state PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(inbetween_studio_state PUBLIC inbetween::core Threads::Threads)
+target_compile_features(inbetween_studio_state PUBLIC cxx_std_20)
+inbetween_target_defaults(inbetween_studio_state)
+
+file(GLOB STUDIO_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+add_library(inbetween_studio_view STATIC ${STUDIO_VIEW_SOURCES})
+add_library(inbetween::studio_view ALIAS inbetween_studio_view)
+target_link_libraries(inbetween_studio_view PUBLIC inbetween::studio_state inbetween::render)
+inbetween_target_defaults(inbetween_studio_view)
+
+set(STUDIO_DEFAULT_MODEL "${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors")
+
+# The no-display fallback renders through OSMesa in its own executable (one GL provider each).
+if(TARGET inbetween::render_offscreen)
+  add_executable(inbetween-studio-offscreen ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/offscreen_main.cpp)
+  target_link_libraries(inbetween-studio-offscreen PRIVATE inbetween::studio_view inbetween::render_offscreen)
+  target_compile_definitions(inbetween-studio-offscreen PRIVATE
+    INBETWEEN_STUDIO_DEFAULT_MODEL="${STUDIO_DEFAULT_MODEL}")
+  inbetween_target_defaults(inbetween-studio-offscreen)
+endif()
+
+find_package(glfw3 3.3 CONFIG QUIET)
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH "Dear ImGui backend sources")
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
+find_library(IMGUI_LIBRARY imgui)
+find_library(STB_LIBRARY stb)  # Debian builds libimgui against the system stb
+if(NOT (glfw3_FOUND AND OpenGL_FOUND AND IMGUI_INCLUDE_DIR AND IMGUI_LIBRARY AND STB_LIBRARY
+        AND EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp))
+  message(STATUS "GLFW, OpenGL or Dear ImGui not found: inbetween-studio disabled")
+  return()
+endif()
+
+# The ImGui backends are third-party sources: compiled apart, without our warnings.
+add_library(inbetween_imgui_backends STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+                                            ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+target_include_directories(inbetween_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR}
+                                                           ${IMGUI_INCLUDE_DIR}/backends ${IMGUI_BACKENDS_DIR})
+target_link_libraries(inbetween_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw OpenGL::GL ${CMAKE_DL_LIBS})
+target_compile_options(inbetween_imgui_backends PRIVATE -w)
+
+file(GLOB STUDIO_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*.cpp)
+add_executable(inbetween-studio ${STUDIO_WINDOW_SOURCES})
+target_link_libraries(inbetween-studio PRIVATE inbetween::studio_view inbetween_imgui_backends)
+target_compile_definitions(inbetween-studio PRIVATE
+  INBETWEEN_STUDIO_DEFAULT_MODEL="${STUDIO_DEFAULT_MODEL}"
+  INBETWEEN_STUDIO_MODELS_DIR="${PROJECT_SOURCE_DIR}/assets/models"
+  INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}")
+inbetween_target_defaults(inbetween-studio)
+if(TARGET inbetween-studio-offscreen)
+  add_dependencies(inbetween-studio inbetween-studio-offscreen)
+endif()

@@ -1,0 +1,21 @@
+// Per-frame and Eq. 1 errors of the three methods (see error_curves.hpp).
+#include "app/studio/state/error_curves.hpp"
+
+namespace inbetween::studio {
+
+ErrorCurves error_curves(const Transition& t, const JointPositions& truth, ErrorSpace space, const Normalizer& z) {
+  ErrorCurves c;
+  c.space = space;
+  c.index = t.index;
+  const FeatureMatrix gt = in_space(truth, space, &z);
+  const JointPositions* methods[3] = {&t.inter, &t.artn, &t.artn_plus};
+  for (int m = 0; m < 3; ++m) {
+    const FeatureMatrix p = in_space(*methods[m], space, &z);
+    c.per_frame[m] = frame_errors(p, gt);
+    c.eq1[m] = eq1_error(p, gt);
+    if (c.per_frame[m].size() > 0) c.max_error = std::max(c.max_error, c.per_frame[m].maxCoeff());
+  }
+  return c;
+}
+
+}  // namespace inbetween::studio

@@ -1,0 +1,86 @@
+// The generation thread (see generation_worker.hpp). A generator is rebuilt only when the model
+// changes, so steady-state edits do not allocate in the network.
+#include "app/studio/state/generation_worker.hpp"
+
+#include <chrono>
+
+namespace inbetween::studio {
+
+GenerationWorker::GenerationWorker() : thread_([this] { run(); }) {}
+
+GenerationWorker::~GenerationWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void GenerationWorker::request(GenerationRequest r) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = std::move(r);
+  }
+  wake_.notify_one();
+}
+
+std::optional<GenerationResult> GenerationWorker::poll() {
+  std::lock_guard lock(mutex_);
+  std::optional<GenerationResult> out = std::move(finished_);
+  finished_.reset();
+  return out;
+}
+
+std::optional<GenerationResult> GenerationWorker::wait_for(std::uint64_t revision, int timeout_ms) {
+  std::unique_lock lock(mutex_);
+  done_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                 [&] { return finished_ && finished_->revision >= revision; });
+  if (!finished_ || finished_->revision < revision) return std::nullopt;
+  std::optional<GenerationResult> out = std::move(finished_);
+  finished_.reset();
+  return out;
+}
+
+bool GenerationWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return pending_.has_value() || running_;
+}
+
+void GenerationWorker::run() {
+  std::shared_ptr<const Model> model;  // owns what `generator` refers to
+  std::unique_ptr<TransitionGenerator> generator;
+  for (;;) {
+    GenerationRequest r;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      r = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+    }
+    if (r.model != model) {
+      generator.reset();
+      model = r.model;
+      if (model) generator = std::make_unique<TransitionGenerator>(*model);
+    }
+    GenerationResult out;
+    out.revision = r.revision;
+    out.model = model;
+    if (generator && r.keys.first.size() == model->info.profile.feature_dim() &&
+        r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
+      const auto t0 = std::chrono::steady_clock::now();
+      out.transition = generator->generate(r.keys);
+      out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    {
+      std::lock_guard lock(mutex_);
+      finished_ = std::move(out);
+      running_ = false;
+    }
+    done_.notify_all();
+  }
+}
+
+}  // namespace inbetween::studio

@@ -1,0 +1,58 @@
+// Generates INTER, ARTN and ARTN+ off the UI thread: one std::thread with its own
+// TransitionGenerator, a latest-request-wins slot (a newer request replaces a pending one) and
+// results tagged with the revision they were requested for. The UI polls without blocking.
+// Not for: deciding what to generate (StudioState) or drawing.
+#pragma once
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/model_file.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween::studio {
+
+struct GenerationRequest {
+  std::uint64_t revision = 0;
+  std::shared_ptr<const Model> model;  // kept alive by the worker while it generates
+  TransitionKeys keys;
+};
+
+struct GenerationResult {
+  std::uint64_t revision = 0;
+  std::shared_ptr<const Model> model;
+  Transition transition;
+  double generate_ms = 0;  // time inside TransitionGenerator::generate
+};
+
+class GenerationWorker {
+ public:
+  GenerationWorker();
+  ~GenerationWorker();  // stops and joins the thread (a running generation finishes first)
+  GenerationWorker(const GenerationWorker&) = delete;
+  GenerationWorker& operator=(const GenerationWorker&) = delete;
+
+  // Queues a request; a pending one not yet started is dropped. Never blocks on generation.
+  void request(GenerationRequest request);
+  // The newest finished result not yet taken, if any. Never blocks on generation.
+  std::optional<GenerationResult> poll();
+  // Waits until the result for `revision` (or newer) is available or `timeout_ms` passes (tests,
+  // benches and the screenshot flag; the UI never calls this).
+  std::optional<GenerationResult> wait_for(std::uint64_t revision, int timeout_ms);
+  bool busy() const;  // a request is pending or running
+
+ private:
+  void run();
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::optional<GenerationRequest> pending_;
+  std::optional<GenerationResult> finished_;
+  bool running_ = false;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace inbetween::studio

@@ -1,0 +1,50 @@
+// Pose editing on key poses stored as global joint positions (3J, cm): forward kinematics on the
+// model's profile skeleton. Rotating a joint turns its subtree about it (bone lengths kept),
+// mirroring swaps the profile's r*/l* joints, the rest pose is FK of the rest offsets.
+// Not for: undo (history.hpp) or picking (picking.hpp).
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/profile.hpp"
+
+namespace inbetween::studio {
+
+using KeyPose = Eigen::RowVectorXf;  // (3J) global positions, cm, Y up
+
+inline Eigen::Vector3f joint_position(const KeyPose& pose, int joint) {
+  return pose.segment<3>(3 * joint).transpose();
+}
+inline void set_joint_position(KeyPose& pose, int joint, const Eigen::Vector3f& p) {
+  pose.segment<3>(3 * joint) = p.transpose();
+}
+
+// True when `joint` is `ancestor` or below it in the profile.
+bool is_in_subtree(const JointProfile& profile, int joint, int ancestor);
+
+// Rotates every joint strictly below `joint` about the joint's position by `rotation`
+// (global frame). The root's subtree is the whole body (a turn about the hip).
+void rotate_subtree(const JointProfile& profile, KeyPose& pose, int joint, const Eigen::Quaternionf& rotation);
+
+// Moves the whole pose by `delta_cm`.
+void translate_pose(KeyPose& pose, const Eigen::Vector3f& delta_cm);
+
+// FK of the rest offsets with the root at `root_cm`.
+KeyPose rest_pose(const JointProfile& profile, const Eigen::Vector3f& root_cm);
+
+// The index of each joint's mirror partner by name (rX <-> lX); a joint without one maps to itself.
+std::vector<int> mirror_partners(const JointProfile& profile);
+
+// The body's left direction in the horizontal plane (from rButtock to lButtock, else rShldr to
+// lShldr, else +X), unit length.
+Eigen::Vector3f body_left(const JointProfile& profile, const KeyPose& pose);
+
+// Mirror left/right: reflect through the vertical plane through the root whose normal is the body's
+// left direction, then swap r*/l* partners, so the pose stays where it is and faces the same way.
+void mirror_pose(const JointProfile& profile, KeyPose& pose);
+
+// Largest |bone length − rest length| over the profile's bones (cm): 0 for FK-edited rest poses.
+float max_bone_length_change_cm(const JointProfile& profile, const KeyPose& pose, const KeyPose& reference);
+
+}  // namespace inbetween::studio

@@ -1,0 +1,45 @@
+// The project file: the open work (model, clip paths, keys and pose edits, selection, playback,
+// view) as versioned JSON, written atomically (temporary name, then rename). Reading validates
+// every field and names it in errors ("project.json: keys.first[3]: expected a number").
+// Not for: window layout (imgui.ini) or recent files (config.hpp).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/studio/state/studio_state.hpp"
+#include "core/json.hpp"
+
+namespace inbetween::studio {
+
+inline constexpr const char* kProjectFormat = "inbetween-studio-project";
+inline constexpr int kProjectVersion = 1;
+
+struct Project {
+  std::filesystem::path model;
+  std::vector<std::filesystem::path> clips;
+  KeyState keys;
+  Selection selection;
+  Playback playback;
+  ViewSettings view;
+};
+
+Project project_of(const StudioState& state);
+Json project_to_json(const Project& p);
+// `source` names the text in errors.
+Result<Project> project_from_json(const Json& j, const std::string& source);
+
+Status save_project(const std::filesystem::path& path, const Project& p);
+Result<Project> read_project(const std::filesystem::path& path);
+
+// Loads the model and clips the project names and restores keys, selection, playback and view.
+// Problems with single clips are reported in state.messages and skipped; a model that cannot be
+// loaded or keys that do not fit are errors (the state keeps what it had for those).
+Status apply_project(StudioState& state, const Project& p);
+
+// Reads a whole small text file; errors name the path.
+Result<std::string> read_text_file(const std::filesystem::path& path);
+// Writes `path` + ".tmp" then renames it over `path`.
+Status write_text_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace inbetween::studio

@@ -1,0 +1,294 @@
+// StudioState's commands: model and clip loading, key setting, pose edits with undo (see
+// studio_state.hpp).
+#include "app/studio/state/studio_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inbetween::studio {
+
+namespace {
+
+int find_joint(const JointProfile& p, const char* name) {
+  auto it = std::find(p.joint_names.begin(), p.joint_names.end(), name);
+  return it == p.joint_names.end() ? -1 : static_cast<int>(it - p.joint_names.begin());
+}
+
+Eigen::Quaternionf turn_deg(const Eigen::Vector3f& axis, float degrees) {
+  return Eigen::Quaternionf(Eigen::AngleAxisf(degrees * 3.14159265f / 180.0f, axis.normalized()));
+}
+
+bool same_joints(const JointProfile& a, const JointProfile& b) {
+  return a.joint_names == b.joint_names && a.parents == b.parents;
+}
+
+}  // namespace
+
+const char* key_name(KeyId k) { return k == KeyId::kFirst ? "start key" : "end key"; }
+
+KeyState demo_keys(const JointProfile& profile, int frames) {
+  KeyState k;
+  k.frames = std::clamp(frames, kMinFrames, kMaxFrames);
+  KeyPose rest = rest_pose(profile, Eigen::Vector3f::Zero());
+  float lowest = 0;
+  for (int j = 0; j < profile.joint_count(); ++j) lowest = std::min(lowest, rest(3 * j + 1));
+  translate_pose(rest, Eigen::Vector3f(0, -lowest, 0));  // feet on the floor y = 0
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f left = body_left(profile, rest);
+  const Eigen::Vector3f forward = left.cross(up);
+  auto turn = [&](KeyPose& pose, const char* joint, const Eigen::Vector3f& axis, float degrees) {
+    const int j = find_joint(profile, joint);
+    if (j >= 0) rotate_subtree(profile, pose, j, turn_deg(axis, degrees));
+  };
+  // Start: arms relaxed at the sides, a slight bend at the elbows.
+  k.first = rest;
+  turn(k.first, "rShldr", forward, 70), turn(k.first, "lShldr", forward, -70);
+  turn(k.first, "rForeArm", left, -15), turn(k.first, "lForeArm", left, -15);
+  // End: a step forward on the right leg, left arm raised, body turned a little.
+  k.last = k.first;
+  turn(k.last, "rThigh", left, -30), turn(k.last, "rShin", left, 25);
+  turn(k.last, "lThigh", left, 12);
+  turn(k.last, "lShldr", forward, 150), turn(k.last, "rShldr", left, -35);
+  turn(k.last, "hip", up, 20);
+  const float step_cm = 1.2f * static_cast<float>(k.frames);  // 1.2 cm per frame: a slow walk
+  translate_pose(k.last, step_cm * forward);
+  k.root_velocity = (joint_position(k.last, 0) - joint_position(k.first, 0)) / static_cast<float>(k.frames - 1);
+  k.root_velocity.y() = 0;
+  return k;
+}
+
+void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
+  const bool had = model_ != nullptr;
+  const bool same = had && same_joints(model_->info.profile, model->info.profile);
+  model_ = std::move(model);
+  model_path_ = std::move(path);
+  ++revision_;
+  if (same) return;
+  // Another skeleton: re-read the clips with the new profile, reset keys that no longer fit.
+  std::vector<ClipEntry> kept;
+  int old_key_clip = keys_.clip, new_key_clip = -1;
+  for (int i = 0; i < static_cast<int>(clips_.size()); ++i) {
+    auto clips = load_clips({clips_[i].path}, profile());
+    if (!clips) {
+      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " + clips.message());
+      continue;
+    }
+    if (i == old_key_clip) new_key_clip = static_cast<int>(kept.size());
+    kept.push_back({clips_[i].path, std::move(clips->front())});
+  }
+  clips_ = std::move(kept);
+  history_.clear();
+  if (had && old_key_clip >= 0 && new_key_clip >= 0 && !keys_.edited &&
+      keys_.end < clips_[new_key_clip].clip.frame_count()) {
+    const KeyState k = keys_;
+    keys_.clip = new_key_clip;
+    if (!set_keys_from_clip(new_key_clip, k.start, k.end)) keys_ = demo_keys(profile(), model_->info.frames);
+    history_.clear();
+  } else {
+    keys_ = demo_keys(profile(), model_->info.frames);
+  }
+}
+
+Status StudioState::load_model(const std::filesystem::path& path) {
+  auto m = inbetween::load_model(path);
+  if (!m) return m.status();
+  set_model(std::make_shared<const Model>(std::move(*m)), path);
+  return Status::ok();
+}
+
+Result<int> StudioState::load_clip(const std::filesystem::path& path) {
+  if (!model_) return Error{"no model loaded: open a model before loading clips"};
+  for (int i = 0; i < static_cast<int>(clips_.size()); ++i)
+    if (clips_[i].path == path) return i;
+  auto clips = load_clips({path}, profile());
+  if (!clips) return clips.error();
+  if (clips->empty()) return Error{path.string() + ": no clip read"};
+  if (clips->front().frame_count() < kMinFrames)
+    return Error{path.string() + ": only " + std::to_string(clips->front().frame_count()) +
+                 " frames; a transition needs at least " + std::to_string(kMinFrames)};
+  clips_.push_back({path, std::move(clips->front())});
+  return static_cast<int>(clips_.size()) - 1;
+}
+
+Status StudioState::check_clip_range(int clip, int start, int end) const {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size()))
+    return Error{"clip " + std::to_string(clip) + " does not exist (" + std::to_string(clips_.size()) + " loaded)"};
+  const int n = clips_[clip].clip.frame_count();
+  const std::string name = clips_[clip].path.filename().string();
+  if (start < 0 || start + 1 >= n)
+    return Error{"start frame " + std::to_string(start) + " is outside " + name + " (frames 0.." +
+                 std::to_string(n - 2) + " can start a transition)"};
+  if (end < start + kMinFrames - 1)
+    return Error{"end frame " + std::to_string(end) + " must be at least start + " + std::to_string(kMinFrames - 1)};
+  if (end >= n) return Error{"end frame " + std::to_string(end) + " is past the last frame " + std::to_string(n - 1) + " of " + name};
+  if (end - start + 1 > kMaxFrames) return Error{"a transition holds at most " + std::to_string(kMaxFrames) + " frames"};
+  return Status::ok();
+}
+
+template <class Edit>
+void StudioState::edit(const char* label, Edit&& apply) {
+  KeyState before = keys_;
+  apply(keys_);
+  if (keys_ == before) return;
+  ++revision_;
+  if (!drag_open_) history_.push(std::move(before), label);
+}
+
+Status StudioState::set_keys_from_clip(int clip, int start, int end) {
+  if (!model_) return Error{"no model loaded"};
+  if (end < 0) end = start + model_->info.frames - 1;
+  if (Status s = check_clip_range(clip, start, end); !s) return s;
+  const JointPositions& p = clips_[clip].clip.positions;
+  edit("keys from clip", [&](KeyState& k) {
+    k.first = p.row(start);
+    k.last = p.row(end);
+    k.root_velocity = (p.row(start + 1).segment<3>(0) - p.row(start).segment<3>(0)).transpose();
+    k.frames = end - start + 1;
+    k.clip = clip, k.start = start, k.end = end, k.edited = false;
+  });
+  return Status::ok();
+}
+
+Status StudioState::set_end_frame(int end) {
+  if (keys_.clip < 0) return Error{"the keys are not from a clip: pick a start frame first"};
+  return set_keys_from_clip(keys_.clip, keys_.start, end);
+}
+
+void StudioState::set_demo_keys() {
+  if (!model_) return;
+  KeyState demo = demo_keys(profile(), model_->info.frames);
+  edit("demo keys", [&](KeyState& k) { k = demo; });
+}
+
+Status StudioState::copy_pose_from_clip(KeyId key, int clip, int frame) {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return Error{"clip " + std::to_string(clip) + " does not exist"};
+  const JointPositions& p = clips_[clip].clip.positions;
+  if (frame < 0 || frame >= p.rows())
+    return Error{"frame " + std::to_string(frame) + " is outside " + clips_[clip].path.filename().string()};
+  edit("copy pose", [&](KeyState& k) {
+    (key == KeyId::kFirst ? k.first : k.last) = p.row(frame);
+    k.edited = true;
+  });
+  return Status::ok();
+}
+
+void StudioState::rotate_joint(KeyId key, int joint, const Eigen::Quaternionf& rotation) {
+  if (joint < 0 || joint >= profile().joint_count()) return;
+  edit("rotate joint", [&](KeyState& k) {
+    rotate_subtree(profile(), key == KeyId::kFirst ? k.first : k.last, joint, rotation);
+    k.edited = true;
+  });
+}
+
+void StudioState::move_root(KeyId key, const Eigen::Vector3f& delta_cm) {
+  edit("move root", [&](KeyState& k) {
+    translate_pose(key == KeyId::kFirst ? k.first : k.last, delta_cm);
+    k.edited = true;
+  });
+}
+
+void StudioState::mirror(KeyId key) {
+  edit("mirror", [&](KeyState& k) {
+    mirror_pose(profile(), key == KeyId::kFirst ? k.first : k.last);
+    k.edited = true;
+  });
+}
+
+void StudioState::reset_to_rest(KeyId key) {
+  edit("reset to rest", [&](KeyState& k) {
+    KeyPose& pose = key == KeyId::kFirst ? k.first : k.last;
+    KeyPose rest = rest_pose(profile(), joint_position(pose, 0));
+    pose = rest;
+    k.edited = true;
+  });
+}
+
+void StudioState::set_root_velocity(const Eigen::Vector3f& velocity) {
+  if (!velocity.allFinite()) return;
+  edit("root velocity", [&](KeyState& k) {
+    k.root_velocity = velocity;
+    k.edited = true;
+  });
+}
+
+Status StudioState::set_frames(int frames) {
+  if (frames < kMinFrames || frames > kMaxFrames)
+    return Error{"frames: " + std::to_string(frames) + " is outside " + std::to_string(kMinFrames) + ".." +
+                 std::to_string(kMaxFrames)};
+  if (keys_.clip >= 0 && !keys_.edited) return set_end_frame(keys_.start + frames - 1);
+  edit("transition length", [&](KeyState& k) { k.frames = frames; });
+  return Status::ok();
+}
+
+Status StudioState::restore_keys(const KeyState& k) {
+  if (!model_) return Error{"no model loaded"};
+  const int d = profile().feature_dim();
+  if (k.first.size() != d) return Error{"keys.first: " + std::to_string(k.first.size()) + " numbers, the model needs " + std::to_string(d)};
+  if (k.last.size() != d) return Error{"keys.last: " + std::to_string(k.last.size()) + " numbers, the model needs " + std::to_string(d)};
+  if (!k.first.allFinite() || !k.last.allFinite() || !k.root_velocity.allFinite()) return Error{"keys: a number is not finite"};
+  if (k.frames < kMinFrames || k.frames > kMaxFrames) return Error{"keys.frames: " + std::to_string(k.frames) + " is out of range"};
+  if (k.clip >= 0) {
+    if (Status s = check_clip_range(k.clip, k.start, k.end); !s) return Error{"keys.source: " + s.message()};
+    if (k.end - k.start + 1 != k.frames) return Error{"keys.frames: does not match keys.source start..end"};
+  }
+  edit("restore keys", [&](KeyState& s) { s = k; });
+  return Status::ok();
+}
+
+void StudioState::begin_drag(std::string label) {
+  if (drag_open_) return;
+  drag_open_ = true;
+  drag_before_ = keys_;
+  drag_label_ = std::move(label);
+}
+
+void StudioState::end_drag() {
+  if (!drag_open_) return;
+  drag_open_ = false;
+  if (!(keys_ == drag_before_)) history_.push(std::move(drag_before_), drag_label_);
+}
+
+bool StudioState::undo() {
+  end_drag();
+  if (!history_.undo(keys_)) return false;
+  ++revision_;
+  return true;
+}
+
+bool StudioState::redo() {
+  end_drag();
+  if (!history_.redo(keys_)) return false;
+  ++revision_;
+  return true;
+}
+
+TransitionKeys StudioState::transition_keys() const {
+  TransitionKeys t;
+  t.first = keys_.first;
+  t.last = keys_.last;
+  t.root_velocity = keys_.root_velocity;
+  t.frames = keys_.frames;
+  return t;
+}
+
+std::string StudioState::ground_truth_missing_reason() const {
+  if (keys_.clip < 0) return "No ground truth: the keys are posed, not taken from a clip. Load a clip and pick a start frame.";
+  if (keys_.edited) return "No ground truth: the keys were edited after they were taken from the clip.";
+  return {};
+}
+
+std::optional<JointPositions> StudioState::ground_truth() const {
+  if (!ground_truth_missing_reason().empty()) return std::nullopt;
+  if (keys_.clip >= static_cast<int>(clips_.size())) return std::nullopt;
+  const JointPositions& p = clips_[keys_.clip].clip.positions;
+  if (keys_.end >= p.rows()) return std::nullopt;
+  return JointPositions(p.middleRows(keys_.start, keys_.frames));
+}
+
+std::string StudioState::length_warning() const {
+  if (!model_ || keys_.frames == model_->info.frames) return {};
+  return "The transition has " + std::to_string(keys_.frames) + " frames; the model was trained for f = " +
+         std::to_string(model_->info.frames) + ". ARTN may be less reliable.";
+}
+
+}  // namespace inbetween::studio

@@ -1,0 +1,154 @@
+// The studio's document and its commands, apart from any window: the model, the loaded clips,
+// the keys (two key poses as joint positions plus the root velocity), selection, playback and
+// view settings. Every key edit is undoable; every change bumps `revision()` so the generation
+// worker and the panes know what is stale. Not for: drawing, input or threads (window/, worker).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/studio/state/history.hpp"
+#include "app/studio/state/playback.hpp"
+#include "app/studio/state/pose_edit.hpp"
+#include "core/dataset.hpp"
+#include "core/metrics.hpp"
+#include "core/model_file.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween::studio {
+
+enum class KeyId { kFirst = 0, kLast = 1 };
+const char* key_name(KeyId k);  // "start key", "end key"
+
+// The undoable part: what the generator needs plus where it came from.
+struct KeyState {
+  KeyPose first, last;                                      // x_1, x_f (3J) cm
+  Eigen::Vector3f root_velocity = Eigen::Vector3f::Zero();  // g_2 (cm per frame)
+  int frames = 30;                                          // f of the transition, ≥ 3
+  int clip = -1;       // clip the keys came from (ground truth), or -1 (posed / demo)
+  int start = 0;       // clip frame of x_1 (0-based)
+  int end = 0;         // clip frame of x_f; frames = end − start + 1
+  bool edited = false; // posed since they came from the clip: the clip is no ground truth any more
+  friend bool operator==(const KeyState& a, const KeyState& b) {
+    return a.first.size() == b.first.size() && a.last.size() == b.last.size() && a.first == b.first &&
+           a.last == b.last && a.root_velocity == b.root_velocity && a.frames == b.frames && a.clip == b.clip &&
+           a.start == b.start && a.end == b.end && a.edited == b.edited;
+  }
+};
+
+struct ClipEntry {
+  std::filesystem::path path;
+  MotionClip clip;  // profile joints of the model
+};
+
+enum class Layout { kPanes = 0, kOverlay = 1 };
+
+struct ViewSettings {
+  Layout layout = Layout::kPanes;
+  bool onion_skin = false;
+  ErrorSpace error_space = ErrorSpace::kFeatures;
+  // The shared orbit camera (render::OrbitCamera's fields, kept here without GLM).
+  float yaw_deg = 30, pitch_deg = 12, distance_cm = 450;
+  Eigen::Vector3f target_cm{0, 90, 0};
+  bool camera_set = false;  // false = frame the motion automatically
+};
+
+struct Selection {
+  KeyId key = KeyId::kLast;
+  int joint = -1;  // profile joint, -1 = none
+};
+
+inline constexpr int kMinFrames = 3;
+inline constexpr int kMaxFrames = 600;
+
+class StudioState {
+ public:
+  // ---- model ----
+  // Loads a model file; clips are re-read with its profile (those that do not fit are dropped
+  // with a message) and keys whose joint count differs become the demo keys.
+  Status load_model(const std::filesystem::path& path);
+  // Takes an already loaded model (tests, the default model).
+  void set_model(std::shared_ptr<const Model> model, std::filesystem::path path);
+  const Model* model() const { return model_.get(); }
+  std::shared_ptr<const Model> shared_model() const { return model_; }
+  const std::filesystem::path& model_path() const { return model_path_; }
+  const JointProfile& profile() const { return model_->info.profile; }
+
+  // ---- clips ----
+  // Reads a BVH and maps it on the model's profile; errors name the file and the joints that do
+  // not fit. Loading the same path twice returns the existing index.
+  Result<int> load_clip(const std::filesystem::path& path);
+  const std::vector<ClipEntry>& clips() const { return clips_; }
+
+  // ---- keys (undoable) ----
+  // Keys from clip frames: x_1 = frame `start`, x_f = frame `end` (−1 = start + f − 1 with the
+  // model's f), g_2 from frames start and start + 1.
+  Status set_keys_from_clip(int clip, int start, int end = -1);
+  Status set_end_frame(int end);
+  // The demo pair posed on the model's own skeleton (no mocap).
+  void set_demo_keys();
+  Status copy_pose_from_clip(KeyId key, int clip, int frame);
+  void rotate_joint(KeyId key, int joint, const Eigen::Quaternionf& rotation);
+  void move_root(KeyId key, const Eigen::Vector3f& delta_cm);
+  void mirror(KeyId key);
+  void reset_to_rest(KeyId key);
+  void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);
+  Status set_frames(int frames);  // posed keys only: the transition length f
+  // Replaces the whole key state (project restore); validated against the model and clips.
+  Status restore_keys(const KeyState& keys);
+
+  // A drag (gizmo, slider, arrow) is one undo step: edits between begin and end push once.
+  void begin_drag(std::string label);
+  void end_drag();
+  bool dragging() const { return drag_open_; }
+
+  bool undo();
+  bool redo();
+  const History<KeyState>& history() const { return history_; }
+
+  const KeyState& keys() const { return keys_; }
+  const KeyPose& pose(KeyId k) const { return k == KeyId::kFirst ? keys_.first : keys_.last; }
+  TransitionKeys transition_keys() const;
+  // The clip window x_1 … x_f when the keys come from a clip unedited, else nothing.
+  std::optional<JointPositions> ground_truth() const;
+  // Why there is no ground truth ("keys are posed, not from a clip", ...); empty when there is.
+  std::string ground_truth_missing_reason() const;
+  // Non-empty when f differs from the length the model was trained for.
+  std::string length_warning() const;
+
+  // Bumped by every change of keys or model: results carry the revision they were made for.
+  std::uint64_t revision() const { return revision_; }
+
+  Selection selection;
+  Playback playback;
+  ViewSettings view;
+
+  // Messages for the status bar / error popup (newest last).
+  std::vector<std::string> messages;
+  void report(std::string message) { messages.push_back(std::move(message)); }
+
+ private:
+  template <class Edit>
+  void edit(const char* label, Edit&& apply);
+  KeyPose& mutable_pose(KeyId k) { return k == KeyId::kFirst ? keys_.first : keys_.last; }
+  Status check_clip_range(int clip, int start, int end) const;
+
+  std::shared_ptr<const Model> model_;
+  std::filesystem::path model_path_;
+  std::vector<ClipEntry> clips_;
+  KeyState keys_;
+  History<KeyState> history_;
+  bool drag_open_ = false;
+  KeyState drag_before_;
+  std::string drag_label_;
+  std::uint64_t revision_ = 1;
+};
+
+// The demo key pair on a profile: a relaxed stance and, `frames` − 1 frames later, a step forward
+// with one arm raised; root velocity towards the end key.
+KeyState demo_keys(const JointProfile& profile, int frames);
+
+}  // namespace inbetween::studio

@@ -1,0 +1,166 @@
+// Session start, generation polling, file opening and autosave for the window app (app.hpp).
+#include "app/studio/window/app.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "app/studio/state/project_file.hpp"
+#include "app/studio/state/session.hpp"
+
+namespace inbetween::studio {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string extension_of(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+void show_error(App& app, const std::string& message) {
+  app.state.report(message);
+  app.error_popup = app.error_popup.empty() ? message : app.error_popup + "\n\n" + message;
+}
+
+void restore_camera(App& app) {
+  const ViewSettings& v = app.state.view;
+  app.camera.yaw_deg = v.yaw_deg, app.camera.pitch_deg = v.pitch_deg, app.camera.distance_cm = v.distance_cm;
+  app.camera.target_cm = {v.target_cm.x(), v.target_cm.y(), v.target_cm.z()};
+  app.reframe = !v.camera_set;
+}
+
+}  // namespace
+
+Status start_session(App& app) {
+  app.config_folder = config_dir();
+  if (Status s = ensure_dir(app.config_folder); !s) {
+    app.state.report("settings will not persist: " + s.message());
+  } else {
+    app.imgui_ini_path = (app.config_folder / "imgui.ini").string();
+    auto recent = read_recent(app.config_folder / "recent.json");
+    if (recent) app.recent = *recent;
+    else show_error(app, "Recent files: " + recent.message());
+  }
+  const fs::path model = app.options.model.empty() ? fs::path(INBETWEEN_STUDIO_DEFAULT_MODEL) : fs::path(app.options.model);
+  if (Status s = app.state.load_model(model); !s) {
+    if (app.options.model.empty()) return Error{"the default model: " + s.message()};
+    show_error(app, "--model: " + s.message() + "\nOpened the default model instead.");
+    if (Status d = app.state.load_model(INBETWEEN_STUDIO_DEFAULT_MODEL); !d) return Error{"the default model: " + d.message()};
+  } else {
+    app.recent.add_model(model);
+  }
+  app.browser.folder = fs::exists(INBETWEEN_DEFAULT_DATA_DIR) ? fs::path(INBETWEEN_DEFAULT_DATA_DIR) : fs::current_path();
+
+  const fs::path autosave_file = app.config_folder / "autosave.json";
+  std::error_code ec;
+  if (!app.options.project.empty()) {
+    open_path(app, app.options.project);
+  } else if (app.options.restore && !app.config_folder.empty() && fs::exists(autosave_file, ec)) {
+    auto p = read_project(autosave_file);
+    if (!p) show_error(app, "Could not restore the last session: " + p.message());
+    else if (Status s = apply_project(app.state, *p); !s) show_error(app, "Could not restore the last session: " + s.message());
+    else app.status = "Restored the last session";
+    restore_camera(app);
+  }
+  if (Status s = apply_options(app.state, app.options); !s) show_error(app, s.message());
+  for (const auto& c : app.options.clips) app.recent.add_clip(c);
+  app.end_follows_model = !app.options.end.has_value();
+  if (app.options.restore == false || app.status.empty()) app.reframe = !app.state.view.camera_set || !app.options.clips.empty();
+  app.state.playback.frame = std::min(app.state.playback.frame, app.state.keys().frames - 1);
+  return Status::ok();
+}
+
+void update_generation(App& app) {
+  StudioState& s = app.state;
+  if (s.revision() != app.requested_revision) {
+    app.worker.request({s.revision(), s.shared_model(), s.transition_keys()});
+    app.requested_revision = s.revision();
+  }
+  if (auto r = app.worker.poll()) app.result = std::move(*r);
+  // Error curves follow the shown result (only when it matches the current keys' ground truth).
+  if (app.result && (app.curves_revision != app.result->revision || app.curves_space != s.view.error_space)) {
+    app.curves.reset();
+    app.curves_revision = app.result->revision;
+    app.curves_space = s.view.error_space;
+    auto gt = s.ground_truth();
+    if (gt && app.result->revision == s.revision() && gt->rows() == app.result->transition.inter.rows())
+      app.curves = error_curves(app.result->transition, *gt, s.view.error_space, s.model()->info.normalizer);
+  }
+}
+
+void open_path(App& app, const fs::path& path) {
+  const std::string ext = extension_of(path);
+  if (ext == ".bvh") {
+    auto index = app.state.load_clip(path);
+    if (!index) return show_error(app, "Could not load the clip:\n" + index.message());
+    app.recent.add_clip(path);
+    const MotionClip& c = app.state.clips()[*index].clip;
+    if (app.state.keys().clip < 0 && !app.state.keys().edited) {
+      if (Status s = app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.model()->info.frames - 1)); s)
+        app.reframe = true;
+    }
+    app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
+  } else if (ext == ".safetensors") {
+    if (Status s = app.state.load_model(path); !s) return show_error(app, "Could not load the model:\n" + s.message());
+    app.recent.add_model(path);
+    app.status = "Model " + path.filename().string();
+  } else if (ext == ".json") {
+    auto p = read_project(path);
+    if (!p) return show_error(app, "Could not open the project:\n" + p.message());
+    if (Status s = apply_project(app.state, *p); !s) return show_error(app, "Could not open the project:\n" + s.message());
+    app.recent.add_project(path);
+    app.project_path = path;
+    restore_camera(app);
+    app.status = "Opened " + path.filename().string();
+  } else {
+    show_error(app, path.string() + ": not a .bvh clip, .safetensors model or .json project");
+  }
+}
+
+void save_project_to(App& app, const fs::path& path) {
+  store_camera(app);
+  if (Status s = save_project(path, project_of(app.state)); !s) return show_error(app, "Could not save the project:\n" + s.message());
+  app.project_path = path;
+  app.recent.add_project(path);
+  app.status = "Saved " + path.string();
+}
+
+void store_camera(App& app) {
+  ViewSettings& v = app.state.view;
+  v.yaw_deg = app.camera.yaw_deg, v.pitch_deg = app.camera.pitch_deg, v.distance_cm = app.camera.distance_cm;
+  v.target_cm = {app.camera.target_cm.x, app.camera.target_cm.y, app.camera.target_cm.z};
+  v.camera_set = !app.reframe;
+}
+
+void autosave(App& app, bool force) {
+  if (app.config_folder.empty()) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - app.last_autosave_check < std::chrono::seconds(1)) return;
+  app.last_autosave_check = now;
+  store_camera(app);
+  const std::string text = write_json_pretty(project_to_json(project_of(app.state))) + "\n";
+  if (text == app.last_autosave_text) return;
+  if (Status s = write_text_file_atomic(app.config_folder / "autosave.json", text); !s) {
+    app.status = "Autosave failed: " + s.message();
+    return;
+  }
+  app.last_autosave_text = text;
+  if (Status s = save_recent(app.config_folder / "recent.json", app.recent); !s) app.status = "Recent files: " + s.message();
+}
+
+std::vector<fs::path> model_choices(const App& app) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(INBETWEEN_STUDIO_MODELS_DIR, ec))
+    if (e.path().extension() == ".safetensors") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  for (const auto& m : app.recent.models)
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  if (std::find(out.begin(), out.end(), app.state.model_path()) == out.end()) out.push_back(app.state.model_path());
+  return out;
+}
+
+}  // namespace inbetween::studio

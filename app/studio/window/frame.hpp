@@ -1,0 +1,19 @@
+// One frame of the panes: the ViewInput built from the app (result, keys, selection, camera) and
+// the layout file the smoke test reads next to a screenshot. Not for: ImGui panels.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/studio/view/panes.hpp"
+#include "app/studio/window/app.hpp"
+
+namespace inbetween::studio {
+
+// What to draw now; reframes the camera when asked to and a result for the keys is in.
+ViewInput view_input(App& app);
+
+// Pane rectangles (with titles) and the error plot's rectangle as JSON, framebuffer pixels.
+Status write_layout(const std::string& path, const std::vector<render::Scene>& panes, const std::vector<std::string>& titles,
+                    const render::Viewport& error_plot);
+
+}  // namespace inbetween::studio

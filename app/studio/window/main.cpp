@@ -1,0 +1,268 @@
+// inbetween-studio: the GLFW + Dear ImGui authoring window. Setup, then a loop of poll events →
+// new frame → build UI → render (panes through inbetween::render, then ImGui) → swap, then
+// teardown in reverse order. Without a display it hands over to the offscreen fallback.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+
+#include "app/studio/view/panes.hpp"
+#include "app/studio/window/app.hpp"
+#include "app/studio/window/frame.hpp"
+#include "app/studio/window/panels.hpp"
+#include "app/studio/window/viewport.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+
+namespace fs = std::filesystem;
+using namespace inbetween;
+using namespace inbetween::studio;
+
+namespace {
+
+void glfw_error(int code, const char* text) { std::fprintf(stderr, "inbetween-studio: GLFW error %d: %s\n", code, text); }
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  App* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+  for (int i = 0; i < count; ++i) app->dropped_paths.emplace_back(paths[i]);
+}
+
+// No display: run inbetween-studio-offscreen (next to this binary, linked with OSMesa) with the
+// same flags, so the side-by-side comparison is still written as a PNG.
+int offscreen_fallback(int argc, char** argv, const StudioOptions& o) {
+  std::fprintf(stderr, "inbetween-studio: no display (could not open a window); writing the side-by-side comparison "
+                       "offscreen instead.\n");
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path helper = exe.parent_path() / "inbetween-studio-offscreen";
+  if (ec || !fs::exists(helper)) {
+    std::fprintf(stderr, "inbetween-studio: the offscreen renderer %s is missing\n", helper.string().c_str());
+    return 1;
+  }
+  std::vector<std::string> args{helper.string()};
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  if (o.screenshot.empty()) args.insert(args.end(), {"--screenshot", (fs::current_path() / "inbetween-studio.png").string()});
+  std::vector<char*> c_args;
+  for (auto& a : args) c_args.push_back(a.data());
+  c_args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(c_args[0], c_args.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0) return 1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+std::string screenshot_name() {
+  char text[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(text, sizeof text, "inbetween-studio-%Y%m%d-%H%M%S.png", std::localtime(&now));
+  return (fs::current_path() / text).string();
+}
+
+struct Bench {
+  int frame = 0;
+  double frame_ms_sum = 0;
+  int frames_measured = 0;
+  int edits = 0;
+  double edit_started = -1;
+  std::uint64_t edit_revision = 0;
+  double latency_sum = 0, latency_max = 0, generate_sum = 0;
+  static constexpr int kWarmup = 30, kFrames = 240, kEdits = 20;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  auto parsed = parse_studio_options(args);
+  if (!parsed) {
+    std::fprintf(stderr, "inbetween-studio: %s\n", parsed.message().c_str());
+    return 2;
+  }
+  if (parsed->help) {
+    std::fputs(kStudioHelp, stdout);
+    return 0;
+  }
+  const StudioOptions options = *parsed;
+
+  // ---- setup ----
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) return offscreen_fallback(argc, argv, options);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "Inbetween Studio", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    return offscreen_fallback(argc, argv, options);
+  }
+  glfwMakeContextCurrent(window);
+  const bool timed = options.bench || options.exit_after_frames > 0;
+  glfwSwapInterval(timed ? 0 : 1);
+
+  auto app = std::make_unique<App>();
+  app->options = options;
+  if (Status s = start_session(*app); !s) {
+    std::fprintf(stderr, "inbetween-studio: %s\n", s.message().c_str());
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 1;
+  }
+  if (!options.screenshot.empty()) {
+    app->state.playback.playing = false;
+    app->state.playback.frame = app->state.keys().frames / 2;
+  }
+  glfwSetWindowUserPointer(window, app.get());
+  glfwSetDropCallback(window, on_drop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = app->imgui_ini_path.empty() ? nullptr : app->imgui_ini_path.c_str();
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().WindowRounding = 0;
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  auto renderer = render::Renderer::create();
+  if (!renderer) {
+    std::fprintf(stderr, "inbetween-studio: %s\n", renderer.message().c_str());
+    ImGui_ImplOpenGL3_Shutdown(), ImGui_ImplGlfw_Shutdown(), ImGui::DestroyContext();
+    glfwDestroyWindow(window), glfwTerminate();
+    return 1;
+  }
+
+  // ---- loop ----
+  int frame_number = 0, exit_code = 0;
+  bool running = true;
+  Bench bench;
+  auto last = std::chrono::steady_clock::now();
+  const auto started = last;
+  while (running && !glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    for (const std::string& p : app->dropped_paths) open_path(*app, p);
+    app->dropped_paths.clear();
+
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    app->frame_ms = app->frame_ms == 0 ? dt * 1e3 : 0.9 * app->frame_ms + 0.1 * dt * 1e3;
+    app->state.playback.advance(dt, app->state.model()->info.fps, app->state.keys().frames);
+    update_generation(*app);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    app->panel_left = 0, app->panel_bottom = 1e9f;
+    running = draw_menu_bar(*app);
+    draw_inspector(*app);
+    draw_timeline(*app);
+    draw_error_panel(*app);
+    draw_file_browser(*app);
+    draw_messages(*app);
+    handle_shortcuts(*app);
+    app->pane_area = pane_area_from_panels(*app, io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.x);
+    handle_viewport_input(*app);
+    const ViewInput view = view_input(*app);
+    draw_viewport_gizmos(*app);
+    ImGui::Render();
+
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    if (fb_w > 0 && fb_h > 0) {
+      if (Status s = renderer->begin_frame(fb_w, fb_h, {0.93f, 0.93f, 0.92f}); !s) {
+        app->status = s.message();
+      } else {
+        const auto panes = build_panes(view);
+        for (const auto& pane : panes) renderer->draw(pane);
+        renderer->end_frame();
+        if (!options.screenshot.empty() && frame_number + 1 >= options.exit_after_frames && !view.stale) {
+          std::vector<std::string> titles;
+          for (const auto& p : panes) titles.push_back(p.overlay.labels.empty() ? "" : p.overlay.labels.front().text);
+          const float sc = io.DisplayFramebufferScale.x;
+          const render::Viewport plot{static_cast<int>(app->error_plot.x * sc), static_cast<int>(app->error_plot.y * sc),
+                                      static_cast<int>(app->error_plot.width * sc), static_cast<int>(app->error_plot.height * sc)};
+          if (Status s = write_layout(options.screenshot + ".layout.json", panes, titles, plot); !s)
+            std::fprintf(stderr, "inbetween-studio: %s\n", s.message().c_str());
+        }
+      }
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+
+    // Screenshot: the menu / F12 any time; the flag once the keys' result is drawn.
+    const bool flag_shot = !options.screenshot.empty() && frame_number + 1 >= options.exit_after_frames && !view.stale;
+    if (app->want_screenshot || flag_shot) {
+      const std::string path = flag_shot ? options.screenshot : screenshot_name();
+      if (Status s = render::write_png(render::read_framebuffer(0, fb_w, fb_h), path); !s) {
+        app->status = "Screenshot failed: " + s.message();
+        if (flag_shot) exit_code = 1;
+      } else {
+        app->status = "Screenshot " + path;
+        std::printf("%s\n", path.c_str());
+      }
+      app->want_screenshot = false;
+      if (flag_shot) running = false;
+    }
+    glfwSwapBuffers(window);
+    autosave(*app, false);
+    ++frame_number;
+
+    if (options.bench) {
+      // Frame time over kFrames frames, then edit → updated panes latency over kEdits edits.
+      ++bench.frame;
+      if (bench.frame > Bench::kWarmup && bench.frames_measured < Bench::kFrames) {
+        bench.frame_ms_sum += dt * 1e3, ++bench.frames_measured;
+      } else if (bench.frames_measured >= Bench::kFrames) {
+        const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        if (bench.edit_started >= 0 && app->result && app->result->revision >= bench.edit_revision && !view.stale) {
+          const double lat = t - bench.edit_started;
+          bench.latency_sum += lat, bench.latency_max = std::max(bench.latency_max, lat);
+          bench.generate_sum += app->result->generate_ms;
+          bench.edit_started = -1;
+          ++bench.edits;
+        }
+        if (bench.edits >= Bench::kEdits) {
+          std::printf("{\"width\": %d, \"height\": %d, \"panes\": %d, \"frame_ms_mean\": %.3f, \"fps\": %.1f, "
+                      "\"edit_to_panes_ms_mean\": %.2f, \"edit_to_panes_ms_max\": %.2f, \"generate_ms_mean\": %.2f}\n",
+                      fb_w, fb_h, app->state.view.layout == Layout::kPanes ? 4 : 1, bench.frame_ms_sum / bench.frames_measured,
+                      1e3 * bench.frames_measured / bench.frame_ms_sum, bench.latency_sum / bench.edits, bench.latency_max,
+                      bench.generate_sum / bench.edits);
+          running = false;
+        } else if (bench.edit_started < 0) {
+          // A pose edit as the gizmo makes it: rotate the right shoulder's subtree by 3 degrees.
+          const int j = std::min(5, app->state.profile().joint_count() - 1);
+          app->state.rotate_joint(KeyId::kLast, j, Eigen::Quaternionf(Eigen::AngleAxisf(0.05f, Eigen::Vector3f::UnitZ())));
+          bench.edit_revision = app->state.revision();
+          bench.edit_started = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        }
+      }
+    } else if (options.exit_after_frames > 0 && options.screenshot.empty() && frame_number >= options.exit_after_frames) {
+      running = false;
+    } else if (!options.screenshot.empty() && frame_number > options.exit_after_frames + 3000) {
+      std::fprintf(stderr, "inbetween-studio: the result never arrived; no screenshot\n");
+      exit_code = 1, running = false;
+    }
+  }
+
+  // ---- teardown (reverse order) ----
+  if (!options.bench && options.screenshot.empty()) autosave(*app, true);
+  renderer = Error{"released"};
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}

@@ -1,0 +1,327 @@
+// The studio's document and commands without a window: keys from clips, pose editing as FK,
+// mirror, undo/redo with drag coalescing, the generation worker and the project file.
+// Fixtures are built here (a synthetic skeleton written to a temporary BVH, a small random model).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "app/studio/state/config.hpp"
+#include "app/studio/state/error_curves.hpp"
+#include "app/studio/state/generation_worker.hpp"
+#include "app/studio/state/options.hpp"
+#include "app/studio/state/picking.hpp"
+#include "app/studio/state/project_file.hpp"
+#include "app/studio/state/studio_state.hpp"
+#include "core/bvh.hpp"
+#include "core/dataset.hpp"
+#include "core/profile.hpp"
+#include "core/synthetic.hpp"
+
+namespace fs = std::filesystem;
+using namespace inbetween;
+using namespace inbetween::studio;
+
+namespace {
+
+constexpr float kBoneToleranceCm = 1e-3f;   // FK edits keep every bone length to float precision
+constexpr float kPositionToleranceCm = 1e-3f;
+constexpr int kWorkerTimeoutMs = 20000;
+
+struct Fixture {
+  fs::path dir;
+  fs::path clip_path;
+  std::shared_ptr<const Model> model;
+};
+
+// A temporary folder with a synthetic BVH and a small untrained model on its 22-joint profile.
+const Fixture& fixture() {
+  static Fixture f = [] {
+    Fixture x;
+    x.dir = fs::temp_directory_path() / ("studio-test-" + std::to_string(::getpid()));
+    fs::create_directories(x.dir);
+    x.clip_path = x.dir / "synthetic.bvh";
+    EXPECT_TRUE(write_bvh(synthetic_clip(120), x.clip_path).is_ok());
+    auto profile = profile_for_clips({x.clip_path}, cmu_aclstm_22_names());
+    EXPECT_TRUE(profile.is_ok());
+    auto m = std::make_shared<Model>();
+    m->info.profile = *profile;
+    m->info.frames = 30;
+    const int d = profile->feature_dim();
+    m->info.normalizer.mean = Eigen::RowVectorXf::Zero(d);
+    m->info.normalizer.std = Eigen::RowVectorXf::Ones(d);
+    nn::ArtnShape shape;
+    shape.feature_dim = d;
+    shape.hidden = 32, shape.encoder = 32, shape.dec1 = 16, shape.dec2 = 16;  // small: fast tests
+    m->net = nn::Artn<float>(shape);
+    m->net.init(1);
+    x.model = m;
+    return x;
+  }();
+  return f;
+}
+
+StudioState state_with_clip() {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");
+  auto c = s.load_clip(fixture().clip_path);
+  EXPECT_TRUE(c.is_ok()) << (c ? "" : c.message());
+  return s;
+}
+
+float bone_length(const JointProfile& p, const KeyPose& pose, int j) {
+  return (joint_position(pose, j) - joint_position(pose, p.parents[j])).norm();
+}
+
+int joint(const JointProfile& p, const char* name) {
+  return static_cast<int>(std::find(p.joint_names.begin(), p.joint_names.end(), name) - p.joint_names.begin());
+}
+
+}  // namespace
+
+TEST(StudioState, KeysFromClipUseStartPlusFAndFirstTwoFramesForVelocity) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  const JointPositions& p = s.clips()[0].clip.positions;
+  EXPECT_EQ(s.keys().frames, 30);
+  EXPECT_EQ(s.keys().end, 39);
+  EXPECT_TRUE(s.keys().first.isApprox(p.row(10)));
+  EXPECT_TRUE(s.keys().last.isApprox(p.row(39)));
+  const Eigen::Vector3f v = (p.row(11).segment<3>(0) - p.row(10).segment<3>(0)).transpose();
+  EXPECT_TRUE(s.keys().root_velocity.isApprox(v));
+  ASSERT_TRUE(s.ground_truth().has_value());
+  EXPECT_EQ(s.ground_truth()->rows(), 30);
+  EXPECT_TRUE(s.length_warning().empty());
+}
+
+TEST(StudioState, OtherLengthWarnsAndBadRangesAreErrors) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10, 49).is_ok());
+  EXPECT_EQ(s.keys().frames, 40);
+  EXPECT_NE(s.length_warning().find("f = 30"), std::string::npos);
+  EXPECT_FALSE(s.set_keys_from_clip(0, 100, 200).is_ok());  // past the last frame
+  EXPECT_FALSE(s.set_keys_from_clip(0, 10, 11).is_ok());    // fewer than 3 frames
+  EXPECT_FALSE(s.set_keys_from_clip(3, 0).is_ok());         // no such clip
+  EXPECT_EQ(s.keys().frames, 40);                           // failed commands change nothing
+}
+
+TEST(StudioState, ClipThatDoesNotFitTheProfileIsAClearError) {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");
+  Clip c = synthetic_clip(10);
+  for (auto& j : c.skeleton.joints)
+    if (j.name == "lShldr") j.name = "leftShoulder";
+  const fs::path path = fixture().dir / "renamed.bvh";
+  ASSERT_TRUE(write_bvh(c, path).is_ok());
+  auto r = s.load_clip(path);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_NE(r.message().find("does not fit profile"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("lShldr"), std::string::npos) << r.message();
+  EXPECT_TRUE(s.clips().empty());
+}
+
+TEST(PoseEdit, RotatingAJointMovesOnlyItsSubtreeAndKeepsBoneLengths) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  const JointProfile& p = s.profile();
+  const KeyPose before = s.keys().last;
+  const int shoulder = joint(p, "rShldr"), hand = joint(p, "rHand"), head = joint(p, "head");
+  s.rotate_joint(KeyId::kLast, shoulder, Eigen::Quaternionf(Eigen::AngleAxisf(0.8f, Eigen::Vector3f::UnitZ())));
+  const KeyPose& after = s.keys().last;
+  EXPECT_LT(max_bone_length_change_cm(p, after, before), kBoneToleranceCm);
+  EXPECT_GT((joint_position(after, hand) - joint_position(before, hand)).norm(), 1.0f);
+  EXPECT_LT((joint_position(after, shoulder) - joint_position(before, shoulder)).norm(), kPositionToleranceCm);
+  EXPECT_LT((joint_position(after, head) - joint_position(before, head)).norm(), kPositionToleranceCm);
+  EXPECT_TRUE(s.keys().first.isApprox(s.clips()[0].clip.positions.row(0)));  // the other key is untouched
+  EXPECT_FALSE(s.ground_truth().has_value());
+  EXPECT_FALSE(s.ground_truth_missing_reason().empty());
+}
+
+TEST(PoseEdit, MirrorSwapsLeftAndRightAndTwiceIsIdentity) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  const JointProfile& p = s.profile();
+  s.rotate_joint(KeyId::kFirst, joint(p, "rShldr"), Eigen::Quaternionf(Eigen::AngleAxisf(1.0f, Eigen::Vector3f::UnitZ())));
+  const KeyPose raised = s.keys().first;
+  s.mirror(KeyId::kFirst);
+  const KeyPose mirrored = s.keys().first;
+  // The raised right hand is now the left hand, at the same height.
+  EXPECT_NEAR(mirrored[3 * joint(p, "lHand") + 1], raised[3 * joint(p, "rHand") + 1], kPositionToleranceCm);
+  EXPECT_LT(max_bone_length_change_cm(p, mirrored, raised), kBoneToleranceCm);
+  s.mirror(KeyId::kFirst);
+  EXPECT_TRUE(s.keys().first.isApprox(raised, 1e-5f));
+}
+
+TEST(PoseEdit, RestPoseIsFkOfRestOffsets) {
+  const JointProfile& p = fixture().model->info.profile;
+  const KeyPose rest = rest_pose(p, Eigen::Vector3f(1, 2, 3));
+  EXPECT_TRUE(joint_position(rest, 0).isApprox(Eigen::Vector3f(1, 2, 3)));
+  for (int j = 1; j < p.joint_count(); ++j)
+    EXPECT_NEAR(bone_length(p, rest, j), p.rest_offsets_cm.row(j).norm(), kBoneToleranceCm) << p.joint_names[j];
+}
+
+TEST(History, EveryEditUndoesAndRedoesAndADragIsOneStep) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  const KeyState from_clip = s.keys();
+  s.move_root(KeyId::kLast, {10, 0, 0});
+  const KeyState moved = s.keys();
+  s.begin_drag("gizmo");
+  for (int i = 0; i < 5; ++i)
+    s.rotate_joint(KeyId::kLast, 5, Eigen::Quaternionf(Eigen::AngleAxisf(0.1f, Eigen::Vector3f::UnitY())));
+  s.end_drag();
+  const KeyState rotated = s.keys();
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.keys() == moved);  // the whole drag in one step
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.keys() == from_clip);
+  ASSERT_TRUE(s.redo());
+  ASSERT_TRUE(s.redo());
+  EXPECT_TRUE(s.keys() == rotated);
+  EXPECT_FALSE(s.redo());
+  const auto r = s.revision();
+  s.undo();
+  EXPECT_GT(s.revision(), r);  // undo is a change the worker must see
+}
+
+TEST(Picking, NearestJointOnTheRay) {
+  KeyPose pose(6);
+  pose << 0, 0, 0, 0, 0, -50;
+  EXPECT_EQ(pick_joint(pose, {0, 0, 100}, {0, 0, -1}, 5), 0);  // the nearer one
+  EXPECT_EQ(pick_joint(pose, {0, 4, 100}, {0, 0, -1}, 5), 0);
+  EXPECT_EQ(pick_joint(pose, {0, 6, 100}, {0, 0, -1}, 5), -1);
+  EXPECT_EQ(pick_joint(pose, {0, 0, -100}, {0, 0, 1}, 5), 1);
+}
+
+TEST(GenerationWorker, LatestRequestWinsAndResultsCarryTheirRevision) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  for (std::uint64_t r = 1; r <= 5; ++r) w.request({r, s.shared_model(), s.transition_keys()});
+  auto result = w.wait_for(5, kWorkerTimeoutMs);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->revision, 5u);
+  EXPECT_EQ(result->transition.inter.rows(), 30);
+  EXPECT_EQ(result->transition.artn.rows(), 30);
+  EXPECT_TRUE(result->transition.inter.row(29).isApprox(s.keys().last));
+  EXPECT_FALSE(w.poll().has_value());  // taken
+  // Error curves of that result against the ground truth: INTER's ends are exact.
+  const ErrorCurves c = error_curves(result->transition, *s.ground_truth(), ErrorSpace::kGlobal, s.model()->info.normalizer);
+  ASSERT_EQ(c.per_frame[0].size(), 30);
+  EXPECT_NEAR(c.per_frame[0][0], 0, kPositionToleranceCm);
+  EXPECT_NEAR(c.per_frame[0][29], 0, kPositionToleranceCm);
+}
+
+TEST(ProjectFile, RoundTripRestoresKeysEditsAndView) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 20).is_ok());
+  s.rotate_joint(KeyId::kLast, 5, Eigen::Quaternionf(Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitX())));
+  s.view.layout = Layout::kOverlay;
+  s.view.yaw_deg = 77;
+  s.selection = {KeyId::kFirst, 3};
+  const fs::path path = fixture().dir / "project.json";
+  Project p = project_of(s);
+  ASSERT_TRUE(save_project(path, p).is_ok());
+  EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+  auto read = read_project(path);
+  ASSERT_TRUE(read.is_ok()) << read.message();
+  StudioState t;
+  t.set_model(fixture().model, "test.safetensors");
+  ASSERT_TRUE(apply_project(t, *read).is_ok());
+  EXPECT_TRUE(t.keys().last.isApprox(s.keys().last));
+  EXPECT_TRUE(t.keys().edited);
+  EXPECT_EQ(t.keys().start, 20);
+  EXPECT_EQ(t.view.layout, Layout::kOverlay);
+  EXPECT_FLOAT_EQ(t.view.yaw_deg, 77);
+  EXPECT_EQ(t.selection.joint, 3);
+}
+
+TEST(ProjectFile, MalformedFieldsAreErrorsNamingTheField) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  const Json good = project_to_json(project_of(s));
+  auto expect_error = [&](const char* text, const char* field) {
+    auto j = parse_json(text);
+    ASSERT_TRUE(j.is_ok()) << text;
+    auto r = project_from_json(*j, "p.json");
+    ASSERT_FALSE(r.is_ok()) << text;
+    EXPECT_NE(r.message().find(field), std::string::npos) << r.message();
+  };
+  expect_error("[]", "expected a JSON object");
+  expect_error(R"({"format":"other","version":1})", "format");
+  Json j = good;
+  j.set("version", 7);
+  expect_error(write_json(j).c_str(), "version");
+  j = good;
+  Json keys = *j.find("keys");
+  keys.set("frames", "thirty");
+  j.set("keys", keys);
+  expect_error(write_json(j).c_str(), "keys.frames");
+  j = good;
+  keys = *j.find("keys");
+  Json first = *keys.find("first");
+  first.as_array()[3] = "x";
+  keys.set("first", first);
+  j.set("keys", keys);
+  expect_error(write_json(j).c_str(), "keys.first[3]");
+  j = good;
+  keys = *j.find("keys");
+  keys.set("last", Json::array());
+  j.set("keys", keys);
+  expect_error(write_json(j).c_str(), "keys.last");
+  j = good;
+  Json view = *j.find("view");
+  view.set("layout", "sideways");
+  j.set("view", view);
+  expect_error(write_json(j).c_str(), "view.layout");
+  // Not JSON at all: the reader names the file.
+  const fs::path bad = fixture().dir / "bad.json";
+  std::ofstream(bad) << "{\"format\": ";
+  auto r = read_project(bad);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_NE(r.message().find("bad.json"), std::string::npos);
+}
+
+TEST(Config, RecentFilesPersistNewestFirstWithoutDuplicates) {
+  RecentFiles r;
+  r.add_clip("/a.bvh"), r.add_clip("/b.bvh"), r.add_clip("/a.bvh");
+  ASSERT_EQ(r.clips.size(), 2u);
+  EXPECT_EQ(r.clips[0], "/a.bvh");
+  const fs::path file = fixture().dir / "recent.json";
+  ASSERT_TRUE(save_recent(file, r).is_ok());
+  auto back = read_recent(file);
+  ASSERT_TRUE(back.is_ok());
+  EXPECT_EQ(back->clips, r.clips);
+  std::ofstream(file) << R"({"clips": [1]})";
+  EXPECT_FALSE(read_recent(file).is_ok());
+  ::setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+  EXPECT_EQ(config_dir(), fs::path("/tmp/xdg-test/inbetween"));
+}
+
+TEST(Options, FlagsParseAndErrorsNameTheFlag) {
+  auto o = parse_studio_options({"--model", "m.safetensors", "--clip", "c.bvh", "--start", "12", "--screenshot", "s.png"});
+  ASSERT_TRUE(o.is_ok());
+  EXPECT_EQ(o->start, 12);
+  EXPECT_EQ(o->exit_after_frames, 10);
+  EXPECT_FALSE(o->restore);
+  auto bad = parse_studio_options({"--start", "x"});
+  ASSERT_FALSE(bad.is_ok());
+  EXPECT_NE(bad.message().find("--start"), std::string::npos);
+  EXPECT_FALSE(parse_studio_options({"--start", "3"}).is_ok());  // needs --clip
+  EXPECT_FALSE(parse_studio_options({"--bogus"}).is_ok());
+}
+
+TEST(DemoKeys, StandOnTheFloorAndKeepTheSkeleton) {
+  const JointProfile& p = fixture().model->info.profile;
+  const KeyState k = demo_keys(p, 30);
+  const KeyPose rest = rest_pose(p, Eigen::Vector3f::Zero());
+  EXPECT_LT(max_bone_length_change_cm(p, k.first, rest), kBoneToleranceCm);
+  EXPECT_LT(max_bone_length_change_cm(p, k.last, rest), kBoneToleranceCm);
+  float lowest = 1e9f;
+  for (int j = 0; j < p.joint_count(); ++j) lowest = std::min(lowest, k.first[3 * j + 1]);
+  EXPECT_NEAR(lowest, 0, 0.5f);
+  EXPECT_GT(k.root_velocity.norm(), 0.1f);
+}
