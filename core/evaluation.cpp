@@ -55,7 +55,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
           const FeatureMatrix pred = in_space(motions[k], kSpaces[s], &z);
           a.whole[s][k] = eq1_error(pred, truth);
           a.tail[s][k] = eq1_error(pred, truth, ev.index - 1, f - 1);  // Table 3: j = index … f
-          if (kSpaces[s] == ErrorSpace::kNormalized) a.curve[k] = frame_errors(pred, truth);
+          a.curve[s][k] = frame_errors(pred, truth);
         }
       }
       for (int k = 0; k < 3; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truths[b]);

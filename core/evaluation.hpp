@@ -27,8 +27,8 @@ struct AnimationErrors {
   double whole[3][3] = {};
   double tail[3][3] = {};
   double mpjpe_cm[3] = {};
-  // Per-frame error e_t in normalized features (the paper's Figures 5–6), [method](f).
-  std::array<Eigen::VectorXf, 3> curve;
+  // Per-frame error e_t (the paper's Figures 5–6), [space][method](f).
+  std::array<std::array<Eigen::VectorXf, 3>, 3> curve;
 };
 
 struct Evaluation {
