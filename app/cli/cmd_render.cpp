@@ -1,0 +1,358 @@
+// `inbetween render`: PNG (and MP4) figures of a transition through OSMesa, no window system:
+// a pose, a film strip, the side-by-side method panel, a PNG sequence or an MP4 via ffmpeg.
+// Not for: drawing (render/) or generating motions (core/transition.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
+#include "core/inter.hpp"
+#include "core/transition.hpp"
+#include "render/figures.hpp"
+#include "render/methods.hpp"
+#include "render/offscreen/osmesa_context.hpp"
+
+namespace inbetween::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using render::Figure;
+using render::FigureInput;
+
+const char* kHelp =
+    "usage: inbetween render --clip FILE.bvh [--start N] [--frames F] [--mode MODE] [--out PATH]\n"
+    "                        [--methods gt,inter,...] [--model M.safetensors] [--at N,N,...]\n"
+    "                        [--every K] [--width W] [--height H] [--columns C] [--yaw DEG]\n"
+    "                        [--pitch DEG] [--fps FPS] [--no-onion]\n\n"
+    "Draws the transition of clip frames N .. N+F-1 (0-based; x_1 = frame N, x_f = frame N+F-1)\n"
+    "with the 22-joint profile, offscreen (OSMesa), and writes:\n"
+    "  --mode panel     (default) one column per method: an onion-skin row (every K-th frame,\n"
+    "                   keys highlighted) and one row per --at frame (default: the middle one)\n"
+    "  --mode pose      every method overlaid at frame --at (default N)\n"
+    "  --mode strip     a film strip: one row per method, a tile every K-th frame (and x_f),\n"
+    "                   wrapping after --columns tiles (default 10)\n"
+    "  --mode sequence  one PNG per frame into the folder --out (frame_0000.png, ...)\n"
+    "  --mode mp4       the same frames as an H.264 MP4 through the ffmpeg program\n"
+    "Methods (colours of the paper's figures): gt = ground truth (grey), inter = INTER (red);\n"
+    "with --model also artn = ARTN (green) and artn+ = ARTN+ (blue), generated from the clip's\n"
+    "keys (F = the model's f). Default methods: gt,inter, or all four with --model.\n"
+    "--width/--height set the whole image (default from the layout); --yaw/--pitch the camera\n"
+    "(default: a three-quarter view of the body's front); --fps the MP4 rate (default: clip's).\n"
+    "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n";
+
+// What every method column is made from.
+struct MethodInputs {
+  const JointPositions& window;       // ground truth (F, 3J)
+  const Transition* generated;        // INTER/ARTN/ARTN+ from the model, or nullptr
+};
+
+// The methods as data: id (render/methods.hpp style), whether it needs --model, its frames.
+struct MethodSource {
+  std::string_view id;
+  bool needs_model;
+  std::function<JointPositions(const MethodInputs&)> frames;
+};
+
+const MethodSource kMethodSources[] = {
+    {"gt", false, [](const MethodInputs& in) { return in.window; }},
+    {"inter", false,
+     [](const MethodInputs& in) {
+       return interpolate_linear(in.window.row(0), in.window.row(in.window.rows() - 1),
+                                 static_cast<int>(in.window.rows()));
+     }},
+    {"artn", true, [](const MethodInputs& in) { return in.generated->artn; }},
+    {"artn+", true, [](const MethodInputs& in) { return in.generated->artn_plus; }},
+};
+
+const MethodSource* find_source(std::string_view id) {
+  for (const auto& m : kMethodSources)
+    if (m.id == id) return &m;
+  return nullptr;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// --at: clip frame numbers inside [start, start + frames - 1], as transition indices.
+Result<std::vector<int>> parse_at(const Args& a, int start, int frames, int fallback) {
+  if (!a.get("--at")) return std::vector<int>{fallback};
+  std::vector<int> out;
+  for (const std::string& item : split_list(*a.get("--at"))) {
+    char* end = nullptr;
+    const long n = std::strtol(item.c_str(), &end, 10);
+    if (*end != '\0') return Error{"flag --at: '" + item + "' is not a frame number"};
+    if (n < start || n > start + frames - 1)
+      return Error{"flag --at: frame " + item + " is outside the transition " + std::to_string(start) + ".." +
+                   std::to_string(start + frames - 1)};
+    out.push_back(static_cast<int>(n - start));
+  }
+  if (out.empty()) return Error{"flag --at: no frame numbers given"};
+  return out;
+}
+
+// Yaw that looks at the body's front from 35 degrees to its left (three-quarter view), from the
+// hips of frame 0; 30 degrees when the profile has no hips.
+float facing_yaw_deg(const JointProfile& profile, const JointPositions& window) {
+  auto find = [&](const char* name) {
+    auto it = std::find(profile.joint_names.begin(), profile.joint_names.end(), name);
+    return it == profile.joint_names.end() ? -1 : static_cast<int>(it - profile.joint_names.begin());
+  };
+  const int left = find("lButtock"), right = find("rButtock");
+  if (left < 0 || right < 0) return 30.0f;
+  const Eigen::Vector3f across = (window.row(0).segment<3>(3 * left) - window.row(0).segment<3>(3 * right)).transpose();
+  const Eigen::Vector3f forward = across.cross(Eigen::Vector3f::UnitY());  // left x up = front
+  if (forward.norm() < 1e-3f) return 30.0f;
+  return static_cast<float>(std::atan2(forward.x(), forward.z()) * 180.0 / 3.14159265358979) + 35.0f;
+}
+
+bool ffmpeg_available() { return std::system("ffmpeg -version > /dev/null 2>&1") == 0; }
+
+// Renders figures to images through one offscreen context, resized as needed.
+class OffscreenPainter {
+ public:
+  static Result<OffscreenPainter> create(int width, int height) {
+    auto context = render::OffscreenContext::create(width, height);
+    if (!context) return context.error();
+    auto renderer = render::Renderer::create();
+    if (!renderer) return renderer.error();
+    return OffscreenPainter(std::move(*context), std::move(*renderer));
+  }
+  Result<render::Image> paint(const Figure& figure) {
+    if (figure.width != context_.width() || figure.height != context_.height())
+      if (Status s = context_.resize(figure.width, figure.height); !s) return Error{s.message()};
+    if (Status s = render::draw_figure(renderer_, figure, 0); !s) return Error{s.message()};
+    return context_.read_pixels();
+  }
+
+ private:
+  OffscreenPainter(render::OffscreenContext c, render::Renderer r) : context_(std::move(c)), renderer_(std::move(r)) {}
+  render::OffscreenContext context_;
+  render::Renderer renderer_;
+};
+
+// One row of panes (one per method) at transition frame t, with a camera shared by all frames.
+Figure sequence_frame(const FigureInput& input, int t, int width, int height, const render::OrbitCamera& camera) {
+  render::PanelOptions options;
+  options.onion_row = false;
+  options.camera = camera;
+  const int cols = static_cast<int>(input.tracks.size());
+  options.pane_width = (width - (cols - 1) * render::kFigureGapPx) / cols;
+  options.pane_height = height - render::kFigureHeaderPx;
+  Figure f = render::panel_figure(input, {t}, options);
+  f.width = std::max(f.width, width);
+  f.height = std::max(f.height, height);
+  return f;
+}
+
+int write_mp4(OffscreenPainter& painter, const FigureInput& input, int frames, int width, int height,
+              const render::OrbitCamera& camera, double fps, const std::string& out) {
+  if (out.find('\'') != std::string::npos) return fail("render", "--out: a path with a ' cannot be passed to ffmpeg");
+  if (!ffmpeg_available())
+    return fail("render", "--mode mp4 needs the ffmpeg program on PATH (not found); use --mode sequence for PNGs");
+  const fs::path target(out);
+  if (target.has_parent_path() && !fs::is_directory(target.parent_path()))
+    return fail("render", out + ": folder " + target.parent_path().string() + " does not exist");
+  const std::string temporary = out + ".tmp.mp4";
+  char command[1024];
+  std::snprintf(command, sizeof command,
+                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s %dx%d -r %.6g -i - "
+                "-c:v libx264 -pix_fmt yuv420p -movflags +faststart '%s'",
+                width, height, fps, temporary.c_str());
+  std::FILE* pipe = popen(command, "w");
+  if (!pipe) return fail("render", "cannot start ffmpeg");
+  for (int t = 0; t < frames; ++t) {
+    auto image = painter.paint(sequence_frame(input, t, width, height, camera));
+    if (!image || std::fwrite(image->rgba.data(), 1, image->rgba.size(), pipe) != image->rgba.size()) {
+      pclose(pipe);
+      std::error_code ec;
+      fs::remove(temporary, ec);
+      return fail("render", image ? "ffmpeg stopped reading frames" : image.message());
+    }
+  }
+  if (pclose(pipe) != 0) {
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    return fail("render", "ffmpeg failed writing " + out);
+  }
+  std::error_code ec;
+  fs::rename(temporary, target, ec);
+  if (ec) return fail("render", out + ": cannot rename " + temporary + " into place (" + ec.message() + ")");
+  std::printf("wrote %s: %d frames, %dx%d, %.6g fps\n", out.c_str(), frames, width, height, fps);
+  return 0;
+}
+
+}  // namespace
+
+int cmd_render(const Argv& argv) {
+  auto parsed = Args::parse(argv,
+                            {"--clip", "--start", "--frames", "--mode", "--out", "--methods", "--model", "--at",
+                             "--every", "--width", "--height", "--columns", "--yaw", "--pitch", "--fps"},
+                            {"--help", "--no-onion"});
+  if (!parsed) return fail("render", parsed.message());
+  const Args& a = *parsed;
+  if (a.has("--help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!a.positionals().empty()) return fail("render", "unexpected argument '" + a.positionals().front() + "' (see --help)");
+  if (!a.get("--clip")) return fail("render", "--clip is required (a .bvh file; see --help)");
+  const std::string mode = a.get_or("--mode", "panel");
+  if (mode != "panel" && mode != "pose" && mode != "strip" && mode != "sequence" && mode != "mp4")
+    return fail("render", "flag --mode: '" + mode + "' is not one of panel, pose, strip, sequence, mp4");
+
+  // The model (optional) fixes the profile, f and the frame rate.
+  std::optional<Model> model;
+  if (auto path = a.get("--model")) {
+    auto loaded = load_model(*path);
+    if (!loaded) return fail("render", loaded.message());
+    model.emplace(std::move(*loaded));
+  }
+  const JointProfile profile = model ? model->info.profile : cmu_aclstm_22_names();
+  auto clips = load_clips({*a.get("--clip")}, profile);
+  if (!clips) return fail("render", clips.message());
+  MotionClip clip = std::move(clips->front());
+  if (model && std::abs(clip.fps - model->info.fps) > 1e-6) clip = resample(clip, model->info.fps);
+
+  auto frames_flag = a.get_int("--frames", model ? model->info.frames : 30, 2, 100000);
+  if (!frames_flag) return fail("render", frames_flag.message());
+  const int frames = static_cast<int>(*frames_flag);
+  if (model && frames != model->info.frames)
+    return fail("render", "flag --frames: " + std::to_string(frames) + " differs from the model's f = " +
+                              std::to_string(model->info.frames));
+  if (clip.frame_count() < frames)
+    return fail("render", *a.get("--clip") + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
+                              std::to_string(frames));
+  auto start = a.get_int("--start", 0, 0, clip.frame_count() - frames);
+  if (!start) return fail("render", start.message() + " (" + *a.get("--clip") + " has " +
+                                        std::to_string(clip.frame_count()) + " frames, --frames " + std::to_string(frames) + ")");
+  auto every = a.get_int("--every", 5, 1, 100000);
+  if (!every) return fail("render", every.message());
+  auto columns = a.get_int("--columns", 10, 1, 1000);
+  if (!columns) return fail("render", columns.message());
+  auto pitch = a.get_real("--pitch", 12.0, -89.0, 89.0);
+  if (!pitch) return fail("render", pitch.message());
+  auto yaw = a.get_real("--yaw", 0.0, -3600.0, 3600.0);
+  if (!yaw) return fail("render", yaw.message());
+  auto fps = a.get_real("--fps", clip.fps, 1.0, 1000.0);
+  if (!fps) return fail("render", fps.message());
+
+  const JointPositions window = clip.positions.middleRows(*start, frames);
+  std::optional<Transition> generated;
+  if (model) generated = TransitionGenerator(*model).generate(keys_of(window));
+
+  std::vector<std::string> ids = split_list(a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter"));
+  if (ids.empty()) return fail("render", "flag --methods: no method named");
+  FigureInput input;
+  input.parents = profile.parents;
+  input.keys.resize(2, window.cols());  // x_1 and x_f, highlighted in every column
+  input.keys.row(0) = window.row(0);
+  input.keys.row(1) = window.row(frames - 1);
+  input.first_frame = static_cast<int>(*start);
+  input.pitch_deg = static_cast<float>(*pitch);
+  input.yaw_deg = a.get("--yaw") ? static_cast<float>(*yaw) : facing_yaw_deg(profile, window);
+  const MethodInputs method_inputs{window, generated ? &*generated : nullptr};
+  for (const std::string& id : ids) {
+    const MethodSource* source = find_source(id);
+    const render::MethodStyle* style = render::find_method_style(id);
+    if (!source || !style) return fail("render", "flag --methods: unknown method '" + id + "' (gt, inter, artn, artn+)");
+    if (source->needs_model && !model) return fail("render", "flag --methods: " + id + " needs --model M.safetensors");
+    input.tracks.push_back({std::string(style->label), style->colour, source->frames(method_inputs)});
+  }
+
+  auto at = parse_at(a, input.first_frame, frames, mode == "pose" ? 0 : frames / 2);
+  if (!at) return fail("render", at.message());
+  auto width = a.get_int("--width", 0, 16, 16384);
+  if (!width) return fail("render", width.message());
+  auto height = a.get_int("--height", 0, 16, 16384);
+  if (!height) return fail("render", height.message());
+  const int cols = static_cast<int>(input.tracks.size());
+  const std::string default_out = mode == "sequence" ? "render-frames" : mode == "mp4" ? "render.mp4" : "render-" + mode + ".png";
+  const std::string out = a.get_or("--out", default_out);
+
+  render::OnionSkinStyle onion;
+  onion.every = static_cast<int>(*every);
+  Figure figure;
+  if (mode == "pose") {
+    figure = render::pose_figure(input, at->front(), *width ? static_cast<int>(*width) : 720,
+                                 *height ? static_cast<int>(*height) : 720);
+  } else if (mode == "strip") {
+    const std::vector<int> tiles = render::onion_skin_frames(frames, onion);
+    const int n = static_cast<int>(tiles.size());
+    const int blocks = (n + static_cast<int>(*columns) - 1) / static_cast<int>(*columns);
+    const int c = (n + blocks - 1) / blocks;  // as strip_figure balances the rows
+    const int tile_w = *width ? static_cast<int>(*width) / c : 180;
+    const int tile_h = *height ? static_cast<int>(*height) / (blocks * cols) : 240;
+    if (tile_w < 16 || tile_h < 16) return fail("render", "--width/--height leave tiles smaller than 16 px");
+    figure = render::strip_figure(input, tiles, c, tile_w, tile_h);
+  } else if (mode == "panel") {
+    render::PanelOptions options;
+    options.onion = onion;
+    options.onion_row = !a.has("--no-onion");
+    const int rows = static_cast<int>(at->size()) + (options.onion_row ? 1 : 0);
+    if (*width) options.pane_width = (static_cast<int>(*width) - (cols - 1) * render::kFigureGapPx) / cols;
+    if (*height)
+      options.pane_height =
+          (static_cast<int>(*height) - render::kFigureHeaderPx - (rows - 1) * render::kFigureGapPx) / rows;
+    if (options.pane_width < 16 || options.pane_height < 16)
+      return fail("render", "--width/--height leave panes smaller than 16 px");
+    figure = render::panel_figure(input, *at, options);
+  } else {  // sequence, mp4: one row of panes per frame; only the size is needed here
+    const render::PanelOptions defaults;
+    figure.width = *width ? static_cast<int>(*width) : cols * defaults.pane_width + (cols - 1) * render::kFigureGapPx;
+    figure.height = *height ? static_cast<int>(*height) : render::kFigureHeaderPx + defaults.pane_height;
+    const int pane_w = (figure.width - (cols - 1) * render::kFigureGapPx) / cols;
+    const int pane_h = figure.height - render::kFigureHeaderPx;
+    if (pane_w < 16 || pane_h < 16) return fail("render", "--width/--height leave panes smaller than 16 px");
+    figure.panes.push_back({});
+    figure.panes.back().viewport = {0, render::kFigureHeaderPx, pane_w, pane_h};
+  }
+  if (*width) figure.width = std::max(figure.width, static_cast<int>(*width));
+  if (*height) figure.height = std::max(figure.height, static_cast<int>(*height));
+  if (mode == "mp4") {  // yuv420p needs even sides
+    figure.width += figure.width % 2;
+    figure.height += figure.height % 2;
+  }
+
+  auto painter = OffscreenPainter::create(figure.width, figure.height);
+  if (!painter) return fail("render", painter.message());
+  const float aspect = static_cast<float>(figure.panes.front().viewport.width) /
+                       static_cast<float>(figure.panes.front().viewport.height);
+  if (mode == "sequence" || mode == "mp4") {
+    const render::OrbitCamera camera = render::frame_tracks(input, aspect);
+    if (mode == "mp4") return write_mp4(*painter, input, frames, figure.width, figure.height, camera, *fps, out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) return fail("render", out + ": cannot create the folder (" + ec.message() + ")");
+    for (int t = 0; t < frames; ++t) {
+      auto image = painter->paint(sequence_frame(input, t, figure.width, figure.height, camera));
+      if (!image) return fail("render", image.message());
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", t);
+      if (Status s = render::write_png(*image, (fs::path(out) / name).string()); !s) return fail("render", s.message());
+    }
+    std::printf("wrote %s/frame_0000.png .. frame_%04d.png: %dx%d\n", out.c_str(), frames - 1, figure.width,
+                figure.height);
+    return 0;
+  }
+  auto image = painter->paint(figure);
+  if (!image) return fail("render", image.message());
+  if (Status s = render::write_png(*image, out); !s) return fail("render", s.message());
+  std::printf("wrote %s: %s, %dx%d, frames %d..%d of %s, methods %s\n", out.c_str(), mode.c_str(), image->width,
+              image->height, input.first_frame, input.first_frame + frames - 1, clip.source.c_str(),
+              a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter").c_str());
+  return 0;
+}
+
+}  // namespace inbetween::cli

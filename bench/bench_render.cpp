@@ -1,0 +1,188 @@
+// Renderer speed in OSMesa (llvmpipe, software): four skeletons with 60-frame onion skins at
+// 1280x720 (targets: >= 60 fps) and a 60-frame film strip written to PNG (target: <= 1 s).
+// Prints ratios against a peer measured in the same run (4 single poses). Not a test.
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/dataset.hpp"
+#include "core/inter.hpp"
+#include "render/figures.hpp"
+#include "render/methods.hpp"
+#include "render/offscreen/osmesa_context.hpp"
+
+namespace {
+
+using namespace inbetween;
+using namespace inbetween::render;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWidth = 1280, kHeight = 720;
+constexpr int kTransitionFrames = 60;
+constexpr double kTargetFps = 60.0;
+constexpr double kTargetStripSeconds = 1.0;
+constexpr double kMinSeconds = 2.0;  // time each case for at least this long
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Four method tracks of one 60-frame transition: real data when present, else a synthetic walk.
+FigureInput make_input() {
+  FigureInput input;
+  input.parents = cmu_aclstm_22_names().parents;
+  JointPositions gt;
+  const auto file = std::filesystem::path(INBETWEEN_TEST_DATA_DIR) / "martial" / "03.bvh";
+  if (auto clips = load_clips({file}, cmu_aclstm_22_names())) {
+    gt = clips->front().positions.middleRows(840, kTransitionFrames);
+    std::printf("data: %s frames 840..%d\n", file.c_str(), 840 + kTransitionFrames - 1);
+  } else {
+    gt.resize(kTransitionFrames, 66);
+    for (int t = 0; t < kTransitionFrames; ++t)
+      for (int j = 0; j < 22; ++j) {
+        gt(t, 3 * j) = static_cast<float>(j % 5) * 8.0f + 3.0f * static_cast<float>(t);
+        gt(t, 3 * j + 1) = 10.0f + 7.0f * static_cast<float>(j);
+        gt(t, 3 * j + 2) = static_cast<float>(j % 3) * 6.0f;
+      }
+    std::printf("data: synthetic (real data not found at %s)\n", file.c_str());
+  }
+  const JointPositions inter = interpolate_linear(gt.row(0), gt.row(kTransitionFrames - 1), kTransitionFrames);
+  // ARTN / ARTN+ stand-ins with the same amount of geometry (speed does not depend on the values).
+  const JointPositions artn = 0.5f * (gt + inter), artn_plus = 0.25f * gt + 0.75f * inter;
+  const JointPositions* motions[] = {&gt, &inter, &artn, &artn_plus};
+  for (int m = 0; m < 4; ++m)
+    input.tracks.push_back({std::string(kMethodStyles[m].label), kMethodStyles[m].colour, *motions[m]});
+  return input;
+}
+
+struct Speed {
+  double fps = 0;             // frames per wall-clock second
+  double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame
+};
+
+// Speed of drawing `figure` repeatedly (glFinish each frame, no read-back). CPU time is
+// reported too because the machine is shared: wall time alone also measures the neighbours.
+Speed measure(Renderer& renderer, const Figure& figure, FrameStats* out_stats) {
+  for (int i = 0; i < 3; ++i) (void)draw_figure(renderer, figure);  // warm-up
+  glFinish();
+  int frames = 0;
+  const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
+  do {
+    (void)draw_figure(renderer, figure);
+    glFinish();
+    ++frames;
+  } while (seconds_since(t0) < kMinSeconds);
+  const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  *out_stats = renderer.stats();
+  return {frames / seconds_since(t0), 1000.0 * cpu_s / frames};
+}
+
+// 2x2 panes sharing one camera (the studio's layout), one method each, or one pane with all four.
+Figure onion_figure(const FigureInput& input, int every, bool four_panes) {
+  Figure figure;
+  figure.width = kWidth;
+  figure.height = kHeight;
+  OnionSkinStyle style;
+  style.every = every;
+  const std::vector<Viewport> viewports = four_panes ? grid_viewports(kWidth, kHeight, 2, 2, 4, 0)
+                                                     : std::vector<Viewport>{{0, 0, kWidth, kHeight}};
+  const OrbitCamera camera = frame_tracks(input, viewports.front().aspect());
+  const float floor = floor_height_cm(input);
+  for (size_t m = 0; m < input.tracks.size(); ++m) {
+    if (four_panes || m == 0) {
+      figure.panes.emplace_back();
+      figure.panes.back().viewport = viewports[four_panes ? m : 0];
+      figure.panes.back().camera = camera;
+      figure.panes.back().ground.height_cm = floor;
+    }
+    const Track& track = input.tracks[m];
+    if (every > 0) {
+      figure.panes.back().skeletons.push_back(onion_skin(track.frames, input.parents, track.colour, style));
+    } else {  // the peer: one opaque pose per method
+      SkeletonDraw pose;
+      pose.poses = track.frames.row(kTransitionFrames / 2);
+      pose.parents = input.parents;
+      pose.colour = track.colour;
+      figure.panes.back().skeletons.push_back(pose);
+    }
+  }
+  return figure;
+}
+
+}  // namespace
+
+int main() {
+  auto context = OffscreenContext::create(kWidth, kHeight);
+  if (!context) {
+    std::fprintf(stderr, "bench_render: %s\n", context.message().c_str());
+    return 1;
+  }
+  auto renderer = Renderer::create();
+  if (!renderer) {
+    std::fprintf(stderr, "bench_render: %s\n", renderer.message().c_str());
+    return 1;
+  }
+  std::printf("GL: %s | %s, MSAA %dx, %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+              reinterpret_cast<const char*>(glGetString(GL_VERSION)), renderer->msaa_samples(), kWidth, kHeight);
+  const FigureInput input = make_input();
+
+  struct Case {
+    const char* name;
+    int every;  // 0 = single poses (the peer)
+    bool four_panes;
+  };
+  const Case cases[] = {{"peer: 4 single poses, 2x2 panes", 0, true},
+                        {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
+                        {"4 onion skins, every frame, one pane", 1, false},
+                        {"4 onion skins, every 5th frame (13 ghosts each), 2x2 panes", 5, true}};
+  double peer_fps = 0;
+  bool ok = true;
+  for (const Case& c : cases) {
+    FrameStats stats;
+    const Speed speed = measure(*renderer, onion_figure(input, c.every, c.four_panes), &stats);
+    if (c.every == 0) peer_fps = speed.fps;
+    const bool meets = speed.fps >= kTargetFps;
+    if (c.every != 0) ok = ok && meets;
+    std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %6ld impostors  x%.2f of peer%s\n", c.name,
+                speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, speed.fps / peer_fps,
+                c.every == 0 ? "" : (meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]"));
+  }
+
+  // Film strip: 60 tiles (every frame), ground truth, 10 per row; build + draw + read + PNG.
+  OnionSkinStyle every_frame;
+  every_frame.every = 1;
+  FigureInput strip_input = input;
+  strip_input.tracks.resize(1);
+  const std::string png = (std::filesystem::temp_directory_path() / "bench_render_strip.png").string();
+  double best = 1e9, draw_s = 0, read_s = 0, write_s = 0;
+  int width = 0, height = 0;
+  for (int run = 0; run < 3; ++run) {
+    const auto t0 = Clock::now();
+    const Figure strip = strip_figure(strip_input, onion_skin_frames(kTransitionFrames, every_frame), 10, 180, 240);
+    if (Status s = context->resize(strip.width, strip.height); !s) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
+    (void)draw_figure(*renderer, strip);
+    glFinish();
+    const double t_draw = seconds_since(t0);
+    const Image image = context->read_pixels();
+    const double t_read = seconds_since(t0);
+    if (Status s = write_png(image, png); !s) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
+    const double total = seconds_since(t0);
+    if (total < best) {
+      best = total;
+      draw_s = t_draw;
+      read_s = t_read - t_draw;
+      write_s = total - t_read;
+      width = image.width;
+      height = image.height;
+    }
+  }
+  const bool strip_ok = best <= kTargetStripSeconds;
+  ok = ok && strip_ok;
+  std::printf("film strip, 60 tiles %dx%d: %.3f s (draw %.3f, read %.3f, PNG %.3f)  x%.2f of the 1 s target%s -> %s\n",
+              width, height, best, draw_s, read_s, write_s, best / kTargetStripSeconds,
+              strip_ok ? "  [met]" : "  [MISSED]", png.c_str());
+  return ok ? 0 : 1;
+}
