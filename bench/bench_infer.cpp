@@ -1,0 +1,102 @@
+// Inference latency of the paper-size ARTN on one thread: generate() of one transition (B = 1)
+// for f = 30 and f = 60, median of many runs, against the targets (5 ms and 10 ms) and against
+// the memory traffic it implies (every step streams all per-step weights once). Three weight
+// sources: the parameters in place (default, exact), a float snapshot, an fp16 snapshot
+// (ArtnWorkspace::snapshot_inference_weights). Not a test.
+//
+// Usage: bench_infer [--runs 200]
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "core/nn/artn.hpp"
+#include "core/nn/rng.hpp"
+#include "core/nn/threads.hpp"
+
+namespace {
+
+using namespace inbetween::nn;
+using Clock = std::chrono::steady_clock;
+
+struct Timing {
+  double median_ms, p10_ms, p90_ms;
+};
+
+enum class Source { kParameters, kFloatSnapshot, kHalfSnapshot };
+
+const char* name(Source s) {
+  switch (s) {
+    case Source::kParameters: return "parameters in place (exact)";
+    case Source::kFloatSnapshot: return "float snapshot";
+    case Source::kHalfSnapshot: return "fp16 snapshot";
+  }
+  return "";
+}
+
+Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, Source source) {
+  const int D = model.shape().feature_dim;
+  Rng rng(frames);
+  Matrix<float> first(D, batch), target(D, batch), out(D, static_cast<Eigen::Index>(frames) * batch);
+  for (Eigen::Index i = 0; i < first.size(); ++i) first.data()[i] = static_cast<float>(rng.uniform(-1, 1));
+  for (Eigen::Index i = 0; i < target.size(); ++i) target.data()[i] = static_cast<float>(rng.uniform(-1, 1));
+  ArtnWorkspace<float> ws;
+  if (source != Source::kParameters)
+    ws.snapshot_inference_weights(model, source == Source::kHalfSnapshot ? InferencePrecision::kHalf
+                                                                         : InferencePrecision::kFloat);
+  for (int i = 0; i < 5; ++i) model.generate(first, target, frames, ws, out);  // size and warm
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = Clock::now();
+    model.generate(first, target, frames, ws, out);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {ms[ms.size() / 2], ms[ms.size() / 10], ms[ms.size() * 9 / 10]};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 200;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
+      runs = std::max(1, std::atoi(argv[++i]));
+    } else {
+      std::fprintf(stderr, "usage: bench_infer [--runs N]\n");
+      return 2;
+    }
+  }
+  set_threads(1);
+  const ArtnShape shape{};
+  Artn<float> model(shape);
+  model.init(1);
+  // Per step the weights of E1, E3, W_ih[:, e1|e3], W_hh and D1 are read once (float).
+  const double step_macs = (artn_forward_macs(shape, 3) - artn_forward_macs(shape, 2));
+  std::printf("bench_infer: ARTN D=%d H=%d, B=1, 1 thread, %d runs; %.2f M MACs = %.1f MB of weights per step\n",
+              shape.feature_dim, shape.hidden, runs, step_macs / 1e6, step_macs * 4 / 1e6);
+  const struct {
+    int frames;
+    double target_ms;
+  } cases[] = {{30, 5.0}, {60, 10.0}};
+  for (Source source : {Source::kParameters, Source::kFloatSnapshot, Source::kHalfSnapshot}) {
+    std::printf(" %s:\n", name(source));
+    const double bytes_per_weight = source == Source::kHalfSnapshot ? 2.0 : 4.0;
+    for (const auto& c : cases) {
+      const Timing t = time_generate(model, c.frames, 1, runs, source);
+      const double steps = c.frames - 1;
+      std::printf("  f=%d: median %.2f ms (p10 %.2f, p90 %.2f) = %.0f us/step, %.1f GB/s of weights; "
+                  "target %.1f ms -> median/target %.2f (%s)\n",
+                  c.frames, t.median_ms, t.p10_ms, t.p90_ms, t.median_ms * 1e3 / steps,
+                  step_macs * bytes_per_weight * steps / (t.median_ms * 1e-3) / 1e9, c.target_ms,
+                  t.median_ms / c.target_ms, t.median_ms <= c.target_ms ? "met" : "NOT met");
+    }
+  }
+  const Timing b32 = time_generate(model, 30, 32, std::max(5, runs / 10), Source::kParameters);
+  std::printf("  (batch inference, f=30, B=32: median %.2f ms = %.0f transitions/s)\n", b32.median_ms,
+              32 / (b32.median_ms * 1e-3));
+  return 0;
+}

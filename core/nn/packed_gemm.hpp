@@ -1,0 +1,102 @@
+// Float matrix products for the ARTN step loop, written for AVX-512 (one core: ~210 GFLOP/s on
+// (2048, 1536) × (1536, 32) here, about twice Eigen's, which re-packs the weights on every call).
+// Weights are packed ONCE per batch into panels; each step then multiplies them by the step's
+// column block in place. Not a general BLAS: float only, C = A·X or C += A·X, nothing else.
+// Without AVX-512 the same functions run plain loops (correct, slow); callers use Eigen instead.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace inbetween::nn::packed {
+
+using Index = Eigen::Index;
+
+#if defined(__AVX512F__)
+inline constexpr bool kAvailable = true;
+#else
+inline constexpr bool kAvailable = false;
+#endif
+
+inline constexpr Index kPanelRows = 32;  // rows per panel: two 16-float registers
+inline constexpr Index kTileCols = 8;    // columns per register tile
+
+// A (rows, depth) in panels of kPanelRows rows, element (m, k) at
+// data[((m / 32) · depth + k) · 32 + m % 32]; the padding rows of the last panel are zero.
+struct PanelMatrix {
+  Eigen::VectorXf data;  // Eigen aligns it to 64 bytes under AVX-512
+  Index rows = 0;
+  Index depth = 0;
+  Index panels() const { return (rows + kPanelRows - 1) / kPanelRows; }
+  // Sets the size and zeroes the padding rows; allocates only when the storage must grow.
+  void resize(Index n_rows, Index n_depth);
+};
+
+// Writes the (n_rows, n_depth) block src into A at (row0, k0):
+// A(row0 + r, k0 + k) = src[r · row_stride + k · depth_stride].
+void pack_panels(PanelMatrix& a, Index row0, Index k0, const float* src, Index n_rows,
+                 Index n_depth, Index row_stride, Index depth_stride);
+
+// X (depth, cols) in tiles of kTileCols columns, element (k, j) at
+// data[((j / 8) · depth + k) · 8 + j % 8]; the padding columns of the last tile are zero.
+struct TileMatrix {
+  Eigen::VectorXf data;
+  Index depth = 0;
+  Index cols = 0;
+  Index tiles() const { return (cols + kTileCols - 1) / kTileCols; }
+};
+
+// X(k, j) = src[k · depth_stride + j · col_stride] for k < depth, j < cols. Sizes x (allocating
+// only when its storage must grow) and zeroes the padding columns.
+void pack_tiles(TileMatrix& x, const float* src, Index depth, Index cols, Index depth_stride,
+                Index col_stride);
+
+// C (a.rows, n) (+)= A (a.rows, a.depth) · X (a.depth, n), X column-major: X(k, j) = x[j·ldx + k];
+// C(m, j) = c[j·ldc + m]. Splits panels over the OpenMP threads when the product is large.
+void gemm(const PanelMatrix& a, const float* x, Index ldx, Index n, float* c, Index ldc,
+          bool accumulate);
+
+// C (a.rows, x.cols) (+)= A · X with X packed in tiles (a.depth == x.depth).
+void gemm(const PanelMatrix& a, const TileMatrix& x, float* c, Index ldc, bool accumulate);
+
+// One row-major block of a weight matrix made of column blocks: W_p(r, k) = data[r·ld + k]
+// multiplies rows [x_row0, x_row0 + cols) of X.
+struct RowMajorPart {
+  const float* data = nullptr;
+  Index cols = 0;
+  Index ld = 0;
+  Index x_row0 = 0;
+};
+
+// C (rows, n) (+)= Σ_p W_p · X[x_row0_p : x_row0_p + cols_p, :] reading the weights in place,
+// row by row (streams them once per 4 columns of X): the matrix-vector path for inference at
+// small B. X(k, j) = x[j·ldx + k]; C(m, j) = c[j·ldc + m]. Single-threaded.
+void gemm_rowmajor(const RowMajorPart* parts, int n_parts, Index rows, const float* x, Index ldx,
+                   Index n, float* c, Index ldc, bool accumulate);
+
+// A (rows, depth) in panels of 16 rows for matrix × few vectors (inference at B = 1): element
+// (m, k) at [((m / 16) · depth + k) · 16 + m % 16], as float or IEEE half (fp16), so each panel
+// is one contiguous stream. Padding rows are zero. Half storage needs AVX-512 (else float).
+struct VectorPanels {
+  static constexpr Index kRows = 16;
+  bool half = false;
+  Index rows = 0;
+  Index depth = 0;
+  Eigen::VectorXf f32;          // when !half
+  std::vector<uint16_t> f16;    // when half
+  Index panels() const { return (rows + kRows - 1) / kRows; }
+  void resize(Index n_rows, Index n_depth, bool half_precision);
+  size_t bytes() const { return f32.size() * sizeof(float) + f16.size() * sizeof(uint16_t); }
+};
+
+// Writes the (n_rows, n_depth) block src into A at (0, k0): A(r, k0 + k) = src[r·row_stride + k·depth_stride].
+void pack_vector_panels(VectorPanels& a, Index k0, const float* src, Index n_rows, Index n_depth,
+                        Index row_stride, Index depth_stride);
+
+// C (a.rows, n) (+)= A · X, X column-major (ldx), C column-major (ldc); streams A once per 4
+// columns of X. Single-threaded.
+void gemv(const VectorPanels& a, const float* x, Index ldx, Index n, float* c, Index ldc,
+          bool accumulate);
+
+}  // namespace inbetween::nn::packed

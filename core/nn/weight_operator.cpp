@@ -1,0 +1,173 @@
+// WeightOperator and OuterProductAccumulator (see weight_operator.hpp).
+#include "core/nn/weight_operator.hpp"
+
+#include <cassert>
+#include <type_traits>
+
+namespace inbetween::nn {
+
+namespace {
+
+template <class Scalar>
+constexpr bool kPackedScalar = std::is_same_v<Scalar, float> && packed::kAvailable;
+
+}  // namespace
+
+template <class Scalar>
+void WeightOperator<Scalar>::set(Index rows, std::initializer_list<Part> parts) {
+  assert(parts.size() >= 1 && parts.size() <= kMaxParts);
+  rows_ = rows;
+  depth_ = 0;
+  n_parts_ = 0;
+  for (const Part& p : parts) {
+    part_row0_[n_parts_] = depth_;
+    parts_[n_parts_++] = p;
+    depth_ += p.cols;
+  }
+  backend_ = MatmulBackend::kEigen;
+  has_transposed_ = false;
+}
+
+template <class Scalar>
+ConstRowMajorView<Scalar> WeightOperator<Scalar>::part_view(int p) const {
+  return ConstRowMajorView<Scalar>(parts_[p].data, rows_, parts_[p].cols,
+                                   Eigen::OuterStride<>(parts_[p].ld));
+}
+
+template <class Scalar>
+void WeightOperator<Scalar>::snapshot(bool half) {
+  if constexpr (kPackedScalar<Scalar>) {
+    snapshot_.resize(rows_, depth_, half);
+    for (int p = 0; p < n_parts_; ++p)
+      packed::pack_vector_panels(snapshot_, 0, parts_[p].data, rows_, parts_[p].cols,
+                                 parts_[p].ld, 1);
+    has_snapshot_ = true;
+  } else {
+    (void)half;
+  }
+}
+
+template <class Scalar>
+void WeightOperator<Scalar>::prepare(MatmulBackend backend, bool transposed, bool use_snapshot) {
+  backend_ = kPackedScalar<Scalar> ? backend : MatmulBackend::kEigen;
+  has_transposed_ = false;
+  use_snapshot_ = use_snapshot && has_snapshot_ && backend_ == MatmulBackend::kRowMajor;
+  if constexpr (kPackedScalar<Scalar>) {
+    if (backend_ != MatmulBackend::kPacked) return;
+    panels_.resize(rows_, depth_);
+    for (int p = 0; p < n_parts_; ++p)
+      packed::pack_panels(panels_, 0, part_row0_[p], parts_[p].data, rows_, parts_[p].cols,
+                          parts_[p].ld, 1);
+    if (transposed) {
+      // Wᵀ (depth, rows): Wᵀ(part_row0 + k, r) = W_p(r, k) = data[r·ld + k].
+      panels_transposed_.resize(depth_, rows_);
+      for (int p = 0; p < n_parts_; ++p)
+        packed::pack_panels(panels_transposed_, part_row0_[p], 0, parts_[p].data, parts_[p].cols,
+                            rows_, 1, parts_[p].ld);
+      has_transposed_ = true;
+    }
+  }
+}
+
+template <class Scalar>
+void WeightOperator<Scalar>::apply(MatView<Scalar> out, ConstMatView<Scalar> in,
+                                   bool accumulate) const {
+  assert(out.rows() == rows_ && in.rows() == depth_ && out.cols() == in.cols());
+  if constexpr (kPackedScalar<Scalar>) {
+    if (backend_ == MatmulBackend::kPacked) {
+      packed::gemm(panels_, in.data(), in.outerStride(), in.cols(), out.data(), out.outerStride(),
+                   accumulate);
+      return;
+    }
+    if (use_snapshot_) {
+      packed::gemv(snapshot_, in.data(), in.outerStride(), in.cols(), out.data(), out.outerStride(),
+                   accumulate);
+      return;
+    }
+    if (backend_ == MatmulBackend::kRowMajor) {
+      packed::RowMajorPart parts[kMaxParts];
+      for (int p = 0; p < n_parts_; ++p)
+        parts[p] = {parts_[p].data, parts_[p].cols, parts_[p].ld, part_row0_[p]};
+      packed::gemm_rowmajor(parts, n_parts_, rows_, in.data(), in.outerStride(), in.cols(),
+                            out.data(), out.outerStride(), accumulate);
+      return;
+    }
+  }
+  for (int p = 0; p < n_parts_; ++p) {
+    const auto x = in.middleRows(part_row0_[p], parts_[p].cols);
+    if (p == 0 && !accumulate)
+      out.noalias() = part_view(p) * x;
+    else
+      out.noalias() += part_view(p) * x;
+  }
+}
+
+template <class Scalar>
+void WeightOperator<Scalar>::apply_transposed(MatView<Scalar> out, ConstMatView<Scalar> in,
+                                              bool accumulate) const {
+  assert(out.rows() == depth_ && in.rows() == rows_ && out.cols() == in.cols());
+  if constexpr (kPackedScalar<Scalar>) {
+    if (has_transposed_) {
+      packed::gemm(panels_transposed_, in.data(), in.outerStride(), in.cols(), out.data(),
+                   out.outerStride(), accumulate);
+      return;
+    }
+  }
+  for (int p = 0; p < n_parts_; ++p) {
+    auto y = out.middleRows(part_row0_[p], parts_[p].cols);
+    if (accumulate)
+      y.noalias() += part_view(p).transpose() * in;
+    else
+      y.noalias() = part_view(p).transpose() * in;
+  }
+}
+
+template <class Scalar>
+void OuterProductAccumulator<Scalar>::set_delta(ConstMatView<Scalar> delta,
+                                                MatmulBackend backend) {
+  delta_ = delta.data();
+  delta_rows_ = delta.rows();
+  delta_cols_ = delta.cols();
+  delta_stride_ = delta.outerStride();
+  use_packed_ = kPackedScalar<Scalar> && backend == MatmulBackend::kPacked;
+  if constexpr (kPackedScalar<Scalar>) {
+    // Δᵀ (N, out): Δᵀ(k, j) = Δ(j, k) = delta[k·stride + j].
+    if (use_packed_)
+      packed::pack_tiles(delta_tiles_, delta_, delta_cols_, delta_rows_, delta_stride_, 1);
+  }
+}
+
+template <class Scalar>
+void OuterProductAccumulator<Scalar>::accumulate(Scalar* dw, Index ld, ConstMatView<Scalar> x) {
+  assert(x.cols() == delta_cols_);
+  if constexpr (kPackedScalar<Scalar>) {
+    if (use_packed_) {
+      // dWᵀ (in, out), column-major with stride ld, is exactly row-major dW: dWᵀ += x · Δᵀ.
+      x_panels_.resize(x.rows(), x.cols());
+      packed::pack_panels(x_panels_, 0, 0, x.data(), x.rows(), x.cols(), 1, x.outerStride());
+      packed::gemm(x_panels_, delta_tiles_, dw, ld, true);
+      return;
+    }
+  }
+  RowMajorView<Scalar> dW(dw, delta_rows_, x.rows(), Eigen::OuterStride<>(ld));
+  ConstMatView<Scalar> delta(delta_, delta_rows_, delta_cols_, Eigen::OuterStride<>(delta_stride_));
+  dW.noalias() += delta * x.transpose();
+}
+
+template <class Scalar>
+size_t WeightOperator<Scalar>::packed_bytes() const {
+  return static_cast<size_t>(panels_.data.size() + panels_transposed_.data.size()) * sizeof(float) +
+         (has_snapshot_ ? snapshot_.bytes() : 0);
+}
+
+template <class Scalar>
+size_t OuterProductAccumulator<Scalar>::packed_bytes() const {
+  return static_cast<size_t>(delta_tiles_.data.size() + x_panels_.data.size()) * sizeof(float);
+}
+
+template class WeightOperator<float>;
+template class WeightOperator<double>;
+template class OuterProductAccumulator<float>;
+template class OuterProductAccumulator<double>;
+
+}  // namespace inbetween::nn
