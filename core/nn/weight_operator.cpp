@@ -39,7 +39,7 @@ void WeightOperator<Scalar>::snapshot(bool half) {
   if constexpr (kPackedScalar<Scalar>) {
     snapshot_.resize(rows_, depth_, half);
     for (int p = 0; p < n_parts_; ++p)
-      packed::pack_vector_panels(snapshot_, 0, parts_[p].data, rows_, parts_[p].cols,
+      packed::pack_vector_panels(snapshot_, part_row0_[p], parts_[p].data, rows_, parts_[p].cols,
                                  parts_[p].ld, 1);
     has_snapshot_ = true;
   } else {
