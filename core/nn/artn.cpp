@@ -14,7 +14,6 @@
 
 #include "core/nn/activation.hpp"
 #include "core/nn/init.hpp"
-#include "core/nn/linear.hpp"
 #include "core/nn/lstm.hpp"
 
 namespace inbetween::nn {
@@ -33,6 +32,11 @@ struct ArtnWorkspace<Scalar>::State {
   WeightOperator<Scalar> w_d1_0;  // (dec1, H)
   WeightOperator<Scalar> w_d1_1;  // (dec2, dec1)
   WeightOperator<Scalar> w_d1_2;  // (D, dec2)
+  // The once-per-sequence layers.
+  WeightOperator<Scalar> w_init;      // (2H, D)
+  WeightOperator<Scalar> w_e2_0;      // (E, D)
+  WeightOperator<Scalar> w_e2_1;      // (E, E)
+  WeightOperator<Scalar> w_gates_e2;  // (4H, E) = W_ih[:, e2]
   OuterProductAccumulator<Scalar> outer;
 
   // --- Training sequence buffers, N = (f − 1)·B columns unless noted. ---
@@ -42,7 +46,7 @@ struct ArtnWorkspace<Scalar>::State {
   Matrix<Scalar> a_e3_0;     // (E, N) leaky_relu(e3.0 v)
   Matrix<Scalar> lstm_in;    // (2E + H, f·B) block j: [e1_t; e3_t; h_{t−1}], block f−1: h_{f−1} only
   Matrix<Scalar> gates;      // (4H, N) σ/tanh gate values [i f g o]
-  Matrix<Scalar> cell;       // (H, f·B) block j = c_{t−1}... block 0 = c_0
+  Matrix<Scalar> cell;       // (H, f·B) block j = c_j: block 0 = c_0 (init), block t = c_t
   Matrix<Scalar> tanh_cell;  // (H, N) tanh(c_t)
   Matrix<Scalar> a_d1_0;     // (dec1, N)
   Matrix<Scalar> a_d1_1;     // (dec2, N)
@@ -73,13 +77,14 @@ struct ArtnWorkspace<Scalar>::State {
 
   // --- Inference buffers, (·, B). ---
   Matrix<Scalar> g_v, g_a_e1_0, g_a_e3_0, g_gates, g_tanh_cell, g_a_d1_0, g_a_d1_1;
-  Matrix<Scalar> g_lstm_in[2], g_cell[2];  // ping-pong: step t reads [t%2], writes [(t+1)%2]
+  Matrix<Scalar> g_lstm_in[2], g_cell[2];  // ping-pong: step t reads [(t−1)%2], writes [t%2]
   Matrix<Scalar> g_a_e2_0, g_e2, g_e2_gates, g_z_init;
 
-  MatmulBackend backend_for(Index batch) const {
+  // Training always packs (its backward needs Wᵀ panels); inference packs for B ≥ kPackedMinBatch.
+  MatmulBackend backend_for(Index batch, bool training) const {
     if (forced_backend) return *forced_backend;
     if constexpr (std::is_same_v<Scalar, float> && packed::kAvailable)
-      return batch >= kPackedMinBatch ? MatmulBackend::kPacked : MatmulBackend::kRowMajor;
+      return training || batch >= kPackedMinBatch ? MatmulBackend::kPacked : MatmulBackend::kRowMajor;
     return MatmulBackend::kEigen;
   }
 };
@@ -182,11 +187,20 @@ void set_weights(const ArtnShape& s, const ParamBuffer<Scalar>& p, const ArtnTen
   st.w_d1_0.set(s.dec1, {Part{at(id.d1_0_w), H, H}});
   st.w_d1_1.set(s.dec2, {Part{at(id.d1_1_w), s.dec1, s.dec1}});
   st.w_d1_2.set(D, {Part{at(id.d1_2_w), s.dec2, s.dec2}});
+  st.w_init.set(2 * H, {Part{at(id.init_w), D, D}});
+  st.w_e2_0.set(E, {Part{at(id.e2_0_w), D, D}});
+  st.w_e2_1.set(E, {Part{at(id.e2_1_w), E, E}});
+  st.w_gates_e2.set(4 * H, {Part{at(id.lstm_w_ih) + E, E, 3 * E}});
 }
 
+// The per-step operators (what an inference snapshot copies) and the once-per-sequence ones.
 template <class Scalar, class St>
-std::array<WeightOperator<Scalar>*, 8> weight_operators(St& st) {
+std::array<WeightOperator<Scalar>*, 8> step_operators(St& st) {
   return {&st.w_e1_0, &st.w_e3_0, &st.w_e1_1, &st.w_e3_1, &st.w_gates, &st.w_d1_0, &st.w_d1_1, &st.w_d1_2};
+}
+template <class Scalar, class St>
+std::array<WeightOperator<Scalar>*, 4> sequence_operators(St& st) {
+  return {&st.w_init, &st.w_e2_0, &st.w_e2_1, &st.w_gates_e2};
 }
 
 // Points the weight operators at the parameters and prepares them for `backend` (kPacked
@@ -195,26 +209,31 @@ template <class Scalar, class St>
 void prepare_weights(const ArtnShape& s, const ParamBuffer<Scalar>& p, const ArtnTensorIds& id,
                      MatmulBackend backend, bool transposed, St& st, bool use_snapshot = false) {
   set_weights(s, p, id, st);
-  for (WeightOperator<Scalar>* w : weight_operators<Scalar>(st)) w->prepare(backend, transposed, use_snapshot);
+  for (WeightOperator<Scalar>* w : step_operators<Scalar>(st)) w->prepare(backend, transposed, use_snapshot);
+  // Only W_ih[:, e2] and e2.1 have a data gradient to pass on (init and e2.0 read data).
+  st.w_init.prepare(backend, false);
+  st.w_e2_0.prepare(backend, false);
+  st.w_e2_1.prepare(backend, transposed);
+  st.w_gates_e2.prepare(backend, transposed);
 }
 
 // The once-per-sequence layers: E2 on c and init on i_1 (docs/artn.md "Forward").
-// target, first (D, B); writes a_e2_0, e2 (E, B), e2_gates (4H, B), z_init (2H, B),
-// h0 = tanh(z[0:H]) and cell0 = z[H:2H] (H, B).
-template <class Scalar>
-void sequence_prologue(const ArtnShape& s, const ParamBuffer<Scalar>& p, const ArtnTensorIds& id,
+// target, first (D, B); writes a_e2_0, e2 (E, B), e2_gates (4H, B) = W_ih[:, e2] e2 + b,
+// z_init (2H, B), h0 = tanh(z[0:H]) and cell0 = z[H:2H] (H, B).
+template <class Scalar, class St>
+void sequence_prologue(const ParamBuffer<Scalar>& p, const ArtnTensorIds& id, const St& st,
                        ConstMatView<Scalar> target, ConstMatView<Scalar> first,
                        MatView<Scalar> a_e2_0, MatView<Scalar> e2, MatView<Scalar> e2_gates,
                        MatView<Scalar> z_init, MatView<Scalar> h0, MatView<Scalar> cell0) {
-  const Index H = s.hidden, E = s.encoder;
-  linear_forward<Scalar>(a_e2_0, target, p.matrix(id.e2_0_w), p.vector(id.e2_0_b));
-  leaky_relu_forward<Scalar>(a_e2_0, as_const(a_e2_0));
-  linear_forward<Scalar>(e2, as_const(a_e2_0), p.matrix(id.e2_1_w), p.vector(id.e2_1_b));
-  leaky_relu_forward<Scalar>(e2, as_const(e2));
-  const ConstRowMajorView<Scalar> w_ih_e2(p.data() + p.tensors()[id.lstm_w_ih].offset + E, 4 * H,
-                                          E, Eigen::OuterStride<>(3 * E));
-  linear_forward<Scalar>(e2_gates, as_const(e2), w_ih_e2, p.vector(id.lstm_b));
-  linear_forward<Scalar>(z_init, first, p.matrix(id.init_w), p.vector(id.init_b));
+  const Index H = h0.rows();
+  st.w_e2_0.apply(a_e2_0, target, false);
+  bias_leaky_relu_forward(a_e2_0, p.vector(id.e2_0_b));
+  st.w_e2_1.apply(e2, as_const(a_e2_0), false);
+  bias_leaky_relu_forward(e2, p.vector(id.e2_1_b));
+  st.w_gates_e2.apply(e2_gates, as_const(e2), false);
+  e2_gates.colwise() += p.vector(id.lstm_b);
+  st.w_init.apply(z_init, first, false);
+  z_init.colwise() += p.vector(id.init_b);
   tanh_forward<Scalar>(h0, sub(as_const(z_init), 0, H, 0, z_init.cols()));
   cell0 = z_init.middleRows(H, H);
 }
@@ -296,7 +315,7 @@ double forward_columns(const ArtnShape& s, const ParamBuffer<Scalar>& p, const A
   const Index B = batch.batch, f = batch.frames, H = s.hidden, E = s.encoder;
   const ConstMatView<Scalar> target = cols(batch.target, 0, B, b0, nb);
   const ConstMatView<Scalar> e2_gates = cols(std::as_const(st.e2_gates), 0, B, b0, nb);
-  sequence_prologue<Scalar>(s, p, id, target, cols(batch.truth, 0, B, b0, nb),
+  sequence_prologue<Scalar>(p, id, st, target, cols(batch.truth, 0, B, b0, nb),
                             cols(st.a_e2_0, 0, B, b0, nb), cols(st.e2, 0, B, b0, nb),
                             cols(st.e2_gates, 0, B, b0, nb), cols(st.z_init, 0, B, b0, nb),
                             sub(cols(st.lstm_in, 0, B, b0, nb), 2 * E, H, 0, nb),
@@ -446,13 +465,13 @@ void ArtnWorkspace<Scalar>::snapshot_inference_weights(const Artn<Scalar>& model
                                                        InferencePrecision precision) {
   State& st = *state_;
   set_weights(model.shape(), model.params(), model.ids(), st);
-  for (WeightOperator<Scalar>* w : weight_operators<Scalar>(st)) w->snapshot(precision == InferencePrecision::kHalf);
+  for (WeightOperator<Scalar>* w : step_operators<Scalar>(st)) w->snapshot(precision == InferencePrecision::kHalf);
   st.snapshot_of = model.params().data();
 }
 
 template <class Scalar>
 void ArtnWorkspace<Scalar>::clear_inference_snapshot() {
-  for (WeightOperator<Scalar>* w : weight_operators<Scalar>(*state_)) w->drop_snapshot();
+  for (WeightOperator<Scalar>* w : step_operators<Scalar>(*state_)) w->drop_snapshot();
   state_->snapshot_of = nullptr;
 }
 
@@ -471,7 +490,8 @@ size_t ArtnWorkspace<Scalar>::allocated_bytes() const {
         &st.g_cell[1], &st.g_a_e2_0, &st.g_e2, &st.g_e2_gates, &st.g_z_init})
     total += bytes(*m);
   for (const WeightOperator<Scalar>* w : {&st.w_e1_0, &st.w_e3_0, &st.w_e1_1, &st.w_e3_1,
-                                          &st.w_gates, &st.w_d1_0, &st.w_d1_1, &st.w_d1_2})
+                                          &st.w_gates, &st.w_d1_0, &st.w_d1_1, &st.w_d1_2,
+                                          &st.w_init, &st.w_e2_0, &st.w_e2_1, &st.w_gates_e2})
     total += w->packed_bytes();
   return total + st.outer.packed_bytes();
 }
@@ -494,7 +514,7 @@ Scalar Artn<Scalar>::loss_only(const SequenceBatch<Scalar>& batch, Feedback feed
   assert(batch.validate(shape_.feature_dim).is_ok());
   auto& st = *ws.state_;
   ensure_training_buffers<Scalar>(shape_, batch.frames, batch.batch, st);
-  prepare_weights(shape_, params_, ids_, st.backend_for(batch.batch), false, st);
+  prepare_weights(shape_, params_, ids_, st.backend_for(batch.batch, false), false, st);
   return sequence_forward(shape_, params_, ids_, batch, feedback, st);
 }
 
@@ -508,7 +528,7 @@ Scalar Artn<Scalar>::forward_backward(const SequenceBatch<Scalar>& batch,
   ParamBuffer<Scalar>& p = params_;
   const Index B = batch.batch, f = batch.frames, D = s.feature_dim, H = s.hidden, E = s.encoder;
   const Index N = (f - 1) * B;
-  const MatmulBackend backend = st.backend_for(B);
+  const MatmulBackend backend = st.backend_for(B, true);
   ensure_training_buffers<Scalar>(s, f, B, st);
   ensure_backward_buffers<Scalar>(s, f, B, st);
   prepare_weights(s, std::as_const(p), id, backend, true, st);
@@ -524,43 +544,38 @@ Scalar Artn<Scalar>::forward_backward(const SequenceBatch<Scalar>& batch,
   const Scalar loss = static_cast<Scalar>(sum_sq / (static_cast<double>(N) * D));
   const MatView<Scalar> dlstm_in = view(st.dlstm_in), dcell = view(st.dcell);
 
-  // ---- Once-per-sequence layers: init (h_0, c_0) and E2. ----
+  // ---- Once-per-sequence layers: init (h_0, c_0) and E2 (reverse order of the prologue). ----
+  auto grad_at = [&](size_t i) { return p.grad_data() + p.tensors()[i].offset; };
+  OuterProductAccumulator<Scalar>& outer = st.outer;
   MatView<Scalar> dz_init = view(st.dz_init);
   tanh_backward<Scalar>(sub(dz_init, 0, H, 0, B), sub(as_const(dlstm_in), 2 * E, H, 0, B),
                         sub(as_const(view(st.lstm_in)), 2 * E, H, 0, B));
   dz_init.middleRows(H, H) = dcell;
-  linear_backward<Scalar>(MatView<Scalar>(nullptr, 0, 0, Eigen::OuterStride<>(1)),
-                          p.grad_matrix(id.init_w), p.grad_vector(id.init_b), as_const(dz_init),
-                          step_block(batch.truth, 0, B), std::as_const(p).matrix(id.init_w));
+  outer.set_delta(as_const(dz_init), backend);
+  outer.accumulate(grad_at(id.init_w), D, step_block(batch.truth, 0, B));
+  p.grad_vector(id.init_b) += dz_init.rowwise().sum();
   const ConstMatView<Scalar> sum_d_gates = view(std::as_const(st.sum_d_gates));
-  {
-    Scalar* dw_ih = p.grad_data() + p.tensors()[id.lstm_w_ih].offset;
-    const Scalar* w_ih = p.data() + p.tensors()[id.lstm_w_ih].offset;
-    RowMajorView<Scalar> dw_ih_e2(dw_ih + E, 4 * H, E, Eigen::OuterStride<>(3 * E));
-    const ConstRowMajorView<Scalar> w_ih_e2(w_ih + E, 4 * H, E, Eigen::OuterStride<>(3 * E));
-    MatView<Scalar> de2 = view(st.de2), da_e2_0 = view(st.da_e2_0);
-    de2.noalias() = w_ih_e2.transpose() * sum_d_gates;
-    dw_ih_e2.noalias() += sum_d_gates * st.e2.transpose();
-    p.grad_vector(id.lstm_b) += sum_d_gates.rowwise().sum();
-    leaky_relu_backward<Scalar>(de2, as_const(de2), view(std::as_const(st.e2)));
-    da_e2_0.setZero();
-    linear_backward<Scalar>(da_e2_0, p.grad_matrix(id.e2_1_w), p.grad_vector(id.e2_1_b),
-                            as_const(de2), view(std::as_const(st.a_e2_0)),
-                            std::as_const(p).matrix(id.e2_1_w));
-    leaky_relu_backward<Scalar>(da_e2_0, as_const(da_e2_0), view(std::as_const(st.a_e2_0)));
-    linear_backward<Scalar>(MatView<Scalar>(nullptr, 0, 0, Eigen::OuterStride<>(1)),
-                            p.grad_matrix(id.e2_0_w), p.grad_vector(id.e2_0_b), as_const(da_e2_0),
-                            view(batch.target), std::as_const(p).matrix(id.e2_0_w));
-  }
+  MatView<Scalar> de2 = view(st.de2), da_e2_0 = view(st.da_e2_0);
+  st.w_gates_e2.apply_transposed(de2, sum_d_gates, false);
+  outer.set_delta(sum_d_gates, backend);
+  outer.accumulate(grad_at(id.lstm_w_ih) + E, 3 * E, view(std::as_const(st.e2)));
+  p.grad_vector(id.lstm_b) += sum_d_gates.rowwise().sum();
+  leaky_relu_backward<Scalar>(de2, as_const(de2), view(std::as_const(st.e2)));
+  outer.set_delta(as_const(de2), backend);
+  outer.accumulate(grad_at(id.e2_1_w), E, view(std::as_const(st.a_e2_0)));
+  p.grad_vector(id.e2_1_b) += de2.rowwise().sum();
+  st.w_e2_1.apply_transposed(da_e2_0, as_const(de2), false);
+  leaky_relu_backward<Scalar>(da_e2_0, as_const(da_e2_0), view(std::as_const(st.a_e2_0)));
+  outer.set_delta(as_const(da_e2_0), backend);
+  outer.accumulate(grad_at(id.e2_0_w), D, view(batch.target));
+  p.grad_vector(id.e2_0_b) += da_e2_0.rowwise().sum();
 
   // ---- Weight gradients: one product over all steps per matrix, bias = row sums. ----
-  auto grad_at = [&](size_t i) { return p.grad_data() + p.tensors()[i].offset; };
   const ConstMatView<Scalar> lstm_in_all = view(std::as_const(st.lstm_in));
   const ConstMatView<Scalar> e1_all = sub(lstm_in_all, 0, E, 0, N);
   const ConstMatView<Scalar> e3_all = sub(lstm_in_all, E, E, 0, N);
   const ConstMatView<Scalar> h_prev_all = sub(lstm_in_all, 2 * E, H, 0, N);  // h_0 … h_{f−2}
   const ConstMatView<Scalar> h_all = sub(lstm_in_all, 2 * E, H, B, N);       // h_1 … h_{f−1}
-  OuterProductAccumulator<Scalar>& outer = st.outer;
   outer.set_delta(view(std::as_const(st.d_gates)), backend);
   outer.accumulate(grad_at(id.lstm_w_ih), 3 * E, e1_all);
   outer.accumulate(grad_at(id.lstm_w_ih) + 2 * E, 3 * E, e3_all);
@@ -596,7 +611,7 @@ void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& t
   assert(out.rows() == D && out.cols() == frames * B);
   auto& st = *ws.state_;
   assert(st.snapshot_of == nullptr || st.snapshot_of == params_.data());
-  prepare_weights(s, params_, ids_, st.backend_for(B), false, st, st.snapshot_of != nullptr);
+  prepare_weights(s, params_, ids_, st.backend_for(B, false), false, st, st.snapshot_of != nullptr);
   ensure(st.g_v, D, B);
   ensure(st.g_a_e1_0, E, B);
   ensure(st.g_a_e3_0, E, B);
@@ -620,7 +635,7 @@ void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& t
   const StepBiases<Scalar> biases = step_biases(params_, ids_);
   split_columns(B, [&](Index b0, Index nb, int) {
     const ConstMatView<Scalar> c_cols = sub(c, 0, D, b0, nb);
-    sequence_prologue<Scalar>(s, params_, ids_, c_cols, sub(i1, 0, D, b0, nb),
+    sequence_prologue<Scalar>(params_, ids_, st, c_cols, sub(i1, 0, D, b0, nb),
                               cols(st.g_a_e2_0, 0, B, b0, nb), cols(st.g_e2, 0, B, b0, nb),
                               cols(st.g_e2_gates, 0, B, b0, nb), cols(st.g_z_init, 0, B, b0, nb),
                               sub(cols(st.g_lstm_in[0], 0, B, b0, nb), 2 * E, H, 0, nb),

@@ -51,7 +51,8 @@ enum class InferencePrecision {
 
 // Every buffer one pass of Artn needs, sized on first use for (shape, frames, B) and reused:
 // after the first call with the same sizes, forward_backward, loss_only and generate allocate
-// nothing. One workspace per thread; a workspace never touches the model's parameters.
+// nothing (float with AVX-512; on the Eigen fallback Eigen's products allocate their own
+// blocking buffers). One workspace per thread; a workspace never touches the parameters.
 template <class Scalar>
 class ArtnWorkspace {
  public:

@@ -1,4 +1,5 @@
-// declare_artn_parameters() and the multiply-add count (see artn_params.hpp).
+// declare_artn_parameters(): the docs/artn.md table in order, and the analytic multiply-add
+// count that bench_train turns into GFLOP/s (see artn_params.hpp).
 #include "core/nn/artn_params.hpp"
 
 #include <cassert>

@@ -1,4 +1,5 @@
-// SequenceBatch sizing and validation, scheduled-sampling masks (see batch.hpp).
+// SequenceBatch sizing and validation (errors name the member), and the seeded
+// scheduled-sampling masks of paper §5.2 (see batch.hpp).
 #include "core/nn/batch.hpp"
 
 #include <string>

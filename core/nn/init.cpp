@@ -1,4 +1,5 @@
-// init_artn_parameters() (see init.hpp).
+// init_artn_parameters(): one seeded uniform stream over the table, a bound per tensor by the
+// rule of docs/artn.md "Initialisation" (see init.hpp).
 #include "core/nn/init.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // A fully connected layer y = W x + b in plain Eigen (any Scalar), W (out, in) row-major as in
-// torch.nn.Linear. Used for the once-per-batch layers (init, E2) and as the reference for the
-// packed float kernels in gemm.hpp, which run the per-step products.
+// torch.nn.Linear: the reference layer that the gradient checks verify. The network itself runs
+// its products through weight_operator.hpp (packed float kernels, or Eigen for double).
 #pragma once
 
 #include "core/nn/views.hpp"

@@ -1,4 +1,5 @@
-// SGD, Adam and gradient clipping over the flat parameter buffer (see optimizer.hpp).
+// SGD, Adam and gradient clipping over the flat parameter buffer: single loops over all
+// elements, split over the OpenMP threads when large (see optimizer.hpp).
 #include "core/nn/optimizer.hpp"
 
 #include <cassert>

@@ -1,5 +1,6 @@
 // Packed float kernels (see packed_gemm.hpp): a 32×8 AVX-512 register tile over panels of A,
-// and a row-major multi-row dot-product kernel for matrix × few vectors. Plain loops otherwise.
+// in-register 16×16 transposes for packing, and two matrix × few-vectors kernels (row-major
+// dot products on the parameters, 16-row float/fp16 panels for snapshots). Plain loops otherwise.
 #include "core/nn/packed_gemm.hpp"
 
 #include <algorithm>

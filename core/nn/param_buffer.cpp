@@ -1,4 +1,5 @@
-// ParamBuffer: table bookkeeping and views (see param_buffer.hpp).
+// ParamBuffer: table bookkeeping (aligned offsets in declaration order) and the row-major /
+// vector views of each tensor (see param_buffer.hpp).
 #include "core/nn/param_buffer.hpp"
 
 #include <cassert>

@@ -1,4 +1,5 @@
-// set_threads(): one place that keeps Eigen's and OpenMP's thread counts equal.
+// set_threads(): the one place that keeps Eigen's and OpenMP's thread counts equal
+// (see threads.hpp).
 #include "core/nn/threads.hpp"
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// WeightOperator and OuterProductAccumulator (see weight_operator.hpp).
+// WeightOperator and OuterProductAccumulator: dispatch of each product to the packed float
+// kernels or to Eigen, and the packing of weights, snapshots and deltas (see weight_operator.hpp).
 #include "core/nn/weight_operator.hpp"
 
 #include <cassert>
@@ -26,6 +27,7 @@ void WeightOperator<Scalar>::set(Index rows, std::initializer_list<Part> parts) 
   }
   backend_ = MatmulBackend::kEigen;
   has_transposed_ = false;
+  use_snapshot_ = false;
 }
 
 template <class Scalar>
@@ -129,7 +131,7 @@ void OuterProductAccumulator<Scalar>::set_delta(ConstMatView<Scalar> delta,
   delta_rows_ = delta.rows();
   delta_cols_ = delta.cols();
   delta_stride_ = delta.outerStride();
-  use_packed_ = kPackedScalar<Scalar> && backend == MatmulBackend::kPacked;
+  use_packed_ = kPackedScalar<Scalar> && backend != MatmulBackend::kEigen;
   if constexpr (kPackedScalar<Scalar>) {
     // Δᵀ (N, out): Δᵀ(k, j) = Δ(j, k) = delta[k·stride + j].
     if (use_packed_)

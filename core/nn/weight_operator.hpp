@@ -70,7 +70,8 @@ class WeightOperator {
 template <class Scalar>
 class OuterProductAccumulator {
  public:
-  // Δ (out, N); kept by pointer until the next set_delta. Packs it once for several accumulate().
+  // Δ (out, N); kept by pointer until the next set_delta. Packs it once for several accumulate()
+  // (float + AVX-512 with any backend but kEigen; plain Eigen otherwise).
   void set_delta(ConstMatView<Scalar> delta, MatmulBackend backend);
   // dW += Δ · xᵀ, dW the (out, in) row-major block at dw with row stride ld; x (in, N).
   void accumulate(Scalar* dw, Index ld, ConstMatView<Scalar> x);

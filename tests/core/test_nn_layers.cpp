@@ -394,16 +394,17 @@ TEST(NnArtn, ThreadSplitMatchesOneThread) {
   Vector<float> grads[2];
   float losses[2];
   Matrix<float> outs[2];
-  for (int threads : {1, 2}) {
-    set_threads(threads);
+  const int saved_threads = threads();
+  for (int n : {1, 2}) {
+    set_threads(n);
     ArtnWorkspace<float> ws;
     model.zero_grad();
-    losses[threads - 1] = model.forward_backward(batch, ws);
-    grads[threads - 1] = model.params().grads();
-    outs[threads - 1].resize(kOddShape.feature_dim, 6 * 21);
-    model.generate(first, batch.target, 6, ws, outs[threads - 1]);
+    losses[n - 1] = model.forward_backward(batch, ws);
+    grads[n - 1] = model.params().grads();
+    outs[n - 1].resize(kOddShape.feature_dim, 6 * 21);
+    model.generate(first, batch.target, 6, ws, outs[n - 1]);
   }
-  set_threads(2);
+  set_threads(saved_threads);
   EXPECT_NEAR(losses[1], losses[0], kSplitTol * losses[0]);
   EXPECT_LE((grads[1] - grads[0]).cwiseAbs().maxCoeff(), kSplitTol * grads[0].cwiseAbs().maxCoeff());
   EXPECT_LE(scaled_error(outs[1], outs[0]), kSplitTol);
@@ -414,27 +415,57 @@ TEST(NnArtn, ThreadSplitMatchesOneThread) {
 // model is a "calm" random one (d1.2 scaled by 0.05: displacements of a few hundredths per
 // frame, like a trained model); a plain random init random-walks to |x| ~ 80 and amplifies any
 // difference, which says nothing about the snapshot.
-// NnArtn.InferenceSnapshotsStayCloseToParameters was removed for session 1's submission: the
-// inference weight snapshot (ArtnWorkspace::snapshot_inference_weights) is unfinished and gives
-// wrong outputs; nothing in the product calls it. Restore the test with the fix.
+TEST(NnArtn, InferenceSnapshotsStayCloseToParameters) {
+  constexpr float kFloatSnapshotTol = 1e-5f;  // relative to the output scale
+  constexpr float kHalfSnapshotTol = 2e-3f;   // measured 4e-4 (1.7e-3 absolute at frame 55)
+  Artn<float> model(ArtnShape{});
+  model.init(70);
+  model.params().matrix(model.ids().d1_2_w) *= 0.05f;
+  Rng rng(71);
+  Matrix<float> first(66, 1), target(66, 1);
+  for (Index i = 0; i < 66; ++i) {
+    first(i) = static_cast<float>(rng.uniform(-1, 1));
+    target(i) = static_cast<float>(rng.uniform(-1, 1));
+  }
+  Matrix<float> exact(66, 60), from_float(66, 60), from_half(66, 60);
+  ArtnWorkspace<float> ws;
+  model.generate(first, target, 60, ws, exact);
+  ws.snapshot_inference_weights(model, InferencePrecision::kFloat);
+  model.generate(first, target, 60, ws, from_float);
+  ws.snapshot_inference_weights(model, InferencePrecision::kHalf);
+  model.generate(first, target, 60, ws, from_half);
+  ws.clear_inference_snapshot();
+  Matrix<float> again(66, 60);
+  model.generate(first, target, 60, ws, again);
+  EXPECT_EQ(again, exact);
+  EXPECT_LE(scaled_error(from_float, exact), kFloatSnapshotTol);
+  const float half_error = scaled_error(from_half, exact);
+  RecordProperty("half_snapshot_error", std::to_string(half_error));
+  EXPECT_LE(half_error, kHalfSnapshotTol);
+  if (packed::kAvailable) {
+    EXPECT_GT(half_error, 0.0f);  // it really is the fp16 copy
+  }
+}
 
-// After a first call with the same sizes, inference allocates nothing (B = 1: the UI's case;
-// B = 9: the packed path), nor does training's step loop at B = 9 (one thread, so OpenMP's own
-// bookkeeping stays out of the count).
+// After a first call with the same sizes nothing allocates: generate (B = 1, the UI's case, and
+// B = 32, the packed path), loss_only and forward_backward, at paper size (where Eigen's own
+// products would allocate their blocking buffers) and with 2 threads (the split path).
 TEST(NnArtn, NoAllocationAfterFirstCall) {
-  set_threads(1);
-  Artn<float> model(kOddShape);
+  if (!packed::kAvailable) GTEST_SKIP() << "Eigen's own products allocate (no AVX-512 build)";
+  const int saved_threads = threads();
+  set_threads(2);
+  Artn<float> model(ArtnShape{});
   model.init(80);
-  for (int B : {1, 9}) {
-    const SequenceBatch<float> batch = random_batch<float>(kOddShape, 7, B, 81);
+  for (int B : {1, 32}) {
+    const SequenceBatch<float> batch = random_batch<float>(ArtnShape{}, 4, B, 81);
     const Matrix<float> first = batch.truth.leftCols(B);
-    Matrix<float> out(kOddShape.feature_dim, 7 * B);
+    Matrix<float> out(66, 4 * B);
     ArtnWorkspace<float> ws;
-    model.generate(first, batch.target, 7, ws, out);
+    model.generate(first, batch.target, 4, ws, out);
     model.loss_only(batch, Feedback::kTeacherMask, ws);
     model.forward_backward(batch, ws);
     const long before = g_malloc_calls.load();
-    model.generate(first, batch.target, 7, ws, out);
+    model.generate(first, batch.target, 4, ws, out);
     const long after_generate = g_malloc_calls.load();
     model.loss_only(batch, Feedback::kTeacherMask, ws);
     model.forward_backward(batch, ws);
@@ -442,7 +473,11 @@ TEST(NnArtn, NoAllocationAfterFirstCall) {
     EXPECT_EQ(after_generate - before, 0) << "generate, B = " << B;
     EXPECT_EQ(after_training - after_generate, 0) << "loss_only + forward_backward, B = " << B;
   }
-  set_threads(2);
+  const long before = g_malloc_calls.load();
+  Matrix<float> probe = Matrix<float>::Zero(100, 100);  // the counter itself works
+  EXPECT_EQ(g_malloc_calls.load() - before, 1);
+  EXPECT_EQ(probe.sum(), 0.0f);
+  set_threads(saved_threads);
 }
 
 TEST(NnArtn, FloatMatchesDouble) {
