@@ -17,26 +17,15 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
   FrameSelection sel;
   sel.space = space;
   sel.average_error.assign(f - lo + 1, 0.0);
-  TransitionGenerator gen(m);
-  constexpr int kBatch = 32;
-  std::vector<TransitionKeys> keys;
-  std::vector<JointPositions> truths, artn;
-  for (size_t start = 0; start < windows.size(); start += kBatch) {
-    keys.clear();
-    truths.clear();
-    for (size_t n = start; n < std::min(windows.size(), start + kBatch); ++n) {
-      truths.push_back(window_positions(d, windows[n]));
-      keys.push_back(keys_of(truths.back()));
+  // One ARTN pass per animation (line 3 for every trans at once); the tails are cheap.
+  for_each_artn_window(m, d, windows, [&](size_t, const JointPositions& truth_pos, const TransitionKeys& keys,
+                                          const JointPositions& artn) {
+    const FeatureMatrix truth = in_space(truth_pos, space, &m.info.normalizer);
+    for (int trans = lo; trans <= f; ++trans) {  // lines 1, 4, 5
+      const JointPositions plus = artn_plus_from_artn(artn, keys.last, trans);
+      sel.average_error[trans - lo] += eq1_error(in_space(plus, space, &m.info.normalizer), truth);
     }
-    gen.artn(keys, artn);  // one ARTN pass per animation (line 3 for every trans at once)
-    for (size_t b = 0; b < keys.size(); ++b) {
-      const FeatureMatrix truth = in_space(truths[b], space, &m.info.normalizer);
-      for (int trans = lo; trans <= f; ++trans) {  // lines 1, 4, 5
-        const JointPositions plus = artn_plus_from_artn(artn[b], keys[b].last, trans);
-        sel.average_error[trans - lo] += eq1_error(in_space(plus, space, &m.info.normalizer), truth);
-      }
-    }
-  }
+  });
   sel.animations = static_cast<int>(windows.size());
   for (double& e : sel.average_error) e /= std::max<size_t>(1, windows.size());  // line 8
   int best = 0;

@@ -30,38 +30,25 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
   ev.frames = f;
   ev.index = m.info.artn_plus_index > 0 ? m.info.artn_plus_index : f;
   const Normalizer& z = m.info.normalizer;
-  TransitionGenerator gen(m);
-  constexpr int kBatch = 32;
-  std::vector<TransitionKeys> keys;
-  std::vector<JointPositions> truths, artn;
-  for (size_t start = 0; start < windows.size(); start += kBatch) {
-    keys.clear();
-    truths.clear();
-    const size_t end = std::min(windows.size(), start + kBatch);
-    for (size_t n = start; n < end; ++n) {
-      truths.push_back(window_positions(d, windows[n]));
-      keys.push_back(keys_of(truths.back()));
-    }
-    gen.artn(keys, artn);
-    for (size_t b = 0; b < keys.size(); ++b) {
-      AnimationErrors a;
-      a.window = windows[start + b];
-      a.source = d.clips[a.window.clip].source;
-      const JointPositions motions[3] = {interpolate_linear(keys[b].first, keys[b].last, f), artn[b],
-                                         artn_plus_from_artn(artn[b], keys[b].last, ev.index)};
-      for (int s = 0; s < 3; ++s) {
-        const FeatureMatrix truth = in_space(truths[b], kSpaces[s], &z);
-        for (int k = 0; k < 3; ++k) {
-          const FeatureMatrix pred = in_space(motions[k], kSpaces[s], &z);
-          a.whole[s][k] = eq1_error(pred, truth);
-          a.tail[s][k] = eq1_error(pred, truth, ev.index - 1, f - 1);  // Table 3: j = index … f
-          a.curve[s][k] = frame_errors(pred, truth);
-        }
+  for_each_artn_window(m, d, windows, [&](size_t n, const JointPositions& truth_pos, const TransitionKeys& keys,
+                                          const JointPositions& artn) {
+    AnimationErrors a;
+    a.window = windows[n];
+    a.source = d.clips[a.window.clip].source;
+    const JointPositions motions[3] = {interpolate_linear(keys.first, keys.last, f), artn,
+                                       artn_plus_from_artn(artn, keys.last, ev.index)};
+    for (int s = 0; s < 3; ++s) {
+      const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
+      for (int k = 0; k < 3; ++k) {
+        const FeatureMatrix pred = in_space(motions[k], kSpaces[s], &z);
+        a.whole[s][k] = eq1_error(pred, truth);
+        a.tail[s][k] = eq1_error(pred, truth, ev.index - 1, f - 1);  // Table 3: j = index … f
+        a.curve[s][k] = frame_errors(pred, truth);
       }
-      for (int k = 0; k < 3; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truths[b]);
-      ev.animations.push_back(std::move(a));
     }
-  }
+    for (int k = 0; k < 3; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truth_pos);
+    ev.animations.push_back(std::move(a));
+  });
   const double n = std::max<size_t>(1, ev.animations.size());
   for (const auto& a : ev.animations)
     for (int k = 0; k < 3; ++k) {

@@ -100,22 +100,8 @@ Eigen::Matrix3d joint_rotation(const Joint& j, const double* frame_channels) {
 
 Eigen::Vector3d joint_translation(const Joint& j, const double* frame_channels) {
   Eigen::Vector3d t = j.offset_cm;
-  const double* v = frame_channels + j.first_channel;
-  for (size_t c = 0; c < j.channels.size(); ++c) {
-    switch (j.channels[c]) {
-      case Channel::Xposition:
-        t.x() += v[c];
-        break;
-      case Channel::Yposition:
-        t.y() += v[c];
-        break;
-      case Channel::Zposition:
-        t.z() += v[c];
-        break;
-      default:
-        break;
-    }
-  }
+  Eigen::Matrix3d unused = Eigen::Matrix3d::Identity();
+  apply_channels(j, frame_channels, unused, t);
   return t;
 }
 

@@ -69,4 +69,22 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
   return t;
 }
 
+void for_each_artn_window(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                          const WindowVisitor& visit) {
+  constexpr size_t kBatch = 32;  // one network pass per 32 windows
+  TransitionGenerator gen(m);
+  std::vector<TransitionKeys> keys;
+  std::vector<JointPositions> truths, artn;
+  for (size_t start = 0; start < windows.size(); start += kBatch) {
+    keys.clear();
+    truths.clear();
+    for (size_t n = start; n < std::min(windows.size(), start + kBatch); ++n) {
+      truths.push_back(window_positions(d, windows[n]));
+      keys.push_back(keys_of(truths.back()));
+    }
+    gen.artn(keys, artn);
+    for (size_t b = 0; b < keys.size(); ++b) visit(start + b, truths[b], keys[b], artn[b]);
+  }
+}
+
 }  // namespace inbetween

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
+#include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/model_file.hpp"
 
@@ -51,5 +53,12 @@ class TransitionGenerator {
   nn::ArtnWorkspace<float> ws_;
   nn::Matrix<float> first_, target_, out_;  // (D, B), (D, B), (D, f·B)
 };
+
+// ARTN on every window of `d`, batched for speed; calls visit(n, truth, keys, artn) for window n
+// in order (truth and artn: (f, 3J) global cm). Shared by Algorithm 1 and the evaluation.
+using WindowVisitor = std::function<void(size_t n, const JointPositions& truth, const TransitionKeys& keys,
+                                         const JointPositions& artn)>;
+void for_each_artn_window(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                          const WindowVisitor& visit);
 
 }  // namespace inbetween
