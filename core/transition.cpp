@@ -28,7 +28,10 @@ JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<
   return out;
 }
 
-TransitionGenerator::TransitionGenerator(const Model& model) : model_(model) {}
+TransitionGenerator::TransitionGenerator(const Model& model, nn::InferencePrecision precision) : model_(model) {
+  // Even in float the snapshot pays: panels stream in one pass per step (bench_infer: ~1.4× at B = 1).
+  ws_.snapshot_inference_weights(model.net, precision);
+}
 
 void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out) {
   const int B = static_cast<int>(keys.size());

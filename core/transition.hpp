@@ -37,10 +37,15 @@ JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<
                                    int index);
 
 // Runs the model. One generator per thread (it owns the network workspace); the model must
-// outlive it. Allocation-free after the first call with the same batch size and f.
+// outlive it and keep its weights. Allocation-free after the first call with the same batch size
+// and f. At batches below nn::ArtnWorkspace::kPackedMinBatch (B = 1: `generate`, the studio) the
+// per-step weights stream from a snapshot taken here: the same float values (kFloat), or fp16
+// copies (kHalf: about 2× faster, the studio's drag preview; drift measured by
+// measure_snapshot_drift in core/half_precision.hpp). Larger batches always run exact float.
 class TransitionGenerator {
  public:
-  explicit TransitionGenerator(const Model& model);
+  explicit TransitionGenerator(const Model& model,
+                               nn::InferencePrecision precision = nn::InferencePrecision::kFloat);
 
   // ARTN for a batch of keys (all with the same f), global positions, one matrix per key.
   void artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out);

@@ -215,6 +215,25 @@ TEST(GenerationWorker, LatestRequestWinsAndResultsCarryTheirRevision) {
   EXPECT_NEAR(c.per_frame[0][29], 0, kPositionToleranceCm);
 }
 
+TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {
+  // A preview (drag open) runs ARTN with fp16 weights: not bit-identical to the exact result, but
+  // within a fraction of a centimetre of it; the flag comes back with the result.
+  constexpr float kPreviewToleranceCm = 0.5f;
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  w.request({1, s.shared_model(), s.transition_keys(), /*preview=*/true});
+  auto preview = w.wait_for(1, kWorkerTimeoutMs);
+  w.request({2, s.shared_model(), s.transition_keys(), /*preview=*/false});
+  auto exact = w.wait_for(2, kWorkerTimeoutMs);
+  ASSERT_TRUE(preview.has_value() && exact.has_value());
+  EXPECT_TRUE(preview->preview);
+  EXPECT_FALSE(exact->preview);
+  const float diff_cm = (preview->transition.artn - exact->transition.artn).cwiseAbs().maxCoeff();
+  EXPECT_GT(diff_cm, 0.0f);
+  EXPECT_LT(diff_cm, kPreviewToleranceCm);
+}
+
 TEST(ProjectFile, RoundTripRestoresKeysEditsAndView) {
   StudioState s = state_with_clip();
   ASSERT_TRUE(s.set_keys_from_clip(0, 20).is_ok());

@@ -49,7 +49,7 @@ bool GenerationWorker::busy() const {
 
 void GenerationWorker::run() {
   std::shared_ptr<const Model> model;  // owns what `generator` refers to
-  std::unique_ptr<TransitionGenerator> generator;
+  std::unique_ptr<TransitionGenerator> exact, preview;  // float and fp16 weights
   for (;;) {
     GenerationRequest r;
     {
@@ -61,13 +61,19 @@ void GenerationWorker::run() {
       running_ = true;
     }
     if (r.model != model) {
-      generator.reset();
+      exact.reset();
+      preview.reset();
       model = r.model;
-      if (model) generator = std::make_unique<TransitionGenerator>(*model);
+      if (model) {
+        exact = std::make_unique<TransitionGenerator>(*model);
+        preview = std::make_unique<TransitionGenerator>(*model, nn::InferencePrecision::kHalf);
+      }
     }
     GenerationResult out;
     out.revision = r.revision;
     out.model = model;
+    out.preview = r.preview;
+    TransitionGenerator* generator = r.preview ? preview.get() : exact.get();
     if (generator && r.keys.first.size() == model->info.profile.feature_dim() &&
         r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
       const auto t0 = std::chrono::steady_clock::now();

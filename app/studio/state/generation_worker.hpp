@@ -19,12 +19,16 @@ struct GenerationRequest {
   std::uint64_t revision = 0;
   std::shared_ptr<const Model> model;  // kept alive by the worker while it generates
   TransitionKeys keys;
+  // A drag is in progress: ARTN runs with fp16 weights (about 2× faster at B = 1, within
+  // 0.1 cm of exact; `inbetween convert` measures it); otherwise exact float.
+  bool preview = false;
 };
 
 struct GenerationResult {
   std::uint64_t revision = 0;
   std::shared_ptr<const Model> model;
   Transition transition;
+  bool preview = false;    // generated with fp16 weights (see GenerationRequest::preview)
   double generate_ms = 0;  // time inside TransitionGenerator::generate
 };
 

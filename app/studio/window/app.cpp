@@ -75,9 +75,12 @@ Status start_session(App& app) {
 
 void update_generation(App& app) {
   StudioState& s = app.state;
-  if (s.revision() != app.requested_revision) {
-    app.worker.request({s.revision(), s.shared_model(), s.transition_keys()});
+  // While a drag is open the worker previews with fp16 weights; when it closes, the same keys are
+  // generated once more exactly.
+  if (s.revision() != app.requested_revision || (app.requested_preview && !s.dragging())) {
+    app.worker.request({s.revision(), s.shared_model(), s.transition_keys(), s.dragging()});
     app.requested_revision = s.revision();
+    app.requested_preview = s.dragging();
   }
   if (auto r = app.worker.poll()) app.result = std::move(*r);
   // Error curves follow the shown result (only when it matches the current keys' ground truth).

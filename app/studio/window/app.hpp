@@ -41,6 +41,7 @@ struct App {
   GenerationWorker worker;
   std::optional<GenerationResult> result;  // newest result shown
   std::uint64_t requested_revision = 0;
+  bool requested_preview = false;  // the last request was an fp16 preview (a drag was open)
   std::optional<ErrorCurves> curves;       // of `result` against the ground truth
   std::uint64_t curves_revision = 0;
   ErrorSpace curves_space = ErrorSpace::kFeatures;

@@ -258,8 +258,8 @@ bool draw_menu_bar(App& app) {
   const bool stale = app.worker.busy() || !app.result || app.result->revision != app.state.revision();
   ImGui::SameLine(ImGui::GetWindowWidth() - 330);
   if (app.result)
-    ImGui::TextDisabled("%s  generate %.1f ms  frame %.1f ms", stale ? "generating..." : "up to date", app.result->generate_ms,
-                        app.frame_ms);
+    ImGui::TextDisabled("%s  generate %.1f ms%s  frame %.1f ms", stale ? "generating..." : "up to date",
+                        app.result->generate_ms, app.result->preview ? " (fp16 preview)" : "", app.frame_ms);
   ImGui::EndMainMenuBar();
   return keep_running;
 }
