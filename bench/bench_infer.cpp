@@ -2,15 +2,20 @@
 // for f = 30 and f = 60, median of many runs, against the targets (5 ms and 10 ms) and against
 // the memory traffic it implies (every step streams all per-step weights once). Three weight
 // sources: the parameters in place (default, exact), a float snapshot, an fp16 snapshot
-// (ArtnWorkspace::snapshot_inference_weights). Not a test.
+// (ArtnWorkspace::snapshot_inference_weights). Peer measured in the same run: the PyTorch
+// implementation of the same network (tools/artn_torch.py infer, /usr/bin/python3, one thread).
+// The product: TransitionGenerator uses the float snapshot (exact float values) for `generate`
+// and the studio, and the fp16 snapshot for the studio's drag preview. Not a test.
 //
-// Usage: bench_infer [--runs 200]
+// Usage: bench_infer [--runs 200] [--no-torch]
 #include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/nn/artn.hpp"
@@ -58,15 +63,38 @@ Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, 
   return {ms[ms.size() / 2], ms[ms.size() / 10], ms[ms.size() * 9 / 10]};
 }
 
+// Median ms of one B = 1 transition in PyTorch (tools/artn_torch.py infer), or < 0 (and says why).
+double torch_ms(int frames) {
+  const std::filesystem::path source = INBETWEEN_SOURCE_DIR;
+  if (!std::filesystem::exists(source / "tools" / "artn_torch.py")) return -1.0;
+  const std::string cmd = "cd '" + source.string() + "' && /usr/bin/python3 tools/artn_torch.py infer --frames " +
+                          std::to_string(frames) + " --threads 1 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -2.0;
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+  const int rc = pclose(pipe);
+  const size_t key = out.rfind("\"ms\"");
+  if (rc != 0 || key == std::string::npos) {
+    std::printf("  torch: script failed (exit %d): %.200s\n", rc, out.c_str());
+    return -2.0;
+  }
+  return std::strtod(out.c_str() + out.find(':', key) + 1, nullptr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 200;
+  bool torch = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--no-torch")) {
+      torch = false;
     } else {
-      std::fprintf(stderr, "usage: bench_infer [--runs N]\n");
+      std::fprintf(stderr, "usage: bench_infer [--runs N] [--no-torch]\n");
       return 2;
     }
   }
@@ -82,10 +110,21 @@ int main(int argc, char** argv) {
     int frames;
     double target_ms;
   } cases[] = {{30, 5.0}, {60, 10.0}};
+  double peer_ms[2] = {-1, -1};
+  if (torch) {
+    peer_ms[0] = torch_ms(cases[0].frames);
+    peer_ms[1] = torch_ms(cases[1].frames);
+    if (peer_ms[0] > 0)
+      std::printf(" peer: PyTorch %s, B=1, 1 thread: f=30 %.2f ms, f=60 %.2f ms\n", "(tools/artn_torch.py infer)",
+                  peer_ms[0], peer_ms[1]);
+    else
+      std::printf(" peer: PyTorch unavailable (needs /usr/bin/python3 with torch: apt-get install python3-torch)\n");
+  }
   for (Source source : {Source::kParameters, Source::kFloatSnapshot, Source::kHalfSnapshot}) {
     std::printf(" %s:\n", name(source));
     const double bytes_per_weight = source == Source::kHalfSnapshot ? 2.0 : 4.0;
-    for (const auto& c : cases) {
+    for (int ci = 0; ci < 2; ++ci) {
+      const auto& c = cases[ci];
       const Timing t = time_generate(model, c.frames, 1, runs, source);
       const double steps = c.frames - 1;
       std::printf("  f=%d: median %.2f ms (p10 %.2f, p90 %.2f) = %.0f us/step, %.1f GB/s of weights; "

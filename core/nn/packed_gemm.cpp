@@ -244,13 +244,54 @@ void vector_panel(const void* panel, Index depth, const float* x, Index ldx, flo
   }
 }
 
+// P consecutive 16-row panels times one column: P weight streams in flight at once. At B = 1 the
+// step loop is bound by how fast the weights stream from cache, and several streams help
+// (bench_infer). Same sums as vector_panel<kHalf, 1> on each panel.
+template <bool kHalf, int P>
+void vector_panel_group(const char* panel, Index step, Index depth, const float* x, float* c,
+                        Index valid, bool accumulate) {
+  constexpr int kChains = 4;
+  __m512 s[P][kChains];
+  for (int i = 0; i < P; ++i)
+    for (int u = 0; u < kChains; ++u) s[i][u] = _mm512_setzero_ps();
+  auto load = [&](int i, Index k) {
+    if constexpr (kHalf)
+      return _mm512_cvtph_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(panel + i * step) + k));
+    else
+      return _mm512_loadu_ps(reinterpret_cast<const float*>(panel + i * step) + k * 16);
+  };
+  Index k = 0;
+  for (; k + kChains <= depth; k += kChains)
+    for (int u = 0; u < kChains; ++u) {
+      const __m512 xk = _mm512_set1_ps(x[k + u]);
+      for (int i = 0; i < P; ++i) s[i][u] = _mm512_fmadd_ps(load(i, k + u), xk, s[i][u]);
+    }
+  for (; k < depth; ++k) {
+    const __m512 xk = _mm512_set1_ps(x[k]);
+    for (int i = 0; i < P; ++i) s[i][0] = _mm512_fmadd_ps(load(i, k), xk, s[i][0]);
+  }
+  for (int i = 0; i < P; ++i) {
+    __m512 v = _mm512_add_ps(_mm512_add_ps(s[i][0], s[i][1]), _mm512_add_ps(s[i][2], s[i][3]));
+    const __mmask16 m = lane_mask(std::min<Index>(16, valid - 16 * i));
+    float* cp = c + i * 16;
+    if (accumulate) v = _mm512_add_ps(v, _mm512_maskz_loadu_ps(m, cp));
+    _mm512_mask_storeu_ps(cp, m, v);
+  }
+}
+
 template <bool kHalf, int NC>
 void vector_panels_columns(const VectorPanels& a, const float* x, Index ldx, float* c, Index ldc,
                            bool accumulate) {
   const Index step = kHalf ? a.depth * 16 * 2 : a.depth * 16 * 4;  // bytes per panel
   const char* base = kHalf ? reinterpret_cast<const char*>(a.f16.data())
                            : reinterpret_cast<const char*>(a.f32.data());
-  for (Index p = 0; p < a.panels(); ++p)
+  Index p = 0;
+  if constexpr (NC == 1) {
+    constexpr int kGroup = 4;  // panels in flight; 2 and 4 measured alike, both above 1
+    for (; p + kGroup <= a.panels(); p += kGroup)
+      vector_panel_group<kHalf, kGroup>(base + p * step, step, a.depth, x, c + p * 16, a.rows - p * 16, accumulate);
+  }
+  for (; p < a.panels(); ++p)
     vector_panel<kHalf, NC>(base + p * step, a.depth, x, ldx, c + p * 16, ldc,
                             std::min<Index>(16, a.rows - p * 16), accumulate);
 }

@@ -196,6 +196,32 @@ TEST(NnKernels, PanelGemmMatchesNaiveLoop) {
   }
 }
 
+// Matrix × few vectors from VectorPanels (B = 1 inference): row counts that fill, cut and leave
+// partial groups of panels (one column runs several panels at once), float and fp16 panels,
+// plain and accumulating. C's rows below a.rows must not be touched (padding is never stored).
+TEST(NnKernels, VectorPanelGemvMatchesNaiveLoop) {
+  constexpr float kHalfKernelTol = 2e-3f;  // fp16 weights: 2^-11 relative per weight
+  Rng rng(6);
+  const Index shapes[][3] = {{1, 1, 1}, {16, 5, 1}, {17, 66, 1}, {50, 3, 1}, {64, 9, 1},
+                             {66, 66, 1}, {130, 40, 1}, {100, 33, 2}, {37, 19, 5}};
+  for (const auto& s : shapes)
+    for (bool half : {false, true}) {
+      const Index M = s[0], K = s[1], N = s[2];
+      const Matrix<float> A = random_float(rng, M, K), X = random_float(rng, K, N);
+      packed::VectorPanels panels;
+      panels.resize(M, K, half);
+      packed::pack_vector_panels(panels, 0, A.data(), M, K, 1, M);  // column-major source
+      const Matrix<float> expected = naive_product(A, X);
+      const float tol = panels.half ? kHalfKernelTol : kKernelTol;
+      Matrix<float> C = Matrix<float>::Constant(M + 1, N, 7.0f);  // one guard row below
+      packed::gemv(panels, X.data(), K, N, C.data(), M + 1, false);
+      EXPECT_LE(scaled_error(C.topRows(M), expected), tol) << M << "x" << K << "x" << N << " half " << half;
+      EXPECT_EQ(C.row(M), Matrix<float>::Constant(1, N, 7.0f)) << "wrote past the last row, M = " << M;
+      packed::gemv(panels, X.data(), K, N, C.data(), M + 1, true);
+      EXPECT_LE(scaled_error(C.topRows(M), 2.0f * expected), tol) << M << "x" << K << "x" << N;
+    }
+}
+
 // The panel layout itself, element by element, for both source orientations and for blocks
 // placed at offsets that cut panels and 16-row halves.
 TEST(NnKernels, PackPanelsLayout) {
