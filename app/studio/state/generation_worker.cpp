@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "core/nn/threads.hpp"
+
 namespace inbetween::studio {
 
 GenerationWorker::GenerationWorker() : thread_([this] { run(); }) {}
@@ -48,6 +50,9 @@ bool GenerationWorker::busy() const {
 }
 
 void GenerationWorker::run() {
+  // One thread for the network (issue 3's inference target): OpenMP teams would fight the UI and
+  // the software rasterizer for two cores. omp_set_num_threads only affects this thread.
+  nn::set_threads(1);
   std::shared_ptr<const Model> model;  // owns what `generator` refers to
   std::unique_ptr<TransitionGenerator> exact, preview;  // float and fp16 weights
   for (;;) {

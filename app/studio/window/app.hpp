@@ -55,6 +55,13 @@ struct App {
 
   FileBrowser browser;
   std::vector<std::string> dropped_paths;  // from the GLFW drop callback, handled in the loop
+  // Key presses (and repeats) since the last frame, from the GLFW key callback: GLFW keys and
+  // GLFW_MOD_* bits. ImGui 1.86 only samples key state once per frame, so a tap shorter than a
+  // frame (common at llvmpipe frame rates) would be lost; shortcuts read this queue instead.
+  struct KeyPress {
+    int key = 0, mods = 0;
+  };
+  std::vector<KeyPress> key_presses;
   std::string error_popup;                 // shown as a modal until dismissed
   std::string status;                      // one line at the bottom
   bool want_screenshot = false;

@@ -30,6 +30,11 @@ namespace {
 
 void glfw_error(int code, const char* text) { std::fprintf(stderr, "inbetween-studio: GLFW error %d: %s\n", code, text); }
 
+void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+  if (action == GLFW_RELEASE) return;
+  static_cast<App*>(glfwGetWindowUserPointer(window))->key_presses.push_back({key, mods});
+}
+
 void on_drop(GLFWwindow* window, int count, const char** paths) {
   App* app = static_cast<App*>(glfwGetWindowUserPointer(window));
   for (int i = 0; i < count; ++i) app->dropped_paths.emplace_back(paths[i]);
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
   }
   glfwSetWindowUserPointer(window, app.get());
   glfwSetDropCallback(window, on_drop);
+  glfwSetKeyCallback(window, on_key);  // installed first: ImGui's backend chains to it
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -175,6 +181,7 @@ int main(int argc, char** argv) {
     handle_shortcuts(*app);
     app->pane_area = pane_area_from_panels(*app, io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.x);
     handle_viewport_input(*app);
+    app->key_presses.clear();
     const ViewInput view = view_input(*app);
     draw_viewport_gizmos(*app);
     ImGui::Render();

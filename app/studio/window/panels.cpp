@@ -478,16 +478,18 @@ void draw_messages(App& app) {
 }
 
 void handle_shortcuts(App& app) {
-  ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) app.want_screenshot = true;
-  if (io.WantCaptureKeyboard || !io.KeyCtrl) return;
-  if (ImGui::IsKeyPressed(GLFW_KEY_Z)) {
-    if (io.KeyShift) app.state.redo();
-    else app.state.undo();
-  }
-  if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    if (app.project_path.empty()) app.browser.purpose = BrowseFor::kProjectSave;
-    else save_project_to(app, app.project_path);
+  const ImGuiIO& io = ImGui::GetIO();
+  for (const App::KeyPress& k : app.key_presses) {
+    if (k.key == GLFW_KEY_F12) app.want_screenshot = true;
+    if (io.WantCaptureKeyboard || !(k.mods & GLFW_MOD_CONTROL)) continue;
+    if (k.key == GLFW_KEY_Z) {
+      if (k.mods & GLFW_MOD_SHIFT) app.state.redo();
+      else app.state.undo();
+    }
+    if (k.key == GLFW_KEY_S) {
+      if (app.project_path.empty()) app.browser.purpose = BrowseFor::kProjectSave;
+      else save_project_to(app, app.project_path);
+    }
   }
 }
 

@@ -107,12 +107,13 @@ void handle_viewport_input(App& app) {
   StudioState& s = app.state;
   const int frames = s.keys().frames;
 
-  if (!io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) s.playback.toggle(frames);
-    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) s.playback.step(+1, frames);
-    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) s.playback.step(-1, frames);
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) s.selection.joint = -1;
-  }
+  if (!io.WantCaptureKeyboard)
+    for (const App::KeyPress& k : app.key_presses) {  // every press since the last frame
+      if (k.key == GLFW_KEY_SPACE) s.playback.toggle(frames);
+      if (k.key == GLFW_KEY_RIGHT) s.playback.step(+1, frames);
+      if (k.key == GLFW_KEY_LEFT) s.playback.step(-1, frames);
+      if (k.key == GLFW_KEY_ESCAPE) s.selection.joint = -1;
+    }
 
   // A drag in progress keeps the mouse even over panels.
   if (app.drag.kind != ViewportDrag::Kind::kNone) {
