@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
                   c.frames, t.median_ms, t.p10_ms, t.p90_ms, t.median_ms * 1e3 / steps,
                   step_macs * bytes_per_weight * steps / (t.median_ms * 1e-3) / 1e9, c.target_ms,
                   t.median_ms / c.target_ms, t.median_ms <= c.target_ms ? "met" : "NOT met");
+      if (peer_ms[ci] > 0) std::printf("        PyTorch / this: %.1fx\n", peer_ms[ci] / t.median_ms);
     }
   }
   const Timing b32 = time_generate(model, 30, 32, std::max(5, runs / 10), Source::kParameters);
