@@ -9,7 +9,8 @@ if(TARGET inbetween::render_offscreen)
   target_link_libraries(inbetween PRIVATE inbetween::render_offscreen)
   target_compile_definitions(inbetween PRIVATE INBETWEEN_HAVE_RENDER=1)
 endif()
-target_compile_definitions(inbetween PRIVATE INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}")
+target_compile_definitions(inbetween PRIVATE INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}"
+                                             INBETWEEN_MODELS_DIR="${PROJECT_SOURCE_DIR}/assets/models")
 inbetween_target_defaults(inbetween)
 
 if(TARGET inbetween::render)

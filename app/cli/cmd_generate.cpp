@@ -1,4 +1,4 @@
-// `inbetween generate --model M --clip F.bvh --start N`: one transition from a clip's keys
+// `inbetween generate [--model M | --style S --frames F] --clip F.bvh --start N`: one transition from a clip's keys
 // (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, ARTN or ARTN+, written as CSV of
 // global joint positions (cm).
 #include <cstdio>
@@ -13,8 +13,11 @@ namespace inbetween::cli {
 namespace {
 
 const char* kHelp =
-    "usage: inbetween generate --model MODEL.safetensors --clip FILE.bvh --start N\n"
-    "                          [--method inter|artn|artnplus] [--out out.csv] [--index K]\n\n"
+    "usage: inbetween generate [--model MODEL.safetensors | --style martial|indian --frames 30|60]\n"
+    "                          --clip FILE.bvh --start N [--method inter|artn|artnplus]\n"
+    "                          [--out out.csv] [--index K]\n\n"
+    "Without --model it uses the shipped model assets/models/<style>-<f>.safetensors (default\n"
+    "style martial, f = 30).\n"
     "Takes the keys of Definition 3 from the clip: x_1 = frame N (0-based), g_2 = root of frame\n"
     "N+1 minus root of frame N, x_f = frame N+f−1 (f from the model), and writes the generated\n"
     "frames 1 … f as CSV: a header `frame,<joint>_x,<joint>_y,<joint>_z,...` then one row per frame,\n"
@@ -24,19 +27,27 @@ const char* kHelp =
 }  // namespace
 
 int cmd_generate(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--model", "--clip", "--start", "--method", "--out", "--index"}, {"--help"});
+  auto parsed =
+      Args::parse(argv, {"--model", "--style", "--frames", "--clip", "--start", "--method", "--out", "--index"}, {"--help"});
   if (!parsed) return fail("generate", parsed.message());
   const Args& a = *parsed;
   if (a.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  if (!a.get("--model")) return fail("generate", "--model is required");
+  if (a.get("--model") && (a.has("--style") || a.has("--frames")))
+    return fail("generate", "give either --model or --style/--frames (the model fixes both)");
+  const std::string style = a.get_or("--style", "martial");
+  if (style != "martial" && style != "indian")
+    return fail("generate", "flag --style: '" + style + "' is not one of martial, indian");
+  auto frames = a.get_int("--frames", 30, 3, 100000);
+  if (!frames) return fail("generate", frames.message());
+  const std::string model_path = a.get_or("--model", shipped_model_path(style, static_cast<int>(*frames)).string());
   if (!a.get("--clip")) return fail("generate", "--clip is required");
   const std::string method = a.get_or("--method", "artnplus");
   if (method != "inter" && method != "artn" && method != "artnplus")
     return fail("generate", "flag --method: '" + method + "' is not one of inter, artn, artnplus");
-  auto model = load_model(*a.get("--model"));
+  auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
   auto clips = load_clips({*a.get("--clip")}, model->info.profile);
   if (!clips) return fail("generate", clips.message());

@@ -10,6 +10,12 @@ std::filesystem::path default_data_dir() {
   return INBETWEEN_DEFAULT_DATA_DIR;
 }
 
+std::filesystem::path shipped_model_path(const std::string& style, int frames) {
+  const char* env = std::getenv("INBETWEEN_MODELS");
+  const std::filesystem::path dir = env ? env : INBETWEEN_MODELS_DIR;
+  return dir / (style + "-" + std::to_string(frames) + ".safetensors");
+}
+
 Result<DatasetOptions> dataset_options(const Args& a) {
   DatasetOptions o;
   auto frames = a.get_int("--frames", 30, 3, 100000);

@@ -15,6 +15,10 @@ namespace inbetween::cli {
 // $INBETWEEN_DATA, else the folder configured at build time (../shared/data/cmu-aclstm).
 std::filesystem::path default_data_dir();
 
+// The shipped model for a style and f: assets/models/<style>-<f>.safetensors ($INBETWEEN_MODELS
+// overrides the folder).
+std::filesystem::path shipped_model_path(const std::string& style, int frames);
+
 // Flags every dataset-reading command accepts.
 inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed"};
 

@@ -39,3 +39,8 @@ inbetween_cli_test(convert_f32 0 "wrote .*m30-f32.safetensors \\(f32 weights"
 inbetween_cli_test(convert_f16_drift_check nonzero "fp16 weights \\(file\\): +max \\|d\\| [0-9.e+-]+ normalized.*OUTSIDE 1e-3.*nothing written"
                    convert --model ${shipped_m30} --out ${scratch}/m30-f16.safetensors --stride 120
                    ${INBETWEEN_DATA_DIR}/martial/03.bvh)
+
+# generate: the shipped model is the default; a bad --style names the flag.
+inbetween_cli_test(generate_bad_style nonzero "--style: 'salsa' is not one of martial, indian" generate --style salsa --clip x.bvh)
+inbetween_cli_test(generate_shipped_default 0 "^frame,hip_x,hip_y,hip_z,.*\n30,"
+                   generate --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 100 --method artnplus)
