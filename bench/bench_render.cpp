@@ -1,6 +1,9 @@
 // Renderer speed in OSMesa (llvmpipe, software): four skeletons with 60-frame onion skins at
 // 1280x720 (targets: >= 60 fps) and a 60-frame film strip written to PNG (target: <= 1 s).
-// Prints ratios against a peer measured in the same run (4 single poses). Not a test.
+// Onion skins are timed drawn in full every frame, and with Scene::cache_static under a moving
+// current pose both when the cache holds (scrubbing) and when the camera orbits every frame (a
+// miss each frame). Prints ratios against a peer measured in the same run (4 single poses).
+// Not a test.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -62,15 +65,21 @@ struct Speed {
   double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame
 };
 
-// Speed of drawing `figure` repeatedly (glFinish each frame, no read-back). CPU time is
-// reported too because the machine is shared: wall time alone also measures the neighbours.
-Speed measure(Renderer& renderer, const Figure& figure, FrameStats* out_stats) {
-  for (int i = 0; i < 3; ++i) (void)draw_figure(renderer, figure);  // warm-up
+// What changes between frames: frame i of the run shows this current pose / camera.
+using Step = std::function<void(Figure&, int frame)>;
+
+// Speed of drawing `figure` repeatedly (glFinish each frame, no read-back), `step` applied before
+// each frame. CPU time is reported too because the machine is shared: wall time alone also
+// measures the neighbours.
+Speed measure(Renderer& renderer, Figure& figure, const Step& step, FrameStats* out_stats) {
+  int frame = 0;
+  for (; frame < 3; ++frame) step(figure, frame), (void)draw_figure(renderer, figure);  // warm-up
   glFinish();
   int frames = 0;
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
   do {
+    step(figure, frame++);
     (void)draw_figure(renderer, figure);
     glFinish();
     ++frames;
@@ -81,7 +90,8 @@ Speed measure(Renderer& renderer, const Figure& figure, FrameStats* out_stats) {
 }
 
 // 2x2 panes sharing one camera (the studio's layout), one method each, or one pane with all four.
-Figure onion_figure(const FigureInput& input, int every, bool four_panes) {
+// With `current_pose`, each method's current pose is a live opaque skeleton (set by the Step).
+Figure onion_figure(const FigureInput& input, int every, bool four_panes, bool current_pose, bool cache) {
   Figure figure;
   figure.width = kWidth;
   figure.height = kHeight;
@@ -97,10 +107,18 @@ Figure onion_figure(const FigureInput& input, int every, bool four_panes) {
       figure.panes.back().viewport = viewports[four_panes ? m : 0];
       figure.panes.back().camera = camera;
       figure.panes.back().ground.height_cm = floor;
+      figure.panes.back().cache_static = cache;
     }
     const Track& track = input.tracks[m];
     if (every > 0) {
       figure.panes.back().skeletons.push_back(onion_skin(track.frames, input.parents, track.colour, style));
+      if (current_pose) {
+        SkeletonDraw pose;
+        pose.poses = track.frames.row(0);
+        pose.parents = input.parents;
+        pose.colour = track.colour;
+        figure.panes.back().live.push_back(pose);
+      }
     } else {  // the peer: one opaque pose per method
       SkeletonDraw pose;
       pose.poses = track.frames.row(kTransitionFrames / 2);
@@ -133,21 +151,42 @@ int main() {
     const char* name;
     int every;  // 0 = single poses (the peer)
     bool four_panes;
+    bool current_pose = false;  // a live opaque pose per method, moving one frame per frame
+    bool cache = false;         // Scene::cache_static
+    bool orbit = false;         // the camera turns 1 degree every frame (the cache misses)
   };
-  const Case cases[] = {{"peer: 4 single poses, 2x2 panes", 0, true},
-                        {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
-                        {"4 onion skins, every frame, one pane", 1, false},
-                        {"4 onion skins, every 5th frame (13 ghosts each), 2x2 panes", 5, true}};
+  const Case cases[] = {
+      {"peer: 4 single poses, 2x2 panes", 0, true},
+      {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
+      {"4 onion skins, every frame, one pane", 1, false},
+      {"4 onion skins, every 5th frame (13 ghosts each), 2x2 panes", 5, true},
+      {"4 onion skins + moving current pose, 2x2, no cache", 1, true, true, false, false},
+      {"  same, cached, steady (scrubbing/playing)", 1, true, true, true, false},
+      {"  same, cached, camera orbits every frame (miss)", 1, true, true, true, true},
+      {"  same, cached, one pane, steady", 1, false, true, true, false},
+      {"  same, cached, one pane, orbiting (miss)", 1, false, true, true, true}};
   double peer_fps = 0;
   bool ok = true;
   for (const Case& c : cases) {
     FrameStats stats;
-    const Speed speed = measure(*renderer, onion_figure(input, c.every, c.four_panes), &stats);
+    Figure figure = onion_figure(input, c.every, c.four_panes, c.current_pose, c.cache);
+    const float yaw0 = figure.panes.front().camera.yaw_deg;
+    const Step step = [&](Figure& f, int frame) {
+      for (size_t p = 0; p < f.panes.size(); ++p) {
+        Scene& pane = f.panes[p];
+        if (c.orbit) pane.camera.yaw_deg = yaw0 + static_cast<float>(frame);
+        for (size_t k = 0; k < pane.live.size(); ++k)
+          pane.live[k].poses = input.tracks[c.four_panes ? p : k].frames.row(frame % kTransitionFrames);
+      }
+    };
+    const Speed speed = measure(*renderer, figure, step, &stats);
     if (c.every == 0) peer_fps = speed.fps;
     const bool meets = speed.fps >= kTargetFps;
     if (c.every != 0) ok = ok && meets;
-    std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %6ld impostors  x%.2f of peer%s\n", c.name,
-                speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, speed.fps / peer_fps,
+    char cache[48] = "";
+    if (c.cache) std::snprintf(cache, sizeof cache, "  cache %d hit %d miss", stats.cache_hits, stats.cache_misses);
+    std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %6ld impostors%s  x%.2f of peer%s\n", c.name,
+                speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, cache, speed.fps / peer_fps,
                 c.every == 0 ? "" : (meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]"));
   }
 

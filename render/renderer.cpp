@@ -1,12 +1,14 @@
 // Renderer (see renderer.hpp). Per pane: a top-down shadow map, sky, floor grid and shadow,
 // opaque poses as ray-cast impostors (capsule.*) in one instanced draw, translucent ghosts as
 // flat screen-space tubes (ghost.*) far to near in one draw, then the 2D overlay. Edges are
-// anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed.
+// anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. A pane with
+// Scene::cache_static keeps all but its live poses in an offscreen image (PaneCache).
 #include "render/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <vector>
@@ -24,6 +26,58 @@ constexpr float kOpaque = 0.999f;        // opacity at or above this draws as op
 constexpr float kShadowFalloffCm = 200.0f;  // parts this high above the floor cast no shadow
 constexpr float kShadowWidenCm = 5.0f;      // shadow footprint beyond the drawn radius
 constexpr float kMinOpacity = 0.002f;       // poses fainter than this are skipped
+
+// Which of a Scene's skeleton lists a pass draws.
+enum class Parts { kAll, kStatic, kLive };
+
+// FNV-1a over the bytes of everything a pane's cached image depends on.
+class ContentHash {
+ public:
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) value_ = (value_ ^ p[i]) * 1099511628211ull;
+  }
+  template <typename T>
+  void add(const T& v) { bytes(&v, sizeof v); }
+  template <typename T>
+  void add_vector(const std::vector<T>& v) {
+    add(v.size());
+    bytes(v.data(), v.size() * sizeof(T));
+  }
+  std::uint64_t value() const { return value_; }
+
+ private:
+  std::uint64_t value_ = 14695981039346656037ull;
+};
+
+std::uint64_t static_content_key(const Scene& scene) {
+  ContentHash h;
+  h.add(scene.viewport.width);
+  h.add(scene.viewport.height);
+  h.add(scene.camera.view());
+  h.add(scene.camera.projection(scene.viewport.aspect()));
+  const GroundStyle& g = scene.ground;
+  h.add(g.visible), h.add(g.height_cm), h.add(g.cell_cm), h.add(g.fade_radius_cm), h.add(g.colour);
+  h.add(g.line_colour), h.add(g.shadow_strength), h.add(g.shadow_blur_cm);
+  h.add(scene.background_top), h.add(scene.background_bottom);
+  h.add(scene.skeletons.size());
+  for (const SkeletonDraw& d : scene.skeletons) {
+    h.add(d.poses.rows()), h.add(d.poses.cols());
+    h.bytes(d.poses.data(), static_cast<std::size_t>(d.poses.size()) * sizeof(float));
+    h.add_vector(d.parents), h.add_vector(d.pose_opacity), h.add_vector(d.pose_highlight);
+    h.add(d.colour), h.add(d.joint_radius_cm), h.add(d.bone_radius_cm), h.add(d.shadow);
+  }
+  return h.value();
+}
+
+// The static layer of one pane: sky, floor, shadows and Scene::skeletons, pane-sized.
+struct PaneCache {
+  Viewport viewport;      // where the pane is in the frame (identifies it: panes do not overlap)
+  std::uint64_t key = 0;  // static_content_key of the image held
+  bool valid = false;
+  long last_frame = -1;   // frame serial that last used it (unused ones are freed by end_frame)
+  GLuint fbo = 0, colour = 0;  // colour only: depth is rebuilt from the static opaque poses
+};
 
 // One pose of one skeleton: a contiguous run of instances.
 struct PoseBatch {
@@ -47,6 +101,9 @@ struct Renderer::Impl {
   GLuint shadow_fbo = 0, shadow_texture = 0;
   int shadow_capacity = 0;  // side of the shadow texture; a pane uses a square of it
   FrameStats stats;
+  std::vector<PaneCache> caches;
+  long frame_serial = 0;
+  Viewport pane;  // the pane being drawn, in the current draw framebuffer (origin top-left)
   // Reused scratch, so a frame allocates nothing once warm.
   std::vector<float> instances, sorted_instances, overlay_vertices;
   std::vector<PoseBatch> batches, sorted_batches;
@@ -56,11 +113,15 @@ struct Renderer::Impl {
   void set_viewport(const Viewport& vp) const;
   void bind_instances(int first) const;
   void draw_quads(int first, int count);
-  int build_instances(const Scene& scene);
+  int build_instances(const Scene& scene, Parts parts);
   bool draw_shadow_map(const Scene& scene, glm::vec4& out_rect);
   void draw_sky(const Scene& scene);
-  void draw_floor(const Scene& scene, const glm::mat4& view_projection, bool has_shadow, const glm::vec4& rect);
+  void draw_floor(const Scene& scene, const glm::mat4& view_projection);
+  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const glm::vec4& rect);
   void draw_skeletons(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int opaque_instances);
+  void draw_pane(const Scene& scene, Parts parts);
+  bool draw_cached(const Scene& scene);
+  void free_cache(PaneCache& cache);
   void draw_overlay(const Overlay& overlay, const Viewport& vp);
 };
 
@@ -75,6 +136,13 @@ Renderer::Impl::~Impl() {
   glDeleteRenderbuffers(2, renderbuffers);
   const GLuint framebuffers[] = {msaa_fbo, shadow_fbo};
   glDeleteFramebuffers(2, framebuffers);
+  for (PaneCache& c : caches) free_cache(c);
+}
+
+void Renderer::Impl::free_cache(PaneCache& c) {
+  glDeleteFramebuffers(1, &c.fbo);
+  glDeleteTextures(1, &c.colour);
+  c = {};
 }
 
 Status Renderer::Impl::init() {
@@ -188,11 +256,15 @@ void Renderer::Impl::draw_quads(int first, int count) {
 // Opaque poses get joints and bones (bones first, so joint edges blend over them); ghosts get
 // bones only, which is half the work and reads the same at low opacity. Returns the number of
 // opaque instances.
-int Renderer::Impl::build_instances(const Scene& scene) {
+int Renderer::Impl::build_instances(const Scene& scene, Parts parts) {
   const glm::vec3 eye = scene.camera.eye_cm(), forward = scene.camera.forward();
   instances.clear();
   batches.clear();
-  for (const SkeletonDraw& s : scene.skeletons) {
+  const std::vector<SkeletonDraw>* lists[2] = {parts != Parts::kLive ? &scene.skeletons : nullptr,
+                                               parts != Parts::kStatic ? &scene.live : nullptr};
+  for (const std::vector<SkeletonDraw>* list : lists) {
+   if (!list) continue;
+   for (const SkeletonDraw& s : *list) {
     const int joints = static_cast<int>(s.parents.size());
     if (joints == 0 || s.poses.cols() != 3 * joints) continue;  // malformed: nothing to draw
     bool has_bones = false;
@@ -223,6 +295,7 @@ int Renderer::Impl::build_instances(const Scene& scene) {
       batch.view_depth = glm::dot(centroid / static_cast<float>(joints) - eye, forward);
       batches.push_back(batch);
     }
+   }
   }
   sorted_instances.clear();
   sorted_batches.clear();
@@ -288,7 +361,7 @@ bool Renderer::Impl::draw_shadow_map(const Scene& scene, glm::vec4& out_rect) {
   glDisable(GL_BLEND);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
   glEnable(GL_SCISSOR_TEST);
-  set_viewport(scene.viewport);
+  set_viewport(pane);
   return true;
 }
 
@@ -308,10 +381,9 @@ void Renderer::Impl::draw_sky(const Scene& scene) {
   ++stats.draw_calls;
 }
 
-// The fading grid, then the shadow darkening only over the shadow map's square (sampling a
+// The fading grid (draw_floor_shadow darkens it only over the shadow map's square: sampling a
 // texture on every floor pixel would cost more than the grid itself).
-void Renderer::Impl::draw_floor(const Scene& scene, const glm::mat4& view_projection, bool has_shadow,
-                                const glm::vec4& rect) {
+void Renderer::Impl::draw_floor(const Scene& scene, const glm::mat4& view_projection) {
   const GroundStyle& g = scene.ground;
   const OrbitCamera& cam = scene.camera;
   const float fade_end = g.fade_radius_cm > 0 ? g.fade_radius_cm : std::max(300.0f, 1.1f * cam.distance_cm);
@@ -331,21 +403,33 @@ void Renderer::Impl::draw_floor(const Scene& scene, const glm::mat4& view_projec
   glUniform3fv(floor.uniform("u_line_colour"), 1, glm::value_ptr(g.line_colour));
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   ++stats.draw_calls;
-  if (has_shadow) {
-    const float half = 0.5f / rect.z;
-    const glm::vec3 shadow_centre(rect.x + half, g.height_cm, rect.y + half);
-    glUseProgram(floor_shadow.id());
-    glUniformMatrix4fv(floor_shadow.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform3fv(floor_shadow.uniform("u_centre"), 1, glm::value_ptr(shadow_centre));
-    glUniform1f(floor_shadow.uniform("u_half_size"), half);
-    glUniform4fv(floor_shadow.uniform("u_shadow_rect"), 1, glm::value_ptr(rect));
-    glUniform1f(floor_shadow.uniform("u_strength"), g.shadow_strength);
-    glUniform1i(floor_shadow.uniform("u_shadow_map"), 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, shadow_texture);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    ++stats.draw_calls;
-  }
+}
+
+// Blends the shadow map's square of the floor dark. Depth-tested (LESS, no writes), so over a
+// cached image it darkens what lies at the far plane (sky, floor, ghosts) but not the bodies.
+void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const glm::vec4& rect) {
+  const GroundStyle& g = scene.ground;
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(empty_vao);
+  const float half = 0.5f / rect.z;
+  const glm::vec3 shadow_centre(rect.x + half, g.height_cm, rect.y + half);
+  glUseProgram(floor_shadow.id());
+  glUniformMatrix4fv(floor_shadow.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(floor_shadow.uniform("u_centre"), 1, glm::value_ptr(shadow_centre));
+  glUniform1f(floor_shadow.uniform("u_half_size"), half);
+  glUniform4fv(floor_shadow.uniform("u_shadow_rect"), 1, glm::value_ptr(rect));
+  glUniform1f(floor_shadow.uniform("u_strength"), g.shadow_strength);
+  glUniform1i(floor_shadow.uniform("u_shadow_map"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_texture);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  ++stats.draw_calls;
+  glDepthMask(GL_TRUE);
+  glDisable(GL_DEPTH_TEST);
 }
 
 void Renderer::Impl::draw_skeletons(const Scene& scene, const glm::mat4& view, const glm::mat4& projection,
@@ -355,7 +439,7 @@ void Renderer::Impl::draw_skeletons(const Scene& scene, const glm::mat4& view, c
   const glm::vec3 fill = glm::normalize(glm::vec3(0.8f, -0.1f, 0.3f));
   const glm::vec3 up = glm::mat3(view) * glm::vec3(0, 1, 0);
   const float pixel_scale =
-      2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(scene.viewport.height);
+      2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(pane.height);
   glUseProgram(capsule.id());
   glUniformMatrix4fv(capsule.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
   glUniformMatrix4fv(capsule.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
@@ -375,7 +459,7 @@ void Renderer::Impl::draw_skeletons(const Scene& scene, const glm::mat4& view, c
   // Ghosts: far to near in one draw, tested against the opaque poses but not writing depth.
   const int ghost_instances = static_cast<int>(sorted_instances.size() / kFloatsPerInstance) - opaque_instances;
   if (ghost_instances > 0) {
-    const Viewport& vp = scene.viewport;
+    const Viewport& vp = pane;
     const glm::vec4 viewport_gl(static_cast<float>(vp.x), static_cast<float>(frame_height - vp.y - vp.height),
                                 static_cast<float>(vp.width), static_cast<float>(vp.height));
     const glm::mat4 view_projection = projection * view;
@@ -455,6 +539,7 @@ Status Renderer::begin_frame(int width_px, int height_px, const glm::vec3& clear
   r.frame_width = width_px;
   r.frame_height = height_px;
   r.stats = {};
+  ++r.frame_serial;
   glBindFramebuffer(GL_FRAMEBUFFER, r.draw_target);
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, width_px, height_px);
@@ -467,28 +552,111 @@ Status Renderer::begin_frame(int width_px, int height_px, const glm::vec3& clear
   return Status::ok();
 }
 
+// Draws `parts` of the scene into `pane` of draw_target. kAll and kStatic draw sky and floor
+// first; kLive goes over a cached image (its shadow darkens the image, see Scene::cache_static).
+void Renderer::Impl::draw_pane(const Scene& scene, Parts parts) {
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  glEnable(GL_SCISSOR_TEST);
+  set_viewport(pane);
+  const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(scene.viewport.aspect());
+  const glm::mat4 view_projection = projection * view;
+  const int opaque = build_instances(scene, parts);
+  const auto total = static_cast<GLsizeiptr>(sorted_instances.size() * sizeof(float));
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+  glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);  // orphan the previous pane's data
+  glBufferSubData(GL_ARRAY_BUFFER, 0, total, sorted_instances.data());
+
+  glm::vec4 rect(0);
+  const bool has_shadow = scene.ground.visible && draw_shadow_map(scene, rect);
+  if (parts != Parts::kLive) {
+    draw_sky(scene);
+    if (scene.ground.visible) draw_floor(scene, view_projection);
+  }
+  if (has_shadow) draw_floor_shadow(scene, view_projection, rect);
+  draw_skeletons(scene, view, projection, opaque);
+}
+
+// Puts the pane's static layer into the frame: on a hit a copy of its cache plus the depth of its
+// opaque poses (so live poses hide behind them); on a miss it draws the layer in place and copies
+// it into the cache. False when the cache cannot be made (the caller then draws everything).
+bool Renderer::Impl::draw_cached(const Scene& scene) {
+  const Viewport& vp = scene.viewport;
+  PaneCache* cache = nullptr;
+  for (PaneCache& c : caches)
+    if (c.viewport.x == vp.x && c.viewport.y == vp.y && c.viewport.width == vp.width && c.viewport.height == vp.height)
+      cache = &c;
+  if (!cache) {
+    caches.emplace_back();
+    cache = &caches.back();
+    cache->viewport = vp;
+    glGenFramebuffers(1, &cache->fbo);
+    glGenTextures(1, &cache->colour);
+    glBindTexture(GL_TEXTURE_2D, cache->colour);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width, vp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, cache->fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cache->colour, 0);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+    if (!complete) {
+      free_cache(*cache);
+      caches.pop_back();
+      return false;
+    }
+  }
+  cache->last_frame = frame_serial;
+  const std::uint64_t key = static_content_key(scene);
+  const int gl_y = frame_height - vp.y - vp.height;
+  if (!cache->valid || cache->key != key) {
+    ++stats.cache_misses;
+    draw_pane(scene, Parts::kStatic);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache->fbo);
+    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+    cache->key = key;
+    cache->valid = true;
+    return true;
+  }
+  ++stats.cache_hits;
+  // Colour: a same-size copy. Depth: begin_frame cleared it; the static opaque poses write theirs
+  // again (cheap next to a depth copy, and no depth formats to match).
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, cache->fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
+  glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  glEnable(GL_SCISSOR_TEST);
+  set_viewport(pane);
+  const int opaque = build_instances(scene, Parts::kStatic);
+  if (opaque > 0) {
+    const auto total = static_cast<GLsizeiptr>(opaque * kFloatsPerInstance * sizeof(float));
+    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+    glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, total, sorted_instances.data());
+    sorted_instances.resize(static_cast<std::size_t>(opaque) * kFloatsPerInstance);  // no ghosts
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_skeletons(scene, scene.camera.view(), scene.camera.projection(vp.aspect()), opaque);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+  return true;
+}
+
 void Renderer::draw(const Scene& scene) {
   Impl& r = *impl_;
   const Viewport& vp = scene.viewport;
   if (vp.width <= 0 || vp.height <= 0) return;
   ++r.stats.panes;
-  glBindFramebuffer(GL_FRAMEBUFFER, r.draw_target);
-  glEnable(GL_SCISSOR_TEST);
-  r.set_viewport(vp);
-
-  const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(vp.aspect());
-  const glm::mat4 view_projection = projection * view;
-  const int opaque = r.build_instances(scene);
-  const auto total = static_cast<GLsizeiptr>(r.sorted_instances.size() * sizeof(float));
-  glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
-  glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);  // orphan the previous pane's data
-  glBufferSubData(GL_ARRAY_BUFFER, 0, total, r.sorted_instances.data());
-
-  glm::vec4 rect(0);
-  const bool has_shadow = scene.ground.visible && r.draw_shadow_map(scene, rect);
-  r.draw_sky(scene);
-  if (scene.ground.visible) r.draw_floor(scene, view_projection, has_shadow, rect);
-  r.draw_skeletons(scene, view, projection, opaque);
+  r.pane = vp;
+  if (scene.cache_static && r.samples == 0 && r.draw_cached(scene))
+    r.draw_pane(scene, Parts::kLive);
+  else
+    r.draw_pane(scene, Parts::kAll);
   r.draw_overlay(scene.overlay, vp);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
@@ -515,6 +683,11 @@ void Renderer::end_frame() {
                       GL_NEAREST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, r.target);
+  // Panes not drawn this frame (a changed layout) free their caches.
+  for (PaneCache& c : r.caches)
+    if (c.last_frame != r.frame_serial) r.free_cache(c);
+  std::erase_if(r.caches, [](const PaneCache& c) { return c.fbo == 0; });
+  r.stats.cached_panes = static_cast<int>(r.caches.size());
 }
 
 const FrameStats& Renderer::stats() const { return impl_->stats; }

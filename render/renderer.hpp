@@ -28,6 +28,9 @@ struct FrameStats {
   int draw_calls = 0;
   long instances = 0;  // joints + bones drawn (one impostor quad each), shadow pass included
   long triangles = 0;
+  int cache_hits = 0;    // panes with Scene::cache_static whose static layer was reused
+  int cache_misses = 0;  // ... whose static layer was redrawn (first frame, content changed)
+  int cached_panes = 0;  // static layers held after end_frame (one pane-sized image each)
 };
 
 class Renderer {

@@ -66,6 +66,15 @@ struct Scene {
   Viewport viewport;
   OrbitCamera camera;  // panes that share a camera each hold a copy of it
   std::vector<SkeletonDraw> skeletons;
+  // Drawn every frame over the rest (the current pose while scrubbing or playing). Without
+  // cache_static the same as appending them to `skeletons`.
+  std::vector<SkeletonDraw> live;
+  // Keep sky, floor, shadows and `skeletons` of this pane in an offscreen image that is redrawn
+  // only when any of them, the camera or the viewport changes (compared by value each frame);
+  // then only `live` and the overlay are drawn. Differences from drawing everything: ghosts
+  // never cover a live pose (they lie under it), and a live pose's shadow darkens the cached
+  // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
+  bool cache_static = false;
   GroundStyle ground;
   Overlay overlay;
   glm::vec3 background_top{0.97f, 0.97f, 0.96f};
