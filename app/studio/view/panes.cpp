@@ -74,6 +74,7 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     s.viewport = vp;
     s.camera = in.camera;
     s.ground.height_cm = floor_cm;
+    s.cache_static = true;
     return s;
   };
   auto add_keys = [&](render::Scene& s, glm::vec4 colour, float opacity) {
@@ -81,19 +82,20 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     s.skeletons.push_back(single_pose(in.last, in.parents, with_alpha(colour, opacity)));
     for (auto& k : s.skeletons) k.shadow = 0;
   };
+  // The current pose is `live`; keys and the onion-skin trail are the pane's static layer, which
+  // the renderer keeps in an image while only the frame changes (Scene::cache_static): playing
+  // and scrubbing redraw one pose per pane. The trail fades in from x_1 to x_f.
   auto add_track = [&](render::Scene& s, const PaneTrack& t, int frame) {
     if (t.frames.rows() == 0) return;
     const int f = std::clamp(frame, 0, static_cast<int>(t.frames.rows()) - 1);
     if (in.onion_skin) {
       render::OnionSkinStyle style;
       style.every = std::max(1, static_cast<int>(t.frames.rows()) / 6);
-      style.current = f;
       s.skeletons.push_back(render::onion_skin(t.frames, in.parents, t.colour, style));
-    } else {
-      render::SkeletonDraw d = single_pose(t.frames.row(f), in.parents, t.colour);
-      if (f == 0 || f + 1 == t.frames.rows()) d.pose_highlight = {1};
-      s.skeletons.push_back(std::move(d));
     }
+    render::SkeletonDraw d = single_pose(t.frames.row(f), in.parents, t.colour);
+    if (f == 0 || f + 1 == t.frames.rows()) d.pose_highlight = {1};
+    s.live.push_back(std::move(d));
   };
   auto frame_label = [&](render::Scene& s, int frames) {
     char text[64];
