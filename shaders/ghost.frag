@@ -2,20 +2,19 @@
 // A ghost bone: coverage from the pixel's distance to the projected segment (anti-aliased
 // edge), shaded like a lit tube (brighter along its middle), translucent.
 
-flat in vec2 v_a_px;
-flat in vec2 v_b_px;
+noperspective in vec2 v_local_px;  // along, across the segment from its middle (px)
+flat in float v_half_length_px;
 flat in float v_radius_px;
+flat in float v_inv_radius;
 flat in vec4 v_colour;
 
 out vec4 o_colour;
 
 void main() {
-  vec2 p = gl_FragCoord.xy - v_a_px, ba = v_b_px - v_a_px;
-  float s = clamp(dot(p, ba) / max(dot(ba, ba), 1e-6), 0.0, 1.0);
-  float dist = length(p - s * ba);
+  vec2 q = vec2(max(abs(v_local_px.x) - v_half_length_px, 0.0), v_local_px.y);
+  float dist = length(q);
   float coverage = clamp(v_radius_px - dist + 0.5, 0.0, 1.0);
-  if (coverage <= 0.0) discard;
-  float x = min(dist / max(v_radius_px, 0.5), 1.0);
+  float x = min(dist * v_inv_radius, 1.0);
   float tube = 0.78 + 0.32 * sqrt(1.0 - x * x);
   o_colour = vec4(min(v_colour.rgb * tube, vec3(1.0)), v_colour.a * coverage);
 }
