@@ -114,7 +114,7 @@ struct Renderer::Impl {
   void bind_instances(int first) const;
   void draw_quads(int first, int count);
   int build_instances(const Scene& scene, Parts parts);
-  bool draw_shadow_map(const Scene& scene, glm::vec4& out_rect);
+  bool draw_shadow_map(const Scene& scene, int opaque_instances, glm::vec4& out_rect);
   void draw_sky(const Scene& scene);
   void draw_floor(const Scene& scene, const glm::mat4& view_projection);
   void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const glm::vec4& rect);
@@ -316,10 +316,12 @@ int Renderer::Impl::build_instances(const Scene& scene, Parts parts) {
   return opaque_instances;
 }
 
-// Renders the top-down shadow map of the pane's poses; false when nothing casts a shadow.
-// out_rect: xz of the map's corner (cm), 1 / its side (cm), used fraction of the texture.
-bool Renderer::Impl::draw_shadow_map(const Scene& scene, glm::vec4& out_rect) {
-  const int count = static_cast<int>(sorted_instances.size() / kFloatsPerInstance);
+// Renders the top-down shadow map of the pane's opaque poses (the first `opaque_instances` of
+// sorted_instances); false when nothing casts a shadow. Ghosts cast none: 60 translucent
+// footprints per skeleton only blurred the floor into one dark blob, and cost a third of a frame
+// in llvmpipe. out_rect: xz of the map's corner (cm), 1 / its side (cm), used fraction of the texture.
+bool Renderer::Impl::draw_shadow_map(const Scene& scene, int opaque_instances, glm::vec4& out_rect) {
+  const int count = opaque_instances;
   glm::vec2 lo(1e30f), hi(-1e30f);
   for (int i = 0; i < count; ++i) {
     const float* inst = &sorted_instances[static_cast<std::size_t>(i) * kFloatsPerInstance];
@@ -567,7 +569,7 @@ void Renderer::Impl::draw_pane(const Scene& scene, Parts parts) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, total, sorted_instances.data());
 
   glm::vec4 rect(0);
-  const bool has_shadow = scene.ground.visible && draw_shadow_map(scene, rect);
+  const bool has_shadow = scene.ground.visible && draw_shadow_map(scene, opaque, rect);
   if (parts != Parts::kLive) {
     draw_sky(scene);
     if (scene.ground.visible) draw_floor(scene, view_projection);

@@ -22,7 +22,7 @@ struct SkeletonDraw {
   std::vector<unsigned char> pose_highlight;  // N flags (key poses x_1, x_f) or empty (none)
   float joint_radius_cm = 2.8f;
   float bone_radius_cm = 1.7f;
-  float shadow = 1.0f;  // strength of the ground shadow it casts, 0 = none
+  float shadow = 1.0f;  // strength of the ground shadow its opaque poses cast, 0 = none (ghosts cast none)
 };
 
 enum class Anchor { kTopLeft, kTopCentre, kTopRight, kCentre, kBottomLeft, kBottomCentre };
