@@ -132,7 +132,9 @@ Figure onion_figure(const FigureInput& input, int every, bool four_panes, bool c
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // Optional argument: run only the cases whose name contains it (the film strip runs with none).
+  const std::string only = argc > 1 ? argv[1] : "";
   auto context = OffscreenContext::create(kWidth, kHeight);
   if (!context) {
     std::fprintf(stderr, "bench_render: %s\n", context.message().c_str());
@@ -168,6 +170,7 @@ int main() {
   double peer_fps = 0;
   bool ok = true;
   for (const Case& c : cases) {
+    if (!only.empty() && std::string(c.name).find(only) == std::string::npos && c.every != 0) continue;
     FrameStats stats;
     Figure figure = onion_figure(input, c.every, c.four_panes, c.current_pose, c.cache);
     const float yaw0 = figure.panes.front().camera.yaw_deg;
@@ -189,6 +192,8 @@ int main() {
                 speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, cache, speed.fps / peer_fps,
                 c.every == 0 ? "" : (meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]"));
   }
+
+  if (!only.empty()) return ok ? 0 : 1;
 
   // Film strip: 60 tiles (every frame), ground truth, 10 per row; build + draw + read + PNG.
   OnionSkinStyle every_frame;
