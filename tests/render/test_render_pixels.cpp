@@ -1,6 +1,6 @@
 // Pixel tests offscreen (OSMesa): a known pose under a fixed camera lands where the camera maths
 // says (each joint's blob centre within 2 px of its projection), and each method's colour
-// appears where its skeleton is. No display needed.
+// appears where its skeleton is, and only opaque poses darken the floor. No display needed.
 #include <gtest/gtest.h>
 
 #include "render/methods.hpp"
@@ -142,6 +142,35 @@ TEST(RenderPixels, MultisampledFrameMatchesTheDirectOne) {
   EXPECT_LT(differing, kEdgeFraction);
   EXPECT_GT(test::fraction_differing(b, multisampled.render({bare_scene()}), kInkThreshold), 0.01)
       << "the multisampled frame shows the skeleton";
+}
+
+TEST(RenderPixels, OpaquePosesCastShadowsGhostsDoNot) {
+  // The floor 9 cm in front of the right toe lies inside the soft shadow footprint of the foot
+  // (radius + kShadowWidenCm + blur) but outside the drawn bones, so only a shadow changes it.
+  constexpr int kShadowMinDarkening = 10;  // 0..255: an opaque foot's shadow darkens at least this
+  constexpr int kNoShadowNoise = 2;        // a ghost's foot leaves the floor within this
+  auto rig = test::OffscreenRig::make(kWidth, kHeight);
+  ASSERT_TRUE(rig.ok());
+  Scene floor_only = bare_scene();
+  floor_only.ground.visible = true;
+  const glm::vec3 px = project_to_pixels(floor_only.camera, floor_only.viewport, {-11, 0, 20});
+  const int x = static_cast<int>(px.x), y = static_cast<int>(px.y);
+  ASSERT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
+  const Image floor_image = rig.render({floor_only});
+  auto darkening = [&](float opacity) {
+    Scene s = floor_only;
+    SkeletonDraw d;
+    d.poses = test::figure_pose();
+    d.parents = test::figure_parents();
+    d.pose_opacity = {opacity};
+    s.skeletons.push_back(d);
+    const Image image = rig.render({s});
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, int(floor_image.pixel(x, y)[c]) - int(image.pixel(x, y)[c]));
+    return worst;
+  };
+  EXPECT_GE(darkening(1.0f), kShadowMinDarkening) << "an opaque pose casts a shadow";
+  EXPECT_LE(darkening(0.5f), kNoShadowNoise) << "a ghost casts none";
 }
 
 }  // namespace
