@@ -12,6 +12,7 @@
 #include "app/studio/state/config.hpp"
 #include "app/studio/state/error_curves.hpp"
 #include "app/studio/state/generation_worker.hpp"
+#include "core/nn/packed_gemm.hpp"
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/picking.hpp"
 #include "app/studio/state/project_file.hpp"
@@ -230,7 +231,7 @@ TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {
   EXPECT_TRUE(preview->preview);
   EXPECT_FALSE(exact->preview);
   const float diff_cm = (preview->transition.artn - exact->transition.artn).cwiseAbs().maxCoeff();
-  EXPECT_GT(diff_cm, 0.0f);
+  if (nn::packed::kAvailable) EXPECT_GT(diff_cm, 0.0f);  // fp16 panels need AVX-512; else exact
   EXPECT_LT(diff_cm, kPreviewToleranceCm);
 }
 
