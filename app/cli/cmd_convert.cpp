@@ -54,12 +54,13 @@ int cmd_convert(const Argv& argv) {
     if (paths.empty()) paths.push_back(default_data_dir() / model->info.style);
     auto clips = load_clips(paths, model->info.profile);
     if (!clips) return fail("convert", clips.message());
-    const std::vector<Window> windows = all_windows(*clips, model->info.frames, static_cast<int>(*stride));
-    if (windows.empty()) return fail("convert", "the clips have no window of f = " + std::to_string(model->info.frames) + " frames");
     DatasetOptions o;
     o.frames = model->info.frames;
     o.stride = static_cast<int>(*stride);
+    o.fps = model->info.fps;  // windows at the model's frame rate, as training saw them
     const Dataset d = make_dataset(std::move(*clips), o);
+    const std::vector<Window> windows = all_windows(d.clips, o.frames, o.stride);
+    if (windows.empty()) return fail("convert", "the clips have no window of f = " + std::to_string(o.frames) + " frames");
     std::printf("convert %s: fp16 against fp32 ARTN, every window (stride %ld) of %zu clips\n",
                 a.get("--model")->c_str(), *stride, d.clips.size());
     const HalfDrift file = measure_drift(*model, with_half_weights(*model), d, windows);
