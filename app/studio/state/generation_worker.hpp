@@ -19,8 +19,8 @@ struct GenerationRequest {
   std::uint64_t revision = 0;
   std::shared_ptr<const Model> model;  // kept alive by the worker while it generates
   TransitionKeys keys;
-  // A drag is in progress: ARTN runs with fp16 weights (about 2× faster at B = 1, within
-  // 0.1 cm of exact; `inbetween convert` measures it); otherwise exact float.
+  // A drag is in progress: ARTN runs with fp16 weights (about 2× faster at B = 1, at most
+  // ~0.12 cm from exact on the shipped models, as `inbetween convert` measures); else exact float.
   bool preview = false;
 };
 
