@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/torch_peer.hpp"
 #include "core/nn/artn.hpp"
 #include "core/nn/rng.hpp"
 #include "core/nn/threads.hpp"
@@ -63,24 +64,9 @@ Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, 
   return {ms[ms.size() / 2], ms[ms.size() / 10], ms[ms.size() * 9 / 10]};
 }
 
-// Median ms of one B = 1 transition in PyTorch (tools/artn_torch.py infer), or < 0 (and says why).
+// Median ms of one B = 1 transition in PyTorch (tools/artn_torch.py infer), or < 0 (torch_peer.hpp).
 double torch_ms(int frames) {
-  const std::filesystem::path source = INBETWEEN_SOURCE_DIR;
-  if (!std::filesystem::exists(source / "tools" / "artn_torch.py")) return -1.0;
-  const std::string cmd = "cd '" + source.string() + "' && /usr/bin/python3 tools/artn_torch.py infer --frames " +
-                          std::to_string(frames) + " --threads 1 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -2.0;
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int rc = pclose(pipe);
-  const size_t key = out.rfind("\"ms\"");
-  if (rc != 0 || key == std::string::npos) {
-    std::printf("  torch: script failed (exit %d): %.200s\n", rc, out.c_str());
-    return -2.0;
-  }
-  return std::strtod(out.c_str() + out.find(':', key) + 1, nullptr);
+  return inbetween::bench::torch_peer_number("infer --frames " + std::to_string(frames) + " --threads 1", "ms", "torch");
 }
 
 }  // namespace

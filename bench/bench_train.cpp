@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/torch_peer.hpp"
 #include "core/nn/artn.hpp"
 #include "core/nn/optimizer.hpp"
 #include "core/nn/rng.hpp"
@@ -99,27 +100,11 @@ double packed_peak_gflops() {
   return 2.0 * M * K * N / t[t.size() / 2] / 1e9;
 }
 
-// Runs tools/artn_torch.py bench; returns samples/s or a negative value (and says why).
+// tools/artn_torch.py bench: samples/s, or a negative value (torch_peer.hpp).
 double torch_samples_per_s(int frames, int batch, int threads) {
-  const std::filesystem::path source = INBETWEEN_SOURCE_DIR;
-  const std::filesystem::path script = source / "tools" / "artn_torch.py";
-  if (!std::filesystem::exists(script)) return -1.0;
-  const std::string cmd = "cd '" + source.string() + "' && /usr/bin/python3 tools/artn_torch.py bench --frames " +
-                          std::to_string(frames) + " --batch " + std::to_string(batch) + " --threads " +
-                          std::to_string(threads) + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -2.0;
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int rc = pclose(pipe);
-  const size_t key = out.rfind("\"samples_per_s\"");
-  if (rc != 0 || key == std::string::npos) {
-    std::printf("  torch (threads %d): script failed (exit %d): %.200s\n", threads, rc, out.c_str());
-    return -2.0;
-  }
-  const size_t colon = out.find(':', key);
-  return std::strtod(out.c_str() + colon + 1, nullptr);
+  return inbetween::bench::torch_peer_number("bench --frames " + std::to_string(frames) + " --batch " +
+                                                 std::to_string(batch) + " --threads " + std::to_string(threads),
+                                             "samples_per_s", "torch (threads " + std::to_string(threads) + ")");
 }
 
 }  // namespace
