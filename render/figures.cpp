@@ -90,6 +90,7 @@ Scene empty_pane(const Viewport& vp, const OrbitCamera& camera, float floor_cm) 
   s.viewport = vp;
   s.camera = camera;
   s.ground.height_cm = floor_cm;
+  s.ghost_resolution = 1.0f;  // still pictures: full-resolution ghosts, depth-tested against the keys
   return s;
 }
 

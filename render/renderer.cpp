@@ -1,8 +1,12 @@
-// Renderer (see renderer.hpp). Per pane: a top-down shadow map, sky, floor grid and shadow,
-// opaque poses as ray-cast impostors (capsule.*) in one instanced draw, translucent ghosts as
-// flat screen-space tubes (ghost.*) far to near in one draw, then the 2D overlay. Edges are
-// anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. A pane with
-// Scene::cache_static keeps all but its live poses in an offscreen image (PaneCache).
+// Renderer (see renderer.hpp). draw() only records the pane; end_frame() draws the whole frame
+// in three steps, so that llvmpipe rasterises the offscreen work of all panes in two scenes
+// instead of waiting for each pane's textures in turn (that serialised its threads):
+//   1. every pane's top-down shadow map into one atlas (shadow.*);
+//   2. the ghosts of panes with dense onion skins into one layer at Scene::ghost_resolution (ghost.*);
+//   3. per pane into the frame: sky, floor grid, floor shadow, the ghost layer (ghost_layer.*),
+//      opaque poses as ray-cast impostors (capsule.*), then the 2D overlay.
+// Edges are anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. A pane
+// with Scene::cache_static keeps all but its live poses in an offscreen image (PaneCache).
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -14,61 +18,18 @@
 #include <vector>
 
 #include "render/font.hpp"
+#include "render/ghost_cover.hpp"
 #include "render/overlay_geometry.hpp"
+#include "render/pane_instances.hpp"
 #include "render/shader.hpp"
 
 namespace inbetween::render {
 
 namespace {
 
-constexpr int kFloatsPerInstance = 16;   // end a + radius, end b, colour, extra (capsule.vert)
-constexpr float kOpaque = 0.999f;        // opacity at or above this draws as opaque
 constexpr float kShadowFalloffCm = 200.0f;  // parts this high above the floor cast no shadow
 constexpr float kShadowWidenCm = 5.0f;      // shadow footprint beyond the drawn radius
-constexpr float kMinOpacity = 0.002f;       // poses fainter than this are skipped
-
-// Which of a Scene's skeleton lists a pass draws.
-enum class Parts { kAll, kStatic, kLive };
-
-// FNV-1a over the bytes of everything a pane's cached image depends on.
-class ContentHash {
- public:
-  void bytes(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) value_ = (value_ ^ p[i]) * 1099511628211ull;
-  }
-  template <typename T>
-  void add(const T& v) { bytes(&v, sizeof v); }
-  template <typename T>
-  void add_vector(const std::vector<T>& v) {
-    add(v.size());
-    bytes(v.data(), v.size() * sizeof(T));
-  }
-  std::uint64_t value() const { return value_; }
-
- private:
-  std::uint64_t value_ = 14695981039346656037ull;
-};
-
-std::uint64_t static_content_key(const Scene& scene) {
-  ContentHash h;
-  h.add(scene.viewport.width);
-  h.add(scene.viewport.height);
-  h.add(scene.camera.view());
-  h.add(scene.camera.projection(scene.viewport.aspect()));
-  const GroundStyle& g = scene.ground;
-  h.add(g.visible), h.add(g.height_cm), h.add(g.cell_cm), h.add(g.fade_radius_cm), h.add(g.colour);
-  h.add(g.line_colour), h.add(g.shadow_strength), h.add(g.shadow_blur_cm);
-  h.add(scene.background_top), h.add(scene.background_bottom);
-  h.add(scene.skeletons.size());
-  for (const SkeletonDraw& d : scene.skeletons) {
-    h.add(d.poses.rows()), h.add(d.poses.cols());
-    h.bytes(d.poses.data(), static_cast<std::size_t>(d.poses.size()) * sizeof(float));
-    h.add_vector(d.parents), h.add_vector(d.pose_opacity), h.add_vector(d.pose_highlight);
-    h.add(d.colour), h.add(d.joint_radius_cm), h.add(d.bone_radius_cm), h.add(d.shadow);
-  }
-  return h.value();
-}
+constexpr int kMaxPendingPanes = 256;       // draw() flushes the frame so far beyond this
 
 // The static layer of one pane: sky, floor, shadows and Scene::skeletons, pane-sized.
 struct PaneCache {
@@ -79,18 +40,38 @@ struct PaneCache {
   GLuint fbo = 0, colour = 0;  // colour only: depth is rebuilt from the static opaque poses
 };
 
-// One pose of one skeleton: a contiguous run of instances.
-struct PoseBatch {
-  int first = 0, count = 0;
-  float opacity = 1;
-  float view_depth = 0;  // along the view direction, for far-to-near sorting
+// One drawing pass over a pane: which skeletons, where their instances are in the frame's
+// instance buffer, and what it draws besides them.
+struct PanePass {
+  SkeletonParts parts = SkeletonParts::kAll;
+  bool background = true;   // sky and floor (not over a cached image)
+  bool depth_only = false;  // a cache hit: only the static opaque poses' depth
+  int first = 0;            // first instance in frame_instances
+  InstanceCounts counts;
+  int shadow_slot = -1;     // square of the shadow atlas, -1 = no shadow
+  glm::mat4 shadow_map{1};  // world xz -> clip xy of the slot
+  int shadow_px = 0;        // side of the used square of the slot
+  glm::vec4 shadow_rect{0};  // xz of the map's corner (cm), 1 / its side (cm), 0, 0
+  bool layered = false;     // ghosts go through the ghost layer (else straight into the pane)
+  int layer_width = 0, layer_height = 0;  // the pane's part of the layer (at its lower-left
+                                          // corner's place in the frame, scaled)
+  std::vector<PixelRect> cover;           // where its ghosts can be, in layer pixels
+};
+
+// One call of draw() or draw_overlay(), executed by end_frame.
+struct PendingItem {
+  int scene = -1;  // index into pending_scenes; -1 = a frame overlay
+  int overlay = -1;  // index into pending_overlays
+  int cache = -1;    // index into caches, -1 = drawn in full
+  bool cache_hit = false;
+  std::vector<PanePass> passes;  // 1 (in full) or 2 (static layer or its depth, then live)
 };
 
 }  // namespace
 
 struct Renderer::Impl {
   RendererOptions options;
-  ShaderProgram capsule, ghost, shadow, sky, floor, floor_shadow, overlay;
+  ShaderProgram capsule, ghost, ghost_layer, shadow, sky, floor, floor_shadow, overlay;
   GLuint instance_vbo = 0, capsule_vao = 0, empty_vao = 0, overlay_vao = 0, overlay_vbo = 0, font_texture = 0;
   // Multisampled frame (only when options.msaa_samples > 1), resolved by end_frame.
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
@@ -98,44 +79,65 @@ struct Renderer::Impl {
   int frame_width = 0, frame_height = 0;
   GLuint target = 0;       // where this frame ends up
   GLuint draw_target = 0;  // what panes draw into: msaa_fbo or target
+  // Shadow atlas: shadow_grid x shadow_grid squares of shadow_capacity texels, one per pass.
   GLuint shadow_fbo = 0, shadow_texture = 0;
-  int shadow_capacity = 0;  // side of the shadow texture; a pane uses a square of it
+  int shadow_capacity = 0, shadow_grid = 0;
+  // Ghost layer: premultiplied RGBA8 of at least the frame's size; a pane's ghosts go to its own
+  // rectangle of the frame, shrunk towards its lower-left corner by Scene::ghost_resolution.
+  GLuint layer_fbo = 0, layer_texture = 0, layer_vao = 0, layer_vbo = 0;
+  int layer_capacity_w = 0, layer_capacity_h = 0;
   FrameStats stats;
   std::vector<PaneCache> caches;
   long frame_serial = 0;
-  Viewport pane;  // the pane being drawn, in the current draw framebuffer (origin top-left)
-  // Reused scratch, so a frame allocates nothing once warm.
-  std::vector<float> instances, sorted_instances, overlay_vertices;
-  std::vector<PoseBatch> batches, sorted_batches;
+  Viewport pane;  // the pane being drawn (origin top-left)
+  // The frame being recorded, and reused scratch so a warm frame allocates little.
+  std::vector<Scene> pending_scenes;
+  std::vector<Overlay> pending_overlays;
+  std::vector<PendingItem> pending;
+  std::vector<float> frame_instances, overlay_vertices;
+  int next_shadow_slot = 0;
+  InstanceScratch scratch;
 
   ~Impl();
   Status init();
   void set_viewport(const Viewport& vp) const;
+  glm::vec4 viewport_gl(const Viewport& vp) const;
   void bind_instances(int first) const;
   void draw_quads(int first, int count);
-  int build_instances(const Scene& scene, Parts parts);
-  bool draw_shadow_map(const Scene& scene, int opaque_instances, glm::vec4& out_rect);
+  // end_frame's steps.
+  void flush();
+  void plan(PendingItem& item);
+  PanePass make_pass(const Scene& scene, SkeletonParts parts, int& next_slot);
+  void plan_shadow(const Scene& scene, PanePass& pass, int& next_slot);
+  bool ensure_shadow_atlas(int slots);
+  bool ensure_layer(int width, int height);
+  void draw_shadow_maps(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
+  void draw_ghost_layers(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
+  void draw_item(PendingItem& item);
+  void draw_pass(const Scene& scene, const PanePass& pass);
   void draw_sky(const Scene& scene);
   void draw_floor(const Scene& scene, const glm::mat4& view_projection);
-  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const glm::vec4& rect);
-  void draw_skeletons(const Scene& scene, const glm::mat4& view, const glm::mat4& projection, int opaque_instances);
-  void draw_pane(const Scene& scene, Parts parts);
-  bool draw_cached(const Scene& scene);
+  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass);
+  void composite_ghost_layer(const PanePass& pass);
+  void draw_skeletons(const Scene& scene, const PanePass& pass);
+  void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
+                   int count);
+  int find_or_make_cache(const Viewport& vp);
   void free_cache(PaneCache& cache);
   void draw_overlay(const Overlay& overlay, const Viewport& vp);
 };
 
 Renderer::Impl::~Impl() {
-  const GLuint buffers[] = {instance_vbo, overlay_vbo};
-  glDeleteBuffers(2, buffers);
-  const GLuint arrays[] = {capsule_vao, empty_vao, overlay_vao};
-  glDeleteVertexArrays(3, arrays);
-  const GLuint textures[] = {font_texture, shadow_texture};
-  glDeleteTextures(2, textures);
+  const GLuint buffers[] = {instance_vbo, overlay_vbo, layer_vbo};
+  glDeleteBuffers(3, buffers);
+  const GLuint arrays[] = {capsule_vao, empty_vao, overlay_vao, layer_vao};
+  glDeleteVertexArrays(4, arrays);
+  const GLuint textures[] = {font_texture, shadow_texture, layer_texture};
+  glDeleteTextures(3, textures);
   const GLuint renderbuffers[] = {msaa_colour, msaa_depth};
   glDeleteRenderbuffers(2, renderbuffers);
-  const GLuint framebuffers[] = {msaa_fbo, shadow_fbo};
-  glDeleteFramebuffers(2, framebuffers);
+  const GLuint framebuffers[] = {msaa_fbo, shadow_fbo, layer_fbo};
+  glDeleteFramebuffers(3, framebuffers);
   for (PaneCache& c : caches) free_cache(c);
 }
 
@@ -153,6 +155,7 @@ Status Renderer::Impl::init() {
   };
   const ProgramSpec specs[] = {{&capsule, "capsule.vert", "capsule.frag"},
                                {&ghost, "ghost.vert", "ghost.frag"},
+                               {&ghost_layer, "ghost_layer.vert", "ghost_layer.frag"},
                                {&shadow, "shadow.vert", "shadow.frag"},
                                {&sky, "sky.vert", "sky.frag"},
                                {&floor, "floor.vert", "floor.frag"},
@@ -180,6 +183,14 @@ Status Renderer::Impl::init() {
   glBindVertexArray(0);
 
   glGenVertexArrays(1, &empty_vao);
+  glGenVertexArrays(1, &layer_vao);  // ghost layer cover: one rectangle (4 ints) per instance
+  glBindVertexArray(layer_vao);
+  glGenBuffers(1, &layer_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, layer_vbo);
+  static_assert(sizeof(PixelRect) == 4 * sizeof(int));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 4, GL_INT, GL_FALSE, sizeof(PixelRect), nullptr);
+  glVertexAttribDivisor(0, 1);
   glGenVertexArrays(1, &overlay_vao);
   glBindVertexArray(overlay_vao);
   glGenBuffers(1, &overlay_vbo);
@@ -204,19 +215,10 @@ Status Renderer::Impl::init() {
 
   shadow_capacity = std::max(32, options.shadow_map_px);
   glGenTextures(1, &shadow_texture);
-  glBindTexture(GL_TEXTURE_2D, shadow_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, shadow_capacity, shadow_capacity, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
   glGenFramebuffers(1, &shadow_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_texture, 0);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE) return Error{"shadow map framebuffer incomplete"};
+  if (!ensure_shadow_atlas(1)) return Error{"shadow map framebuffer incomplete"};
+  glGenTextures(1, &layer_texture);
+  glGenFramebuffers(1, &layer_fbo);
 
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -227,10 +229,60 @@ Status Renderer::Impl::init() {
   return Status::ok();
 }
 
+// Grows the shadow atlas to hold `slots` squares; false if the framebuffer cannot be made.
+bool Renderer::Impl::ensure_shadow_atlas(int slots) {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  int grid = 1;
+  while (grid * grid < slots) ++grid;
+  if (grid <= shadow_grid) return true;
+  if (grid * shadow_capacity > max_size) return false;
+  const int side = grid * shadow_capacity;
+  glBindTexture(GL_TEXTURE_2D, shadow_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, side, side, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_texture, 0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  shadow_grid = complete ? grid : 0;
+  return complete;
+}
+
+// Grows the ghost layer to at least width x height; false if the framebuffer cannot be made.
+bool Renderer::Impl::ensure_layer(int width, int height) {
+  if (width <= layer_capacity_w && height <= layer_capacity_h) return true;
+  const int w = std::max(width, layer_capacity_w), h = std::max(height, layer_capacity_h);
+  glBindTexture(GL_TEXTURE_2D, layer_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_texture, 0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  layer_capacity_w = complete ? w : 0;
+  layer_capacity_h = complete ? h : 0;
+  return complete;
+}
+
 void Renderer::Impl::set_viewport(const Viewport& vp) const {
   const int gl_y = frame_height - vp.y - vp.height;  // GL counts rows from the bottom
   glViewport(vp.x, gl_y, vp.width, vp.height);
   glScissor(vp.x, gl_y, vp.width, vp.height);
+}
+
+// x, y (GL, from the bottom), width, height of `vp` in framebuffer pixels.
+glm::vec4 Renderer::Impl::viewport_gl(const Viewport& vp) const {
+  return {static_cast<float>(vp.x), static_cast<float>(frame_height - vp.y - vp.height), static_cast<float>(vp.width),
+          static_cast<float>(vp.height)};
 }
 
 void Renderer::Impl::bind_instances(int first) const {
@@ -242,7 +294,7 @@ void Renderer::Impl::bind_instances(int first) const {
   }
 }
 
-// One impostor quad per instance, instances [first, first + count).
+// One impostor quad per instance, instances [first, first + count) of the frame's buffer.
 void Renderer::Impl::draw_quads(int first, int count) {
   if (count <= 0) return;
   bind_instances(first);
@@ -252,134 +304,197 @@ void Renderer::Impl::draw_quads(int first, int count) {
   stats.triangles += 2L * count;
 }
 
-// Fills `sorted_instances` with opaque poses first, then translucent poses far to near.
-// Opaque poses get joints and bones (bones first, so joint edges blend over them); ghosts get
-// bones only, which is half the work and reads the same at low opacity. Returns the number of
-// opaque instances.
-int Renderer::Impl::build_instances(const Scene& scene, Parts parts) {
-  const glm::vec3 eye = scene.camera.eye_cm(), forward = scene.camera.forward();
-  instances.clear();
-  batches.clear();
-  const std::vector<SkeletonDraw>* lists[2] = {parts != Parts::kLive ? &scene.skeletons : nullptr,
-                                               parts != Parts::kStatic ? &scene.live : nullptr};
-  for (const std::vector<SkeletonDraw>* list : lists) {
-   if (!list) continue;
-   for (const SkeletonDraw& s : *list) {
-    const int joints = static_cast<int>(s.parents.size());
-    if (joints == 0 || s.poses.cols() != 3 * joints) continue;  // malformed: nothing to draw
-    bool has_bones = false;
-    for (int p : s.parents) has_bones = has_bones || (p >= 0 && p < joints);
-    for (Eigen::Index row = 0; row < s.poses.rows(); ++row) {
-      const auto r = static_cast<std::size_t>(row);
-      const float opacity = s.colour.a * (r < s.pose_opacity.size() ? s.pose_opacity[r] : 1.0f);
-      if (opacity <= kMinOpacity) continue;
-      const bool opaque = opacity >= kOpaque;
-      const float highlight = r < s.pose_highlight.size() && s.pose_highlight[r] ? 1.0f : 0.0f;
-      const float* p = s.poses.row(row).data();
-      PoseBatch batch;
-      batch.first = static_cast<int>(instances.size() / kFloatsPerInstance);
-      batch.opacity = opacity;
-      auto push = [&](const float* a, const float* b, float radius) {
-        instances.insert(instances.end(), {a[0], a[1], a[2], radius, b[0], b[1], b[2], 0.0f, s.colour.r, s.colour.g,
-                                           s.colour.b, opacity, highlight, s.shadow * opacity, 0.0f, 0.0f});
-      };
-      const float ghost_radius = 0.5f * (s.joint_radius_cm + s.bone_radius_cm);
-      for (int j = 0; j < joints; ++j)
-        if (const int parent = s.parents[static_cast<std::size_t>(j)]; parent >= 0 && parent < joints)
-          push(p + 3 * parent, p + 3 * j, opaque ? s.bone_radius_cm : ghost_radius);
-      if (opaque || !has_bones)
-        for (int j = 0; j < joints; ++j) push(p + 3 * j, p + 3 * j, s.joint_radius_cm);
-      glm::vec3 centroid(0);
-      for (int j = 0; j < joints; ++j) centroid += glm::vec3(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
-      batch.count = static_cast<int>(instances.size() / kFloatsPerInstance) - batch.first;
-      batch.view_depth = glm::dot(centroid / static_cast<float>(joints) - eye, forward);
-      batches.push_back(batch);
-    }
-   }
+// ---- Step 0: what each recorded pane draws -------------------------------------------------
+
+// The instances of `parts` of the scene appended to the frame's buffer, with a shadow slot when
+// its opaque poses cast a shadow.
+PanePass Renderer::Impl::make_pass(const Scene& scene, SkeletonParts parts, int& next_slot) {
+  PanePass pass;
+  pass.parts = parts;
+  pass.background = parts != SkeletonParts::kLive;
+  pass.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
+  pass.counts = append_pane_instances(scene, parts, frame_instances, scratch);
+  if (scene.ground.visible) plan_shadow(scene, pass, next_slot);
+  pass.layered = pass.counts.ghosts > std::max(0, scene.ghost_layer_min_bones) && scene.ghost_resolution < 1.0f;
+  if (pass.layered) {
+    const float scale = std::clamp(scene.ghost_resolution, 0.1f, 1.0f);
+    pass.layer_width = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.width))));
+    pass.layer_height = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.height))));
   }
-  sorted_instances.clear();
-  sorted_batches.clear();
-  auto copy_batch = [&](PoseBatch b) {
-    const auto begin = instances.begin() + static_cast<std::ptrdiff_t>(b.first) * kFloatsPerInstance;
-    b.first = static_cast<int>(sorted_instances.size() / kFloatsPerInstance);
-    sorted_instances.insert(sorted_instances.end(), begin, begin + static_cast<std::ptrdiff_t>(b.count) * kFloatsPerInstance);
-    return b;
-  };
-  for (const PoseBatch& b : batches)
-    if (b.opacity >= kOpaque) copy_batch(b);
-  const int opaque_instances = static_cast<int>(sorted_instances.size() / kFloatsPerInstance);
-  for (const PoseBatch& b : batches)
-    if (b.opacity < kOpaque) sorted_batches.push_back(b);
-  std::stable_sort(sorted_batches.begin(), sorted_batches.end(),
-                   [](const PoseBatch& a, const PoseBatch& b) { return a.view_depth > b.view_depth; });
-  for (PoseBatch& b : sorted_batches) b = copy_batch(b);
-  return opaque_instances;
+  return pass;
 }
 
-// Renders the top-down shadow map of the pane's opaque poses (the first `opaque_instances` of
-// sorted_instances); false when nothing casts a shadow. Ghosts cast none: 60 translucent
-// footprints per skeleton only blurred the floor into one dark blob, and cost a third of a frame
-// in llvmpipe. out_rect: xz of the map's corner (cm), 1 / its side (cm), used fraction of the texture.
-bool Renderer::Impl::draw_shadow_map(const Scene& scene, int opaque_instances, glm::vec4& out_rect) {
-  const int count = opaque_instances;
+// The square of the floor the opaque poses' shadows fall in, and its map into a slot. Ghosts
+// cast none: 60 translucent footprints per skeleton only blurred the floor into one dark blob,
+// and cost a third of a frame in llvmpipe.
+void Renderer::Impl::plan_shadow(const Scene& scene, PanePass& pass, int& next_slot) {
   glm::vec2 lo(1e30f), hi(-1e30f);
-  for (int i = 0; i < count; ++i) {
-    const float* inst = &sorted_instances[static_cast<std::size_t>(i) * kFloatsPerInstance];
+  for (int i = 0; i < pass.counts.opaque; ++i) {
+    const float* inst = &frame_instances[static_cast<std::size_t>(pass.first + i) * kFloatsPerInstance];
     if (inst[13] <= 0) continue;
     lo = glm::min(lo, glm::vec2(std::min(inst[0], inst[4]), std::min(inst[2], inst[6])));
     hi = glm::max(hi, glm::vec2(std::max(inst[0], inst[4]), std::max(inst[2], inst[6])));
   }
-  if (lo.x > hi.x) return false;
+  if (lo.x > hi.x) return;  // nothing casts a shadow
   const float blur_cm = std::max(0.5f, scene.ground.shadow_blur_cm);
   const float margin = kShadowWidenCm + 2.0f * blur_cm + 10.0f;
   const float side = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
   // Texels of about blur_cm / 2: the footprints are soft already, bilinear filtering does the rest.
-  const int px = std::clamp(static_cast<int>(std::ceil(side / (0.5f * blur_cm))), 32, shadow_capacity);
+  pass.shadow_px = std::clamp(static_cast<int>(std::ceil(side / (0.5f * blur_cm))), 32, shadow_capacity);
   const glm::vec2 corner = 0.5f * (lo + hi) - glm::vec2(0.5f * side);
-  out_rect = glm::vec4(corner, 1.0f / side, static_cast<float>(px) / static_cast<float>(shadow_capacity));
+  pass.shadow_rect = glm::vec4(corner, 1.0f / side, 0.0f);
   // world x -> clip x, world z -> clip y (= texture v); height ignored.
   glm::mat4 map(0.0f);
   map[0][0] = 2.0f / side;
   map[2][1] = 2.0f / side;
   map[3] = glm::vec4(-2.0f * corner.x / side - 1.0f, -2.0f * corner.y / side - 1.0f, 0.0f, 1.0f);
+  pass.shadow_map = map;
+  pass.shadow_slot = next_slot++;
+}
 
+// Decides the passes of one recorded pane: in full, or (Scene::cache_static) its static layer
+// on a cache miss, or only the static opaque poses' depth on a hit, then its live poses.
+void Renderer::Impl::plan(PendingItem& item) {
+  if (item.scene < 0) return;
+  const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
+  int& next_slot = next_shadow_slot;  // slots are numbered in the order the passes are planned
+  if (scene.cache_static && samples == 0) item.cache = find_or_make_cache(scene.viewport);
+  if (item.cache < 0) {
+    item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
+    return;
+  }
+  PaneCache& cache = caches[static_cast<std::size_t>(item.cache)];
+  cache.last_frame = frame_serial;
+  const std::uint64_t key = static_content_key(scene);
+  item.cache_hit = cache.valid && cache.key == key;
+  if (item.cache_hit) {
+    PanePass depth;
+    depth.parts = SkeletonParts::kStatic;
+    depth.background = false;
+    depth.depth_only = true;
+    depth.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
+    depth.counts = append_pane_instances(scene, SkeletonParts::kStatic, frame_instances, scratch);
+    depth.counts.ghosts = 0;  // their instances stay in the buffer, unused
+    item.passes.push_back(depth);
+  } else {
+    item.passes.push_back(make_pass(scene, SkeletonParts::kStatic, next_slot));
+    cache.key = key;
+  }
+  item.passes.push_back(make_pass(scene, SkeletonParts::kLive, next_slot));
+}
+
+// The cache of the pane at `vp` (made if new); -1 if its framebuffer cannot be made.
+int Renderer::Impl::find_or_make_cache(const Viewport& vp) {
+  for (std::size_t i = 0; i < caches.size(); ++i) {
+    const Viewport& c = caches[i].viewport;
+    if (c.x == vp.x && c.y == vp.y && c.width == vp.width && c.height == vp.height) return static_cast<int>(i);
+  }
+  PaneCache cache;
+  cache.viewport = vp;
+  glGenFramebuffers(1, &cache.fbo);
+  glGenTextures(1, &cache.colour);
+  glBindTexture(GL_TEXTURE_2D, cache.colour);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width, vp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, cache.fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cache.colour, 0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  if (!complete) {
+    free_cache(cache);
+    return -1;
+  }
+  caches.push_back(cache);
+  return static_cast<int>(caches.size()) - 1;
+}
+
+// ---- Steps 1 and 2: the offscreen passes of every pane -------------------------------------
+
+void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
+                                      const std::vector<const Scene*>& scenes) {
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);  // the whole texture, so texels outside the square read 0
-  glViewport(0, 0, px, px);
+  glClear(GL_COLOR_BUFFER_BIT);  // the whole atlas, so texels outside each square read 0
   glEnable(GL_BLEND);
   glBlendEquation(GL_MAX);
   glUseProgram(shadow.id());
-  glUniformMatrix4fv(shadow.uniform("u_map"), 1, GL_FALSE, glm::value_ptr(map));
-  glUniform1f(shadow.uniform("u_ground_height"), scene.ground.height_cm);
   glUniform1f(shadow.uniform("u_falloff_cm"), kShadowFalloffCm);
   glUniform1f(shadow.uniform("u_widen_cm"), kShadowWidenCm);
-  glUniform1f(shadow.uniform("u_blur_cm"), blur_cm);
   glBindVertexArray(capsule_vao);
-  draw_quads(0, count);
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    const PanePass& pass = *passes[i];
+    const int slot = pass.shadow_slot;
+    glViewport((slot % shadow_grid) * shadow_capacity, (slot / shadow_grid) * shadow_capacity, pass.shadow_px,
+               pass.shadow_px);
+    glUniformMatrix4fv(shadow.uniform("u_map"), 1, GL_FALSE, glm::value_ptr(pass.shadow_map));
+    glUniform1f(shadow.uniform("u_ground_height"), scenes[i]->ground.height_cm);
+    glUniform1f(shadow.uniform("u_blur_cm"), std::max(0.5f, scenes[i]->ground.shadow_blur_cm));
+    draw_quads(pass.first, pass.counts.opaque);
+  }
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-  glEnable(GL_SCISSOR_TEST);
-  set_viewport(pane);
-  return true;
 }
 
-// The sky gradient over the whole pane, drawn at the far plane with depth test ALWAYS so it also
-// resets the pane's depth (a scissored glClear is slow in llvmpipe).
+// Ghosts far to near into each pass's part of the layer, with no depth test; composite_ghost_layer
+// puts them under the pane's opaque poses. In llvmpipe the ghosts' cost grows with their
+// rasterised length, so half the resolution is about half of it.
+void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
+                                       const std::vector<const Scene*>& scenes) {
+  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  // Colour accumulates premultiplied (each ghost: rgb * a over the rest), alpha as coverage.
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    const PanePass& pass = *passes[i];
+    const Scene& scene = *scenes[i];
+    const glm::vec4 pane_gl = viewport_gl(scene.viewport);
+    const int x = static_cast<int>(pane_gl.x), y = static_cast<int>(pane_gl.y);
+    glViewport(x, y, pass.layer_width, pass.layer_height);
+    glScissor(x, y, pass.layer_width, pass.layer_height);
+    const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
+    const float pixel_scale =
+        2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(pass.layer_height);
+    draw_ghosts(view_projection, pixel_scale,
+                glm::vec4(x, y, static_cast<float>(pass.layer_width), static_cast<float>(pass.layer_height)),
+                pass.first + pass.counts.opaque, pass.counts.ghosts);
+  }
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// Ghost instances [first, first + count) as flat tubes into the bound framebuffer, whose
+// viewport is `viewport_gl` (x, y from the bottom, width, height; pixel_scale = cm per pixel at
+// view distance 1). Blend and depth state are the caller's.
+void Renderer::Impl::draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& vp_gl,
+                                 int first, int count) {
+  glBindVertexArray(capsule_vao);
+  glUseProgram(ghost.id());
+  glUniformMatrix4fv(ghost.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform4fv(ghost.uniform("u_viewport"), 1, glm::value_ptr(vp_gl));
+  glUniform1f(ghost.uniform("u_focal_px"), 1.0f / pixel_scale);
+  draw_quads(first, count);
+}
+
+// ---- Step 3: the panes in the frame ---------------------------------------------------------
+
+// The sky gradient over the whole pane. begin_frame cleared the depth of the frame, and panes do
+// not overlap, so the sky neither tests nor writes depth.
 void Renderer::Impl::draw_sky(const Scene& scene) {
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);
-  glDepthMask(GL_TRUE);
+  glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glUseProgram(sky.id());
   glUniform3fv(sky.uniform("u_top"), 1, glm::value_ptr(scene.background_top));
   glUniform3fv(sky.uniform("u_bottom"), 1, glm::value_ptr(scene.background_bottom));
   glBindVertexArray(empty_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthFunc(GL_LESS);
   ++stats.draw_calls;
 }
 
@@ -407,9 +522,9 @@ void Renderer::Impl::draw_floor(const Scene& scene, const glm::mat4& view_projec
   ++stats.draw_calls;
 }
 
-// Blends the shadow map's square of the floor dark. Depth-tested (LESS, no writes), so over a
+// Blends the pass's shadow square of the floor dark. Depth-tested (LESS, no writes), so over a
 // cached image it darkens what lies at the far plane (sky, floor, ghosts) but not the bodies.
-void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const glm::vec4& rect) {
+void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass) {
   const GroundStyle& g = scene.ground;
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -417,13 +532,19 @@ void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view
   glDepthFunc(GL_LESS);
   glDepthMask(GL_FALSE);
   glBindVertexArray(empty_vao);
+  const glm::vec4& rect = pass.shadow_rect;
   const float half = 0.5f / rect.z;
   const glm::vec3 shadow_centre(rect.x + half, g.height_cm, rect.y + half);
+  const float atlas = static_cast<float>(shadow_grid * shadow_capacity);
+  const int slot = pass.shadow_slot;
   glUseProgram(floor_shadow.id());
   glUniformMatrix4fv(floor_shadow.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(floor_shadow.uniform("u_centre"), 1, glm::value_ptr(shadow_centre));
   glUniform1f(floor_shadow.uniform("u_half_size"), half);
-  glUniform4fv(floor_shadow.uniform("u_shadow_rect"), 1, glm::value_ptr(rect));
+  glUniform4f(floor_shadow.uniform("u_shadow_rect"), rect.x, rect.y, rect.z,
+              static_cast<float>(pass.shadow_px) / atlas);
+  glUniform2f(floor_shadow.uniform("u_slot_origin"), static_cast<float>((slot % shadow_grid) * shadow_capacity) / atlas,
+              static_cast<float>((slot / shadow_grid) * shadow_capacity) / atlas);
   glUniform1f(floor_shadow.uniform("u_strength"), g.shadow_strength);
   glUniform1i(floor_shadow.uniform("u_shadow_map"), 0);
   glActiveTexture(GL_TEXTURE0);
@@ -434,47 +555,176 @@ void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view
   glDisable(GL_DEPTH_TEST);
 }
 
-void Renderer::Impl::draw_skeletons(const Scene& scene, const glm::mat4& view, const glm::mat4& projection,
-                                    int opaque_instances) {
+// Blends the pass's part of the ghost layer into the pane over its cover rectangles only (a
+// full-pane textured pass costs as much in llvmpipe as the ghosts themselves).
+void Renderer::Impl::composite_ghost_layer(const PanePass& pass) {
+  if (pass.cover.empty()) return;
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  glUseProgram(ghost_layer.id());
+  const glm::vec4 pane_gl = viewport_gl(pane);
+  glUniform4fv(ghost_layer.uniform("u_pane"), 1, glm::value_ptr(pane_gl));
+  const glm::vec2 capacity(static_cast<float>(layer_capacity_w), static_cast<float>(layer_capacity_h));
+  glUniform2fv(ghost_layer.uniform("u_layer_origin"), 1, glm::value_ptr(glm::vec2(pane_gl) / capacity));
+  glUniform2f(ghost_layer.uniform("u_extent"), static_cast<float>(pass.layer_width) / capacity.x,
+              static_cast<float>(pass.layer_height) / capacity.y);
+  glUniform2f(ghost_layer.uniform("u_layer_px"), static_cast<float>(pass.layer_width),
+              static_cast<float>(pass.layer_height));
+  glUniform1i(ghost_layer.uniform("u_layer"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, layer_texture);
+  glBindVertexArray(layer_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, layer_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pass.cover.size() * sizeof(PixelRect)), pass.cover.data(),
+               GL_STREAM_DRAW);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(pass.cover.size()));
+  ++stats.draw_calls;
+}
+
+// The pass's opaque poses, then (when not layered) its ghosts straight into the pane: far to
+// near, tested against the opaque poses but not writing depth.
+void Renderer::Impl::draw_skeletons(const Scene& scene, const PanePass& pass) {
+  const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(scene.viewport.aspect());
   // Lights fixed to the camera (key from the upper left, fill from the right), in view space.
   const glm::vec3 key = glm::normalize(glm::vec3(-0.5f, 0.9f, 0.6f));
   const glm::vec3 fill = glm::normalize(glm::vec3(0.8f, -0.1f, 0.3f));
   const glm::vec3 up = glm::mat3(view) * glm::vec3(0, 1, 0);
   const float pixel_scale =
       2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(pane.height);
-  glUseProgram(capsule.id());
-  glUniformMatrix4fv(capsule.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
-  glUniformMatrix4fv(capsule.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
-  glUniform1f(capsule.uniform("u_pixel_scale"), pixel_scale);
-  glUniform3fv(capsule.uniform("u_key_light"), 1, glm::value_ptr(key));
-  glUniform3fv(capsule.uniform("u_fill_light"), 1, glm::value_ptr(fill));
-  glUniform3fv(capsule.uniform("u_up"), 1, glm::value_ptr(up));
-
-  glBindVertexArray(capsule_vao);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glEnable(GL_BLEND);  // the anti-aliased edges blend even on opaque poses
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  draw_quads(0, opaque_instances);
-
-  // Ghosts: far to near in one draw, tested against the opaque poses but not writing depth.
-  const int ghost_instances = static_cast<int>(sorted_instances.size() / kFloatsPerInstance) - opaque_instances;
-  if (ghost_instances > 0) {
-    const Viewport& vp = pane;
-    const glm::vec4 viewport_gl(static_cast<float>(vp.x), static_cast<float>(frame_height - vp.y - vp.height),
-                                static_cast<float>(vp.width), static_cast<float>(vp.height));
-    const glm::mat4 view_projection = projection * view;
-    glUseProgram(ghost.id());
-    glUniformMatrix4fv(ghost.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform4fv(ghost.uniform("u_viewport"), 1, glm::value_ptr(viewport_gl));
-    glUniform1f(ghost.uniform("u_focal_px"), 1.0f / pixel_scale);
+  if (pass.counts.opaque > 0) {
+    glUseProgram(capsule.id());
+    glUniformMatrix4fv(capsule.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(capsule.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniform1f(capsule.uniform("u_pixel_scale"), pixel_scale);
+    glUniform3fv(capsule.uniform("u_key_light"), 1, glm::value_ptr(key));
+    glUniform3fv(capsule.uniform("u_fill_light"), 1, glm::value_ptr(fill));
+    glUniform3fv(capsule.uniform("u_up"), 1, glm::value_ptr(up));
+    glBindVertexArray(capsule_vao);
+    draw_quads(pass.first, pass.counts.opaque);
+  }
+  if (!pass.layered && pass.counts.ghosts > 0) {
     glDepthMask(GL_FALSE);
-    draw_quads(opaque_instances, ghost_instances);
+    draw_ghosts(projection * view, pixel_scale, viewport_gl(pane), pass.first + pass.counts.opaque, pass.counts.ghosts);
   }
   glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
   glDisable(GL_DEPTH_TEST);
+}
+
+void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass) {
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  glEnable(GL_SCISSOR_TEST);
+  set_viewport(pane);
+  if (pass.depth_only) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_skeletons(scene, pass);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    return;
+  }
+  const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
+  if (pass.background) {
+    draw_sky(scene);
+    if (scene.ground.visible) draw_floor(scene, view_projection);
+  }
+  if (pass.shadow_slot >= 0) draw_floor_shadow(scene, view_projection, pass);
+  if (pass.layered) composite_ghost_layer(pass);
+  draw_skeletons(scene, pass);
+}
+
+// One recorded pane (its passes, the cache copies between them, its overlay) or frame overlay.
+void Renderer::Impl::draw_item(PendingItem& item) {
+  if (item.scene < 0) {
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+    const Viewport whole{0, 0, frame_width, frame_height};
+    glEnable(GL_SCISSOR_TEST);
+    set_viewport(whole);
+    draw_overlay(pending_overlays[static_cast<std::size_t>(item.overlay)], whole);
+    return;
+  }
+  const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
+  pane = scene.viewport;
+  ++stats.panes;
+  const Viewport& vp = scene.viewport;
+  const int gl_y = frame_height - vp.y - vp.height;
+  PaneCache* cache = item.cache >= 0 ? &caches[static_cast<std::size_t>(item.cache)] : nullptr;
+  if (cache && item.cache_hit) {  // colour: a same-size copy; depth: the static opaque poses again
+    ++stats.cache_hits;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cache->fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
+    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  for (std::size_t i = 0; i < item.passes.size(); ++i) {
+    draw_pass(scene, item.passes[i]);
+    if (cache && !item.cache_hit && i == 0) {  // the static layer just drawn becomes the cache
+      ++stats.cache_misses;
+      glDisable(GL_SCISSOR_TEST);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache->fbo);
+      glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
+      cache->valid = true;
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  glEnable(GL_SCISSOR_TEST);
+  set_viewport(vp);
+  draw_overlay(scene.overlay, vp);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// Draws everything recorded since begin_frame (or the last flush) into draw_target.
+void Renderer::Impl::flush() {
+  if (pending.empty()) return;
+  frame_instances.clear();
+  next_shadow_slot = 0;
+  for (PendingItem& item : pending) plan(item);
+  const auto total = static_cast<GLsizeiptr>(frame_instances.size() * sizeof(float));
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+  glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);  // orphan the previous frame's data
+  glBufferSubData(GL_ARRAY_BUFFER, 0, total, frame_instances.data());
+
+  std::vector<PanePass*> shadow_passes, layer_passes;
+  std::vector<const Scene*> shadow_scenes, layer_scenes;
+  for (PendingItem& item : pending)
+    for (PanePass& pass : item.passes) {
+      const Scene* scene = &pending_scenes[static_cast<std::size_t>(item.scene)];
+      if (pass.shadow_slot >= 0) shadow_passes.push_back(&pass), shadow_scenes.push_back(scene);
+      if (pass.layered) layer_passes.push_back(&pass), layer_scenes.push_back(scene);
+    }
+  if (!shadow_passes.empty() && !ensure_shadow_atlas(static_cast<int>(shadow_passes.size())))
+    for (PendingItem& item : pending)  // no atlas this large: no shadows this frame
+      for (PanePass& pass : item.passes) pass.shadow_slot = -1;
+  else if (!shadow_passes.empty())
+    draw_shadow_maps(shadow_passes, shadow_scenes);
+  if (!layer_passes.empty() && !ensure_layer(frame_width, frame_height))
+    for (PendingItem& item : pending)  // no layer: ghosts straight into the panes
+      for (PanePass& pass : item.passes) pass.layered = false;
+  else if (!layer_passes.empty())
+    draw_ghost_layers(layer_passes, layer_scenes);
+  for (std::size_t i = 0; i < layer_passes.size(); ++i) {
+    const Scene& scene = *layer_scenes[i];
+    PanePass& pass = *layer_passes[i];
+    if (!pass.layered) continue;
+    const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
+    const float focal_px = static_cast<float>(pass.layer_height) /
+                           (2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f));
+    pass.cover = ghost_cover(frame_instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) *
+                                                          kFloatsPerInstance,
+                             pass.counts.ghosts, kFloatsPerInstance, view_projection, pass.layer_width,
+                             pass.layer_height, focal_px);
+  }
+  for (PendingItem& item : pending) draw_item(item);
+  glBindVertexArray(0);
+  pending.clear();
+  pending_scenes.clear();
+  pending_overlays.clear();
 }
 
 void Renderer::Impl::draw_overlay(const Overlay& items, const Viewport& vp) {
@@ -514,6 +764,9 @@ Status Renderer::begin_frame(int width_px, int height_px, const glm::vec3& clear
   Impl& r = *impl_;
   if (width_px <= 0 || height_px <= 0)
     return Error{"frame size " + std::to_string(width_px) + "x" + std::to_string(height_px) + " is empty"};
+  r.pending.clear();
+  r.pending_scenes.clear();
+  r.pending_overlays.clear();
   r.target = target_framebuffer;
   r.draw_target = target_framebuffer;
   if (r.samples > 1) {
@@ -554,129 +807,27 @@ Status Renderer::begin_frame(int width_px, int height_px, const glm::vec3& clear
   return Status::ok();
 }
 
-// Draws `parts` of the scene into `pane` of draw_target. kAll and kStatic draw sky and floor
-// first; kLive goes over a cached image (its shadow darkens the image, see Scene::cache_static).
-void Renderer::Impl::draw_pane(const Scene& scene, Parts parts) {
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-  glEnable(GL_SCISSOR_TEST);
-  set_viewport(pane);
-  const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(scene.viewport.aspect());
-  const glm::mat4 view_projection = projection * view;
-  const int opaque = build_instances(scene, parts);
-  const auto total = static_cast<GLsizeiptr>(sorted_instances.size() * sizeof(float));
-  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
-  glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);  // orphan the previous pane's data
-  glBufferSubData(GL_ARRAY_BUFFER, 0, total, sorted_instances.data());
-
-  glm::vec4 rect(0);
-  const bool has_shadow = scene.ground.visible && draw_shadow_map(scene, opaque, rect);
-  if (parts != Parts::kLive) {
-    draw_sky(scene);
-    if (scene.ground.visible) draw_floor(scene, view_projection);
-  }
-  if (has_shadow) draw_floor_shadow(scene, view_projection, rect);
-  draw_skeletons(scene, view, projection, opaque);
-}
-
-// Puts the pane's static layer into the frame: on a hit a copy of its cache plus the depth of its
-// opaque poses (so live poses hide behind them); on a miss it draws the layer in place and copies
-// it into the cache. False when the cache cannot be made (the caller then draws everything).
-bool Renderer::Impl::draw_cached(const Scene& scene) {
-  const Viewport& vp = scene.viewport;
-  PaneCache* cache = nullptr;
-  for (PaneCache& c : caches)
-    if (c.viewport.x == vp.x && c.viewport.y == vp.y && c.viewport.width == vp.width && c.viewport.height == vp.height)
-      cache = &c;
-  if (!cache) {
-    caches.emplace_back();
-    cache = &caches.back();
-    cache->viewport = vp;
-    glGenFramebuffers(1, &cache->fbo);
-    glGenTextures(1, &cache->colour);
-    glBindTexture(GL_TEXTURE_2D, cache->colour);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width, vp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, cache->fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cache->colour, 0);
-    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-    if (!complete) {
-      free_cache(*cache);
-      caches.pop_back();
-      return false;
-    }
-  }
-  cache->last_frame = frame_serial;
-  const std::uint64_t key = static_content_key(scene);
-  const int gl_y = frame_height - vp.y - vp.height;
-  if (!cache->valid || cache->key != key) {
-    ++stats.cache_misses;
-    draw_pane(scene, Parts::kStatic);
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache->fbo);
-    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-    cache->key = key;
-    cache->valid = true;
-    return true;
-  }
-  ++stats.cache_hits;
-  // Colour: a same-size copy. Depth: begin_frame cleared it; the static opaque poses write theirs
-  // again (cheap next to a depth copy, and no depth formats to match).
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, cache->fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
-  glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-  glEnable(GL_SCISSOR_TEST);
-  set_viewport(pane);
-  const int opaque = build_instances(scene, Parts::kStatic);
-  if (opaque > 0) {
-    const auto total = static_cast<GLsizeiptr>(opaque * kFloatsPerInstance * sizeof(float));
-    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
-    glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, total, sorted_instances.data());
-    sorted_instances.resize(static_cast<std::size_t>(opaque) * kFloatsPerInstance);  // no ghosts
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    draw_skeletons(scene, scene.camera.view(), scene.camera.projection(vp.aspect()), opaque);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  }
-  return true;
-}
-
 void Renderer::draw(const Scene& scene) {
   Impl& r = *impl_;
-  const Viewport& vp = scene.viewport;
-  if (vp.width <= 0 || vp.height <= 0) return;
-  ++r.stats.panes;
-  r.pane = vp;
-  if (scene.cache_static && r.samples == 0 && r.draw_cached(scene))
-    r.draw_pane(scene, Parts::kLive);
-  else
-    r.draw_pane(scene, Parts::kAll);
-  r.draw_overlay(scene.overlay, vp);
-  glDisable(GL_SCISSOR_TEST);
-  glBindVertexArray(0);
+  if (scene.viewport.width <= 0 || scene.viewport.height <= 0) return;
+  if (r.pending_scenes.size() >= static_cast<std::size_t>(kMaxPendingPanes)) r.flush();
+  PendingItem item;
+  item.scene = static_cast<int>(r.pending_scenes.size());
+  r.pending_scenes.push_back(scene);
+  r.pending.push_back(std::move(item));
 }
 
 void Renderer::draw_overlay(const Overlay& overlay) {
   Impl& r = *impl_;
-  glBindFramebuffer(GL_FRAMEBUFFER, r.draw_target);
-  const Viewport whole{0, 0, r.frame_width, r.frame_height};
-  glEnable(GL_SCISSOR_TEST);
-  r.set_viewport(whole);
-  r.draw_overlay(overlay, whole);
-  glDisable(GL_SCISSOR_TEST);
-  glBindVertexArray(0);
+  PendingItem item;
+  item.overlay = static_cast<int>(r.pending_overlays.size());
+  r.pending_overlays.push_back(overlay);
+  r.pending.push_back(std::move(item));
 }
 
 void Renderer::end_frame() {
   Impl& r = *impl_;
+  r.flush();
   glDisable(GL_SCISSOR_TEST);
   if (r.draw_target != r.target) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r.draw_target);

@@ -75,6 +75,14 @@ struct Scene {
   // never cover a live pose (they lie under it), and a live pose's shadow darkens the cached
   // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
   bool cache_static = false;
+  // A pane with more than ghost_layer_min_bones ghost bones (dense onion skins: 20 or more
+  // ghost poses) draws its ghosts into a layer of ghost_resolution of the pane's pixels (per
+  // side), composited under the opaque poses: 0.5 costs about half of full resolution in
+  // llvmpipe, where a ghost's cost grows with its length in pixels, and looks softer. Fewer
+  // ghosts, or ghost_resolution 1 (PNG figures), go straight into the pane at full resolution,
+  // depth-tested, nearer ghosts over the opaque poses.
+  float ghost_resolution = 0.5f;
+  int ghost_layer_min_bones = 400;
   GroundStyle ground;
   Overlay overlay;
   glm::vec3 background_top{0.97f, 0.97f, 0.96f};

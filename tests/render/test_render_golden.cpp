@@ -45,9 +45,12 @@ JointPositions walk(int frames, float x_offset_cm) {
   return out;
 }
 
-// Four methods side by side, each an onion skin of its walk; floor, shadows and a label.
-Scene methods_scene(float shift_cm) {
+// Four methods side by side, each an onion skin of its walk; floor, shadows and a label. Ghosts
+// at `ghost_resolution` of the pane (1: straight into the pane, as figures draw them).
+Scene methods_scene(float shift_cm, float ghost_resolution = 1.0f) {
   Scene s;
+  s.ghost_resolution = ghost_resolution;
+  s.ghost_layer_min_bones = 0;  // a layer whenever ghost_resolution < 1
   s.viewport = {0, 0, 320, 240};
   s.camera.target_cm = {0, 85, 30};
   s.camera.yaw_deg = 55;
@@ -91,6 +94,14 @@ TEST(RenderGolden, MethodsWithOnionSkins) {
   auto rig = test::OffscreenRig::make(320, 240);
   ASSERT_TRUE(rig.ok());
   expect_matches_golden(rig.render({methods_scene(0)}), "methods_onion");
+}
+
+// The ghost layer at half resolution (the default of interactive panes): ghosts under the
+// opaque poses, upsampled; a misplaced or missing layer changes far more than the tolerance.
+TEST(RenderGolden, GhostLayerAtHalfResolution) {
+  auto rig = test::OffscreenRig::make(320, 240);
+  ASSERT_TRUE(rig.ok());
+  expect_matches_golden(rig.render({methods_scene(0, 0.5f)}), "methods_onion_half");
 }
 
 TEST(RenderGolden, OnePixelShiftExceedsTheTolerance) {

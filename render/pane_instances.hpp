@@ -1,0 +1,49 @@
+// A pane's skeletons as the impostor shaders read them (one instance per joint or bone), and the
+// hash of everything a pane's cached static layer depends on. Plain CPU work, no GL.
+// Not for: drawing (renderer.cpp).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "render/scene.hpp"
+
+namespace inbetween::render {
+
+// Floats per instance: end a xyz + radius (cm), end b xyz + 0, colour rgb + opacity,
+// extra (x: highlight, y: shadow weight, 0, 0) — capsule.vert, ghost.vert, shadow.vert.
+constexpr int kFloatsPerInstance = 16;
+constexpr float kOpaque = 0.999f;      // opacity at or above this draws as opaque
+constexpr float kMinOpacity = 0.002f;  // poses fainter than this are skipped
+
+// Which of a Scene's skeleton lists a pass draws: both, `skeletons` (the cacheable static
+// layer) or `live`.
+enum class SkeletonParts { kAll, kStatic, kLive };
+
+struct InstanceCounts {
+  int opaque = 0;  // opaque poses' joints and bones, first
+  int ghosts = 0;  // then translucent poses' bones, far to near
+};
+
+// Reused buffers, so a warm frame allocates nothing.
+struct InstanceScratch {
+  std::vector<float> unsorted;
+  struct PoseRun {
+    int first = 0, count = 0;  // instances in `unsorted`
+    float opacity = 1;
+    float view_depth = 0;  // along the view direction, for far-to-near sorting
+  };
+  std::vector<PoseRun> runs, ghost_runs;
+};
+
+// Appends the instances of `parts` of the scene to `out` (opaque poses get bones then joints,
+// so joint edges blend over bones; ghosts get bones only). Malformed skeletons (poses not 3J
+// wide) are skipped.
+InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, std::vector<float>& out,
+                                     InstanceScratch& scratch);
+
+// FNV-1a over everything a pane's cached static layer depends on: viewport size, camera,
+// ground, background, ghost resolution and `skeletons`.
+std::uint64_t static_content_key(const Scene& scene);
+
+}  // namespace inbetween::render
