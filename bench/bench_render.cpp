@@ -1,6 +1,8 @@
 // Renderer speed in OSMesa (llvmpipe, software): four skeletons with 60-frame onion skins at
 // 1280x720 (targets: >= 60 fps) and a 60-frame film strip written to PNG (target: <= 1 s).
-// Onion skins are timed drawn in full every frame, and with Scene::cache_static under a moving
+// Onion skins are timed drawn in full every frame (with a still camera the renderer copies each
+// pane's sky and floor from its backdrop image; every skeleton, ghost and shadow is drawn), the
+// same with the camera orbiting (everything drawn), and with Scene::cache_static under a moving
 // current pose both when the cache holds (scrubbing) and when the camera orbits every frame (a
 // miss each frame). Prints ratios against a peer measured in the same run (4 single poses).
 // Not a test.
@@ -160,7 +162,9 @@ int main(int argc, char** argv) {
   const Case cases[] = {
       {"peer: 4 single poses, 2x2 panes", 0, true},
       {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
+      {"  same, camera orbits every frame (backdrop drawn too)", 1, true, false, false, true},
       {"4 onion skins, every frame, one pane", 1, false},
+      {"  same, camera orbits every frame", 1, false, false, false, true},
       {"4 onion skins, every 5th frame (13 ghosts each), 2x2 panes", 5, true},
       {"4 onion skins + moving current pose, 2x2, no cache", 1, true, true, false, false},
       {"  same, cached, steady (scrubbing/playing)", 1, true, true, true, false},
@@ -186,8 +190,9 @@ int main(int argc, char** argv) {
     if (c.every == 0) peer_fps = speed.fps;
     const bool meets = speed.fps >= kTargetFps;
     if (c.every != 0) ok = ok && meets;
-    char cache[48] = "";
+    char cache[64] = "";
     if (c.cache) std::snprintf(cache, sizeof cache, "  cache %d hit %d miss", stats.cache_hits, stats.cache_misses);
+    else std::snprintf(cache, sizeof cache, "  backdrop %d of %d copied", stats.backdrop_hits, stats.panes);
     std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %6ld impostors%s  x%.2f of peer%s\n", c.name,
                 speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, cache, speed.fps / peer_fps,
                 c.every == 0 ? "" : (meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]"));

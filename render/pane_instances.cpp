@@ -85,16 +85,25 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
   return counts;
 }
 
-std::uint64_t static_content_key(const Scene& scene) {
-  ContentHash h;
+namespace {
+
+void add_backdrop(ContentHash& h, const Scene& scene) {
   h.add(scene.viewport.width);
   h.add(scene.viewport.height);
   h.add(scene.camera.view());
   h.add(scene.camera.projection(scene.viewport.aspect()));
+  h.add(scene.camera.fov_y_deg), h.add(scene.camera.distance_cm), h.add(scene.camera.target_cm);
   const GroundStyle& g = scene.ground;
   h.add(g.visible), h.add(g.height_cm), h.add(g.cell_cm), h.add(g.fade_radius_cm), h.add(g.colour);
   h.add(g.line_colour), h.add(g.shadow_strength), h.add(g.shadow_blur_cm);
   h.add(scene.background_top), h.add(scene.background_bottom);
+}
+
+}  // namespace
+
+std::uint64_t static_content_key(const Scene& scene) {
+  ContentHash h;
+  add_backdrop(h, scene);
   h.add(scene.ghost_resolution), h.add(scene.ghost_layer_min_bones);
   h.add(scene.skeletons.size());
   for (const SkeletonDraw& d : scene.skeletons) {
@@ -103,6 +112,12 @@ std::uint64_t static_content_key(const Scene& scene) {
     h.add_vector(d.parents), h.add_vector(d.pose_opacity), h.add_vector(d.pose_highlight);
     h.add(d.colour), h.add(d.joint_radius_cm), h.add(d.bone_radius_cm), h.add(d.shadow);
   }
+  return h.value();
+}
+
+std::uint64_t backdrop_key(const Scene& scene) {
+  ContentHash h;
+  add_backdrop(h, scene);
   return h.value();
 }
 

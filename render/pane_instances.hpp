@@ -46,4 +46,8 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
 // ground, background, ghost resolution and `skeletons`.
 std::uint64_t static_content_key(const Scene& scene);
 
+// FNV-1a over what a pane's backdrop (sky and floor grid, no shadows) depends on: viewport
+// size, camera, ground and background.
+std::uint64_t backdrop_key(const Scene& scene);
+
 }  // namespace inbetween::render

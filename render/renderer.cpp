@@ -5,8 +5,9 @@
 //   2. the ghosts of panes with dense onion skins into one layer at Scene::ghost_resolution (ghost.*);
 //   3. per pane into the frame: sky, floor grid, floor shadow, the ghost layer (ghost_layer.*),
 //      opaque poses as ray-cast impostors (capsule.*), then the 2D overlay.
-// Edges are anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. A pane
-// with Scene::cache_static keeps all but its live poses in an offscreen image (PaneCache).
+// Edges are anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. Every
+// pane keeps its backdrop (sky and floor grid) in an image while the camera stands still, and a
+// pane with Scene::cache_static keeps all but its live poses in another (PaneCache).
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -31,11 +32,13 @@ constexpr float kShadowFalloffCm = 200.0f;  // parts this high above the floor c
 constexpr float kShadowWidenCm = 5.0f;      // shadow footprint beyond the drawn radius
 constexpr int kMaxPendingPanes = 256;       // draw() flushes the frame so far beyond this
 
-// The static layer of one pane: sky, floor, shadows and Scene::skeletons, pane-sized.
+// A pane-sized image of one pane: its backdrop (sky and floor) or its static layer (backdrop,
+// shadows and Scene::skeletons).
 struct PaneCache {
   Viewport viewport;      // where the pane is in the frame (identifies it: panes do not overlap)
-  std::uint64_t key = 0;  // static_content_key of the image held
+  std::uint64_t key = 0;  // backdrop_key / static_content_key of the image held
   bool valid = false;
+  std::uint64_t last_key = 0;  // the key of the previous frame, held or not
   long last_frame = -1;   // frame serial that last used it (unused ones are freed by end_frame)
   GLuint fbo = 0, colour = 0;  // colour only: depth is rebuilt from the static opaque poses
 };
@@ -64,6 +67,10 @@ struct PendingItem {
   int overlay = -1;  // index into pending_overlays
   int cache = -1;    // index into caches, -1 = drawn in full
   bool cache_hit = false;
+  int backdrop = -1;  // index into backdrops, -1 = none (MSAA)
+  bool backdrop_hit = false;    // copy the backdrop from it
+  bool backdrop_store = false;  // draw the backdrop and copy it into it (the camera stood still)
+  std::uint64_t backdrop_key = 0;
   std::vector<PanePass> passes;  // 1 (in full) or 2 (static layer or its depth, then live)
 };
 
@@ -87,7 +94,7 @@ struct Renderer::Impl {
   GLuint layer_fbo = 0, layer_texture = 0, layer_vao = 0, layer_vbo = 0;
   int layer_capacity_w = 0, layer_capacity_h = 0;
   FrameStats stats;
-  std::vector<PaneCache> caches;
+  std::vector<PaneCache> caches, backdrops;
   long frame_serial = 0;
   Viewport pane;  // the pane being drawn (origin top-left)
   // The frame being recorded, and reused scratch so a warm frame allocates little.
@@ -114,7 +121,8 @@ struct Renderer::Impl {
   void draw_shadow_maps(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
   void draw_ghost_layers(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
   void draw_item(PendingItem& item);
-  void draw_pass(const Scene& scene, const PanePass& pass);
+  void draw_pass(const Scene& scene, const PanePass& pass, PendingItem& item);
+  void draw_backdrop(const Scene& scene, PendingItem& item);
   void draw_sky(const Scene& scene);
   void draw_floor(const Scene& scene, const glm::mat4& view_projection);
   void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass);
@@ -122,7 +130,7 @@ struct Renderer::Impl {
   void draw_skeletons(const Scene& scene, const PanePass& pass);
   void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
                    int count);
-  int find_or_make_cache(const Viewport& vp);
+  int find_or_make_cache(std::vector<PaneCache>& list, const Viewport& vp);
   void free_cache(PaneCache& cache);
   void draw_overlay(const Overlay& overlay, const Viewport& vp);
 };
@@ -139,6 +147,7 @@ Renderer::Impl::~Impl() {
   const GLuint framebuffers[] = {msaa_fbo, shadow_fbo, layer_fbo};
   glDeleteFramebuffers(3, framebuffers);
   for (PaneCache& c : caches) free_cache(c);
+  for (PaneCache& c : backdrops) free_cache(c);
 }
 
 void Renderer::Impl::free_cache(PaneCache& c) {
@@ -358,7 +367,19 @@ void Renderer::Impl::plan(PendingItem& item) {
   if (item.scene < 0) return;
   const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
   int& next_slot = next_shadow_slot;  // slots are numbered in the order the passes are planned
-  if (scene.cache_static && samples == 0) item.cache = find_or_make_cache(scene.viewport);
+  if (samples == 0) item.backdrop = find_or_make_cache(backdrops, scene.viewport);
+  if (item.backdrop >= 0) {
+    // Hit when the camera, viewport and ground are as when it was stored; stored once they stood
+    // still for a frame, so an orbiting camera pays no copies.
+    PaneCache& b = backdrops[static_cast<std::size_t>(item.backdrop)];
+    b.last_frame = frame_serial;
+    const std::uint64_t key = backdrop_key(scene);
+    item.backdrop_hit = b.valid && b.key == key;
+    item.backdrop_store = !item.backdrop_hit && b.last_key == key;
+    item.backdrop_key = key;
+    b.last_key = key;
+  }
+  if (scene.cache_static && samples == 0) item.cache = find_or_make_cache(caches, scene.viewport);
   if (item.cache < 0) {
     item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
     return;
@@ -384,9 +405,9 @@ void Renderer::Impl::plan(PendingItem& item) {
 }
 
 // The cache of the pane at `vp` (made if new); -1 if its framebuffer cannot be made.
-int Renderer::Impl::find_or_make_cache(const Viewport& vp) {
-  for (std::size_t i = 0; i < caches.size(); ++i) {
-    const Viewport& c = caches[i].viewport;
+int Renderer::Impl::find_or_make_cache(std::vector<PaneCache>& list, const Viewport& vp) {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Viewport& c = list[i].viewport;
     if (c.x == vp.x && c.y == vp.y && c.width == vp.width && c.height == vp.height) return static_cast<int>(i);
   }
   PaneCache cache;
@@ -406,8 +427,8 @@ int Renderer::Impl::find_or_make_cache(const Viewport& vp) {
     free_cache(cache);
     return -1;
   }
-  caches.push_back(cache);
-  return static_cast<int>(caches.size()) - 1;
+  list.push_back(cache);
+  return static_cast<int>(list.size()) - 1;
 }
 
 // ---- Steps 1 and 2: the offscreen passes of every pane -------------------------------------
@@ -616,7 +637,42 @@ void Renderer::Impl::draw_skeletons(const Scene& scene, const PanePass& pass) {
   glDisable(GL_DEPTH_TEST);
 }
 
-void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass) {
+// Sky and floor grid: a copy of the pane's backdrop image, or drawn (and stored in it).
+void Renderer::Impl::draw_backdrop(const Scene& scene, PendingItem& item) {
+  const Viewport& vp = scene.viewport;
+  const int gl_y = frame_height - vp.y - vp.height;
+  PaneCache* b = item.backdrop >= 0 ? &backdrops[static_cast<std::size_t>(item.backdrop)] : nullptr;
+  if (b && item.backdrop_hit) {
+    ++stats.backdrop_hits;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, b->fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
+    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+    glEnable(GL_SCISSOR_TEST);
+    set_viewport(pane);
+    return;
+  }
+  draw_sky(scene);
+  if (scene.ground.visible)
+    draw_floor(scene, scene.camera.projection(scene.viewport.aspect()) * scene.camera.view());
+  if (b && item.backdrop_store) {
+    ++stats.backdrop_stores;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, b->fbo);
+    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+    glEnable(GL_SCISSOR_TEST);
+    set_viewport(pane);
+    b->key = item.backdrop_key;  // only now: a pane drawn from its static cache stores nothing
+    b->valid = true;
+  }
+}
+
+void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass, PendingItem& item) {
   glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
   glEnable(GL_SCISSOR_TEST);
   set_viewport(pane);
@@ -627,10 +683,7 @@ void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass) {
     return;
   }
   const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
-  if (pass.background) {
-    draw_sky(scene);
-    if (scene.ground.visible) draw_floor(scene, view_projection);
-  }
+  if (pass.background) draw_backdrop(scene, item);
   if (pass.shadow_slot >= 0) draw_floor_shadow(scene, view_projection, pass);
   if (pass.layered) composite_ghost_layer(pass);
   draw_skeletons(scene, pass);
@@ -661,7 +714,7 @@ void Renderer::Impl::draw_item(PendingItem& item) {
                       GL_NEAREST);
   }
   for (std::size_t i = 0; i < item.passes.size(); ++i) {
-    draw_pass(scene, item.passes[i]);
+    draw_pass(scene, item.passes[i], item);
     if (cache && !item.cache_hit && i == 0) {  // the static layer just drawn becomes the cache
       ++stats.cache_misses;
       glDisable(GL_SCISSOR_TEST);
@@ -839,7 +892,10 @@ void Renderer::end_frame() {
   // Panes not drawn this frame (a changed layout) free their caches.
   for (PaneCache& c : r.caches)
     if (c.last_frame != r.frame_serial) r.free_cache(c);
+  for (PaneCache& c : r.backdrops)
+    if (c.last_frame != r.frame_serial) r.free_cache(c);
   std::erase_if(r.caches, [](const PaneCache& c) { return c.fbo == 0; });
+  std::erase_if(r.backdrops, [](const PaneCache& c) { return c.fbo == 0; });
   r.stats.cached_panes = static_cast<int>(r.caches.size());
 }
 

@@ -31,6 +31,8 @@ struct FrameStats {
   int cache_hits = 0;    // panes with Scene::cache_static whose static layer was reused
   int cache_misses = 0;  // ... whose static layer was redrawn (first frame, content changed)
   int cached_panes = 0;  // static layers held after end_frame (one pane-sized image each)
+  int backdrop_hits = 0;    // panes whose sky and floor were copied from their backdrop image
+  int backdrop_stores = 0;  // ... drawn and copied into it (the camera stood still a frame)
 };
 
 class Renderer {

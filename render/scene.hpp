@@ -81,7 +81,7 @@ struct Scene {
   // llvmpipe, where a ghost's cost grows with its length in pixels, and looks softer. Fewer
   // ghosts, or ghost_resolution 1 (PNG figures), go straight into the pane at full resolution,
   // depth-tested, nearer ghosts over the opaque poses.
-  float ghost_resolution = 0.5f;
+  float ghost_resolution = 0.4f;
   int ghost_layer_min_bones = 400;
   GroundStyle ground;
   Overlay overlay;

@@ -1,7 +1,8 @@
 // Scene::cache_static: a pane's static layer (sky, floor, shadows, onion skin, keys) kept in an
 // offscreen image. The cached picture must equal the one drawn in full, on the frame that fills
 // the cache and on the frames that reuse it; any change of content or camera must redraw it; live
-// poses go over it and still hide behind its opaque poses.
+// poses go over it and still hide behind its opaque poses. Every pane's backdrop (sky, floor) is
+// kept the same way once the camera stands still, with the skeletons drawn over it each frame.
 #include <gtest/gtest.h>
 
 #include "render/methods.hpp"
@@ -72,6 +73,52 @@ TEST(RenderCache, ChangedCameraOrGhostsRedrawTheCache) {
   EXPECT_EQ(rig.renderer->stats().cache_hits, 1);
   for (Scene& s : fainter) s.cache_static = false;
   EXPECT_LE(test::fraction_differing(changed, rig.render(fainter), kSameThreshold), kSameTolerance);
+}
+
+// A fresh renderer (no images kept) draws `panes` once: the reference picture. Then `back`'s
+// context is current again.
+Image drawn_fresh(const std::vector<Scene>& panes, test::OffscreenRig& back) {
+  Image image;
+  {
+    auto rig = test::OffscreenRig::make(kWidth, kHeight);
+    EXPECT_TRUE(rig.ok());
+    if (rig.ok()) image = rig.render(panes);
+  }
+  EXPECT_TRUE(back.context->make_current().is_ok());
+  return image;
+}
+
+TEST(RenderCache, BackdropIsKeptWhileTheCameraStandsStillAndSkeletonsChange) {
+  auto rig = test::OffscreenRig::make(kWidth, kHeight);
+  ASSERT_TRUE(rig.ok());
+  (void)rig.render(onion_panes(false));  // first sight of this camera: nothing stored
+  EXPECT_EQ(rig.renderer->stats().backdrop_stores, 0);
+  (void)rig.render(onion_panes(false));  // the camera stood still: both panes store theirs
+  EXPECT_EQ(rig.renderer->stats().backdrop_stores, 2);
+  EXPECT_EQ(rig.renderer->stats().backdrop_hits, 0);
+  // Skeletons change, the camera does not: the backdrop is copied, the ghosts drawn anew.
+  std::vector<Scene> moved = onion_panes(false);
+  for (Scene& s : moved)
+    for (Eigen::Index r = 0; r < s.skeletons[0].poses.rows(); ++r)
+      for (int j = 0; j < 22; ++j) s.skeletons[0].poses(r, 3 * j) += 15.0f;
+  const Image reused = rig.render(moved);
+  EXPECT_EQ(rig.renderer->stats().backdrop_hits, 2);
+  EXPECT_LE(test::fraction_differing(reused, drawn_fresh(moved, rig), kSameThreshold), kSameTolerance);
+  // A turned camera or another floor colour draws the backdrop again, and stores nothing yet.
+  const Image turned = rig.render(onion_panes(false, 80));
+  EXPECT_EQ(rig.renderer->stats().backdrop_hits, 0);
+  EXPECT_EQ(rig.renderer->stats().backdrop_stores, 0);
+  EXPECT_LE(test::fraction_differing(turned, drawn_fresh(onion_panes(false, 80), rig), kSameThreshold), kSameTolerance);
+  std::vector<Scene> recoloured = onion_panes(false, 80);
+  recoloured[0].ground.colour = {0.6f, 0.7f, 0.8f};
+  (void)rig.render(recoloured);  // pane 1 saw this camera last frame: it stores; pane 0 does not
+  EXPECT_EQ(rig.renderer->stats().backdrop_hits, 0);
+  EXPECT_EQ(rig.renderer->stats().backdrop_stores, 1);
+  const Image floor = rig.render(recoloured);  // pane 1 copies, pane 0 stores its new floor
+  EXPECT_EQ(rig.renderer->stats().backdrop_hits, 1);
+  EXPECT_EQ(rig.renderer->stats().backdrop_stores, 1);
+  EXPECT_LE(test::fraction_differing(floor, drawn_fresh(recoloured, rig), kSameThreshold), kSameTolerance);
+  EXPECT_LE(test::fraction_differing(rig.render(recoloured), drawn_fresh(recoloured, rig), kSameThreshold), kSameTolerance);
 }
 
 TEST(RenderCache, LivePosesGoOverTheCacheAndBehindItsOpaquePoses) {
