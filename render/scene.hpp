@@ -75,14 +75,15 @@ struct Scene {
   // never cover a live pose (they lie under it), and a live pose's shadow darkens the cached
   // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
   bool cache_static = false;
-  // A pane with more than ghost_layer_min_bones ghost bones (dense onion skins: 20 or more
-  // ghost poses) draws its ghosts into a layer of ghost_resolution of the pane's pixels (per
-  // side), composited under the opaque poses: 0.5 costs about half of full resolution in
-  // llvmpipe, where a ghost's cost grows with its length in pixels, and looks softer. Fewer
-  // ghosts, or ghost_resolution 1 (PNG figures), go straight into the pane at full resolution,
-  // depth-tested, nearer ghosts over the opaque poses.
+  // A pane with more than ghost_layer_min_bones ghost bones (dense onion skins: about 48 ghost
+  // poses or more, e.g. every frame of a 60-frame transition) draws its ghosts into a layer of
+  // ghost_resolution of the pane's pixels (per side), composited under the opaque poses. In
+  // llvmpipe a ghost costs about its length in pixels, so 0.4 costs 0.4 of full resolution; so
+  // many ghosts blur into one translucent sheet anyway. Fewer ghosts (the studio's onion skins,
+  // every f/6-th frame), or ghost_resolution 1 (PNG figures), go straight into the pane at full
+  // resolution, depth-tested, nearer ghosts over the opaque poses.
   float ghost_resolution = 0.4f;
-  int ghost_layer_min_bones = 400;
+  int ghost_layer_min_bones = 1000;
   GroundStyle ground;
   Overlay overlay;
   glm::vec3 background_top{0.97f, 0.97f, 0.96f};
