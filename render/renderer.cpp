@@ -116,6 +116,9 @@ struct Renderer::Impl {
   void plan(PendingItem& item);
   PanePass make_pass(const Scene& scene, SkeletonParts parts, int& next_slot);
   void plan_shadow(const Scene& scene, PanePass& pass, int& next_slot);
+  bool make_colour_target(GLuint fbo, GLuint texture, GLint internal_format, GLenum format, int width, int height,
+                          GLint filter);
+  void copy_pane(const PaneCache& image, bool into_image);
   bool ensure_shadow_atlas(int slots);
   bool ensure_layer(int width, int height);
   void draw_shadow_maps(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
@@ -238,6 +241,43 @@ Status Renderer::Impl::init() {
   return Status::ok();
 }
 
+// (Re)allocates `texture` as a width x height image of `internal_format` and attaches it to
+// `fbo` as its colour; false if the framebuffer is incomplete. Leaves draw_target bound.
+bool Renderer::Impl::make_colour_target(GLuint fbo, GLuint texture, GLint internal_format, GLenum format, int width,
+                                        int height, GLint filter) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  return complete;
+}
+
+// Copies the pane's rectangle of draw_target into `image` (into_image) or back. Leaves
+// draw_target bound with the pane's viewport and scissor.
+void Renderer::Impl::copy_pane(const PaneCache& image, bool into_image) {
+  const Viewport& vp = image.viewport;
+  const int gl_y = frame_height - vp.y - vp.height;
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, into_image ? draw_target : image.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into_image ? image.fbo : draw_target);
+  if (into_image)
+    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  else
+    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  glEnable(GL_SCISSOR_TEST);
+  set_viewport(vp);
+}
+
 // Grows the shadow atlas to hold `slots` squares; false if the framebuffer cannot be made.
 bool Renderer::Impl::ensure_shadow_atlas(int slots) {
   GLint max_size = 0;
@@ -247,17 +287,7 @@ bool Renderer::Impl::ensure_shadow_atlas(int slots) {
   if (grid <= shadow_grid) return true;
   if (grid * shadow_capacity > max_size) return false;
   const int side = grid * shadow_capacity;
-  glBindTexture(GL_TEXTURE_2D, shadow_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, side, side, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_texture, 0);
-  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  const bool complete = make_colour_target(shadow_fbo, shadow_texture, GL_R8, GL_RED, side, side, GL_LINEAR);
   shadow_grid = complete ? grid : 0;
   return complete;
 }
@@ -266,17 +296,7 @@ bool Renderer::Impl::ensure_shadow_atlas(int slots) {
 bool Renderer::Impl::ensure_layer(int width, int height) {
   if (width <= layer_capacity_w && height <= layer_capacity_h) return true;
   const int w = std::max(width, layer_capacity_w), h = std::max(height, layer_capacity_h);
-  glBindTexture(GL_TEXTURE_2D, layer_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_texture, 0);
-  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
+  const bool complete = make_colour_target(layer_fbo, layer_texture, GL_RGBA8, GL_RGBA, w, h, GL_LINEAR);
   layer_capacity_w = complete ? w : 0;
   layer_capacity_h = complete ? h : 0;
   return complete;
@@ -414,16 +434,7 @@ int Renderer::Impl::find_or_make_cache(std::vector<PaneCache>& list, const Viewp
   cache.viewport = vp;
   glGenFramebuffers(1, &cache.fbo);
   glGenTextures(1, &cache.colour);
-  glBindTexture(GL_TEXTURE_2D, cache.colour);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width, vp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, cache.fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cache.colour, 0);
-  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-  if (!complete) {
+  if (!make_colour_target(cache.fbo, cache.colour, GL_RGBA8, GL_RGBA, vp.width, vp.height, GL_NEAREST)) {
     free_cache(cache);
     return -1;
   }
@@ -639,19 +650,10 @@ void Renderer::Impl::draw_skeletons(const Scene& scene, const PanePass& pass) {
 
 // Sky and floor grid: a copy of the pane's backdrop image, or drawn (and stored in it).
 void Renderer::Impl::draw_backdrop(const Scene& scene, PendingItem& item) {
-  const Viewport& vp = scene.viewport;
-  const int gl_y = frame_height - vp.y - vp.height;
   PaneCache* b = item.backdrop >= 0 ? &backdrops[static_cast<std::size_t>(item.backdrop)] : nullptr;
   if (b && item.backdrop_hit) {
     ++stats.backdrop_hits;
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, b->fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
-    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-    glEnable(GL_SCISSOR_TEST);
-    set_viewport(pane);
+    copy_pane(*b, false);
     return;
   }
   draw_sky(scene);
@@ -659,14 +661,7 @@ void Renderer::Impl::draw_backdrop(const Scene& scene, PendingItem& item) {
     draw_floor(scene, scene.camera.projection(scene.viewport.aspect()) * scene.camera.view());
   if (b && item.backdrop_store) {
     ++stats.backdrop_stores;
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, b->fbo);
-    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-    glEnable(GL_SCISSOR_TEST);
-    set_viewport(pane);
+    copy_pane(*b, true);
     b->key = item.backdrop_key;  // only now: a pane drawn from its static cache stores nothing
     b->valid = true;
   }
@@ -703,25 +698,16 @@ void Renderer::Impl::draw_item(PendingItem& item) {
   pane = scene.viewport;
   ++stats.panes;
   const Viewport& vp = scene.viewport;
-  const int gl_y = frame_height - vp.y - vp.height;
   PaneCache* cache = item.cache >= 0 ? &caches[static_cast<std::size_t>(item.cache)] : nullptr;
   if (cache && item.cache_hit) {  // colour: a same-size copy; depth: the static opaque poses again
     ++stats.cache_hits;
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, cache->fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_target);
-    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    copy_pane(*cache, false);
   }
   for (std::size_t i = 0; i < item.passes.size(); ++i) {
     draw_pass(scene, item.passes[i], item);
     if (cache && !item.cache_hit && i == 0) {  // the static layer just drawn becomes the cache
       ++stats.cache_misses;
-      glDisable(GL_SCISSOR_TEST);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_target);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache->fbo);
-      glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
-                        GL_NEAREST);
+      copy_pane(*cache, true);
       cache->valid = true;
     }
   }
