@@ -46,22 +46,9 @@ int cmd_eval(const Argv& argv) {
   if (!paths) return fail("eval", paths.message());
 
   // The model's own dataset options, then overrides.
-  DatasetOptions o;
-  o.frames = model->info.frames;
-  if (auto cfg = parse_json(model->info.training_config); cfg && cfg->is_object()) {
-    if (const Json* v = cfg->find("stride"); v && v->is_number()) o.stride = static_cast<int>(v->as_number());
-    if (const Json* v = cfg->find("split_seed"); v && v->is_number()) o.seed = static_cast<std::uint64_t>(v->as_number());
-    if (const Json* v = cfg->find("split"); v && v->is_string()) o.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
-    if (const Json* v = cfg->find("fps"); v && v->is_number()) o.fps = v->as_number();
-  }
-  if (a.get("--split")) {
-    const std::string s = *a.get("--split");
-    if (s != "window" && s != "file") return fail("eval", "flag --split: '" + s + "' is not one of window, file");
-    o.split = s == "file" ? SplitMode::kFile : SplitMode::kWindow;
-  }
-  auto seed = a.get_int("--seed", static_cast<long>(o.seed), 0, 1L << 62);
-  if (!seed) return fail("eval", seed.message());
-  o.seed = static_cast<std::uint64_t>(*seed);
+  auto options = model_dataset_options(model->info, a);
+  if (!options) return fail("eval", options.message());
+  const DatasetOptions o = *options;
 
   auto clips = load_clips(*paths, model->info.profile);
   if (!clips) return fail("eval", clips.message());

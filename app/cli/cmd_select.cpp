@@ -19,17 +19,15 @@ int cmd_select(const Argv& argv) {
               "                        [--stride N] [--threads N]\n\n"
               "Runs ARTN+'s Algorithm 1 (paper §4): for every trans in [f/2, f] combines ARTN's frames\n"
               "1 … trans with linear interpolation to x_f, averages Eq. 1 (normalized features) over the\n"
-              "training windows (the split of training: same seed and split mode), and stores the best\n"
-              "trans as the model's ARTN+ index. f comes from the model.");
+              "training windows, and stores the best trans as the model's ARTN+ index. f, and unless\n"
+              "given the split, its seed, stride and fps, come from the model's training config.");
     return 0;
   }
   if (!a.get("--model")) return fail("select", "--model is required");
   auto m = load_model(*a.get("--model"));
   if (!m) return fail("select", m.message());
-  if (a.has("--frames")) return fail("select", "--frames comes from the model; do not pass it");
-  auto o = dataset_options(a);
+  auto o = model_dataset_options(m->info, a);  // the model's training split unless overridden
   if (!o) return fail("select", o.message());
-  o->frames = m->info.frames;
   auto threads = a.get_int("--threads", 1, 1, 256);
   if (!threads) return fail("select", threads.message());
   auto paths = input_paths(a);

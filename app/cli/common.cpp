@@ -3,6 +3,8 @@
 
 #include <cstdlib>
 
+#include "core/json.hpp"
+
 namespace inbetween::cli {
 
 std::filesystem::path default_data_dir() {
@@ -37,6 +39,34 @@ Result<DatasetOptions> dataset_options(const Args& a) {
   o.stride = static_cast<int>(*stride);
   o.fps = *fps;
   o.seed = static_cast<std::uint64_t>(*seed);
+  if (auto s = validate(o); !s) return Error{s.message()};
+  return o;
+}
+
+Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a) {
+  if (a.has("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
+  DatasetOptions o;
+  o.frames = info.frames;
+  if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
+    if (const Json* v = cfg->find("stride"); v && v->is_number()) o.stride = static_cast<int>(v->as_number());
+    if (const Json* v = cfg->find("split_seed"); v && v->is_number()) o.seed = static_cast<std::uint64_t>(v->as_number());
+    if (const Json* v = cfg->find("split"); v && v->is_string()) o.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
+    if (const Json* v = cfg->find("fps"); v && v->is_number()) o.fps = v->as_number();
+  }
+  if (a.get("--split")) {
+    const std::string s = *a.get("--split");
+    if (s != "window" && s != "file") return Error{"flag --split: '" + s + "' is not one of window, file"};
+    o.split = s == "file" ? SplitMode::kFile : SplitMode::kWindow;
+  }
+  auto seed = a.get_int("--seed", static_cast<long>(o.seed), 0, 1L << 62);
+  if (!seed) return seed.error();
+  o.seed = static_cast<std::uint64_t>(*seed);
+  auto stride = a.get_int("--stride", o.stride, 1, 100000);
+  if (!stride) return stride.error();
+  o.stride = static_cast<int>(*stride);
+  auto fps = a.get_real("--fps", o.fps, 0, 10000);
+  if (!fps) return fps.error();
+  o.fps = *fps;
   if (auto s = validate(o); !s) return Error{s.message()};
   return o;
 }

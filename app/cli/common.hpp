@@ -9,6 +9,7 @@
 
 #include "app/cli/args.hpp"
 #include "core/dataset.hpp"
+#include "core/model_file.hpp"
 
 namespace inbetween::cli {
 
@@ -24,6 +25,11 @@ inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--f
 
 // Reads the dataset flags into options; errors name the flag.
 Result<DatasetOptions> dataset_options(const Args& a);
+
+// The dataset options a model was trained with (f, stride, fps, split and its seed, from its
+// training config), then any of --stride, --fps, --split, --seed given; --frames is refused (f
+// is the model's). So `eval` and `select` see the model's own test and training windows.
+Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a);
 
 // Positionals as paths; errors if none.
 Result<std::vector<std::filesystem::path>> input_paths(const Args& a);

@@ -44,3 +44,12 @@ inbetween_cli_test(convert_f16_drift_check nonzero "fp16 weights \\(file\\): +ma
 inbetween_cli_test(generate_bad_style nonzero "--style: 'salsa' is not one of martial, indian" generate --style salsa --clip x.bvh)
 inbetween_cli_test(generate_shipped_default 0 "^frame,hip_x,hip_y,hip_z,.*\n30,"
                    generate --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 100 --method artnplus)
+
+# eval and select read the model's own split (window for the shipped models) unless --split says
+# otherwise (Table 1: martial f = 30 has 101 window-split and 142 file-split test windows).
+inbetween_cli_test(eval_model_split 0 "101 test animations \\(window split\\)"
+                   eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_split_override 0 "142 test animations \\(file split\\)"
+                   eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file)
+inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
+                   select --model ${shipped_m30} --frames 60 ${INBETWEEN_DATA_DIR}/martial)
