@@ -49,6 +49,9 @@ inbetween_cli_test(generate_shipped_default 0 "^frame,hip_x,hip_y,hip_z,.*\n30,"
 # otherwise (Table 1: martial f = 30 has 101 window-split and 142 file-split test windows).
 inbetween_cli_test(eval_model_split 0 "101 test animations \\(window split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_file_split_model 0 "142 test animations \\(file split\\)"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
+                   ${INBETWEEN_DATA_DIR}/martial)
 inbetween_cli_test(eval_split_override 0 "142 test animations \\(file split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file)
 inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
