@@ -731,12 +731,14 @@ void Renderer::Impl::flush() {
 
   std::vector<PanePass*> shadow_passes, layer_passes;
   std::vector<const Scene*> shadow_scenes, layer_scenes;
-  for (PendingItem& item : pending)
+  for (PendingItem& item : pending) {
+    if (item.scene < 0) continue;  // a frame overlay
     for (PanePass& pass : item.passes) {
       const Scene* scene = &pending_scenes[static_cast<std::size_t>(item.scene)];
       if (pass.shadow_slot >= 0) shadow_passes.push_back(&pass), shadow_scenes.push_back(scene);
       if (pass.layered) layer_passes.push_back(&pass), layer_scenes.push_back(scene);
     }
+  }
   if (!shadow_passes.empty() && !ensure_shadow_atlas(static_cast<int>(shadow_passes.size())))
     for (PendingItem& item : pending)  // no atlas this large: no shadows this frame
       for (PanePass& pass : item.passes) pass.shadow_slot = -1;
