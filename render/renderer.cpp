@@ -46,7 +46,6 @@ struct PaneCache {
 // One drawing pass over a pane: which skeletons, where their instances are in the frame's
 // instance buffer, and what it draws besides them.
 struct PanePass {
-  SkeletonParts parts = SkeletonParts::kAll;
   bool background = true;   // sky and floor (not over a cached image)
   bool depth_only = false;  // a cache hit: only the static opaque poses' depth
   int first = 0;            // first instance in frame_instances
@@ -133,7 +132,8 @@ struct Renderer::Impl {
   void draw_skeletons(const Scene& scene, const PanePass& pass);
   void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
                    int count);
-  int find_or_make_cache(std::vector<PaneCache>& list, const Viewport& vp);
+  int find_pane(std::vector<PaneCache>& list, const Viewport& vp);
+  bool make_image(PaneCache& c);
   void free_cache(PaneCache& cache);
   void draw_overlay(const Overlay& overlay, const Viewport& vp);
 };
@@ -339,7 +339,6 @@ void Renderer::Impl::draw_quads(int first, int count) {
 // its opaque poses cast a shadow.
 PanePass Renderer::Impl::make_pass(const Scene& scene, SkeletonParts parts, int& next_slot) {
   PanePass pass;
-  pass.parts = parts;
   pass.background = parts != SkeletonParts::kLive;
   pass.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
   pass.counts = append_pane_instances(scene, parts, frame_instances, scratch);
@@ -387,10 +386,11 @@ void Renderer::Impl::plan(PendingItem& item) {
   if (item.scene < 0) return;
   const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
   int& next_slot = next_shadow_slot;  // slots are numbered in the order the passes are planned
-  if (samples == 0) item.backdrop = find_or_make_cache(backdrops, scene.viewport);
-  if (item.backdrop >= 0) {
-    // Hit when the camera, viewport and ground are as when it was stored; stored once they stood
-    // still for a frame, so an orbiting camera pays no copies.
+  if (samples == 0) {
+    // Hit when the camera, viewport and ground are as when it was stored; stored (and its image
+    // made) once they stood still for a frame, so an orbiting camera or a one-frame figure pays
+    // no copies and no image.
+    item.backdrop = find_pane(backdrops, scene.viewport);
     PaneCache& b = backdrops[static_cast<std::size_t>(item.backdrop)];
     b.last_frame = frame_serial;
     const std::uint64_t key = backdrop_key(scene);
@@ -398,8 +398,12 @@ void Renderer::Impl::plan(PendingItem& item) {
     item.backdrop_store = !item.backdrop_hit && b.last_key == key;
     item.backdrop_key = key;
     b.last_key = key;
+    if (item.backdrop_store && !make_image(b)) item.backdrop = -1;  // no image: draw as usual
   }
-  if (scene.cache_static && samples == 0) item.cache = find_or_make_cache(caches, scene.viewport);
+  if (scene.cache_static && samples == 0) {
+    item.cache = find_pane(caches, scene.viewport);
+    if (!make_image(caches[static_cast<std::size_t>(item.cache)])) item.cache = -1;  // draw in full
+  }
   if (item.cache < 0) {
     item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
     return;
@@ -410,7 +414,6 @@ void Renderer::Impl::plan(PendingItem& item) {
   item.cache_hit = cache.valid && cache.key == key;
   if (item.cache_hit) {
     PanePass depth;
-    depth.parts = SkeletonParts::kStatic;
     depth.background = false;
     depth.depth_only = true;
     depth.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
@@ -424,22 +427,28 @@ void Renderer::Impl::plan(PendingItem& item) {
   item.passes.push_back(make_pass(scene, SkeletonParts::kLive, next_slot));
 }
 
-// The cache of the pane at `vp` (made if new); -1 if its framebuffer cannot be made.
-int Renderer::Impl::find_or_make_cache(std::vector<PaneCache>& list, const Viewport& vp) {
+// The entry of the pane at `vp` in `list` (added, without an image, if new).
+int Renderer::Impl::find_pane(std::vector<PaneCache>& list, const Viewport& vp) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Viewport& c = list[i].viewport;
     if (c.x == vp.x && c.y == vp.y && c.width == vp.width && c.height == vp.height) return static_cast<int>(i);
   }
-  PaneCache cache;
-  cache.viewport = vp;
-  glGenFramebuffers(1, &cache.fbo);
-  glGenTextures(1, &cache.colour);
-  if (!make_colour_target(cache.fbo, cache.colour, GL_RGBA8, GL_RGBA, vp.width, vp.height, GL_NEAREST)) {
-    free_cache(cache);
-    return -1;
-  }
-  list.push_back(cache);
+  PaneCache entry;
+  entry.viewport = vp;
+  list.push_back(entry);
   return static_cast<int>(list.size()) - 1;
+}
+
+// Gives `c` its pane-sized image if it has none; false (and `c` emptied, so end_frame drops
+// it) if the framebuffer cannot be made.
+bool Renderer::Impl::make_image(PaneCache& c) {
+  if (c.fbo) return true;
+  glGenFramebuffers(1, &c.fbo);
+  glGenTextures(1, &c.colour);
+  if (make_colour_target(c.fbo, c.colour, GL_RGBA8, GL_RGBA, c.viewport.width, c.viewport.height, GL_NEAREST))
+    return true;
+  free_cache(c);
+  return false;
 }
 
 // ---- Steps 1 and 2: the offscreen passes of every pane -------------------------------------
@@ -877,13 +886,13 @@ void Renderer::end_frame() {
                       GL_NEAREST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, r.target);
-  // Panes not drawn this frame (a changed layout) free their caches.
-  for (PaneCache& c : r.caches)
-    if (c.last_frame != r.frame_serial) r.free_cache(c);
-  for (PaneCache& c : r.backdrops)
-    if (c.last_frame != r.frame_serial) r.free_cache(c);
-  std::erase_if(r.caches, [](const PaneCache& c) { return c.fbo == 0; });
-  std::erase_if(r.backdrops, [](const PaneCache& c) { return c.fbo == 0; });
+  // Panes not drawn this frame (a changed layout) free their images.
+  const auto unused = [&r](const PaneCache& c) { return c.last_frame != r.frame_serial; };
+  for (std::vector<PaneCache>* list : {&r.caches, &r.backdrops}) {
+    for (PaneCache& c : *list)
+      if (unused(c)) r.free_cache(c);
+    std::erase_if(*list, unused);
+  }
   r.stats.cached_panes = static_cast<int>(r.caches.size());
 }
 
