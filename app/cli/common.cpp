@@ -18,17 +18,17 @@ std::filesystem::path shipped_model_path(const std::string& style, int frames) {
   return dir / (style + "-" + std::to_string(frames) + ".safetensors");
 }
 
-Result<DatasetOptions> dataset_options(const Args& a) {
-  DatasetOptions o;
-  auto frames = a.get_int("--frames", 30, 3, 100000);
+Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base) {
+  DatasetOptions o = base;
+  auto frames = a.get_int("--frames", base.frames, 3, 100000);
   if (!frames) return frames.error();
-  auto stride = a.get_int("--stride", 15, 1, 100000);
+  auto stride = a.get_int("--stride", base.stride, 1, 100000);
   if (!stride) return stride.error();
-  auto fps = a.get_real("--fps", 0, 0, 10000);
+  auto fps = a.get_real("--fps", base.fps, 0, 10000);
   if (!fps) return fps.error();
-  auto seed = a.get_int("--seed", 1, 0, 1L << 62);
+  auto seed = a.get_int("--seed", static_cast<long>(base.seed), 0, 1L << 62);
   if (!seed) return seed.error();
-  const std::string split = a.get_or("--split", "window");
+  const std::string split = a.get_or("--split", base.split == SplitMode::kFile ? "file" : "window");
   if (split == "window")
     o.split = SplitMode::kWindow;
   else if (split == "file")
@@ -45,30 +45,15 @@ Result<DatasetOptions> dataset_options(const Args& a) {
 
 Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a) {
   if (a.has("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
-  DatasetOptions o;
-  o.frames = info.frames;
+  DatasetOptions base;
+  base.frames = info.frames;
   if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
-    if (const Json* v = cfg->find("stride"); v && v->is_number()) o.stride = static_cast<int>(v->as_number());
-    if (const Json* v = cfg->find("split_seed"); v && v->is_number()) o.seed = static_cast<std::uint64_t>(v->as_number());
-    if (const Json* v = cfg->find("split"); v && v->is_string()) o.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
-    if (const Json* v = cfg->find("fps"); v && v->is_number()) o.fps = v->as_number();
+    if (const Json* v = cfg->find("stride"); v && v->is_number()) base.stride = static_cast<int>(v->as_number());
+    if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
+    if (const Json* v = cfg->find("split"); v && v->is_string()) base.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
+    if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();
   }
-  if (a.get("--split")) {
-    const std::string s = *a.get("--split");
-    if (s != "window" && s != "file") return Error{"flag --split: '" + s + "' is not one of window, file"};
-    o.split = s == "file" ? SplitMode::kFile : SplitMode::kWindow;
-  }
-  auto seed = a.get_int("--seed", static_cast<long>(o.seed), 0, 1L << 62);
-  if (!seed) return seed.error();
-  o.seed = static_cast<std::uint64_t>(*seed);
-  auto stride = a.get_int("--stride", o.stride, 1, 100000);
-  if (!stride) return stride.error();
-  o.stride = static_cast<int>(*stride);
-  auto fps = a.get_real("--fps", o.fps, 0, 10000);
-  if (!fps) return fps.error();
-  o.fps = *fps;
-  if (auto s = validate(o); !s) return Error{s.message()};
-  return o;
+  return dataset_options(a, base);
 }
 
 Result<std::vector<std::filesystem::path>> input_paths(const Args& a) {

@@ -23,8 +23,9 @@ std::filesystem::path shipped_model_path(const std::string& style, int frames);
 // Flags every dataset-reading command accepts.
 inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed"};
 
-// Reads the dataset flags into options; errors name the flag.
-Result<DatasetOptions> dataset_options(const Args& a);
+// Reads the dataset flags into options, each absent flag keeping `base`'s value; errors name the
+// flag.
+Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base = {});
 
 // The dataset options a model was trained with (f, stride, fps, split and its seed, from its
 // training config), then any of --stride, --fps, --split, --seed given; --frames is refused (f
