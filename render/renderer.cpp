@@ -120,6 +120,7 @@ struct Renderer::Impl {
   void copy_pane(const PaneCache& image, bool into_image);
   bool ensure_shadow_atlas(int slots);
   bool ensure_layer(int width, int height);
+  void begin_offscreen(GLuint fbo);
   void draw_shadow_maps(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
   void draw_ghost_layers(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
   void draw_item(PendingItem& item);
@@ -453,13 +454,18 @@ bool Renderer::Impl::make_image(PaneCache& c) {
 
 // ---- Steps 1 and 2: the offscreen passes of every pane -------------------------------------
 
-void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
-                                      const std::vector<const Scene*>& scenes) {
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+// Binds `fbo` and clears all of it to 0, with no scissor or depth test.
+void Renderer::Impl::begin_offscreen(GLuint fbo) {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);  // the whole atlas, so texels outside each square read 0
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
+                                      const std::vector<const Scene*>& scenes) {
+  begin_offscreen(shadow_fbo);  // the whole atlas, so texels outside each square read 0
   glEnable(GL_BLEND);
   glBlendEquation(GL_MAX);
   glUseProgram(shadow.id());
@@ -485,11 +491,7 @@ void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
 // rasterised length, so half the resolution is about half of it.
 void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
                                        const std::vector<const Scene*>& scenes) {
-  glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_DEPTH_TEST);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
+  begin_offscreen(layer_fbo);
   glEnable(GL_SCISSOR_TEST);
   // Colour accumulates premultiplied (each ghost: rgb * a over the rest), alpha as coverage.
   glEnable(GL_BLEND);
