@@ -35,7 +35,7 @@ const char* kHelp =
     "  --teacher-p X         scheduled-sampling probability of the ground truth (default 0.2)\n"
     "  --patience N          stop after N epochs without a better validation loss (default 0 = off)\n"
     "  --threads N           (default 1)\n"
-    "  --checkpoint-every N  (default 5)\n"
+    "  --checkpoint-every N  (default 1)\n"
     "  --style NAME          stored in the model (default: the first input folder's name)\n"
     "  --hidden N            LSTM/encoder width (default 512, the paper's; smaller for quick tests)\n"
     "  --no-select           skip Algorithm 1\n";

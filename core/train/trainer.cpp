@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 
@@ -52,6 +53,20 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
     sum += static_cast<double>(net.loss_only(batch, nn::Feedback::kFreeRunning, ws)) * n;
   }
   return sum / set.size();
+}
+
+// The data rows of a training log whose epoch (first column) is at most `epochs_done`. A missing
+// or unreadable log gives no rows.
+std::vector<std::string> log_rows_up_to(const std::filesystem::path& csv, int epochs_done) {
+  std::vector<std::string> rows;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return rows;  // header
+  while (std::getline(in, line)) {
+    const int epoch = std::atoi(line.c_str());
+    if (epoch >= 1 && epoch <= epochs_done) rows.push_back(line);
+  }
+  return rows;
 }
 
 Json options_json(const TrainOptions& o, const DatasetOptions& d) {
@@ -157,10 +172,15 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
 
   std::ofstream log;
   if (!o.log_csv.empty()) {
-    const bool fresh = !o.resume || !std::filesystem::exists(o.log_csv);
-    log.open(o.log_csv, fresh ? std::ios::trunc : std::ios::app);
+    // On resume, keep the rows of the epochs the checkpoint holds: a run killed after its last
+    // checkpoint logged epochs that will now run again, and they must not appear twice.
+    std::vector<std::string> kept;
+    if (o.resume) kept = log_rows_up_to(o.log_csv, state.epochs_done);
+    log.open(o.log_csv, std::ios::trunc);
     if (!log) return Error{o.log_csv.string() + ": cannot open the training log for writing"};
-    if (fresh) log << "epoch,train_loss,val_loss,best_val_loss,samples_per_s,elapsed_s\n";
+    log << "epoch,train_loss,val_loss,best_val_loss,samples_per_s,elapsed_s\n";
+    for (const auto& row : kept) log << row << '\n';
+    log << std::flush;
   }
 
   nn::ArtnWorkspace<float> ws, val_ws;

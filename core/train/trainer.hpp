@@ -26,11 +26,11 @@ struct TrainOptions {
   double teacher_probability = 0.2;  // paper §5.2: p of feeding the ground truth
   std::uint64_t seed = 1;        // weights, shuffles and masks
   int threads = 1;
-  int checkpoint_every = 5;      // epochs
+  int checkpoint_every = 1;      // epochs; a kill loses at most one epoch
   int patience = 0;              // stop after this many epochs without a better val loss (0 = off)
   std::filesystem::path out;         // best model so far (by validation loss)
   std::filesystem::path checkpoint;  // resumable state
-  std::filesystem::path log_csv;     // one row per epoch
+  std::filesystem::path log_csv;     // one row per epoch; on resume, rows after the checkpoint are dropped
   bool resume = false;
   nn::ArtnShape shape;           // feature_dim is set from the profile
   std::string style;

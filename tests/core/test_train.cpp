@@ -100,6 +100,41 @@ TEST(Train, ResumeAfterInterruptGivesTheSameWeights) {
   EXPECT_EQ(w_split, w_straight);  // bit for bit
 }
 
+std::vector<std::string> log_lines(const std::filesystem::path& p) {
+  std::vector<std::string> lines;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The first four columns (epoch, losses) of a log row; speed and elapsed time differ per run.
+std::string loss_columns(const std::string& row) {
+  size_t cut = 0;
+  for (int commas = 0; commas < 4 && cut != std::string::npos; ++commas) cut = row.find(',', cut + 1);
+  return row.substr(0, cut);
+}
+
+TEST(Train, ResumeAfterAKillLogsEachEpochOnce) {
+  // A kill after epoch 3 is logged but before its checkpoint: the checkpoint still holds epoch 2.
+  Fixture fx = make_fixture("train-killed");
+  fx.options.epochs = 3;
+  const auto stale = fx.options.checkpoint.string() + ".epoch2";
+  TrainCallbacks cb;
+  cb.on_epoch = [&](const EpochReport& r) {  // runs before the epoch's own checkpoint is written
+    if (r.epoch == 3) std::filesystem::copy_file(fx.options.checkpoint, stale, std::filesystem::copy_options::overwrite_existing);
+  };
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, cb, nullptr));
+  const auto straight = log_lines(fx.options.log_csv);
+  ASSERT_EQ(straight.size(), 4u);
+  std::filesystem::copy_file(stale, fx.options.checkpoint, std::filesystem::copy_options::overwrite_existing);
+  fx.options.resume = true;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  const auto resumed = log_lines(fx.options.log_csv);
+  ASSERT_EQ(resumed.size(), 4u);  // header + epochs 1, 2, 3: epoch 3 once
+  EXPECT_EQ(resumed[0], straight[0]);
+  for (size_t i = 1; i < resumed.size(); ++i) EXPECT_EQ(loss_columns(resumed[i]), loss_columns(straight[i])) << i;
+}
+
 TEST(Train, ResumeRefusesChangedOptions) {
   Fixture fx = make_fixture("train-changed");
   fx.options.epochs = 1;
