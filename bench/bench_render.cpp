@@ -135,8 +135,10 @@ Figure onion_figure(const FigureInput& input, int every, bool four_panes, bool c
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Optional argument: run only the cases whose name contains it (the film strip runs with none).
+  // Optional arguments: run only the cases whose name contains the first (the film strip runs
+  // with none); write each case's last frame as PNG into the folder named by the second.
   const std::string only = argc > 1 ? argv[1] : "";
+  const std::string png_folder = argc > 2 ? argv[2] : "";
   auto context = OffscreenContext::create(kWidth, kHeight);
   if (!context) {
     std::fprintf(stderr, "bench_render: %s\n", context.message().c_str());
@@ -187,6 +189,11 @@ int main(int argc, char** argv) {
       }
     };
     const Speed speed = measure(*renderer, figure, step, &stats);
+    if (!png_folder.empty()) {
+      const std::string path = png_folder + "/case" + std::to_string(&c - cases) + ".png";
+      if (Status s = write_png(context->read_pixels(), path); !s) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
+      std::printf("wrote %s\n", path.c_str());
+    }
     if (c.every == 0) peer_fps = speed.fps;
     const bool meets = speed.fps >= kTargetFps;
     if (c.every != 0) ok = ok && meets;

@@ -36,6 +36,8 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
   instances.clear();
   scratch.runs.clear();
   scratch.ghost_runs.clear();
+  scratch.ghost_bone_ids.clear();
+  int next_bone_id = 0;  // ids of the current skeleton's bones start here
   const std::vector<SkeletonDraw>* lists[2] = {parts != SkeletonParts::kLive ? &scene.skeletons : nullptr,
                                                parts != SkeletonParts::kStatic ? &scene.live : nullptr};
   for (const std::vector<SkeletonDraw>* list : lists) {
@@ -55,6 +57,7 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
         InstanceScratch::PoseRun run;
         run.first = static_cast<int>(instances.size() / kFloatsPerInstance);
         run.opacity = opacity;
+        run.first_bone_id = next_bone_id;
         auto push = [&](const float* a, const float* b, float radius) {
           instances.insert(instances.end(), {a[0], a[1], a[2], radius, b[0], b[1], b[2], 0.0f, s.colour.r, s.colour.g,
                                              s.colour.b, opacity, highlight, s.shadow * opacity, 0.0f, 0.0f});
@@ -71,8 +74,10 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
         run.view_depth = glm::dot(centroid / static_cast<float>(joints) - eye, forward);
         (opaque ? scratch.runs : scratch.ghost_runs).push_back(run);
       }
+      next_bone_id += joints;  // at most one bone per joint
     }
   }
+  scratch.bone_id_count = next_bone_id;
   auto copy_run = [&](const InstanceScratch::PoseRun& run) {
     const auto begin = instances.begin() + static_cast<std::ptrdiff_t>(run.first) * kFloatsPerInstance;
     out.insert(out.end(), begin, begin + static_cast<std::ptrdiff_t>(run.count) * kFloatsPerInstance);
@@ -81,7 +86,11 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
   for (const auto& run : scratch.runs) copy_run(run), counts.opaque += run.count;
   std::stable_sort(scratch.ghost_runs.begin(), scratch.ghost_runs.end(),
                    [](const auto& a, const auto& b) { return a.view_depth > b.view_depth; });
-  for (const auto& run : scratch.ghost_runs) copy_run(run), counts.ghosts += run.count;
+  for (const auto& run : scratch.ghost_runs) {
+    copy_run(run);
+    counts.ghosts += run.count;
+    for (int k = 0; k < run.count; ++k) scratch.ghost_bone_ids.push_back(run.first_bone_id + k);
+  }
   return counts;
 }
 
@@ -104,7 +113,7 @@ void add_backdrop(ContentHash& h, const Scene& scene) {
 std::uint64_t static_content_key(const Scene& scene) {
   ContentHash h;
   add_backdrop(h, scene);
-  h.add(scene.ghost_resolution), h.add(scene.ghost_layer_min_bones);
+  h.add(scene.ghost_resolution), h.add(scene.ghost_layer_min_bones), h.add(scene.ghost_merge_px);
   h.add(scene.skeletons.size());
   for (const SkeletonDraw& d : scene.skeletons) {
     h.add(d.poses.rows()), h.add(d.poses.cols());

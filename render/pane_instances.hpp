@@ -32,8 +32,13 @@ struct InstanceScratch {
     int first = 0, count = 0;  // instances in `unsorted`
     float opacity = 1;
     float view_depth = 0;  // along the view direction, for far-to-near sorting
+    int first_bone_id = 0;  // bone id of its first instance (ghosts: instance k is bone k)
   };
   std::vector<PoseRun> runs, ghost_runs;
+  // Filled by append_pane_instances: per ghost instance appended, in order, its bone's id (the
+  // same skeleton's same bone has the same id in every pose), and how many ids there are.
+  std::vector<int> ghost_bone_ids;
+  int bone_id_count = 0;
 };
 
 // Appends the instances of `parts` of the scene to `out` (opaque poses get bones then joints,

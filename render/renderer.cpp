@@ -20,6 +20,7 @@
 
 #include "render/font.hpp"
 #include "render/ghost_cover.hpp"
+#include "render/ghost_merge.hpp"
 #include "render/overlay_geometry.hpp"
 #include "render/pane_instances.hpp"
 #include "render/shader.hpp"
@@ -349,6 +350,13 @@ PanePass Renderer::Impl::make_pass(const Scene& scene, SkeletonParts parts, int&
     const float scale = std::clamp(scene.ghost_resolution, 0.1f, 1.0f);
     pass.layer_width = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.width))));
     pass.layer_height = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.height))));
+    const int first_ghost = pass.first + pass.counts.opaque;
+    pass.counts.ghosts = merge_coincident_ghosts(
+        frame_instances.data() + static_cast<std::ptrdiff_t>(first_ghost) * kFloatsPerInstance, pass.counts.ghosts,
+        kFloatsPerInstance, scratch.ghost_bone_ids.data(), scratch.bone_id_count,
+        scene.camera.projection(scene.viewport.aspect()) * scene.camera.view(), pass.layer_width, pass.layer_height,
+        scene.ghost_merge_px);
+    frame_instances.resize(static_cast<std::size_t>(first_ghost + pass.counts.ghosts) * kFloatsPerInstance);
   }
   return pass;
 }
@@ -401,18 +409,26 @@ void Renderer::Impl::plan(PendingItem& item) {
     b.last_key = key;
     if (item.backdrop_store && !make_image(b)) item.backdrop = -1;  // no image: draw as usual
   }
+  std::uint64_t key = 0;
   if (scene.cache_static && samples == 0) {
-    item.cache = find_pane(caches, scene.viewport);
-    if (!make_image(caches[static_cast<std::size_t>(item.cache)])) item.cache = -1;  // draw in full
+    // Like the backdrop: reused when unchanged, stored only once the content stood still for a
+    // frame. Content that changes every frame (an orbiting camera) is drawn in full, with no
+    // copies into an image that would never be used.
+    const int c = find_pane(caches, scene.viewport);
+    PaneCache& cache = caches[static_cast<std::size_t>(c)];
+    cache.last_frame = frame_serial;
+    key = static_content_key(scene);
+    item.cache_hit = cache.valid && cache.key == key;
+    const bool store = !item.cache_hit && cache.last_key == key;
+    cache.last_key = key;
+    if ((item.cache_hit || store) && make_image(cache)) item.cache = c;  // else draw in full
   }
   if (item.cache < 0) {
+    item.cache_hit = false;
     item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
     return;
   }
   PaneCache& cache = caches[static_cast<std::size_t>(item.cache)];
-  cache.last_frame = frame_serial;
-  const std::uint64_t key = static_content_key(scene);
-  item.cache_hit = cache.valid && cache.key == key;
   if (item.cache_hit) {
     PanePass depth;
     depth.background = false;

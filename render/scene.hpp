@@ -69,9 +69,10 @@ struct Scene {
   // Drawn every frame over the rest (the current pose while scrubbing or playing). Without
   // cache_static the same as appending them to `skeletons`.
   std::vector<SkeletonDraw> live;
-  // Keep sky, floor, shadows and `skeletons` of this pane in an offscreen image that is redrawn
-  // only when any of them, the camera or the viewport changes (compared by value each frame);
-  // then only `live` and the overlay are drawn. Differences from drawing everything: ghosts
+  // Keep sky, floor, shadows and `skeletons` of this pane in an offscreen image, stored once
+  // they, the camera and the viewport have stood still for a frame (compared by value each
+  // frame; while they change every frame the pane is drawn in full, with no copies); while the
+  // image holds, only `live` and the overlay are drawn. Differences from drawing everything: ghosts
   // never cover a live pose (they lie under it), and a live pose's shadow darkens the cached
   // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
   bool cache_static = false;
@@ -82,8 +83,11 @@ struct Scene {
   // many ghosts blur into one translucent sheet anyway. Fewer ghosts (the studio's onion skins,
   // every f/6-th frame), or ghost_resolution 1 (PNG figures), go straight into the pane at full
   // resolution, depth-tested, nearer ghosts over the opaque poses.
-  float ghost_resolution = 0.4f;
+  float ghost_resolution = 0.3f;
   int ghost_layer_min_bones = 1000;
+  // In the ghost layer, a ghost bone within this many layer pixels (both ends) of an earlier
+  // drawn copy of the same bone is folded into it (render/ghost_merge.hpp); 0 = draw every one.
+  float ghost_merge_px = 0.5f;
   GroundStyle ground;
   Overlay overlay;
   glm::vec3 background_top{0.97f, 0.97f, 0.96f};

@@ -41,40 +41,6 @@ std::vector<Scene> onion_panes(bool cache, float yaw_deg = 50) {
   return panes;
 }
 
-TEST(RenderCache, CachedPanesLookLikePanesDrawnInFull) {
-  auto rig = test::OffscreenRig::make(kWidth, kHeight);
-  ASSERT_TRUE(rig.ok());
-  const Image full = rig.render(onion_panes(false));
-  const Image filling = rig.render(onion_panes(true));
-  EXPECT_EQ(rig.renderer->stats().cache_misses, 2);
-  EXPECT_EQ(rig.renderer->stats().cache_hits, 0);
-  const Image reusing = rig.render(onion_panes(true));
-  EXPECT_EQ(rig.renderer->stats().cache_misses, 0);
-  EXPECT_EQ(rig.renderer->stats().cache_hits, 2);
-  EXPECT_EQ(rig.renderer->stats().cached_panes, 2);
-  EXPECT_LE(test::fraction_differing(filling, full, kSameThreshold), kSameTolerance);
-  EXPECT_LE(test::fraction_differing(reusing, full, kSameThreshold), kSameTolerance);
-}
-
-TEST(RenderCache, ChangedCameraOrGhostsRedrawTheCache) {
-  auto rig = test::OffscreenRig::make(kWidth, kHeight);
-  ASSERT_TRUE(rig.ok());
-  (void)rig.render(onion_panes(true));
-  // Camera: both panes miss and show the new view.
-  const Image turned = rig.render(onion_panes(true, 70));
-  EXPECT_EQ(rig.renderer->stats().cache_misses, 2);
-  EXPECT_LE(test::fraction_differing(turned, rig.render(onion_panes(false, 70)), kSameThreshold), kSameTolerance);
-  // One ghost's opacity in pane 1: only that pane misses.
-  (void)rig.render(onion_panes(true));
-  std::vector<Scene> fainter = onion_panes(true);
-  fainter[1].skeletons[0].pose_opacity[3] *= 0.5f;
-  const Image changed = rig.render(fainter);
-  EXPECT_EQ(rig.renderer->stats().cache_misses, 1);
-  EXPECT_EQ(rig.renderer->stats().cache_hits, 1);
-  for (Scene& s : fainter) s.cache_static = false;
-  EXPECT_LE(test::fraction_differing(changed, rig.render(fainter), kSameThreshold), kSameTolerance);
-}
-
 // A fresh renderer (no images kept) draws `panes` once: the reference picture. Then `back`'s
 // context is current again.
 Image drawn_fresh(const std::vector<Scene>& panes, test::OffscreenRig& back) {
@@ -86,6 +52,54 @@ Image drawn_fresh(const std::vector<Scene>& panes, test::OffscreenRig& back) {
   }
   EXPECT_TRUE(back.context->make_current().is_ok());
   return image;
+}
+
+TEST(RenderCache, CachedPanesLookLikePanesDrawnInFull) {
+  auto rig = test::OffscreenRig::make(kWidth, kHeight);
+  ASSERT_TRUE(rig.ok());
+  const Image full = rig.render(onion_panes(false));
+  const Image first = rig.render(onion_panes(true));  // first sight: drawn in full, nothing stored
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 0);
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 0);
+  const Image filling = rig.render(onion_panes(true));  // unchanged for a frame: stored
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 2);
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 0);
+  const Image reusing = rig.render(onion_panes(true));
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 0);
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 2);
+  EXPECT_EQ(rig.renderer->stats().cached_panes, 2);
+  EXPECT_LE(test::fraction_differing(first, full, kSameThreshold), kSameTolerance);
+  EXPECT_LE(test::fraction_differing(filling, full, kSameThreshold), kSameTolerance);
+  EXPECT_LE(test::fraction_differing(reusing, full, kSameThreshold), kSameTolerance);
+}
+
+TEST(RenderCache, ChangedCameraOrGhostsRedrawTheCache) {
+  auto rig = test::OffscreenRig::make(kWidth, kHeight);
+  ASSERT_TRUE(rig.ok());
+  for (int frame = 0; frame < 3; ++frame) (void)rig.render(onion_panes(true));  // held
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 2);
+  // Camera: neither pane reuses its image, both show the new view (drawn in full), and store
+  // it once it stood still for a frame.
+  const Image turned = rig.render(onion_panes(true, 70));
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 0);
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 0);
+  EXPECT_LE(test::fraction_differing(turned, drawn_fresh(onion_panes(false, 70), rig), kSameThreshold), kSameTolerance);
+  const Image stored = rig.render(onion_panes(true, 70));
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 2);
+  EXPECT_LE(test::fraction_differing(stored, drawn_fresh(onion_panes(false, 70), rig), kSameThreshold), kSameTolerance);
+  // One ghost's opacity in pane 1: only that pane stops reusing its image.
+  for (int frame = 0; frame < 3; ++frame) (void)rig.render(onion_panes(true));
+  std::vector<Scene> fainter = onion_panes(true);
+  fainter[1].skeletons[0].pose_opacity[3] *= 0.5f;
+  const Image changed = rig.render(fainter);
+  EXPECT_EQ(rig.renderer->stats().cache_hits, 1);
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 0);
+  (void)rig.render(fainter);
+  EXPECT_EQ(rig.renderer->stats().cache_misses, 1);
+  std::vector<Scene> fainter_full = fainter;
+  for (Scene& s : fainter_full) s.cache_static = false;
+  EXPECT_LE(test::fraction_differing(changed, drawn_fresh(fainter_full, rig), kSameThreshold), kSameTolerance);
+  EXPECT_LE(test::fraction_differing(rig.render(fainter), drawn_fresh(fainter_full, rig), kSameThreshold), kSameTolerance);
 }
 
 TEST(RenderCache, BackdropIsKeptWhileTheCameraStandsStillAndSkeletonsChange) {
@@ -141,7 +155,7 @@ TEST(RenderCache, LivePosesGoOverTheCacheAndBehindItsOpaquePoses) {
   live.poses = test::figure_pose(0, -60);  // behind the static pose
   s.live.push_back(live);
   const glm::vec3 px = project_to_pixels(s.camera, s.viewport, {0, 126, -1});  // the chest joint
-  for (int frame = 0; frame < 2; ++frame) {  // the miss, then the hit (depth rebuilt from the keys)
+  for (int frame = 0; frame < 3; ++frame) {  // in full, stored, reused (depth rebuilt from the keys)
     const Image image = rig.render({s});
     const std::uint8_t* c = image.pixel(static_cast<int>(px.x), static_cast<int>(px.y));
     EXPECT_GT(int(c[0]), int(c[2]) + kInkThreshold) << "frame " << frame << ": the live pose shows through the static one";
