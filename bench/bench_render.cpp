@@ -4,8 +4,9 @@
 // pane's sky and floor from its backdrop image; every skeleton, ghost and shadow is drawn), the
 // same with the camera orbiting (everything drawn), and with Scene::cache_static under a moving
 // current pose both when the cache holds (scrubbing) and when the camera orbits every frame (a
-// miss each frame). Prints ratios against a peer measured in the same run (4 single poses).
-// Not a test.
+// miss each frame). Prints ratios against a peer (4 single poses) measured in the same run, in
+// slices taken in turns with each case's: this host's speed drifts within seconds, and a peer
+// timed once at the start says little about a case timed a minute later. Not a test.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -30,7 +31,8 @@ constexpr int kWidth = 1280, kHeight = 720;
 constexpr int kTransitionFrames = 60;
 constexpr double kTargetFps = 60.0;
 constexpr double kTargetStripSeconds = 1.0;
-constexpr double kMinSeconds = 2.0;  // time each case for at least this long
+constexpr int kSlices = 5;             // each case and the peer take turns this many times
+constexpr double kSliceSeconds = 0.4;  // each turn runs at least this long
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -63,32 +65,36 @@ FigureInput make_input() {
 }
 
 struct Speed {
-  double fps = 0;             // frames per wall-clock second
-  double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame
+  int frames = 0;
+  double seconds = 0;      // wall clock
+  double cpu_seconds = 0;  // process CPU time (all llvmpipe threads)
+  double fps() const { return frames / seconds; }
+  double cpu_ms_per_frame() const { return 1000.0 * cpu_seconds / frames; }
+  void add(const Speed& s) { frames += s.frames, seconds += s.seconds, cpu_seconds += s.cpu_seconds; }
 };
 
 // What changes between frames: frame i of the run shows this current pose / camera.
 using Step = std::function<void(Figure&, int frame)>;
 
-// Speed of drawing `figure` repeatedly (glFinish each frame, no read-back), `step` applied before
-// each frame. CPU time is reported too because the machine is shared: wall time alone also
-// measures the neighbours.
-Speed measure(Renderer& renderer, Figure& figure, const Step& step, FrameStats* out_stats) {
-  int frame = 0;
-  for (; frame < 3; ++frame) step(figure, frame), (void)draw_figure(renderer, figure);  // warm-up
+// One slice: `figure` drawn repeatedly for kSliceSeconds (glFinish each frame, no read-back),
+// `step` applied before each frame with the running frame number `frame`. CPU time is kept too
+// because the machine is shared: wall time alone also measures the neighbours.
+Speed measure_slice(Renderer& renderer, Figure& figure, const Step& step, int& frame, FrameStats* out_stats) {
+  for (int warm = 0; warm < 2; ++warm) step(figure, frame++), (void)draw_figure(renderer, figure);
   glFinish();
-  int frames = 0;
+  Speed s;
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
   do {
     step(figure, frame++);
     (void)draw_figure(renderer, figure);
     glFinish();
-    ++frames;
-  } while (seconds_since(t0) < kMinSeconds);
-  const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    ++s.frames;
+  } while (seconds_since(t0) < kSliceSeconds);
+  s.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  s.seconds = seconds_since(t0);
   *out_stats = renderer.stats();
-  return {frames / seconds_since(t0), 1000.0 * cpu_s / frames};
+  return s;
 }
 
 // 2x2 panes sharing one camera (the studio's layout), one method each, or one pane with all four.
@@ -145,8 +151,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto renderer = Renderer::create();
-  if (!renderer) {
-    std::fprintf(stderr, "bench_render: %s\n", renderer.message().c_str());
+  auto peer_renderer = Renderer::create();  // its own, so the cases' images never evict the peer's
+  if (!renderer || !peer_renderer) {
+    std::fprintf(stderr, "bench_render: %s\n", (renderer ? peer_renderer : renderer).message().c_str());
     return 1;
   }
   std::printf("GL: %s | %s, MSAA %dx, %dx%d\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
@@ -162,7 +169,6 @@ int main(int argc, char** argv) {
     bool orbit = false;         // the camera turns 1 degree every frame (the cache misses)
   };
   const Case cases[] = {
-      {"peer: 4 single poses, 2x2 panes", 0, true},
       {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
       {"  same, camera orbits every frame (backdrop drawn too)", 1, true, false, false, true},
       {"4 onion skins, every frame, one pane", 1, false},
@@ -173,10 +179,14 @@ int main(int argc, char** argv) {
       {"  same, cached, camera orbits every frame (miss)", 1, true, true, true, true},
       {"  same, cached, one pane, steady", 1, false, true, true, false},
       {"  same, cached, one pane, orbiting (miss)", 1, false, true, true, true}};
-  double peer_fps = 0;
+  Figure peer = onion_figure(input, 0, true, false, false);
+  const Step still = [](Figure&, int) {};
+  int peer_frame = 0;
+  std::printf("peer: 4 single poses, 2x2 panes, timed in %d turns of %.1f s with each case's own\n", kSlices,
+              kSliceSeconds);
   bool ok = true;
   for (const Case& c : cases) {
-    if (!only.empty() && std::string(c.name).find(only) == std::string::npos && c.every != 0) continue;
+    if (!only.empty() && std::string(c.name).find(only) == std::string::npos) continue;
     FrameStats stats;
     Figure figure = onion_figure(input, c.every, c.four_panes, c.current_pose, c.cache);
     const float yaw0 = figure.panes.front().camera.yaw_deg;
@@ -188,21 +198,26 @@ int main(int argc, char** argv) {
           pane.live[k].poses = input.tracks[c.four_panes ? p : k].frames.row(frame % kTransitionFrames);
       }
     };
-    const Speed speed = measure(*renderer, figure, step, &stats);
+    Speed speed, peer_speed;
+    FrameStats peer_stats;
+    int frame = 0;
+    for (int slice = 0; slice < kSlices; ++slice) {
+      peer_speed.add(measure_slice(*peer_renderer, peer, still, peer_frame, &peer_stats));
+      speed.add(measure_slice(*renderer, figure, step, frame, &stats));
+    }
     if (!png_folder.empty()) {
       const std::string path = png_folder + "/case" + std::to_string(&c - cases) + ".png";
       if (Status s = write_png(context->read_pixels(), path); !s) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
       std::printf("wrote %s\n", path.c_str());
     }
-    if (c.every == 0) peer_fps = speed.fps;
-    const bool meets = speed.fps >= kTargetFps;
-    if (c.every != 0) ok = ok && meets;
+    const bool meets = speed.fps() >= kTargetFps;
+    ok = ok && meets;
     char cache[64] = "";
     if (c.cache) std::snprintf(cache, sizeof cache, "  cache %d hit %d miss", stats.cache_hits, stats.cache_misses);
     else std::snprintf(cache, sizeof cache, "  backdrop %d of %d copied", stats.backdrop_hits, stats.panes);
-    std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %6ld impostors%s  x%.2f of peer%s\n", c.name,
-                speed.fps, 1000.0 / speed.fps, speed.cpu_ms_per_frame, stats.instances, cache, speed.fps / peer_fps,
-                c.every == 0 ? "" : (meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]"));
+    std::printf("%-60s %6.1f fps (%5.1f ms wall, %5.1f ms CPU)  %5ld impostors%s  peer %5.1f fps  x%.2f of peer%s\n",
+                c.name, speed.fps(), 1000.0 / speed.fps(), speed.cpu_ms_per_frame(), stats.instances, cache,
+                peer_speed.fps(), speed.fps() / peer_speed.fps(), meets ? "  [>= 60 fps met]" : "  [>= 60 fps MISSED]");
   }
 
   if (!only.empty()) return ok ? 0 : 1;

@@ -56,9 +56,11 @@ struct PanePass {
   int shadow_px = 0;        // side of the used square of the slot
   glm::vec4 shadow_rect{0};  // xz of the map's corner (cm), 1 / its side (cm), 0, 0
   bool layered = false;     // ghosts go through the ghost layer (else straight into the pane)
+  bool shadow_in_layer = false;  // its floor shadow too, under the ghosts (a pass that draws its
+                                 // own backdrop: nothing but sky and floor lies under the shadow)
   int layer_width = 0, layer_height = 0;  // the pane's part of the layer (at its lower-left
                                           // corner's place in the frame, scaled)
-  std::vector<PixelRect> cover;           // where its ghosts can be, in layer pixels
+  std::vector<PixelRect> cover;           // where its ghosts (and shadow) can be, in layer pixels
 };
 
 // One call of draw() or draw_overlay(), executed by end_frame.
@@ -129,7 +131,7 @@ struct Renderer::Impl {
   void draw_backdrop(const Scene& scene, PendingItem& item);
   void draw_sky(const Scene& scene);
   void draw_floor(const Scene& scene, const glm::mat4& view_projection);
-  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass);
+  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass, bool into_layer);
   void composite_ghost_layer(const PanePass& pass);
   void draw_skeletons(const Scene& scene, const PanePass& pass);
   void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
@@ -502,8 +504,9 @@ void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
   glDisable(GL_BLEND);
 }
 
-// Ghosts far to near into each pass's part of the layer, with no depth test; composite_ghost_layer
-// puts them under the pane's opaque poses. In llvmpipe the ghosts' cost grows with their
+// Ghosts far to near into each pass's part of the layer, with no depth test, over the pass's
+// floor shadow when it goes there too; composite_ghost_layer puts them under the pane's opaque
+// poses. The soft shadow loses nothing at the layer's resolution and costs a tenth as much. In llvmpipe the ghosts' cost grows with their
 // rasterised length, so half the resolution is about half of it.
 void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
                                        const std::vector<const Scene*>& scenes) {
@@ -520,6 +523,10 @@ void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
     glViewport(x, y, pass.layer_width, pass.layer_height);
     glScissor(x, y, pass.layer_width, pass.layer_height);
     const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
+    if (pass.shadow_in_layer) {
+      draw_floor_shadow(scene, view_projection, pass, true);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
     const float pixel_scale =
         2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(pass.layer_height);
     draw_ghosts(view_projection, pixel_scale,
@@ -581,15 +588,21 @@ void Renderer::Impl::draw_floor(const Scene& scene, const glm::mat4& view_projec
   ++stats.draw_calls;
 }
 
-// Blends the pass's shadow square of the floor dark. Depth-tested (LESS, no writes), so over a
-// cached image it darkens what lies at the far plane (sky, floor, ghosts) but not the bodies.
-void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass) {
+// Blends the pass's shadow square of the floor dark. In the pane it is depth-tested (LESS, no
+// writes), so over a cached image it darkens what lies at the far plane (sky, floor, ghosts) but
+// not the bodies; into the ghost layer (no depth) it goes under the ghosts.
+void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass,
+                                       bool into_layer) {
   const GroundStyle& g = scene.ground;
   glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_FALSE);
+  if (into_layer) {  // premultiplied black over the cleared layer, alpha kept as coverage
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+  }
   glBindVertexArray(empty_vao);
   const glm::vec4& rect = pass.shadow_rect;
   const float half = 0.5f / rect.z;
@@ -706,7 +719,7 @@ void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass, Pending
   }
   const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
   if (pass.background) draw_backdrop(scene, item);
-  if (pass.shadow_slot >= 0) draw_floor_shadow(scene, view_projection, pass);
+  if (pass.shadow_slot >= 0 && !pass.shadow_in_layer) draw_floor_shadow(scene, view_projection, pass, false);
   if (pass.layered) composite_ghost_layer(pass);
   draw_skeletons(scene, pass);
 }
@@ -774,8 +787,8 @@ void Renderer::Impl::flush() {
   if (!layer_passes.empty() && !ensure_layer(frame_width, frame_height))
     for (PendingItem& item : pending)  // no layer: ghosts straight into the panes
       for (PanePass& pass : item.passes) pass.layered = false;
-  else if (!layer_passes.empty())
-    draw_ghost_layers(layer_passes, layer_scenes);
+  for (PanePass* pass : layer_passes) pass->shadow_in_layer = pass->layered && pass->background && pass->shadow_slot >= 0;
+  if (!layer_passes.empty() && layer_passes.front()->layered) draw_ghost_layers(layer_passes, layer_scenes);
   for (std::size_t i = 0; i < layer_passes.size(); ++i) {
     const Scene& scene = *layer_scenes[i];
     PanePass& pass = *layer_passes[i];
@@ -783,10 +796,16 @@ void Renderer::Impl::flush() {
     const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
     const float focal_px = static_cast<float>(pass.layer_height) /
                            (2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f));
+    std::vector<glm::vec3> square;  // the floor shadow's corners, when it is in the layer
+    if (pass.shadow_in_layer) {
+      const float side = 1.0f / pass.shadow_rect.z, h = scene.ground.height_cm;
+      const float x = pass.shadow_rect.x, z = pass.shadow_rect.y;
+      square = {{x, h, z}, {x + side, h, z}, {x, h, z + side}, {x + side, h, z + side}};
+    }
     pass.cover = ghost_cover(frame_instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) *
                                                           kFloatsPerInstance,
                              pass.counts.ghosts, kFloatsPerInstance, view_projection, pass.layer_width,
-                             pass.layer_height, focal_px);
+                             pass.layer_height, focal_px, square);
   }
   for (PendingItem& item : pending) draw_item(item);
   glBindVertexArray(0);

@@ -39,7 +39,7 @@ TEST(GhostCover, HoldsEveryPixelTheTubeTouchesAndLittleElse) {
   const int width = 200, height = 120;
   const float focal_px = 4.0f, radius_cm = 1.0f;  // 4 px tube radius
   const std::vector<float> inst = bone({-0.6f, -0.5f, 0}, {0.3f, 0.4f, 0}, radius_cm);
-  const auto rects = ghost_cover(inst.data(), 1, kStride, glm::mat4(1.0f), width, height, focal_px, 1, 0.0f);
+  const auto rects = ghost_cover(inst.data(), 1, kStride, glm::mat4(1.0f), width, height, focal_px, {}, 1, 0.0f);
   ASSERT_FALSE(rects.empty());
   // Window positions of the ends, computed here: x = (0.5 * clip_x + 0.5) * width.
   const glm::vec2 a(0.2f * width, 0.25f * height), b(0.65f * width, 0.7f * height);
@@ -83,6 +83,33 @@ TEST(GhostCover, NothingForNoBonesOrBonesOutsideTheTarget) {
   EXPECT_TRUE(ghost_cover(nullptr, 0, kStride, glm::mat4(1.0f), 64, 48, 4.0f).empty());
   const std::vector<float> inst = bone({3, 3, 0}, {4, 3, 0}, 1.0f);  // x, y > 1: right of and above it
   EXPECT_TRUE(ghost_cover(inst.data(), 1, kStride, glm::mat4(1.0f), 64, 48, 4.0f).empty());
+}
+
+// The floor shadow's square drawn with the ghosts: its projected box is covered too, without
+// overlapping the bones' rectangles (the layer must not be composited twice anywhere).
+TEST(GhostCover, AnAreaIsCoveredOnceBesideTheBones) {
+  const int width = 160, height = 100;
+  const std::vector<float> inst = bone({-0.8f, 0.5f, 0}, {-0.4f, 0.6f, 0}, 0.5f);
+  // A square from x, y = -0.5 to 0.5: pixels 40..120 by 25..75, overlapping nothing of the bone.
+  const std::vector<glm::vec3> square = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {-0.5f, 0.5f, 0}, {0.5f, 0.5f, 0}};
+  const auto rects = ghost_cover(inst.data(), 1, kStride, glm::mat4(1.0f), width, height, 4.0f, square, 8, 0.0f);
+  for (int y = 25; y < 75; ++y)
+    for (int x = 40; x < 120; ++x) ASSERT_TRUE(covered(rects, x, y)) << "pixel " << x << "," << y << " of the area";
+  EXPECT_TRUE(covered(rects, 32, 77));  // the bone's middle: (-0.6, 0.55) -> pixel 32, 77
+  EXPECT_FALSE(covered(rects, 150, 5));  // far from both
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      int n = 0;
+      for (const PixelRect& r : rects) n += x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1 ? 1 : 0;
+      ASSERT_LE(n, 1) << "pixel " << x << "," << y << " is in " << n << " rectangles";
+    }
+  // Area only (no bones); an area point behind the eye covers everything.
+  EXPECT_FALSE(ghost_cover(nullptr, 0, kStride, glm::mat4(1.0f), width, height, 4.0f, square).empty());
+  glm::mat4 flip(1.0f);
+  flip[3][3] = -1.0f;
+  const auto all = ghost_cover(nullptr, 0, kStride, flip, width, height, 4.0f, square);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].x1 - all[0].x0, width);
 }
 
 }  // namespace
