@@ -2,6 +2,7 @@
 #include "render/pane_instances.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace inbetween::render {
@@ -26,6 +27,24 @@ class ContentHash {
  private:
   std::uint64_t value_ = 14695981039346656037ull;
 };
+
+// True when the opaque poses `a` and `b` (runs of `instances`) have the same joints and bones
+// to within 1e-3 cm and cast the same shadow: drawn after `a`, `b` fails the depth test
+// everywhere, and the shadow map keeps the larger of the two. In a one-pane overlay every
+// method's x_1 and x_f are the same pose.
+bool same_geometry(const std::vector<float>& instances, const InstanceScratch::PoseRun& a,
+                   const InstanceScratch::PoseRun& b) {
+  if (a.count != b.count) return false;
+  constexpr float kSameCm = 1e-3f;
+  for (int i = 0; i < a.count; ++i) {
+    const float* p = &instances[static_cast<std::size_t>(a.first + i) * kFloatsPerInstance];
+    const float* q = &instances[static_cast<std::size_t>(b.first + i) * kFloatsPerInstance];
+    for (int k = 0; k < 8; ++k)
+      if (std::abs(p[k] - q[k]) > kSameCm) return false;
+    if (p[13] != q[13]) return false;  // shadow weight
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -83,7 +102,13 @@ InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, st
     out.insert(out.end(), begin, begin + static_cast<std::ptrdiff_t>(run.count) * kFloatsPerInstance);
   };
   InstanceCounts counts;
-  for (const auto& run : scratch.runs) copy_run(run), counts.opaque += run.count;
+  for (std::size_t r = 0; r < scratch.runs.size(); ++r) {
+    bool repeated = false;
+    for (std::size_t e = 0; e < r && !repeated; ++e) repeated = same_geometry(instances, scratch.runs[e], scratch.runs[r]);
+    if (repeated) continue;  // hidden behind its twin by the depth test, and casts the same shadow
+    copy_run(scratch.runs[r]);
+    counts.opaque += scratch.runs[r].count;
+  }
   std::stable_sort(scratch.ghost_runs.begin(), scratch.ghost_runs.end(),
                    [](const auto& a, const auto& b) { return a.view_depth > b.view_depth; });
   for (const auto& run : scratch.ghost_runs) {
