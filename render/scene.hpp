@@ -77,12 +77,13 @@ struct Scene {
   // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
   bool cache_static = false;
   // A pane with more than ghost_layer_min_bones ghost bones (dense onion skins: about 48 ghost
-  // poses or more, e.g. every frame of a 60-frame transition) draws its ghosts into a layer of
-  // ghost_resolution of the pane's pixels (per side), composited under the opaque poses. In
-  // llvmpipe a ghost costs about its length in pixels, so 0.4 costs 0.4 of full resolution; so
-  // many ghosts blur into one translucent sheet anyway. Fewer ghosts (the studio's onion skins,
-  // every f/6-th frame), or ghost_resolution 1 (PNG figures), go straight into the pane at full
-  // resolution, depth-tested, nearer ghosts over the opaque poses.
+  // poses or more, e.g. every frame of a 60-frame transition) draws its ghosts, and its floor
+  // shadow under them, into a layer of ghost_resolution of the pane's pixels (per side),
+  // composited under the opaque poses. In llvmpipe a ghost costs a fixed part per primitive plus
+  // about its length in pixels; so many ghosts blur into one translucent sheet anyway, and the
+  // soft shadow loses nothing. Fewer ghosts (the studio's onion skins, every f/6-th frame), or
+  // ghost_resolution 1 (PNG figures), go straight into the pane at full resolution,
+  // depth-tested, nearer ghosts over the opaque poses.
   float ghost_resolution = 0.3f;
   int ghost_layer_min_bones = 1000;
   // In the ghost layer, a ghost bone within this many layer pixels (both ends) of an earlier
