@@ -3,8 +3,8 @@
 // Onion skins are timed drawn in full every frame (with a still camera the renderer copies each
 // pane's sky and floor from its backdrop image; every skeleton, ghost and shadow is drawn), the
 // same with the camera orbiting (everything drawn), and with Scene::cache_static under a moving
-// current pose both when the cache holds (scrubbing) and when the camera orbits every frame (a
-// miss each frame). Prints ratios against a peer (4 single poses) measured in the same run, in
+// current pose both when the cache holds (scrubbing) and when the camera orbits every frame (the
+// content changes every frame, so the panes are drawn in full). Prints ratios against a peer (4 single poses) measured in the same run, in
 // slices taken in turns with each case's: this host's speed drifts within seconds, and a peer
 // timed once at the start says little about a case timed a minute later. Not a test.
 #include <chrono>
@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     bool four_panes;
     bool current_pose = false;  // a live opaque pose per method, moving one frame per frame
     bool cache = false;         // Scene::cache_static
-    bool orbit = false;         // the camera turns 1 degree every frame (the cache misses)
+    bool orbit = false;         // the camera turns 1 degree every frame (no cache can hold)
   };
   const Case cases[] = {
       {"4 onion skins, every frame (60 ghosts each), 2x2 panes", 1, true},
@@ -176,9 +176,9 @@ int main(int argc, char** argv) {
       {"4 onion skins, every 5th frame (13 ghosts each), 2x2 panes", 5, true},
       {"4 onion skins + moving current pose, 2x2, no cache", 1, true, true, false, false},
       {"  same, cached, steady (scrubbing/playing)", 1, true, true, true, false},
-      {"  same, cached, camera orbits every frame (miss)", 1, true, true, true, true},
+      {"  same, cached, camera orbits every frame (drawn in full)", 1, true, true, true, true},
       {"  same, cached, one pane, steady", 1, false, true, true, false},
-      {"  same, cached, one pane, orbiting (miss)", 1, false, true, true, true}};
+      {"  same, cached, one pane, orbiting (drawn in full)", 1, false, true, true, true}};
   Figure peer = onion_figure(input, 0, true, false, false);
   const Step still = [](Figure&, int) {};
   int peer_frame = 0;
