@@ -506,8 +506,9 @@ void Renderer::Impl::draw_shadow_maps(const std::vector<PanePass*>& passes,
 
 // Ghosts far to near into each pass's part of the layer, with no depth test, over the pass's
 // floor shadow when it goes there too; composite_ghost_layer puts them under the pane's opaque
-// poses. The soft shadow loses nothing at the layer's resolution and costs a tenth as much. In llvmpipe the ghosts' cost grows with their
-// rasterised length, so half the resolution is about half of it.
+// poses. In llvmpipe a ghost costs a fixed part per primitive plus about its rasterised length,
+// so the layer (and merge_coincident_ghosts) cut both; the soft shadow loses nothing at the
+// layer's resolution and covers a tenth of the pixels.
 void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
                                        const std::vector<const Scene*>& scenes) {
   begin_offscreen(layer_fbo);
