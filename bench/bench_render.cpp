@@ -4,9 +4,10 @@
 // pane's sky and floor from its backdrop image; every skeleton, ghost and shadow is drawn), the
 // same with the camera orbiting (everything drawn), and with Scene::cache_static under a moving
 // current pose both when the cache holds (scrubbing) and when the camera orbits every frame (the
-// content changes every frame, so the panes are drawn in full). Prints ratios against a peer (4 single poses) measured in the same run, in
-// slices taken in turns with each case's: this host's speed drifts within seconds, and a peer
-// timed once at the start says little about a case timed a minute later. Not a test.
+// content changes every frame, so the panes are drawn in full). Prints ratios against a peer (4
+// single poses) measured in the same run, in slices taken in turns with each case's: this host's
+// speed drifts within seconds, and a peer timed once at the start says little about a case timed
+// a minute later. Not a test.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -145,6 +146,10 @@ int main(int argc, char** argv) {
   // with none); write each case's last frame as PNG into the folder named by the second.
   const std::string only = argc > 1 ? argv[1] : "";
   const std::string png_folder = argc > 2 ? argv[2] : "";
+  if (!png_folder.empty() && !std::filesystem::is_directory(png_folder)) {
+    std::fprintf(stderr, "bench_render: %s: no such folder (for the PNGs)\n", png_folder.c_str());
+    return 2;
+  }
   auto context = OffscreenContext::create(kWidth, kHeight);
   if (!context) {
     std::fprintf(stderr, "bench_render: %s\n", context.message().c_str());
@@ -162,7 +167,7 @@ int main(int argc, char** argv) {
 
   struct Case {
     const char* name;
-    int every;  // 0 = single poses (the peer)
+    int every;  // a ghost every k-th frame (onion_figure's 0 = single poses builds the peer)
     bool four_panes;
     bool current_pose = false;  // a live opaque pose per method, moving one frame per frame
     bool cache = false;         // Scene::cache_static

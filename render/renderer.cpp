@@ -56,23 +56,29 @@ struct PanePass {
   int shadow_px = 0;        // side of the used square of the slot
   glm::vec4 shadow_rect{0};  // xz of the map's corner (cm), 1 / its side (cm), 0, 0
   bool layered = false;     // ghosts go through the ghost layer (else straight into the pane)
-  bool shadow_in_layer = false;  // its floor shadow too, under the ghosts (a pass that draws its
-                                 // own backdrop: nothing but sky and floor lies under the shadow)
   int layer_width = 0, layer_height = 0;  // the pane's part of the layer (at its lower-left
                                           // corner's place in the frame, scaled)
   std::vector<PixelRect> cover;           // where its ghosts (and shadow) can be, in layer pixels
+  // Its floor shadow goes into the layer too, under the ghosts: only when the pass draws its own
+  // backdrop, so that nothing but sky and floor lies under the shadow.
+  bool shadow_in_layer() const { return layered && background && shadow_slot >= 0; }
+};
+
+// What a pane does with one of its images this frame (use_image): copy from it (hit), or draw
+// its content and copy that into it (store), or neither (index -1: drawn, nothing kept).
+struct ImageUse {
+  int index = -1;         // into the list (backdrops or caches)
+  bool hit = false;
+  bool store = false;
+  std::uint64_t key = 0;  // of the content this frame
 };
 
 // One call of draw() or draw_overlay(), executed by end_frame.
 struct PendingItem {
   int scene = -1;  // index into pending_scenes; -1 = a frame overlay
   int overlay = -1;  // index into pending_overlays
-  int cache = -1;    // index into caches, -1 = drawn in full
-  bool cache_hit = false;
-  int backdrop = -1;  // index into backdrops, -1 = none (MSAA)
-  bool backdrop_hit = false;    // copy the backdrop from it
-  bool backdrop_store = false;  // draw the backdrop and copy it into it (the camera stood still)
-  std::uint64_t backdrop_key = 0;
+  ImageUse backdrop;  // sky and floor (none with MSAA)
+  ImageUse cache;     // Scene::cache_static's layer; index -1 = drawn in full
   std::vector<PanePass> passes;  // 1 (in full) or 2 (static layer or its depth, then live)
 };
 
@@ -136,8 +142,10 @@ struct Renderer::Impl {
   void draw_skeletons(const Scene& scene, const PanePass& pass);
   void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
                    int count);
+  ImageUse use_image(std::vector<PaneCache>& list, const Viewport& vp, std::uint64_t key);
   int find_pane(std::vector<PaneCache>& list, const Viewport& vp);
   bool make_image(PaneCache& c);
+  void store_image(PaneCache& c, std::uint64_t key);
   void free_cache(PaneCache& cache);
   void draw_overlay(const Overlay& overlay, const Viewport& vp);
 };
@@ -397,41 +405,13 @@ void Renderer::Impl::plan(PendingItem& item) {
   if (item.scene < 0) return;
   const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
   int& next_slot = next_shadow_slot;  // slots are numbered in the order the passes are planned
-  if (samples == 0) {
-    // Hit when the camera, viewport and ground are as when it was stored; stored (and its image
-    // made) once they stood still for a frame, so an orbiting camera or a one-frame figure pays
-    // no copies and no image.
-    item.backdrop = find_pane(backdrops, scene.viewport);
-    PaneCache& b = backdrops[static_cast<std::size_t>(item.backdrop)];
-    b.last_frame = frame_serial;
-    const std::uint64_t key = backdrop_key(scene);
-    item.backdrop_hit = b.valid && b.key == key;
-    item.backdrop_store = !item.backdrop_hit && b.last_key == key;
-    item.backdrop_key = key;
-    b.last_key = key;
-    if (item.backdrop_store && !make_image(b)) item.backdrop = -1;  // no image: draw as usual
-  }
-  std::uint64_t key = 0;
-  if (scene.cache_static && samples == 0) {
-    // Like the backdrop: reused when unchanged, stored only once the content stood still for a
-    // frame. Content that changes every frame (an orbiting camera) is drawn in full, with no
-    // copies into an image that would never be used.
-    const int c = find_pane(caches, scene.viewport);
-    PaneCache& cache = caches[static_cast<std::size_t>(c)];
-    cache.last_frame = frame_serial;
-    key = static_content_key(scene);
-    item.cache_hit = cache.valid && cache.key == key;
-    const bool store = !item.cache_hit && cache.last_key == key;
-    cache.last_key = key;
-    if ((item.cache_hit || store) && make_image(cache)) item.cache = c;  // else draw in full
-  }
-  if (item.cache < 0) {
-    item.cache_hit = false;
+  if (samples == 0) item.backdrop = use_image(backdrops, scene.viewport, backdrop_key(scene));
+  if (scene.cache_static && samples == 0) item.cache = use_image(caches, scene.viewport, static_content_key(scene));
+  if (item.cache.index < 0) {
     item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
     return;
   }
-  PaneCache& cache = caches[static_cast<std::size_t>(item.cache)];
-  if (item.cache_hit) {
+  if (item.cache.hit) {
     PanePass depth;
     depth.background = false;
     depth.depth_only = true;
@@ -441,9 +421,36 @@ void Renderer::Impl::plan(PendingItem& item) {
     item.passes.push_back(depth);
   } else {
     item.passes.push_back(make_pass(scene, SkeletonParts::kStatic, next_slot));
-    cache.key = key;
   }
   item.passes.push_back(make_pass(scene, SkeletonParts::kLive, next_slot));
+}
+
+// The pane's entry in `list` (backdrops or caches) for content `key`: a hit when its image holds
+// that content; a store (the image made now) when the content is the same as last frame's, so
+// it stood still and is likely to be reused; else neither, so content that changes every frame
+// (an orbiting camera, a one-frame figure) pays no copies and no image.
+ImageUse Renderer::Impl::use_image(std::vector<PaneCache>& list, const Viewport& vp, std::uint64_t key) {
+  const int i = find_pane(list, vp);
+  PaneCache& c = list[static_cast<std::size_t>(i)];
+  c.last_frame = frame_serial;
+  ImageUse use;
+  use.key = key;
+  use.hit = c.valid && c.key == key;
+  use.store = !use.hit && c.last_key == key;
+  c.last_key = key;
+  if ((use.hit || use.store) && make_image(c)) {
+    use.index = i;
+  } else {  // no image: draw as usual
+    use.hit = use.store = false;
+  }
+  return use;
+}
+
+// Copies what was just drawn into the pane's image, which now holds content `key`.
+void Renderer::Impl::store_image(PaneCache& c, std::uint64_t key) {
+  copy_pane(c, true);
+  c.key = key;
+  c.valid = true;
 }
 
 // The entry of the pane at `vp` in `list` (added, without an image, if new).
@@ -524,10 +531,7 @@ void Renderer::Impl::draw_ghost_layers(const std::vector<PanePass*>& passes,
     glViewport(x, y, pass.layer_width, pass.layer_height);
     glScissor(x, y, pass.layer_width, pass.layer_height);
     const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
-    if (pass.shadow_in_layer) {
-      draw_floor_shadow(scene, view_projection, pass, true);
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    }
+    if (pass.shadow_in_layer()) draw_floor_shadow(scene, view_projection, pass, true);
     const float pixel_scale =
         2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f) / static_cast<float>(pass.layer_height);
     draw_ghosts(view_projection, pixel_scale,
@@ -596,9 +600,7 @@ void Renderer::Impl::draw_floor_shadow(const Scene& scene, const glm::mat4& view
                                        bool into_layer) {
   const GroundStyle& g = scene.ground;
   glEnable(GL_BLEND);
-  if (into_layer) {  // premultiplied black over the cleared layer, alpha kept as coverage
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  } else {
+  if (!into_layer) {  // (the layer's own blending makes it premultiplied black, alpha as coverage)
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -691,8 +693,8 @@ void Renderer::Impl::draw_skeletons(const Scene& scene, const PanePass& pass) {
 
 // Sky and floor grid: a copy of the pane's backdrop image, or drawn (and stored in it).
 void Renderer::Impl::draw_backdrop(const Scene& scene, PendingItem& item) {
-  PaneCache* b = item.backdrop >= 0 ? &backdrops[static_cast<std::size_t>(item.backdrop)] : nullptr;
-  if (b && item.backdrop_hit) {
+  PaneCache* b = item.backdrop.index >= 0 ? &backdrops[static_cast<std::size_t>(item.backdrop.index)] : nullptr;
+  if (b && item.backdrop.hit) {
     ++stats.backdrop_hits;
     copy_pane(*b, false);
     return;
@@ -700,11 +702,9 @@ void Renderer::Impl::draw_backdrop(const Scene& scene, PendingItem& item) {
   draw_sky(scene);
   if (scene.ground.visible)
     draw_floor(scene, scene.camera.projection(scene.viewport.aspect()) * scene.camera.view());
-  if (b && item.backdrop_store) {
+  if (b && item.backdrop.store) {  // only when drawn: a pane drawn from its static cache stores nothing
     ++stats.backdrop_stores;
-    copy_pane(*b, true);
-    b->key = item.backdrop_key;  // only now: a pane drawn from its static cache stores nothing
-    b->valid = true;
+    store_image(*b, item.backdrop.key);
   }
 }
 
@@ -720,7 +720,7 @@ void Renderer::Impl::draw_pass(const Scene& scene, const PanePass& pass, Pending
   }
   const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
   if (pass.background) draw_backdrop(scene, item);
-  if (pass.shadow_slot >= 0 && !pass.shadow_in_layer) draw_floor_shadow(scene, view_projection, pass, false);
+  if (pass.shadow_slot >= 0 && !pass.shadow_in_layer()) draw_floor_shadow(scene, view_projection, pass, false);
   if (pass.layered) composite_ghost_layer(pass);
   draw_skeletons(scene, pass);
 }
@@ -739,17 +739,16 @@ void Renderer::Impl::draw_item(PendingItem& item) {
   pane = scene.viewport;
   ++stats.panes;
   const Viewport& vp = scene.viewport;
-  PaneCache* cache = item.cache >= 0 ? &caches[static_cast<std::size_t>(item.cache)] : nullptr;
-  if (cache && item.cache_hit) {  // colour: a same-size copy; depth: the static opaque poses again
+  PaneCache* cache = item.cache.index >= 0 ? &caches[static_cast<std::size_t>(item.cache.index)] : nullptr;
+  if (cache && item.cache.hit) {  // colour: a same-size copy; depth: the static opaque poses again
     ++stats.cache_hits;
     copy_pane(*cache, false);
   }
   for (std::size_t i = 0; i < item.passes.size(); ++i) {
     draw_pass(scene, item.passes[i], item);
-    if (cache && !item.cache_hit && i == 0) {  // the static layer just drawn becomes the cache
+    if (cache && item.cache.store && i == 0) {  // the static layer just drawn becomes the cache
       ++stats.cache_misses;
-      copy_pane(*cache, true);
-      cache->valid = true;
+      store_image(*cache, item.cache.key);
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
@@ -785,28 +784,26 @@ void Renderer::Impl::flush() {
       for (PanePass& pass : item.passes) pass.shadow_slot = -1;
   else if (!shadow_passes.empty())
     draw_shadow_maps(shadow_passes, shadow_scenes);
-  if (!layer_passes.empty() && !ensure_layer(frame_width, frame_height))
-    for (PendingItem& item : pending)  // no layer: ghosts straight into the panes
-      for (PanePass& pass : item.passes) pass.layered = false;
-  for (PanePass* pass : layer_passes) pass->shadow_in_layer = pass->layered && pass->background && pass->shadow_slot >= 0;
-  if (!layer_passes.empty() && layer_passes.front()->layered) draw_ghost_layers(layer_passes, layer_scenes);
-  for (std::size_t i = 0; i < layer_passes.size(); ++i) {
-    const Scene& scene = *layer_scenes[i];
-    PanePass& pass = *layer_passes[i];
-    if (!pass.layered) continue;
-    const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
-    const float focal_px = static_cast<float>(pass.layer_height) /
-                           (2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f));
-    std::vector<glm::vec3> square;  // the floor shadow's corners, when it is in the layer
-    if (pass.shadow_in_layer) {
-      const float side = 1.0f / pass.shadow_rect.z, h = scene.ground.height_cm;
-      const float x = pass.shadow_rect.x, z = pass.shadow_rect.y;
-      square = {{x, h, z}, {x + side, h, z}, {x, h, z + side}, {x + side, h, z + side}};
+  if (!layer_passes.empty() && !ensure_layer(frame_width, frame_height)) {
+    for (PanePass* pass : layer_passes) pass->layered = false;  // no layer: ghosts straight into the panes
+  } else if (!layer_passes.empty()) {
+    draw_ghost_layers(layer_passes, layer_scenes);
+    for (std::size_t i = 0; i < layer_passes.size(); ++i) {
+      const Scene& scene = *layer_scenes[i];
+      PanePass& pass = *layer_passes[i];
+      const glm::mat4 view_projection = scene.camera.projection(scene.viewport.aspect()) * scene.camera.view();
+      const float focal_px = static_cast<float>(pass.layer_height) /
+                             (2.0f * std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5f));
+      std::vector<glm::vec3> square;  // the floor shadow's corners, when it is in the layer
+      if (pass.shadow_in_layer()) {
+        const float side = 1.0f / pass.shadow_rect.z, h = scene.ground.height_cm;
+        const float x = pass.shadow_rect.x, z = pass.shadow_rect.y;
+        square = {{x, h, z}, {x + side, h, z}, {x, h, z + side}, {x + side, h, z + side}};
+      }
+      pass.cover = ghost_cover(
+          frame_instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) * kFloatsPerInstance,
+          pass.counts.ghosts, kFloatsPerInstance, view_projection, pass.layer_width, pass.layer_height, focal_px, square);
     }
-    pass.cover = ghost_cover(frame_instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) *
-                                                          kFloatsPerInstance,
-                             pass.counts.ghosts, kFloatsPerInstance, view_projection, pass.layer_width,
-                             pass.layer_height, focal_px, square);
   }
   for (PendingItem& item : pending) draw_item(item);
   glBindVertexArray(0);
@@ -931,7 +928,8 @@ void Renderer::end_frame() {
       if (unused(c)) r.free_cache(c);
     std::erase_if(*list, unused);
   }
-  r.stats.cached_panes = static_cast<int>(r.caches.size());
+  r.stats.cached_panes =
+      static_cast<int>(std::count_if(r.caches.begin(), r.caches.end(), [](const PaneCache& c) { return c.valid; }));
 }
 
 const FrameStats& Renderer::stats() const { return impl_->stats; }
