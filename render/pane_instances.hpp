@@ -44,8 +44,7 @@ struct InstanceScratch {
 // Appends the instances of `parts` of the scene to `out` (opaque poses get bones then joints,
 // so joint edges blend over bones; ghosts get bones only). An opaque pose that repeats an earlier
 // one (same geometry and shadow: every method's keys in one pane) is left out; the first one
-// drawn shows. Malformed skeletons (poses not 3J
-// wide) are skipped.
+// drawn shows. Malformed skeletons (poses not 3J wide) are skipped.
 InstanceCounts append_pane_instances(const Scene& scene, SkeletonParts parts, std::vector<float>& out,
                                      InstanceScratch& scratch);
 

@@ -29,8 +29,9 @@ struct FrameStats {
   long instances = 0;  // joints + bones drawn (one impostor quad each), shadow pass included
   long triangles = 0;
   int cache_hits = 0;    // panes with Scene::cache_static whose static layer was reused
-  int cache_misses = 0;  // ... whose static layer was redrawn and stored (unchanged for a frame, not yet held);
-                         // a pane whose content changed since the last frame is drawn in full and counts as neither
+  int cache_misses = 0;  // ... whose static layer was redrawn and stored (unchanged for a frame,
+                         // not yet held); a pane whose content changed since the last frame is
+                         // drawn in full and counts as neither
   int cached_panes = 0;  // static layers held after end_frame (one pane-sized image each)
   int backdrop_hits = 0;    // panes whose sky and floor were copied from their backdrop image
   int backdrop_stores = 0;  // ... drawn and copied into it (the camera stood still a frame)

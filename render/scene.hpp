@@ -72,9 +72,10 @@ struct Scene {
   // Keep sky, floor, shadows and `skeletons` of this pane in an offscreen image, stored once
   // they, the camera and the viewport have stood still for a frame (compared by value each
   // frame; while they change every frame the pane is drawn in full, with no copies); while the
-  // image holds, only `live` and the overlay are drawn. Differences from drawing everything: ghosts
-  // never cover a live pose (they lie under it), and a live pose's shadow darkens the cached
-  // image (ghosts on the floor included) instead of joining the static shadows. Ignored with MSAA.
+  // image holds, only `live` and the overlay are drawn. Differences from drawing everything:
+  // ghosts never cover a live pose (they lie under it), and a live pose's shadow darkens the
+  // cached image (ghosts on the floor included) instead of joining the static shadows. Ignored
+  // with MSAA.
   bool cache_static = false;
   // A pane with more than ghost_layer_min_bones ghost bones (dense onion skins: about 48 ghost
   // poses or more, e.g. every frame of a 60-frame transition) draws its ghosts, and its floor
