@@ -43,14 +43,20 @@ Result<FrameSelection> select_and_store_index(const std::filesystem::path& model
   if (m->info.frames != d.options.frames)
     return Error{model_path.string() + ": model is for f = " + std::to_string(m->info.frames) + ", data windows have " +
                  std::to_string(d.options.frames)};
-  if (d.train.empty()) return Error{"Algorithm 1 needs training windows; none were given"};
+  // The paper runs Algorithm 1 on the training windows in normalized features. The generalizing
+  // recipe chooses the index like every other setting, on the validation clip, in the space of
+  // the reported metric (unnormalized features, cm).
+  const bool paper = m->info.recipe == Recipe::paper();
+  const std::vector<Window>& windows = paper || d.validation.empty() ? d.train : d.validation;
+  const char* on = paper || d.validation.empty() ? "training" : "validation";
+  if (windows.empty()) return Error{"Algorithm 1 needs training windows; none were given"};
   nn::set_threads(threads);
-  const FrameSelection sel = select_frame_index(*m, d, d.train);
+  const FrameSelection sel = select_frame_index(*m, d, windows, paper ? ErrorSpace::kNormalized : ErrorSpace::kFeatures);
   m->info.artn_plus_index = sel.index;
   if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
   char buf[256];
-  std::snprintf(buf, sizeof buf, "ARTN+ index %d of f = %d (Algorithm 1 over %d training animations, %s, %.2f s)",
-                sel.index, d.options.frames, sel.animations, space_name(sel.space), sel.seconds);
+  std::snprintf(buf, sizeof buf, "ARTN+ index %d of f = %d (Algorithm 1 over %d %s animations, %s, %.2f s)",
+                sel.index, d.options.frames, sel.animations, on, space_name(sel.space), sel.seconds);
   if (say) say(buf);
   return sel;
 }

@@ -27,7 +27,9 @@ struct FrameSelection {
 FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::vector<Window>& windows,
                                   ErrorSpace space = ErrorSpace::kNormalized);
 
-// Loads the model file, selects on d.train, writes the index back (atomically), reports.
+// Loads the model file, selects (paper recipe: on d.train in normalized features; any other recipe:
+// on d.validation when there is one, in unnormalized features), writes the index back
+// (atomically), reports.
 Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
                                               const std::function<void(const std::string&)>& say);
 

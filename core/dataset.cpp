@@ -2,10 +2,12 @@
 #include "core/dataset.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <numeric>
 
+#include "core/body_frame.hpp"
 #include "core/bvh.hpp"
 #include "core/rng.hpp"
 
@@ -97,6 +99,9 @@ Status validate(const DatasetOptions& o) {
   if (o.stride < 1) return Error{"--stride: " + std::to_string(o.stride) + " is below 1"};
   if (o.fps < 0 || !std::isfinite(o.fps)) return Error{"--fps: must be positive (0 = native)"};
   if (!(o.test_fraction >= 0 && o.test_fraction < 1)) return Error{"test fraction must be in [0, 1)"};
+  if (o.validation_clips < 0 || o.validation_clips > 1000) return Error{"--validation-clips must be in [0, 1000]"};
+  if (o.validation_clips > 0 && o.split != SplitMode::kFile)
+    return Error{"--validation-clips needs --split file (whole clips are held out)"};
   return Status::ok();
 }
 
@@ -137,26 +142,33 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
     std::vector<int> order(d.clips.size());
     std::iota(order.begin(), order.end(), 0);
     seeded_shuffle(order, o.seed);
-    std::vector<bool> is_test(d.clips.size(), false);
-    size_t n_test = 0;
+    enum Part { kTrain, kTest, kValidation };
+    std::vector<Part> part(d.clips.size(), kTrain);
+    size_t n_test = 0, next = 0;
     const double want = o.test_fraction * windows.size();
-    for (int c : order) {
+    for (; next < order.size(); ++next) {
       if (n_test >= want || order.size() < 2) break;
-      is_test[c] = true;
-      n_test += std::count_if(windows.begin(), windows.end(), [&](const Window& w) { return w.clip == c; });
+      part[order[next]] = kTest;
+      n_test += std::count_if(windows.begin(), windows.end(), [&](const Window& w) { return w.clip == order[next]; });
     }
-    for (const auto& w : windows) (is_test[w.clip] ? d.test : d.train).push_back(w);
+    // Validation clips follow the test clips in the same order; at least one clip stays for training.
+    for (int k = 0; k < o.validation_clips && next + 1 < order.size(); ++k, ++next) part[order[next]] = kValidation;
+    for (const auto& w : windows)
+      (part[w.clip] == kTest ? d.test : part[w.clip] == kValidation ? d.validation : d.train).push_back(w);
   }
   auto by_position = [](const Window& a, const Window& b) {
     return a.clip != b.clip ? a.clip < b.clip : a.start < b.start;
   };
   std::sort(d.train.begin(), d.train.end(), by_position);
   std::sort(d.test.begin(), d.test.end(), by_position);
-  for (int q = 0; q < (o.augment ? 4 : 1); ++q)
-    for (Window w : d.train) {
-      w.quarter_turns = q;
-      d.augmented.push_back(w);
-    }
+  std::sort(d.validation.begin(), d.validation.end(), by_position);
+  for (int m = 0; m < (o.mirror_map.empty() ? 1 : 2); ++m)
+    for (int q = 0; q < (o.augment ? 4 : 1); ++q)
+      for (Window w : d.train) {
+        w.quarter_turns = q;
+        w.mirrored = m == 1;
+        d.augmented.push_back(w);
+      }
   return d;
 }
 
@@ -177,12 +189,23 @@ JointPositions rotate_about_vertical(const JointPositions& p, int quarter_turns)
   return r;
 }
 
-JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames) {
-  return rotate_about_vertical(clips[w.clip].positions.middleRows(w.start, frames), w.quarter_turns);
+JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames,
+                                const std::vector<int>& mirror_map) {
+  JointPositions p = rotate_about_vertical(clips[w.clip].positions.middleRows(w.start, frames), w.quarter_turns);
+  assert(!w.mirrored || !mirror_map.empty());
+  return w.mirrored ? mirror_positions(p, mirror_map) : p;
 }
 
 JointPositions window_positions(const Dataset& d, const Window& w) {
-  return window_positions(d.clips, w, d.options.frames);
+  return window_positions(d.clips, w, d.options.frames, d.options.mirror_map);
+}
+
+std::vector<std::string> clip_names(const Dataset& d, const std::vector<Window>& windows) {
+  std::vector<std::string> names;
+  for (const Window& w : windows) names.push_back(fs::path(d.clips[w.clip].source).filename().string());
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
 }
 
 std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOptions& o) {
@@ -198,6 +221,9 @@ std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOpt
   }
   const int fields[] = {o.frames, o.stride, static_cast<int>(o.split), o.augment ? 1 : 0};
   mix(fields, sizeof fields);
+  // Added fields mix in only when set, so the paper protocol's fingerprints stay as they were.
+  if (!o.mirror_map.empty()) mix(o.mirror_map.data(), sizeof(int) * o.mirror_map.size());
+  if (o.validation_clips != 0) mix(&o.validation_clips, sizeof o.validation_clips);
   mix(&o.seed, sizeof o.seed);
   mix(&o.fps, sizeof o.fps);
   return h;

@@ -23,11 +23,13 @@ struct MotionClip {
 };
 
 // A window: `frames` consecutive frames of clip `clip` from `start`, rotated `quarter_turns`
-// × 90° about the vertical (Y) axis (augmentation, §5).
+// × 90° about the vertical (Y) axis (augmentation, §5), then mirrored left/right when
+// `mirrored` (augmentation of the generalizing recipe, body_frame.hpp).
 struct Window {
   int clip = 0;
   int start = 0;
   int quarter_turns = 0;
+  bool mirrored = false;
 };
 
 enum class SplitMode { kWindow, kFile };
@@ -40,14 +42,24 @@ struct DatasetOptions {
   std::uint64_t seed = 1;
   double test_fraction = 0.1;  // 90/10
   bool augment = true;         // ×4 training windows (0°, 90°, 180°, 270°)
+  // Non-empty: every training window is also used mirrored; joint j ↔ mirror_map[j]
+  // (body_frame.hpp mirror_map). Only training windows are mirrored.
+  std::vector<int> mirror_map;
+  // File split only: after the test clips, this many whole clips (in the same seeded order) hold
+  // the validation windows (early stopping and every choice of setting). 0 = validate on test
+  // (the paper's protocol).
+  int validation_clips = 0;
 };
 
 struct Dataset {
   DatasetOptions options;
   std::vector<MotionClip> clips;
   std::vector<Window> train;      // original training windows (quarter_turns = 0)
-  std::vector<Window> augmented;  // train × 4 rotations (or = train without augmentation)
+  std::vector<Window> augmented;  // train × 4 rotations (or = train without augmentation), × 2 mirrored
+  std::vector<Window> validation; // windows of the validation clips (empty: validate on test)
   std::vector<Window> test;
+  // The windows early stopping and model selection look at: validation, or test when it is empty.
+  const std::vector<Window>& validation_or_test() const { return validation.empty() ? test : validation; }
   int window_count() const { return static_cast<int>(train.size() + test.size()); }
 };
 
@@ -74,9 +86,12 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& option
 // Every window of every clip, no split (for --all evaluation and the INTER baseline).
 std::vector<Window> all_windows(const std::vector<MotionClip>& clips, int frames, int stride);
 
-// The window's global positions (frames, 3J), rotated as the window says.
+// The window's global positions (frames, 3J), rotated (and mirrored) as the window says.
 JointPositions window_positions(const Dataset& d, const Window& w);
-JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames);
+JointPositions window_positions(const std::vector<MotionClip>& clips, const Window& w, int frames,
+                                const std::vector<int>& mirror_map = {});
+// Names of the clips holding the windows (file names, sorted, each once).
+std::vector<std::string> clip_names(const Dataset& d, const std::vector<Window>& windows);
 
 // Rotation of global positions by quarter_turns × 90° about the Y axis through the origin.
 JointPositions rotate_about_vertical(const JointPositions& p, int quarter_turns);

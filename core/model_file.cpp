@@ -125,6 +125,7 @@ Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype) {
   md["optimizer"] = i.optimizer;
   md["training_command"] = i.training_command;
   md["training_config"] = i.training_config.empty() ? "{}" : i.training_config;
+  md["recipe"] = write_json(recipe_json(i.recipe));
   md["data_fingerprint"] = hex64(i.data_fingerprint);
   md["code_version"] = i.code_version;
   md["shape"] = write_json(shape_json(m.net.shape()));
@@ -203,6 +204,13 @@ Result<Model> model_from_tensors(const TensorDict& d, const std::string& source)
   i.training_command = r.str("training_command").is_ok() ? *r.str("training_command") : "";
   i.training_config = r.str("training_config").is_ok() ? *r.str("training_config") : "{}";
   i.code_version = r.str("code_version").is_ok() ? *r.str("code_version") : "";
+  if (d.metadata.count("recipe")) {
+    auto recipe_field = r.json("recipe");
+    if (!recipe_field) return recipe_field.error();
+    auto recipe = recipe_from_json(*recipe_field, source + ": metadata field \"recipe\"");
+    if (!recipe) return recipe.error();
+    i.recipe = *recipe;
+  }
   if (auto s = validate(i, net_shape, source); !s) return Error{s.message()};
 
   Model m{std::move(info), nn::Artn<float>(net_shape)};

@@ -12,6 +12,7 @@
 #include "core/features.hpp"
 #include "core/nn/artn.hpp"
 #include "core/profile.hpp"
+#include "core/recipe.hpp"
 #include "core/result.hpp"
 #include "core/safetensors.hpp"
 
@@ -30,6 +31,8 @@ struct ModelInfo {
   std::string optimizer;         // "adam" or "sgd"
   std::string training_command;  // the exact command line
   std::string training_config;   // JSON of every training option
+  Recipe recipe;                 // how inputs are prepared and outputs read (metadata "recipe";
+                                 // files without it are the paper's recipe)
   std::uint64_t data_fingerprint = 0;
   std::string code_version = INBETWEEN_VERSION;
   JointProfile profile;

@@ -28,7 +28,8 @@ JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<
   return out;
 }
 
-TransitionGenerator::TransitionGenerator(const Model& model, nn::InferencePrecision precision) : model_(model) {
+TransitionGenerator::TransitionGenerator(const Model& model, nn::InferencePrecision precision)
+    : model_(model), prep_(input_prep(model.info.recipe, model.info.profile)) {
   // Even in float the snapshot pays: panels stream in one pass per step (bench_infer: ~1.4× at B = 1).
   ws_.snapshot_inference_weights(model.net, precision);
 }
@@ -42,21 +43,35 @@ void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vec
   first_.resize(D, B);
   target_.resize(D, B);
   out_.resize(D, static_cast<Eigen::Index>(f) * B);
+  if (prep_.residual) base_.resize(D, static_cast<Eigen::Index>(f) * B);
+  turns_.resize(B);
   for (int b = 0; b < B; ++b) {
     const TransitionKeys& k = keys[b];
     assert(k.frames == f && k.first.size() == D && k.last.size() == D);
+    // The keys as the network sees them: turned to face +Z under the canonical-facing recipe.
+    turns_[b] = prep_.canonical_facing ? facing_turn(k.first, prep_.across) : VerticalTurn{};
+    const Eigen::RowVectorXf first = turn(k.first, turns_[b]), last = turn(k.last, turns_[b]);
+    const Eigen::Vector3f g2 = turns_[b].apply(k.root_velocity);
     // i_1 = normalized [g_1 = g_2 of Definition 3, joints relative to the root of x_1].
     Eigen::RowVectorXf x1(D);
-    for (int j = 3; j < D; j += 3) x1.segment<3>(j) = k.first.segment<3>(j) - k.first.head<3>();
-    x1.head<3>() = k.root_velocity.transpose();
+    for (int j = 3; j < D; j += 3) x1.segment<3>(j) = first.segment<3>(j) - first.head<3>();
+    x1.head<3>() = g2.transpose();
     first_.col(b) = z.normalize_row(x1).transpose();
-    target_.col(b) = normalized_target(k.first, k.last, f, z).transpose();
+    target_.col(b) = normalized_target(first, last, f, z).transpose();
+    if (prep_.residual) {
+      const FeatureMatrix base = normalized_inter(first, last, f, z);
+      for (int t = 0; t < f; ++t) base_.col(static_cast<Eigen::Index>(t) * B + b) = base.row(t).transpose();
+    }
   }
-  model_.net.generate(first_, target_, f, ws_, out_);
+  if (prep_.residual)
+    model_.net.generate(first_, target_, base_, f, ws_, out_);
+  else
+    model_.net.generate(first_, target_, f, ws_, out_);
   for (int b = 0; b < B; ++b) {
     FeatureMatrix i(f, D);
     for (int t = 0; t < f; ++t) i.row(t) = out_.col(static_cast<Eigen::Index>(t) * B + b).transpose();
-    out[b] = from_features(z.denormalize(i), keys[b].first.head<3>().transpose());
+    const Eigen::Vector3f root = turns_[b].apply(keys[b].first.head<3>().transpose());
+    out[b] = turn(from_features(z.denormalize(i), root), turns_[b].inverse());
   }
 }
 

@@ -10,6 +10,7 @@
 #include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/model_file.hpp"
+#include "core/train/sequence_set.hpp"
 
 namespace inbetween {
 
@@ -55,8 +56,10 @@ class TransitionGenerator {
 
  private:
   const Model& model_;
+  InputPrep prep_;  // from the model's recipe
   nn::ArtnWorkspace<float> ws_;
-  nn::Matrix<float> first_, target_, out_;  // (D, B), (D, B), (D, f·B)
+  nn::Matrix<float> first_, target_, out_, base_;  // (D, B), (D, B), (D, f·B), (D, f·B) residual only
+  std::vector<VerticalTurn> turns_;                // (B) each key's turn to face +Z
 };
 
 // ARTN on every window of `d`, batched for speed; calls visit(n, truth, keys, artn) for window n

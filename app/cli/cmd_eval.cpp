@@ -17,11 +17,12 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
-    "                      [--all] [--report OUTDIR] [--json]\n\n"
+    "                      [--on test|validation] [--all] [--report OUTDIR] [--json]\n\n"
     "Evaluates INTER, ARTN and ARTN+ (the model's index) on the test windows of the model's own\n"
     "split: frames, stride, split mode and seed come from the model's training configuration, so\n"
     "the numbers match the README; --split/--seed override them. --all uses every window of the\n"
-    "given clips (for clips the model never saw). Prints Table 2 (average Eq. 1 error over whole\n"
+    "given clips (for clips the model never saw). --on validation evaluates the model's validation\n"
+    "clip instead of its test clip (file split with --validation-clips). Prints Table 2 (average Eq. 1 error over whole\n"
     "transitions) and Table 3 (frames index … f, still divided by f as Eq. 1) in unnormalized\n"
     "features (cm, the headline), global positions (cm) and normalized features, with the paper's\n"
     "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
@@ -32,7 +33,8 @@ const char* kHelp =
 }  // namespace
 
 int cmd_eval(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--report"}, {"--all", "--json", "--help"});
+  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--report", "--validation-clips", "--on"},
+                            {"--all", "--json", "--help"});
   if (!parsed) return fail("eval", parsed.message());
   const Args& a = *parsed;
   if (a.has("--help")) {
@@ -53,10 +55,19 @@ int cmd_eval(const Argv& argv) {
   auto clips = load_clips(*paths, model->info.profile);
   if (!clips) return fail("eval", clips.message());
   const Dataset d = make_dataset(std::move(*clips), o);
-  const std::vector<Window> windows = a.has("--all") ? all_windows(d.clips, o.frames, o.stride) : d.test;
-  if (windows.empty()) return fail("eval", "no test windows of " + std::to_string(o.frames) + " frames in these clips");
+  const std::string on = a.get_or("--on", "test");
+  if (on != "test" && on != "validation") return fail("eval", "flag --on: '" + on + "' is not one of test, validation");
+  if (on == "validation" && d.validation.empty())
+    return fail("eval", "--on validation: the model's split has no validation clip (trained with --validation-clips 0)");
+  const std::vector<Window> windows =
+      a.has("--all") ? all_windows(d.clips, o.frames, o.stride) : on == "test" ? d.test : d.validation;
+  if (windows.empty()) return fail("eval", "no " + on + " windows of " + std::to_string(o.frames) + " frames in these clips");
   const Evaluation ev = evaluate(*model, d, windows);
-  const std::string split = a.has("--all") ? "all" : split_name(o.split);
+  std::string split = a.has("--all") ? "all" : split_name(o.split);
+  if (!a.has("--all") && o.split == SplitMode::kFile) {
+    split += ", " + on + " clip";
+    for (const auto& n : clip_names(d, windows)) split += " " + n;
+  }
   const PaperRow* paper = paper_row(model->info.style, model->info.frames);
 
   if (a.get("--report")) {

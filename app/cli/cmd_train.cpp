@@ -10,6 +10,8 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "core/artn_plus.hpp"
+#include "core/body_frame.hpp"
+#include "core/json.hpp"
 #include "core/train/trainer.hpp"
 
 namespace inbetween::cli {
@@ -18,8 +20,12 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween train DIR_OR_BVH... --out MODEL.safetensors [options]\n\n"
-    "Trains ARTN (paper §3, §5) on windows of F frames with the paper's protocol: 90/10 split,\n"
-    "×4 rotation augmentation, minibatches of 32, lr 0.0005, scheduled sampling p = 0.2.\n"
+    "Trains ARTN (paper §3, §5) on windows of F frames: minibatches of 32, lr 0.0005, scheduled\n"
+    "sampling p = 0.2. By default with the generalizing recipe (README \"Generalization\"): a file\n"
+    "split with one validation clip (--split file --validation-clips 1), width 128, residual on\n"
+    "INTER, the Eq. 1 loss, canonical facing, mirrored training windows, weight decay 0.5, early\n"
+    "stop after 20 epochs without a better validation loss. --paper gives the paper's protocol\n"
+    "instead: window split 90/10, ×4 rotations, width 512, normalized MSE, nothing else.\n"
     "Writes the model with the best validation loss to --out after every improving epoch, a CSV\n"
     "log (--log, default OUT.csv) and a checkpoint (--checkpoint, default OUT.ckpt) every\n"
     "--checkpoint-every epochs and on Ctrl-C. --resume continues exactly where it stopped.\n"
@@ -37,7 +43,15 @@ const char* kHelp =
     "  --threads N           (default 1)\n"
     "  --checkpoint-every N  (default 1)\n"
     "  --style NAME          stored in the model (default: the first input folder's name)\n"
-    "  --hidden N            LSTM/encoder width (default 512, the paper's; smaller for quick tests)\n"
+    "  --hidden N            LSTM/encoder width (default 128; --paper: 512, the paper's)\n"
+    "  --paper               the paper's protocol and recipe (each flag below still overrides)\n"
+    "  --residual on|off     predict a residual on INTER's frames (default on)\n"
+    "  --loss normalized|features|eq1   loss space (default eq1: Eq. 1 in cm)\n"
+    "  --facing canonical|given         turn each transition to face +Z (default canonical)\n"
+    "  --mirror on|off       also train on left/right mirrored windows (default on)\n"
+    "  --rotations 1|4       ×4 quarter-turn copies of training windows (default 1; --paper 4)\n"
+    "  --weight-decay X      AdamW decoupled weight decay (default 0.5; --paper 0)\n"
+    "  --validation-clips N  file split: clips held out for validation (default 1; --paper 0)\n"
     "  --no-select           skip Algorithm 1\n";
 
 std::atomic<bool> g_stop{false};
@@ -59,17 +73,53 @@ std::string duration(double s) {
 int cmd_train(const Argv& argv) {
   std::set<std::string> flags = kDatasetFlags;
   for (const char* f : {"--out", "--epochs", "--batch", "--lr", "--optimizer", "--momentum", "--clip", "--teacher-p",
-                        "--patience", "--threads", "--checkpoint-every", "--checkpoint", "--log", "--style", "--hidden"})
+                        "--patience", "--threads", "--checkpoint-every", "--checkpoint", "--log", "--style", "--hidden",
+                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay"})
     flags.insert(f);
-  auto parsed = Args::parse(argv, flags, {"--resume", "--no-select", "--help"});
+  auto parsed = Args::parse(argv, flags, {"--resume", "--no-select", "--help", "--paper"});
   if (!parsed) return fail("train", parsed.message());
   const Args& a = *parsed;
   if (a.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  auto dopt = dataset_options(a);
+  const bool paper = a.has("--paper");
+  Recipe recipe = paper ? Recipe::paper() : Recipe::generalizing();
+  DatasetOptions dataset_base;
+  if (!paper) {
+    dataset_base.split = SplitMode::kFile;
+    dataset_base.validation_clips = 1;
+  }
+  auto dopt = dataset_options(a, dataset_base);
   if (!dopt) return fail("train", dopt.message());
+  auto on_off = [&](const char* flag, bool& field) -> Status {
+    if (!a.get(flag)) return Status::ok();
+    const std::string v = *a.get(flag);
+    if (v != "on" && v != "off") return Error{std::string("flag ") + flag + ": '" + v + "' is not one of on, off"};
+    field = v == "on";
+    return Status::ok();
+  };
+  bool mirror = recipe.mirror;
+  for (const Status& s : {on_off("--residual", recipe.residual), on_off("--mirror", mirror)})
+    if (!s) return fail("train", s.message());
+  recipe.mirror = mirror;
+  if (a.get("--loss")) {
+    auto loss = parse_loss_space(*a.get("--loss"));
+    if (!loss) return fail("train", "flag --loss: " + loss.message());
+    recipe.loss = *loss;
+  }
+  if (a.get("--facing")) {
+    const std::string v = *a.get("--facing");
+    if (v != "canonical" && v != "given") return fail("train", "flag --facing: '" + v + "' is not one of canonical, given");
+    recipe.canonical_facing = v == "canonical";
+  }
+  auto weight_decay = a.get_real("--weight-decay", recipe.weight_decay, 0, 1000);
+  if (!weight_decay) return fail("train", weight_decay.message());
+  recipe.weight_decay = *weight_decay;
+  auto rotations = a.get_int("--rotations", paper ? 4 : 1, 1, 4);
+  if (!rotations) return fail("train", rotations.message());
+  if (*rotations != 1 && *rotations != 4) return fail("train", "flag --rotations: must be 1 or 4");
+  dopt->augment = *rotations == 4;
   auto paths = input_paths(a);
   if (!paths) return fail("train", paths.message());
   TrainOptions o;
@@ -79,10 +129,10 @@ int cmd_train(const Argv& argv) {
   auto momentum = a.get_real("--momentum", o.momentum, 0, 0.999999);
   auto clip = a.get_real("--clip", o.clip_norm, 0, 1e9);
   auto tp = a.get_real("--teacher-p", o.teacher_probability, 0, 1);
-  auto patience = a.get_int("--patience", o.patience, 0, 1000000);
+  auto patience = a.get_int("--patience", paper ? o.patience : 20, 0, 1000000);
   auto threads = a.get_int("--threads", o.threads, 1, 256);
   auto every = a.get_int("--checkpoint-every", o.checkpoint_every, 1, 1000000);
-  auto hidden = a.get_int("--hidden", 512, 1, 8192);
+  auto hidden = a.get_int("--hidden", paper ? 512 : 128, 1, 8192);
   for (const Status& s : {epochs.status(), batch.status(), lr.status(), momentum.status(), clip.status(), tp.status(),
                           patience.status(), threads.status(), every.status(), hidden.status()})
     if (!s) return fail("train", s.message());
@@ -104,6 +154,7 @@ int cmd_train(const Argv& argv) {
   o.resume = a.has("--resume");
   o.shape.hidden = o.shape.encoder = static_cast<int>(*hidden);
   o.style = a.get_or("--style", std::filesystem::path(paths->front()).filename().string());
+  o.recipe = recipe;
   for (size_t i = 0; i < argv.size(); ++i) o.command_line += (i ? " " : "inbetween train ") + argv[i];
   if (argv.empty()) o.command_line = "inbetween train";
   if (auto s = validate(o); !s) return fail("train", s.message());
@@ -114,10 +165,23 @@ int cmd_train(const Argv& argv) {
   if (!clips) return fail("train", clips.message());
   auto profile = profile_for_clips(*paths, cmu_aclstm_22_names());
   if (!profile) return fail("train", profile.message());
+  if (recipe.mirror) {
+    auto map = mirror_map(*profile);
+    if (!map) return fail("train", "--mirror on: " + map.message());
+    dopt->mirror_map = *map;
+  }
   const Dataset d = make_dataset(std::move(*clips), *dopt);
-  std::printf("training %s: %zu clips, f = %d, %zu training windows (×4 = %zu), %zu validation windows, %s, %d thread%s\n",
-              o.style.c_str(), d.clips.size(), d.options.frames, d.train.size(), d.augmented.size(), d.test.size(),
-              o.optimizer.c_str(), o.threads, o.threads == 1 ? "" : "s");
+  auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& n : v) s += (s.empty() ? "" : ",") + n;
+    return s.empty() ? std::string("-") : s;
+  };
+  std::printf("training %s: %zu clips, f = %d, %zu training windows (augmented %zu), %zu validation windows (%s), "
+              "%zu test windows (%s), recipe %s, %s, %d thread%s\n",
+              o.style.c_str(), d.clips.size(), d.options.frames, d.train.size(), d.augmented.size(),
+              d.validation_or_test().size(), joined(clip_names(d, d.validation_or_test())).c_str(), d.test.size(),
+              joined(clip_names(d, d.test)).c_str(), write_json(recipe_json(recipe)).c_str(), o.optimizer.c_str(),
+              o.threads, o.threads == 1 ? "" : "s");
 
   const bool tty = isatty(fileno(stdout));
   TrainCallbacks cb;
@@ -143,7 +207,8 @@ int cmd_train(const Argv& argv) {
   std::signal(SIGINT, previous);
   if (!summary) return fail("train", summary.message());
   if (summary->outcome == TrainOutcome::kInterrupted) return 130;
-  std::printf("best validation loss %.6f (normalized MSE) at epoch %d; model: %s\n", summary->best_val_loss,
+  std::printf("best validation loss %.6f (%s) at epoch %d; model: %s\n", summary->best_val_loss,
+              recipe.loss == LossSpace::kEq1 ? "Eq. 1, cm" : recipe.loss == LossSpace::kFeatures ? "weighted MSE" : "normalized MSE",
               summary->best_epoch, o.out.string().c_str());
   if (a.has("--no-select")) return 0;
   auto selected = select_and_store_index(o.out, d, o.threads, [](const std::string& m) { std::printf("%s\n", m.c_str()); });

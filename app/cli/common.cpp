@@ -28,6 +28,8 @@ Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base
   if (!fps) return fps.error();
   auto seed = a.get_int("--seed", static_cast<long>(base.seed), 0, 1L << 62);
   if (!seed) return seed.error();
+  auto validation_clips = a.get_int("--validation-clips", base.validation_clips, 0, 1000);
+  if (!validation_clips) return validation_clips.error();
   const std::string split = a.get_or("--split", base.split == SplitMode::kFile ? "file" : "window");
   if (split == "window")
     o.split = SplitMode::kWindow;
@@ -39,6 +41,7 @@ Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base
   o.stride = static_cast<int>(*stride);
   o.fps = *fps;
   o.seed = static_cast<std::uint64_t>(*seed);
+  o.validation_clips = static_cast<int>(*validation_clips);
   if (auto s = validate(o); !s) return Error{s.message()};
   return o;
 }
@@ -52,6 +55,8 @@ Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& 
     if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
     if (const Json* v = cfg->find("split"); v && v->is_string()) base.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();
+    if (const Json* v = cfg->find("validation_clips"); v && v->is_number())
+      base.validation_clips = static_cast<int>(v->as_number());
   }
   return dataset_options(a, base);
 }

@@ -21,7 +21,8 @@ std::filesystem::path default_data_dir();
 std::filesystem::path shipped_model_path(const std::string& style, int frames);
 
 // Flags every dataset-reading command accepts.
-inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed"};
+inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed",
+                                                    "--validation-clips"};
 
 // Reads the dataset flags into options, each absent flag keeping `base`'s value; errors name the
 // flag.

@@ -6,6 +6,7 @@
 #include "core/nn/artn.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cassert>
 #include <omp.h>
@@ -167,6 +168,7 @@ struct StepViews {
   MatView<Scalar> a_d1_0;          // (dec1, B)
   MatView<Scalar> a_d1_1;          // (dec2, B)
   MatView<Scalar> y;               // (D, B) î_{t+1}
+  ConstMatView<Scalar> skip;       // (D, B) what D1's output is added to: x_t, or base_{t+1} (residual)
 };
 
 template <class Scalar>
@@ -262,7 +264,54 @@ void step_forward(const St& st, const StepBiases<Scalar>& b, StepViews<Scalar>& 
   bias_leaky_relu_forward(s.a_d1_1, b.d1_1);
   st.w_d1_2.apply(s.y, as_const(s.a_d1_1), false);
   s.y.colwise() += b.d1_2;
-  s.y += s.x;
+  s.y += s.skip;
+}
+
+// The loss of one step's predictions y against truth (both (D, B)), summed over the columns
+// (docs/artn.md "Loss"); divided by loss_count() it is the batch's loss.
+template <class Scalar>
+double step_loss_sum(const SequenceBatch<Scalar>& batch, ConstMatView<Scalar> y, ConstMatView<Scalar> truth) {
+  const Matrix<double> e2 = (y - truth).template cast<double>().array().square().matrix();
+  const bool weighted = batch.loss_weight.size() != 0;
+  if (batch.loss == LossKind::kSquared)
+    return weighted ? (batch.loss_weight.template cast<double>().transpose() * e2).sum() : e2.sum();
+  const Eigen::RowVectorXd s = weighted ? Eigen::RowVectorXd(batch.loss_weight.template cast<double>().transpose() * e2)
+                                        : Eigen::RowVectorXd(e2.colwise().sum());
+  return (s.array() + kFrameNormEpsilon).sqrt().sum();
+}
+
+// How many terms the loss averages: (f − 1)·B·D for kSquared, (f − 1)·B for kFrameNorm.
+template <class Scalar>
+double loss_count(const SequenceBatch<Scalar>& batch, Index D) {
+  const double terms = static_cast<double>(batch.frames - 1) * batch.batch;
+  return batch.loss == LossKind::kSquared ? terms * D : terms;
+}
+
+// ∂L/∂y of one step (D, nb) into out: kSquared 2 w_d e_d / count; kFrameNorm
+// w_d e_d / (sqrt(Σ w e² + ε) · count).
+template <class Scalar>
+void step_loss_gradient(const SequenceBatch<Scalar>& batch, Index D, ConstMatView<Scalar> y,
+                        ConstMatView<Scalar> truth, MatView<Scalar> out) {
+  const Scalar inv_count = Scalar(1.0 / loss_count(batch, D));
+  const bool weighted = batch.loss_weight.size() != 0;
+  out = y - truth;
+  if (batch.loss == LossKind::kSquared) {
+    if (weighted) out.array().colwise() *= batch.loss_weight.array();
+    out *= Scalar(2) * inv_count;
+    return;
+  }
+  for (Index b = 0; b < out.cols(); ++b) {
+    double sum = 0;
+    for (Index d = 0; d < D; ++d) {
+      const double e = out(d, b);
+      sum += (weighted ? static_cast<double>(batch.loss_weight(d)) : 1.0) * e * e;
+    }
+    const Scalar scale = static_cast<Scalar>(1.0 / std::sqrt(sum + kFrameNormEpsilon)) * inv_count;
+    if (weighted)
+      out.col(b).array() *= batch.loss_weight.array() * scale;
+    else
+      out.col(b) *= scale;
+  }
 }
 
 // Sizes the training buffers for (shape, f, B).
@@ -307,7 +356,7 @@ void ensure_backward_buffers(const ArtnShape& s, Index f, Index B, St& st) {
 }
 
 // Training/validation forward of sequences [b0, b0 + nb); fills their columns of the sequence
-// buffers and returns their sum of squared errors over t = 2 … f (summed in double).
+// buffers and returns their loss sum over t = 2 … f (step_loss_sum, in double).
 template <class Scalar, class St>
 double forward_columns(const ArtnShape& s, const ParamBuffer<Scalar>& p, const ArtnTensorIds& id,
                        const SequenceBatch<Scalar>& batch, Feedback feedback, St& st, Index b0,
@@ -321,7 +370,7 @@ double forward_columns(const ArtnShape& s, const ParamBuffer<Scalar>& p, const A
                             sub(cols(st.lstm_in, 0, B, b0, nb), 2 * E, H, 0, nb),
                             cols(st.cell, 0, B, b0, nb));
   const StepBiases<Scalar> biases = step_biases(p, id);
-  double sum_sq = 0.0;
+  double sum_loss = 0.0;
   for (Index t = 1; t < f; ++t) {
     const Index j = t - 1;
     MatView<Scalar> x = cols(st.x, j, B, b0, nb);
@@ -350,11 +399,12 @@ double forward_columns(const ArtnShape& s, const ParamBuffer<Scalar>& p, const A
                          sub(cols(st.lstm_in, j + 1, B, b0, nb), 2 * E, H, 0, nb),
                          cols(st.a_d1_0, j, B, b0, nb),
                          cols(st.a_d1_1, j, B, b0, nb),
-                         cols(st.y, j, B, b0, nb)};
+                         cols(st.y, j, B, b0, nb),
+                         batch.residual ? cols(batch.base, t, B, b0, nb) : as_const(x)};
     step_forward(st, biases, sv);
-    sum_sq += (sv.y - cols(batch.truth, t, B, b0, nb)).template cast<double>().squaredNorm();
+    sum_loss += step_loss_sum(batch, as_const(sv.y), cols(batch.truth, t, B, b0, nb));
   }
-  return sum_sq;
+  return sum_loss;
 }
 
 // Forward of the whole batch, sequences split over the threads; returns the loss.
@@ -365,10 +415,9 @@ Scalar sequence_forward(const ArtnShape& s, const ParamBuffer<Scalar>& p, const 
   const int n = split_columns(batch.batch, [&](Index b0, Index nb, int slot) {
     partial[static_cast<size_t>(slot)] = forward_columns(s, p, id, batch, feedback, st, b0, nb);
   });
-  double sum_sq = 0.0;
-  for (int k = 0; k < n; ++k) sum_sq += partial[static_cast<size_t>(k)];
-  const double count = static_cast<double>(batch.frames - 1) * batch.batch * s.feature_dim;
-  return static_cast<Scalar>(sum_sq / count);
+  double sum_loss = 0.0;
+  for (int k = 0; k < n; ++k) sum_loss += partial[static_cast<size_t>(k)];
+  return static_cast<Scalar>(sum_loss / loss_count(batch, s.feature_dim));
 }
 
 // Backward through time of sequences [b0, b0 + nb): the data gradients, steps in exact reverse
@@ -378,7 +427,6 @@ template <class Scalar, class St>
 void backward_columns(const ArtnShape& s, const SequenceBatch<Scalar>& batch, St& st, Index b0,
                       Index nb) {
   const Index B = batch.batch, f = batch.frames, D = s.feature_dim, H = s.hidden, E = s.encoder;
-  const Scalar loss_scale = Scalar(2.0 / (static_cast<double>(f - 1) * B * D));
   MatView<Scalar> dx = cols(st.dx, 0, B, b0, nb), dfeed = cols(st.dfeed, 0, B, b0, nb);
   MatView<Scalar> dh = cols(st.dh, 0, B, b0, nb), dcell = cols(st.dcell, 0, B, b0, nb);
   MatView<Scalar> dlstm_in = cols(st.dlstm_in, 0, B, b0, nb);
@@ -390,11 +438,14 @@ void backward_columns(const ArtnShape& s, const SequenceBatch<Scalar>& batch, St
   sum_d_gates.setZero();
   for (Index t = f - 1; t >= 1; --t) {
     const Index j = t - 1;
-    // D1 and the residual: î_{t+1} = x_t + D1(h_t).
+    // D1 and the skip: î_{t+1} = x_t + D1(h_t), or base_{t+1} + D1(h_t) (a constant) when residual.
     MatView<Scalar> dz_d1_2 = cols(st.dz_d1_2, j, B, b0, nb);  // ∂L/∂î_{t+1}
-    dz_d1_2 = loss_scale * (cols(std::as_const(st.y), j, B, b0, nb) - cols(batch.truth, t, B, b0, nb));
+    step_loss_gradient(batch, D, cols(std::as_const(st.y), j, B, b0, nb), cols(batch.truth, t, B, b0, nb), dz_d1_2);
     dz_d1_2 += dfeed;
-    dx = dz_d1_2;
+    if (batch.residual)
+      dx.setZero();
+    else
+      dx = dz_d1_2;
     MatView<Scalar> dz_d1_1 = cols(st.dz_d1_1, j, B, b0, nb);
     MatView<Scalar> dz_d1_0 = cols(st.dz_d1_0, j, B, b0, nb);
     st.w_d1_2.apply_transposed(da_d1_1, as_const(dz_d1_2), false);
@@ -539,9 +590,9 @@ Scalar Artn<Scalar>::forward_backward(const SequenceBatch<Scalar>& batch,
         forward_columns(s, std::as_const(p), id, batch, Feedback::kTeacherMask, st, b0, nb);
     backward_columns(s, batch, st, b0, nb);
   });
-  double sum_sq = 0.0;
-  for (int k = 0; k < n_split; ++k) sum_sq += partial[static_cast<size_t>(k)];
-  const Scalar loss = static_cast<Scalar>(sum_sq / (static_cast<double>(N) * D));
+  double sum_loss = 0.0;
+  for (int k = 0; k < n_split; ++k) sum_loss += partial[static_cast<size_t>(k)];
+  const Scalar loss = static_cast<Scalar>(sum_loss / loss_count(batch, D));
   const MatView<Scalar> dlstm_in = view(st.dlstm_in), dcell = view(st.dcell);
 
   // ---- Once-per-sequence layers: init (h_0, c_0) and E2 (reverse order of the prologue). ----
@@ -605,10 +656,18 @@ Scalar Artn<Scalar>::forward_backward(const SequenceBatch<Scalar>& batch,
 template <class Scalar>
 void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& target, int frames,
                             ArtnWorkspace<Scalar>& ws, MatrixRef out) const {
+  generate(first, target, Matrix<Scalar>(), frames, ws, out);
+}
+
+template <class Scalar>
+void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& target, const ConstMatrixRef& base,
+                            int frames, ArtnWorkspace<Scalar>& ws, MatrixRef out) const {
   const ArtnShape& s = shape_;
   const Index B = first.cols(), D = s.feature_dim, H = s.hidden, E = s.encoder;
   assert(frames >= 2 && first.rows() == D && target.rows() == D && target.cols() == B);
   assert(out.rows() == D && out.cols() == frames * B);
+  const bool residual = base.size() != 0;
+  assert(!residual || (base.rows() == D && base.cols() == frames * B));
   auto& st = *ws.state_;
   assert(st.snapshot_of == nullptr || st.snapshot_of == params_.data());
   prepare_weights(s, params_, ids_, st.backend_for(B, false), false, st, st.snapshot_of != nullptr);
@@ -631,6 +690,7 @@ void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& t
   const ConstMatView<Scalar> c(target.data(), D, B, Eigen::OuterStride<>(target.outerStride()));
   const ConstMatView<Scalar> i1(first.data(), D, B, Eigen::OuterStride<>(first.outerStride()));
   MatView<Scalar> all(out.data(), D, frames * B, Eigen::OuterStride<>(out.outerStride()));
+  const ConstMatView<Scalar> base_all(base.data(), base.rows(), base.cols(), Eigen::OuterStride<>(base.outerStride()));
   sub(all, 0, D, 0, B) = i1;
   const StepBiases<Scalar> biases = step_biases(params_, ids_);
   split_columns(B, [&](Index b0, Index nb, int) {
@@ -656,7 +716,9 @@ void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& t
                            sub(cols(st.g_lstm_in[nxt], 0, B, b0, nb), 2 * E, H, 0, nb),
                            cols(st.g_a_d1_0, 0, B, b0, nb),
                            cols(st.g_a_d1_1, 0, B, b0, nb),
-                           sub(all, 0, D, t * B + b0, nb)};
+                           sub(all, 0, D, t * B + b0, nb),
+                           residual ? sub(base_all, 0, D, t * B + b0, nb)
+                                    : sub(as_const(all), 0, D, (t - 1) * B + b0, nb)};
       step_forward(st, biases, sv);
     }
   });

@@ -112,7 +112,8 @@ class Artn {
 
   // One training pass on `batch` (validated by assertion; see SequenceBatch::validate): forward
   // with Feedback::kTeacherMask, then backward through time. ADDS the gradient of the returned
-  // loss to params().grads(). Loss = mean over t = 2 … f, the batch and D of (î_t − i_t)².
+  // loss to params().grads(). Loss as batch.loss says (LossKind; the paper's: mean over t = 2 … f,
+  // the batch and D of (î_t − i_t)²).
   Scalar forward_backward(const SequenceBatch<Scalar>& batch, ArtnWorkspace<Scalar>& ws);
 
   // The same loss without gradients, feeding as `feedback` says.
@@ -123,6 +124,10 @@ class Artn {
   // out (D, frames·B), pre-sized, frame-major: block 0 = i_1, block t = î_{t+1}. frames ≥ 2.
   void generate(const ConstMatrixRef& first, const ConstMatrixRef& target, int frames,
                 ArtnWorkspace<Scalar>& ws, MatrixRef out) const;
+  // Residual mode (SequenceBatch::residual): base (D, frames·B), frame-major like out, holds
+  // INTER's normalized frames; î_{t+1} = base_{t+1} + D1(h_t). An empty base = the paper's mode.
+  void generate(const ConstMatrixRef& first, const ConstMatrixRef& target, const ConstMatrixRef& base,
+                int frames, ArtnWorkspace<Scalar>& ws, MatrixRef out) const;
 
  private:
   ArtnShape shape_;

@@ -15,6 +15,7 @@ void SequenceBatch<Scalar>::resize(int feature_dim, int n_frames, int n_batch) {
   truth = Matrix<Scalar>::Zero(feature_dim, static_cast<Index>(n_frames) * n_batch);
   target = Matrix<Scalar>::Zero(feature_dim, n_batch);
   teacher_mask = MaskMatrix::Zero(n_frames, n_batch);
+  if (residual) base = Matrix<Scalar>::Zero(feature_dim, static_cast<Index>(n_frames) * n_batch);
 }
 
 template <class Scalar>
@@ -39,7 +40,16 @@ Status SequenceBatch<Scalar>::validate(int feature_dim) const {
   if (teacher_mask.rows() != frames || teacher_mask.cols() != batch)
     return Error{"SequenceBatch.teacher_mask: expected " + shape(frames, batch) + ", got " +
                  shape(teacher_mask.rows(), teacher_mask.cols())};
+  if (residual && (base.rows() != feature_dim || base.cols() != fb))
+    return Error{"SequenceBatch.base: expected " + shape(feature_dim, fb) + ", got " +
+                 shape(base.rows(), base.cols())};
+  if (loss_weight.size() != 0 && loss_weight.size() != feature_dim)
+    return Error{"SequenceBatch.loss_weight: expected " + std::to_string(feature_dim) + " values, got " +
+                 std::to_string(loss_weight.size())};
+  if (loss_weight.size() != 0 && !(loss_weight.array() >= Scalar(0)).all())
+    return Error{"SequenceBatch.loss_weight: weights must be ≥ 0"};
   if (!truth.allFinite()) return Error{"SequenceBatch.truth: contains NaN or infinity"};
+  if (residual && !base.allFinite()) return Error{"SequenceBatch.base: contains NaN or infinity"};
   if (!target.allFinite()) return Error{"SequenceBatch.target: contains NaN or infinity"};
   return Status::ok();
 }

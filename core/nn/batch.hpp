@@ -13,6 +13,15 @@ namespace inbetween::nn {
 // Probability that a step is teacher-forced (paper §5.2: p = 0.2 for the ground truth).
 inline constexpr double kTeacherForcingProbability = 0.2;
 
+// The training loss over frames t = 2 … f (docs/artn.md "Loss"), e = î_t − i_t per sequence:
+enum class LossKind {
+  kSquared,    // mean over t, b and d of w_d e_d² (w = 1: the paper's normalized MSE)
+  kFrameNorm,  // mean over t and b of sqrt(Σ_d w_d e_d²) (w = σ²: Eq. 1 in cm)
+};
+// Added under the square root of kFrameNorm so its gradient stays finite at e = 0 (weighted
+// units, cm² for w = σ²).
+inline constexpr double kFrameNormEpsilon = 1e-6;
+
 template <class Scalar>
 struct SequenceBatch {
   int frames = 0;  // f ≥ 2: i_1 … i_f
@@ -25,8 +34,17 @@ struct SequenceBatch {
   // 0 = feed the model's own prediction. Only rows 1 … f−2 (frames 2 … f−1) are read: frame 1
   // is always the given i_1 and frame f is never fed.
   MaskMatrix teacher_mask;
+  // Residual mode (docs/artn.md "Residual on interpolation"): when set, î_{t+1} = base_{t+1} +
+  // D1(h_t) instead of x_t + D1(h_t). base (D, f·B), frame-major like truth (block 0 unread):
+  // INTER's frames in normalized features, so a zero decoder output gives INTER exactly.
+  bool residual = false;
+  Matrix<Scalar> base;
+  // Loss (see LossKind); loss_weight (D) holds w, or is empty for w = 1.
+  LossKind loss = LossKind::kSquared;
+  Vector<Scalar> loss_weight;
 
-  // Sizes every member for (feature_dim, frames, batch), all zero (the mask: free running).
+  // Sizes truth, target, mask (and base when residual) for (feature_dim, frames, batch), all
+  // zero (the mask: free running). residual and the loss settings are kept.
   void resize(int feature_dim, int n_frames, int n_batch);
   // Ok, or an error naming the first member whose size disagrees, or a non-finite value.
   Status validate(int feature_dim) const;

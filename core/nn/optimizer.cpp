@@ -54,8 +54,10 @@ void Optimizer<Scalar>::step(ParamBuffer<Scalar>& params) {
   const Scalar inv_sqrt_bc2 = Scalar(1.0 / std::sqrt(1.0 - std::pow(kAdamBeta2, t)));
   Scalar* m = first_.data();
   Scalar* v = second_.data();
+  const Scalar keep = Scalar(1) - lr * weight_decay_;  // AdamW's decoupled decay (1 when λ = 0)
 #pragma omp parallel for simd schedule(static) if (n >= kParallelElements)
   for (Index i = 0; i < n; ++i) {
+    p[i] *= keep;
     m[i] = b1 * m[i] + (Scalar(1) - b1) * g[i];
     v[i] = b2 * v[i] + (Scalar(1) - b2) * g[i] * g[i];
     p[i] -= step_size * m[i] / (std::sqrt(v[i]) * inv_sqrt_bc2 + eps);

@@ -32,6 +32,10 @@ class Optimizer {
   Scalar learning_rate() const { return learning_rate_; }
   void set_learning_rate(Scalar lr) { learning_rate_ = lr; }
   Scalar momentum() const { return momentum_; }
+  // Decoupled weight decay λ (AdamW, Loshchilov & Hutter): Adam first scales every parameter by
+  // (1 − lr·λ), then takes its step. 0 (the default) = plain Adam. Adam only.
+  Scalar weight_decay() const { return weight_decay_; }
+  void set_weight_decay(Scalar lambda) { weight_decay_ = lambda; }
 
   // The state, element i belonging to parameter element i (same offsets as ParamBuffer::tensors(),
   // so it can be saved by tensor name). Restore = write these back and set_step_count().
@@ -48,6 +52,7 @@ class Optimizer {
   OptimizerKind kind_;
   Scalar learning_rate_;
   Scalar momentum_;
+  Scalar weight_decay_ = Scalar(0);
   int64_t step_count_ = 0;
   Vector<Scalar> first_;
   Vector<Scalar> second_;

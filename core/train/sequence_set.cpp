@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cstring>
 
+#include "core/inter.hpp"
+
 namespace inbetween {
 
 Eigen::RowVectorXf normalized_target(const Eigen::Ref<const Eigen::RowVectorXf>& first,
@@ -12,29 +14,54 @@ Eigen::RowVectorXf normalized_target(const Eigen::Ref<const Eigen::RowVectorXf>&
   return z.normalize_row(target_features(first, last, frames));
 }
 
-Normalizer fit_normalizer(const Dataset& d, const std::vector<Window>& windows) {
+FeatureMatrix normalized_inter(const Eigen::Ref<const Eigen::RowVectorXf>& first,
+                               const Eigen::Ref<const Eigen::RowVectorXf>& last, int frames, const Normalizer& z) {
+  return z.normalize(to_features(interpolate_linear(first, last, frames)));
+}
+
+InputPrep input_prep(const Recipe& recipe, const JointProfile& profile) {
+  InputPrep p;
+  p.canonical_facing = recipe.canonical_facing;
+  p.across = across_pairs(profile);
+  p.residual = recipe.residual;
+  return p;
+}
+
+JointPositions prepared_positions(const Dataset& d, const Window& w, const InputPrep& prep) {
+  JointPositions p = window_positions(d, w);
+  return prep.canonical_facing ? turn(p, facing_turn(p.row(0), prep.across)) : p;
+}
+
+Normalizer fit_normalizer(const Dataset& d, const std::vector<Window>& windows, const InputPrep& prep) {
   std::vector<FeatureMatrix> feats;
   feats.reserve(windows.size());
-  for (const auto& w : windows) feats.push_back(to_features(window_positions(d, w)));
+  for (const auto& w : windows) feats.push_back(to_features(prepared_positions(d, w, prep)));
   return Normalizer::fit(feats);
 }
 
-SequenceSet::SequenceSet(const Dataset& d, const std::vector<Window>& windows, const Normalizer& z)
-    : count_(static_cast<int>(windows.size())), frames_(d.options.frames), dim_(z.dim()) {
+SequenceSet::SequenceSet(const Dataset& d, const std::vector<Window>& windows, const Normalizer& z,
+                         const InputPrep& prep)
+    : count_(static_cast<int>(windows.size())), frames_(d.options.frames), dim_(z.dim()), residual_(prep.residual) {
   truth_.resize(static_cast<size_t>(count_) * frames_ * dim_);
   target_.resize(static_cast<size_t>(count_) * dim_);
+  if (residual_) base_.resize(truth_.size());
   for (int n = 0; n < count_; ++n) {
-    const JointPositions p = window_positions(d, windows[n]);
+    const JointPositions p = prepared_positions(d, windows[n], prep);
     const FeatureMatrix i = z.normalize(to_features(p));  // row-major (f, D)
     std::memcpy(truth_.data() + static_cast<size_t>(n) * frames_ * dim_, i.data(), sizeof(float) * i.size());
     const Eigen::RowVectorXf c = normalized_target(p.row(0), p.row(frames_ - 1), frames_, z);
     std::memcpy(target_.data() + static_cast<size_t>(n) * dim_, c.data(), sizeof(float) * dim_);
+    if (residual_) {
+      const FeatureMatrix base = normalized_inter(p.row(0), p.row(frames_ - 1), frames_, z);
+      std::memcpy(base_.data() + static_cast<size_t>(n) * frames_ * dim_, base.data(), sizeof(float) * base.size());
+    }
   }
 }
 
 void SequenceSet::gather(const int* ids, int B, nn::SequenceBatch<float>& batch) const {
-  if (batch.frames != frames_ || batch.batch != B || batch.truth.rows() != dim_) {
+  if (batch.frames != frames_ || batch.batch != B || batch.truth.rows() != dim_ || batch.residual != residual_) {
     nn::MaskMatrix keep = batch.teacher_mask;
+    batch.residual = residual_;
     batch.resize(dim_, frames_, B);
     if (keep.rows() == frames_ && keep.cols() == B) batch.teacher_mask = keep;
   }
@@ -43,6 +70,10 @@ void SequenceSet::gather(const int* ids, int B, nn::SequenceBatch<float>& batch)
     for (int t = 0; t < frames_; ++t)
       std::memcpy(batch.truth.col(static_cast<Eigen::Index>(t) * B + b).data(), frame(ids[b], t), sizeof(float) * dim_);
     std::memcpy(batch.target.col(b).data(), target(ids[b]), sizeof(float) * dim_);
+    if (residual_)
+      for (int t = 0; t < frames_; ++t)
+        std::memcpy(batch.base.col(static_cast<Eigen::Index>(t) * B + b).data(),
+                    base_.data() + (static_cast<size_t>(ids[b]) * frames_ + t) * dim_, sizeof(float) * dim_);
   }
 }
 

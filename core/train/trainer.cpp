@@ -40,10 +40,33 @@ std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch) {
   return order;
 }
 
-// Free-running loss over every sequence of the set, in minibatches of B (last one smaller).
-double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B, nn::ArtnWorkspace<float>& ws) {
+// The loss settings of `recipe` on a batch (docs/artn.md "Loss"): unnormalized error e_d = σ_d ê_d.
+void set_loss(const Recipe& recipe, const Normalizer& z, nn::SequenceBatch<float>& batch) {
+  const Eigen::VectorXf var = z.std.transpose().array().square();
+  switch (recipe.loss) {
+    case LossSpace::kNormalized:
+      batch.loss = nn::LossKind::kSquared;
+      batch.loss_weight.resize(0);
+      break;
+    case LossSpace::kFeatures:
+      batch.loss = nn::LossKind::kSquared;
+      batch.loss_weight = var / var.mean();
+      break;
+    case LossSpace::kEq1:
+      batch.loss = nn::LossKind::kFrameNorm;
+      batch.loss_weight = var;
+      break;
+  }
+}
+
+// Free-running loss over every sequence of the set, in minibatches of B (last one smaller),
+// with the loss settings of `like`.
+double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B, nn::ArtnWorkspace<float>& ws,
+                       const nn::SequenceBatch<float>& like) {
   if (set.size() == 0) return 0;
   nn::SequenceBatch<float> batch;
+  batch.loss = like.loss;
+  batch.loss_weight = like.loss_weight;
   std::vector<int> ids(set.size());
   std::iota(ids.begin(), ids.end(), 0);
   double sum = 0;
@@ -87,6 +110,11 @@ Json options_json(const TrainOptions& o, const DatasetOptions& d) {
   j.set("split", d.split == SplitMode::kWindow ? "window" : "file");
   j.set("split_seed", static_cast<double>(d.seed));
   j.set("augment", d.augment);
+  // Fields of the generalizing recipe, written only when they differ from the paper's so that
+  // checkpoints of paper runs resume as before.
+  if (!d.mirror_map.empty()) j.set("mirror", true);
+  if (d.validation_clips != 0) j.set("validation_clips", d.validation_clips);
+  if (!(o.recipe == Recipe::paper())) j.set("recipe", recipe_json(o.recipe));
   return j;
 }
 
@@ -130,21 +158,29 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   info.training_config = write_json(options_json(o, d.options));
   info.data_fingerprint = fingerprint(d.clips, d.options);
   info.profile = profile_names;
-  info.normalizer = fit_normalizer(d, d.augmented);
+  info.recipe = o.recipe;
+  const InputPrep prep = input_prep(o.recipe, profile_names);
+  info.normalizer = fit_normalizer(d, d.augmented, prep);
   nn::ArtnShape shape = o.shape;
   shape.feature_dim = profile_names.feature_dim();
 
   const auto t_prep = Clock::now();
-  const SequenceSet train_set(d, d.augmented, info.normalizer);
-  const SequenceSet val_set(d, d.test, info.normalizer);
+  const SequenceSet train_set(d, d.augmented, info.normalizer, prep);
+  const SequenceSet val_set(d, d.validation_or_test(), info.normalizer, prep);
   say("prepared " + std::to_string(train_set.size()) + " training and " + std::to_string(val_set.size()) +
       " validation sequences of " + std::to_string(f) + " frames in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
 
   Model model{info, nn::Artn<float>(shape)};
   nn::Artn<float>& net = model.net;
   net.init(o.seed);
+  if (o.recipe.residual) {
+    // The last decoder layer starts at zero: the untrained network is INTER (epoch 0).
+    net.params().matrix(net.ids().d1_2_w).setZero();
+    net.params().vector(net.ids().d1_2_b).setZero();
+  }
   nn::Optimizer<float> opt(o.optimizer == "adam" ? nn::OptimizerKind::kAdam : nn::OptimizerKind::kSgd,
                            net.params().size(), static_cast<float>(o.learning_rate), static_cast<float>(o.momentum));
+  opt.set_weight_decay(static_cast<float>(o.recipe.weight_decay));
 
   CheckpointState state;
   if (o.resume) {
@@ -185,7 +221,20 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
 
   nn::ArtnWorkspace<float> ws, val_ws;
   nn::SequenceBatch<float> batch;
+  batch.residual = o.recipe.residual;
   batch.resize(shape.feature_dim, f, B);
+  set_loss(o.recipe, info.normalizer, batch);
+  if (!o.resume && o.recipe.residual) {
+    // Epoch 0: INTER itself; later epochs must beat it to replace it.
+    const double val0 = validation_loss(net, val_set, B, val_ws, batch);
+    if (!std::isfinite(val0)) return Error{"validation loss of the untrained network is not finite"};
+    state.best_val_loss = val0;
+    state.best_epoch = 0;
+    model.info.best_epoch = 0;
+    model.info.val_loss = val0;
+    if (auto s = save_model(o.out, model); !s) return Error{s.message()};
+    say("epoch 0 (INTER, the untrained residual network): val " + std::to_string(val0));
+  }
   const int batches = train_set.size() / B;  // the remainder is dropped; shuffles differ per epoch
   const auto t_run = Clock::now();
   long samples_run = 0;
@@ -230,7 +279,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
       }
     }
     const double train_loss = state.loss_sum / std::max(1, batches);
-    const double val = validation_loss(net, val_set, B, val_ws);
+    const double val = validation_loss(net, val_set, B, val_ws, batch);
     state.epochs_done = epoch + 1;
     state.next_batch = 0;
     state.loss_sum = 0;

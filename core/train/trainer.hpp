@@ -12,6 +12,7 @@
 
 #include "core/dataset.hpp"
 #include "core/model_file.hpp"
+#include "core/recipe.hpp"
 #include "core/result.hpp"
 
 namespace inbetween {
@@ -33,6 +34,7 @@ struct TrainOptions {
   std::filesystem::path log_csv;     // one row per epoch; on resume, rows after the checkpoint are dropped
   bool resume = false;
   nn::ArtnShape shape;           // feature_dim is set from the profile
+  Recipe recipe = Recipe::paper();  // stored in the model; the data side (mirroring) is the dataset's
   std::string style;
   std::string command_line;
 };
@@ -43,7 +45,7 @@ struct EpochReport {
   int epoch = 0;          // 1-based, just finished
   int epochs = 0;
   double train_loss = 0;  // mean over the epoch's minibatches (teacher mask as drawn)
-  double val_loss = 0;    // free-running, over the test windows
+  double val_loss = 0;    // free-running, over the validation windows (test when there are none)
   double best_val_loss = 0;
   int best_epoch = 0;
   double samples_per_s = 0;
@@ -71,7 +73,8 @@ struct TrainSummary {
   double best_val_loss = 0;
 };
 
-// Trains on d.augmented, validates on d.test. `stop` (set by Ctrl-C) makes it checkpoint after
+// Trains on d.augmented, validates on d.validation_or_test() with the recipe's loss. In residual
+// mode the untrained network (= INTER) is epoch 0: a run no epoch of which beats it keeps it. `stop` (set by Ctrl-C) makes it checkpoint after
 // the current minibatch and return kInterrupted. A non-finite loss returns an error and leaves the
 // last good checkpoint and model untouched.
 Result<TrainSummary> train(const Dataset& d, const JointProfile& profile, const TrainOptions& o,

@@ -216,11 +216,25 @@ void randomize(Artn<double>& model, uint64_t seed) {
     for (size_t k = 0; k < t.numel; ++k) v[static_cast<Index>(t.offset + k)] = rng.uniform(-0.5, 0.5);
 }
 
-void check_whole_network(const MaskMatrix& mask) {
+// The batch's loss and residual settings (docs/artn.md "Loss", "Residual on interpolation").
+struct LossSetup {
+  LossKind kind = LossKind::kSquared;
+  bool weighted = false;
+  bool residual = false;
+};
+
+void check_whole_network(const MaskMatrix& mask, const LossSetup& setup = {}) {
   Artn<double> model(kSmallShape);
   randomize(model, 11);
   SequenceBatch<double> batch = small_batch(12);
   batch.teacher_mask = mask;
+  batch.loss = setup.kind;
+  Rng rng(13);
+  if (setup.weighted) batch.loss_weight = (random_matrix(rng, kSmallShape.feature_dim, 1).array() + 1.5).matrix();
+  if (setup.residual) {
+    batch.residual = true;
+    batch.base = random_matrix(rng, batch.truth.rows(), batch.truth.cols());
+  }
   ArtnWorkspace<double> ws;
   model.zero_grad();
   const double loss = model.forward_backward(batch, ws);
@@ -250,6 +264,76 @@ TEST(NnGradcheck, WholeNetworkFreeRunning) {
 TEST(NnGradcheck, WholeNetworkTeacherForced) {
   MaskMatrix mask = MaskMatrix::Ones(kSmallFrames, kSmallBatch);
   check_whole_network(mask);
+}
+
+TEST(NnGradcheck, WholeNetworkWeightedSquaredLoss) {
+  MaskMatrix mask = MaskMatrix::Zero(kSmallFrames, kSmallBatch);
+  mask(2, 1) = 1;
+  check_whole_network(mask, {LossKind::kSquared, true, false});
+}
+
+TEST(NnGradcheck, WholeNetworkFrameNormLoss) {
+  MaskMatrix mask = MaskMatrix::Zero(kSmallFrames, kSmallBatch);
+  mask(1, 2) = 1;
+  check_whole_network(mask, {LossKind::kFrameNorm, true, false});
+  check_whole_network(mask, {LossKind::kFrameNorm, false, false});
+}
+
+TEST(NnGradcheck, WholeNetworkResidualMode) {
+  MaskMatrix mask = MaskMatrix::Zero(kSmallFrames, kSmallBatch);
+  mask(1, 0) = 1;
+  mask(3, 2) = 1;
+  check_whole_network(mask, {LossKind::kSquared, false, true});
+  check_whole_network(mask, {LossKind::kFrameNorm, true, true});
+}
+
+// Each loss follows its formula: computed here from the free-running predictions of generate().
+TEST(NnLoss, EachKindFollowsItsFormula) {
+  Artn<double> model(kSmallShape);
+  randomize(model, 41);
+  SequenceBatch<double> batch = small_batch(42);
+  Rng rng(43);
+  const Index D = kSmallShape.feature_dim, B = kSmallBatch, f = kSmallFrames;
+  const Vector<double> w = (random_matrix(rng, D, 1).array() + 1.5).matrix();
+  Mat out(D, f * B);
+  ArtnWorkspace<double> ws;
+  model.generate(batch.truth.leftCols(B), batch.target, f, ws, out);
+  double squared = 0, weighted = 0, frame_norm = 0;
+  for (Index t = 1; t < f; ++t)
+    for (Index b = 0; b < B; ++b) {
+      const Vec e = out.col(t * B + b) - batch.truth.col(t * B + b);
+      squared += e.squaredNorm();
+      weighted += (w.array() * e.array().square()).sum();
+      frame_norm += std::sqrt((w.array() * e.array().square()).sum() + kFrameNormEpsilon);
+    }
+  const double terms = static_cast<double>((f - 1) * B);
+  constexpr double kLossTolerance = 1e-12;
+  EXPECT_NEAR(model.loss_only(batch, Feedback::kFreeRunning, ws), squared / (terms * D), kLossTolerance);
+  batch.loss_weight = w;
+  EXPECT_NEAR(model.loss_only(batch, Feedback::kFreeRunning, ws), weighted / (terms * D), kLossTolerance);
+  batch.loss = LossKind::kFrameNorm;
+  EXPECT_NEAR(model.loss_only(batch, Feedback::kFreeRunning, ws), frame_norm / terms, kLossTolerance);
+}
+
+// Residual mode: a zero last decoder layer outputs the base exactly, in training and inference.
+TEST(NnLoss, ResidualWithZeroDecoderOutputsTheBase) {
+  Artn<double> model(kSmallShape);
+  randomize(model, 51);
+  model.params().matrix(model.ids().d1_2_w).setZero();
+  model.params().vector(model.ids().d1_2_b).setZero();
+  SequenceBatch<double> batch = small_batch(52);
+  Rng rng(53);
+  const Index D = kSmallShape.feature_dim, B = kSmallBatch, f = kSmallFrames;
+  batch.residual = true;
+  batch.base = random_matrix(rng, D, f * B);
+  Mat out(D, f * B);
+  ArtnWorkspace<double> ws;
+  model.generate(batch.truth.leftCols(B), batch.target, batch.base, f, ws, out);
+  EXPECT_EQ(out.leftCols(B), batch.truth.leftCols(B));                    // i_1 as given
+  EXPECT_EQ(out.rightCols((f - 1) * B), batch.base.rightCols((f - 1) * B));  // exactly the base
+  double expected = 0;
+  for (Index c = B; c < f * B; ++c) expected += (batch.base.col(c) - batch.truth.col(c)).squaredNorm();
+  EXPECT_NEAR(model.loss_only(batch, Feedback::kFreeRunning, ws), expected / ((f - 1) * B * D), 1e-12);
 }
 
 TEST(NnGradcheck, ForwardBackwardAccumulates) {
