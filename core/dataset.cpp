@@ -105,6 +105,30 @@ Status validate(const DatasetOptions& o) {
   return Status::ok();
 }
 
+bool clip_is_named(const MotionClip& clip, const std::string& name) {
+  const std::string& s = clip.source;
+  return s == name || (s.size() > name.size() && s.compare(s.size() - name.size(), name.size(), name) == 0 &&
+                       s[s.size() - name.size() - 1] == '/');
+}
+
+Status check_named_clips(const std::vector<MotionClip>& clips, const DatasetOptions& o) {
+  for (const std::string* name : {&o.test_clip, &o.validation_clip}) {
+    if (name->empty()) continue;
+    if (o.split != SplitMode::kFile) return Error{"--test-clip/--validation-clip need --split file"};
+    int found = 0;
+    std::string names;
+    for (const auto& c : clips) {
+      found += clip_is_named(c, *name);
+      names += (names.empty() ? "" : ", ") + fs::path(c.source).filename().string();
+    }
+    if (found == 0) return Error{"clip " + *name + " is not among the inputs (" + names + ")"};
+    if (found > 1) return Error{"clip name " + *name + " matches " + std::to_string(found) + " inputs; add its folder (e.g. indian/" + *name + ")"};
+  }
+  if (!o.test_clip.empty() && o.test_clip == o.validation_clip)
+    return Error{"--test-clip and --validation-clip name the same clip " + o.test_clip};
+  return Status::ok();
+}
+
 std::vector<Window> all_windows(const std::vector<MotionClip>& clips, int frames, int stride) {
   std::vector<Window> w;
   for (int c = 0; c < static_cast<int>(clips.size()); ++c)
@@ -144,6 +168,23 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
     seeded_shuffle(order, o.seed);
     enum Part { kTrain, kTest, kValidation };
     std::vector<Part> part(d.clips.size(), kTrain);
+    auto named = [&](const std::string& name) {
+      for (size_t c = 0; c < d.clips.size(); ++c)
+        if (clip_is_named(d.clips[c], name)) return static_cast<int>(c);
+      return -1;
+    };
+    if (!o.test_clip.empty()) {
+      // Named clips: exactly those (check_named_clips has checked they exist).
+      if (const int t = named(o.test_clip); t >= 0) part[t] = kTest;
+      if (const int v = named(o.validation_clip); v >= 0 && part[v] == kTrain) part[v] = kValidation;
+      order.clear();
+    } else if (!o.validation_clip.empty()) {
+      if (const int v = named(o.validation_clip); v >= 0) {
+        part[v] = kValidation;
+        order.erase(std::find(order.begin(), order.end(), v));
+      }
+    }
+    const int drawn_validation = o.validation_clip.empty() ? o.validation_clips : 0;
     size_t n_test = 0, next = 0;
     const double want = o.test_fraction * windows.size();
     for (; next < order.size(); ++next) {
@@ -152,7 +193,7 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
       n_test += std::count_if(windows.begin(), windows.end(), [&](const Window& w) { return w.clip == order[next]; });
     }
     // Validation clips follow the test clips in the same order; at least one clip stays for training.
-    for (int k = 0; k < o.validation_clips && next + 1 < order.size(); ++k, ++next) part[order[next]] = kValidation;
+    for (int k = 0; k < drawn_validation && next + 1 < order.size(); ++k, ++next) part[order[next]] = kValidation;
     for (const auto& w : windows)
       (part[w.clip] == kTest ? d.test : part[w.clip] == kValidation ? d.validation : d.train).push_back(w);
   }
@@ -224,6 +265,7 @@ std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOpt
   // Added fields mix in only when set, so the paper protocol's fingerprints stay as they were.
   if (!o.mirror_map.empty()) mix(o.mirror_map.data(), sizeof(int) * o.mirror_map.size());
   if (o.validation_clips != 0) mix(&o.validation_clips, sizeof o.validation_clips);
+  for (const std::string* n : {&o.test_clip, &o.validation_clip}) mix(n->data(), n->size());
   mix(&o.seed, sizeof o.seed);
   mix(&o.fps, sizeof o.fps);
   return h;

@@ -49,6 +49,9 @@ struct DatasetOptions {
   // the validation windows (early stopping and every choice of setting). 0 = validate on test
   // (the paper's protocol).
   int validation_clips = 0;
+  // File split only: name the test clip and the validation clip (e.g. "08.bvh", "indian/04.bvh")
+  // instead of drawing them; empty = drawn as above. For leave-one-clip-out tables.
+  std::string test_clip, validation_clip;
 };
 
 struct Dataset {
@@ -79,6 +82,10 @@ Result<JointProfile> profile_for_clips(const std::vector<std::filesystem::path>&
 MotionClip resample(const MotionClip& clip, double fps);
 
 Status validate(const DatasetOptions& o);
+// A clip is named `name` when its path is `name` or ends with "/" + name ("08.bvh", "martial/08.bvh").
+bool clip_is_named(const MotionClip& clip, const std::string& name);
+// The named clips of `o` exist among `clips`, each exactly once, and differ; errors name the clip.
+Status check_named_clips(const std::vector<MotionClip>& clips, const DatasetOptions& o);
 
 // Windows, split and augmentation; clips are resampled first when options.fps > 0.
 Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& options);

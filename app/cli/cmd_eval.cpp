@@ -20,7 +20,7 @@ const char* kHelp =
     "                      [--on test|validation] [--all] [--report OUTDIR] [--json]\n\n"
     "Evaluates INTER, ARTN and ARTN+ (the model's index) on the test windows of the model's own\n"
     "split: frames, stride, split mode and seed come from the model's training configuration, so\n"
-    "the numbers match the README; --split/--seed override them. --all uses every window of the\n"
+    "the numbers match the README; --split/--seed/--stride override them. --all uses every window of the\n"
     "given clips (for clips the model never saw). --on validation evaluates the model's validation\n"
     "clip instead of its test clip (file split with --validation-clips). Prints Table 2 (average Eq. 1 error over whole\n"
     "transitions) and Table 3 (frames index … f, still divided by f as Eq. 1) in unnormalized\n"
@@ -33,7 +33,8 @@ const char* kHelp =
 }  // namespace
 
 int cmd_eval(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--report", "--validation-clips", "--on"},
+  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--stride", "--report", "--validation-clips", "--on",
+                                   "--test-clip", "--validation-clip"},
                             {"--all", "--json", "--help"});
   if (!parsed) return fail("eval", parsed.message());
   const Args& a = *parsed;
@@ -54,6 +55,7 @@ int cmd_eval(const Argv& argv) {
 
   auto clips = load_clips(*paths, model->info.profile);
   if (!clips) return fail("eval", clips.message());
+  if (auto s = check_named_clips(*clips, o); !s) return fail("eval", s.message());
   const Dataset d = make_dataset(std::move(*clips), o);
   const std::string on = a.get_or("--on", "test");
   if (on != "test" && on != "validation") return fail("eval", "flag --on: '" + on + "' is not one of test, validation");

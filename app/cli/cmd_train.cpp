@@ -52,6 +52,8 @@ const char* kHelp =
     "  --rotations 1|4       ×4 quarter-turn copies of training windows (default 1; --paper 4)\n"
     "  --weight-decay X      AdamW decoupled weight decay (default 0.5; --paper 0)\n"
     "  --validation-clips N  file split: clips held out for validation (default 1; --paper 0)\n"
+    "  --test-clip NAME, --validation-clip NAME   file split: name the held-out clips (e.g. 08.bvh)\n"
+    "  --init-from M         start from model M's weights and normalization (same --hidden and recipe)\n"
     "  --no-select           skip Algorithm 1\n";
 
 std::atomic<bool> g_stop{false};
@@ -74,7 +76,8 @@ int cmd_train(const Argv& argv) {
   std::set<std::string> flags = kDatasetFlags;
   for (const char* f : {"--out", "--epochs", "--batch", "--lr", "--optimizer", "--momentum", "--clip", "--teacher-p",
                         "--patience", "--threads", "--checkpoint-every", "--checkpoint", "--log", "--style", "--hidden",
-                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay"})
+                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay",
+                        "--init-from"})
     flags.insert(f);
   auto parsed = Args::parse(argv, flags, {"--resume", "--no-select", "--help", "--paper"});
   if (!parsed) return fail("train", parsed.message());
@@ -155,6 +158,7 @@ int cmd_train(const Argv& argv) {
   o.shape.hidden = o.shape.encoder = static_cast<int>(*hidden);
   o.style = a.get_or("--style", std::filesystem::path(paths->front()).filename().string());
   o.recipe = recipe;
+  o.init_from = a.get_or("--init-from", "");
   for (size_t i = 0; i < argv.size(); ++i) o.command_line += (i ? " " : "inbetween train ") + argv[i];
   if (argv.empty()) o.command_line = "inbetween train";
   if (auto s = validate(o); !s) return fail("train", s.message());
@@ -170,6 +174,7 @@ int cmd_train(const Argv& argv) {
     if (!map) return fail("train", "--mirror on: " + map.message());
     dopt->mirror_map = *map;
   }
+  if (auto s = check_named_clips(*clips, *dopt); !s) return fail("train", s.message());
   const Dataset d = make_dataset(std::move(*clips), *dopt);
   auto joined = [](const std::vector<std::string>& v) {
     std::string s;

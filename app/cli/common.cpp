@@ -42,6 +42,8 @@ Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base
   o.fps = *fps;
   o.seed = static_cast<std::uint64_t>(*seed);
   o.validation_clips = static_cast<int>(*validation_clips);
+  o.test_clip = a.get_or("--test-clip", base.test_clip);
+  o.validation_clip = a.get_or("--validation-clip", base.validation_clip);
   if (auto s = validate(o); !s) return Error{s.message()};
   return o;
 }
@@ -57,6 +59,8 @@ Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& 
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();
     if (const Json* v = cfg->find("validation_clips"); v && v->is_number())
       base.validation_clips = static_cast<int>(v->as_number());
+    if (const Json* v = cfg->find("test_clip"); v && v->is_string()) base.test_clip = v->as_string();
+    if (const Json* v = cfg->find("validation_clip"); v && v->is_string()) base.validation_clip = v->as_string();
   }
   return dataset_options(a, base);
 }

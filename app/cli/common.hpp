@@ -22,7 +22,7 @@ std::filesystem::path shipped_model_path(const std::string& style, int frames);
 
 // Flags every dataset-reading command accepts.
 inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed",
-                                                    "--validation-clips"};
+                                                    "--validation-clips", "--test-clip", "--validation-clip"};
 
 // Reads the dataset flags into options, each absent flag keeping `base`'s value; errors name the
 // flag.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <numeric>
+#include <optional>
 
 #include "core/json.hpp"
 #include "core/nn/optimizer.hpp"
@@ -114,7 +115,10 @@ Json options_json(const TrainOptions& o, const DatasetOptions& d) {
   // checkpoints of paper runs resume as before.
   if (!d.mirror_map.empty()) j.set("mirror", true);
   if (d.validation_clips != 0) j.set("validation_clips", d.validation_clips);
+  if (!d.test_clip.empty()) j.set("test_clip", d.test_clip);
+  if (!d.validation_clip.empty()) j.set("validation_clip", d.validation_clip);
   if (!(o.recipe == Recipe::paper())) j.set("recipe", recipe_json(o.recipe));
+  if (!o.init_from.empty()) j.set("init_from", o.init_from.filename().string());
   return j;
 }
 
@@ -163,6 +167,24 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   info.normalizer = fit_normalizer(d, d.augmented, prep);
   nn::ArtnShape shape = o.shape;
   shape.feature_dim = profile_names.feature_dim();
+  std::optional<Model> start;
+  if (!o.init_from.empty()) {
+    auto loaded = load_model(o.init_from);
+    if (!loaded) return Error{"--init-from: " + loaded.message()};
+    const nn::ArtnShape& s = loaded->net.shape();
+    const std::string where = "--init-from " + o.init_from.string() + ": ";
+    if (s.feature_dim != shape.feature_dim || s.hidden != shape.hidden || s.encoder != shape.encoder ||
+        s.dec1 != shape.dec1 || s.dec2 != shape.dec2)
+      return Error{where + "width " + std::to_string(s.hidden) + " differs from this run's " + std::to_string(shape.hidden) +
+                   " (pass the same --hidden)"};
+    if (loaded->info.profile.joint_names != profile_names.joint_names)
+      return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
+    if (!(loaded->info.recipe == o.recipe))
+      return Error{where + "its recipe " + write_json(recipe_json(loaded->info.recipe)) + " differs from this run's " +
+                   write_json(recipe_json(o.recipe))};
+    info.normalizer = loaded->info.normalizer;  // the weights expect the inputs they were trained on
+    start = std::move(*loaded);
+  }
 
   const auto t_prep = Clock::now();
   const SequenceSet train_set(d, d.augmented, info.normalizer, prep);
@@ -173,7 +195,9 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   Model model{info, nn::Artn<float>(shape)};
   nn::Artn<float>& net = model.net;
   net.init(o.seed);
-  if (o.recipe.residual) {
+  if (start) {
+    net.params().values() = start->net.params().values();
+  } else if (o.recipe.residual) {
     // The last decoder layer starts at zero: the untrained network is INTER (epoch 0).
     net.params().matrix(net.ids().d1_2_w).setZero();
     net.params().vector(net.ids().d1_2_b).setZero();
@@ -224,8 +248,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   batch.residual = o.recipe.residual;
   batch.resize(shape.feature_dim, f, B);
   set_loss(o.recipe, info.normalizer, batch);
-  if (!o.resume && o.recipe.residual) {
-    // Epoch 0: INTER itself; later epochs must beat it to replace it.
+  if (!o.resume && (o.recipe.residual || start)) {
+    // Epoch 0: INTER itself (or the starting model); later epochs must beat it to replace it.
     const double val0 = validation_loss(net, val_set, B, val_ws, batch);
     if (!std::isfinite(val0)) return Error{"validation loss of the untrained network is not finite"};
     state.best_val_loss = val0;
@@ -233,7 +257,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     model.info.best_epoch = 0;
     model.info.val_loss = val0;
     if (auto s = save_model(o.out, model); !s) return Error{s.message()};
-    say("epoch 0 (INTER, the untrained residual network): val " + std::to_string(val0));
+    say(std::string(start ? "epoch 0 (the --init-from model)" : "epoch 0 (INTER, the untrained residual network)") +
+        ": val " + std::to_string(val0));
   }
   const int batches = train_set.size() / B;  // the remainder is dropped; shuffles differ per epoch
   const auto t_run = Clock::now();

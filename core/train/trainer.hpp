@@ -35,6 +35,10 @@ struct TrainOptions {
   bool resume = false;
   nn::ArtnShape shape;           // feature_dim is set from the profile
   Recipe recipe = Recipe::paper();  // stored in the model; the data side (mirroring) is the dataset's
+  // Non-empty: start from this model's weights and μ, σ instead of a seeded initialisation and a
+  // fit (fine-tuning, e.g. a model of both styles on one style). Its width, profile and recipe
+  // must be this run's.
+  std::filesystem::path init_from;
   std::string style;
   std::string command_line;
 };
