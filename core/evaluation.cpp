@@ -1,6 +1,7 @@
-// INTER / ARTN / ARTN+ evaluation over windows (see evaluation.hpp).
+// INTER / HERMITE / ARTN / ARTN+ evaluation over windows (see evaluation.hpp).
 #include "core/evaluation.hpp"
 
+#include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/transition.hpp"
 
@@ -9,6 +10,7 @@ namespace inbetween {
 const char* method_name(Method m) {
   switch (m) {
     case Method::kInter: return "INTER";
+    case Method::kHermite: return "HERMITE";
     case Method::kArtn: return "ARTN";
     case Method::kArtnPlus: return "ARTN+";
   }
@@ -18,6 +20,7 @@ const char* method_name(Method m) {
 const char* method_key(Method m) {
   switch (m) {
     case Method::kInter: return "inter";
+    case Method::kHermite: return "hermite";
     case Method::kArtn: return "artn";
     case Method::kArtnPlus: return "artnplus";
   }
@@ -35,24 +38,31 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
     AnimationErrors a;
     a.window = windows[n];
     a.source = d.clips[a.window.clip].source;
-    const JointPositions motions[3] = {interpolate_linear(keys.first, keys.last, f), artn,
-                                       artn_plus_from_artn(artn, keys.last, ev.index)};
-    for (int s = 0; s < 3; ++s) {
+    JointPositions motions[kMethodCount];  // each (f, 3J), global cm, in kMethods order
+    for (int k = 0; k < kMethodCount; ++k) {
+      switch (kMethods[k]) {
+        case Method::kInter: motions[k] = interpolate_linear(keys.first, keys.last, f); break;
+        case Method::kHermite: motions[k] = interpolate_hermite(keys); break;
+        case Method::kArtn: motions[k] = artn; break;
+        case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index); break;
+      }
+    }
+    for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < kMethodCount; ++k) {
         const FeatureMatrix pred = in_space(motions[k], kSpaces[s], &z);
         a.whole[s][k] = eq1_error(pred, truth);
         a.tail[s][k] = eq1_error(pred, truth, ev.index - 1, f - 1);  // Table 3: j = index … f
         a.curve[s][k] = frame_errors(pred, truth);
       }
     }
-    for (int k = 0; k < 3; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truth_pos);
+    for (int k = 0; k < kMethodCount; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truth_pos);
     ev.animations.push_back(std::move(a));
   });
   const double n = std::max<size_t>(1, ev.animations.size());
   for (const auto& a : ev.animations)
-    for (int k = 0; k < 3; ++k) {
-      for (int s = 0; s < 3; ++s) {
+    for (int k = 0; k < kMethodCount; ++k) {
+      for (int s = 0; s < kSpaceCount; ++s) {
         ev.whole[s][k] += a.whole[s][k] / n;
         ev.tail[s][k] += a.tail[s][k] / n;
       }

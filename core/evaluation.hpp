@@ -1,6 +1,6 @@
-// Evaluation of INTER, ARTN and ARTN+ on a set of windows (paper §6): per-animation Eq. 1 errors
-// over whole transitions (Table 2) and from the ARTN+ index to f (Table 3), in every named space,
-// and per-frame error curves (Figures 5, 6). Not for: printing or plotting (app/cli/cmd_eval.cpp).
+// Evaluation of INTER, HERMITE, ARTN and ARTN+ on a set of windows (paper §6): per-animation Eq. 1
+// errors over whole transitions (Table 2) and from the ARTN+ index to f (Table 3), in every named
+// space, and per-frame error curves (Figures 5, 6). Not for: printing or plotting (app/cli/).
 #pragma once
 
 #include <array>
@@ -13,22 +13,34 @@
 
 namespace inbetween {
 
-enum class Method { kInter = 0, kArtn = 1, kArtnPlus = 2 };
-inline constexpr std::array<Method, 3> kMethods = {Method::kInter, Method::kArtn, Method::kArtnPlus};
-inline constexpr std::array<ErrorSpace, 3> kSpaces = {ErrorSpace::kFeatures, ErrorSpace::kGlobal,
-                                                      ErrorSpace::kNormalized};
-const char* method_name(Method m);  // "INTER", "ARTN", "ARTN+"
-const char* method_key(Method m);   // "inter", "artn", "artnplus"
+// Enum values are stable ids (kHermite came last); arrays are indexed by position in kMethods.
+enum class Method { kInter = 0, kArtn = 1, kArtnPlus = 2, kHermite = 3 };
+inline constexpr int kMethodCount = 4;
+inline constexpr int kSpaceCount = 3;
+// Table column order: the classical baselines, then the network.
+inline constexpr std::array<Method, kMethodCount> kMethods = {Method::kInter, Method::kHermite, Method::kArtn,
+                                                              Method::kArtnPlus};
+inline constexpr std::array<ErrorSpace, kSpaceCount> kSpaces = {ErrorSpace::kFeatures, ErrorSpace::kGlobal,
+                                                                ErrorSpace::kNormalized};
+const char* method_name(Method m);  // "INTER", "HERMITE", "ARTN", "ARTN+"
+const char* method_key(Method m);   // "inter", "hermite", "artn", "artnplus"
+
+// Position of m in kMethods: the method index k of the arrays below.
+constexpr int method_index(Method m) {
+  for (int k = 0; k < kMethodCount; ++k)
+    if (kMethods[k] == m) return k;
+  return -1;
+}
 
 // One test animation: errors[space][method] over the whole transition and over index … f.
 struct AnimationErrors {
   Window window;
   std::string source;  // clip file
-  double whole[3][3] = {};
-  double tail[3][3] = {};
-  double mpjpe_cm[3] = {};
+  double whole[kSpaceCount][kMethodCount] = {};
+  double tail[kSpaceCount][kMethodCount] = {};
+  double mpjpe_cm[kMethodCount] = {};
   // Per-frame error e_t (the paper's Figures 5–6), [space][method](f).
-  std::array<std::array<Eigen::VectorXf, 3>, 3> curve;
+  std::array<std::array<Eigen::VectorXf, kMethodCount>, kSpaceCount> curve;
 };
 
 struct Evaluation {
@@ -36,12 +48,12 @@ struct Evaluation {
   int index = 0;  // ARTN+ index used (1-based)
   std::vector<AnimationErrors> animations;
   // Averages over animations: [space][method].
-  double whole[3][3] = {};
-  double tail[3][3] = {};
-  double mpjpe_cm[3] = {};
+  double whole[kSpaceCount][kMethodCount] = {};
+  double tail[kSpaceCount][kMethodCount] = {};
+  double mpjpe_cm[kMethodCount] = {};
 };
 
-// Runs the three methods on every window (batched ARTN) and measures them.
+// Runs the four methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them.
 Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows);
 
 }  // namespace inbetween

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/train/sequence_set.hpp"
 
@@ -78,6 +79,7 @@ void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vec
 Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) {
   Transition t;
   t.inter = interpolate_linear(keys.first, keys.last, keys.frames);
+  t.hermite = interpolate_hermite(keys);
   std::vector<JointPositions> artn;
   this->artn({keys}, artn);
   t.artn = std::move(artn.front());

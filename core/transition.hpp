@@ -26,8 +26,8 @@ struct TransitionKeys {
 TransitionKeys keys_of(const JointPositions& window);
 
 struct Transition {
-  JointPositions inter, artn, artn_plus;  // each (f, 3J), global cm; row 0 = x_1
-  int index = 0;                          // 1-based ARTN+ switch frame used
+  JointPositions inter, hermite, artn, artn_plus;  // each (f, 3J), global cm; row 0 = x_1
+  int index = 0;                                   // 1-based ARTN+ switch frame used
 };
 
 // ARTN+ from an ARTN motion (Algorithm 2, as §4 and Algorithm 1 describe it): frames 1 … index
@@ -50,7 +50,7 @@ class TransitionGenerator {
 
   // ARTN for a batch of keys (all with the same f), global positions, one matrix per key.
   void artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out);
-  // All three methods for one key; index 0 = the model's stored ARTN+ index (f when unset),
+  // All four methods (INTER, HERMITE of core/hermite.hpp, ARTN, ARTN+) for one key; index 0 = the model's stored ARTN+ index (f when unset),
   // clamped to [2, f].
   Transition generate(const TransitionKeys& keys, int index = 0);
 

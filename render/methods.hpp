@@ -1,6 +1,6 @@
 // The methods a pane can show and their colours, as data: the paper's figures draw INTER red,
-// ARTN green, ARTN+ blue; ground truth is grey. Adding a method is one row. Not for: how a
-// method computes its frames (core/, app/).
+// ARTN green, ARTN+ blue; ground truth is grey; HERMITE (ours, not the paper's) amber. Adding a
+// method is one row. Not for: how a method computes its frames (core/, app/).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,7 +10,7 @@
 namespace inbetween::render {
 
 struct MethodStyle {
-  std::string_view id;     // command-line name: "gt", "inter", "artn", "artn+"
+  std::string_view id;     // command-line name: "gt", "inter", "artn", "artn+", "hermite"
   std::string_view label;  // pane title: "Ground truth", "INTER", ...
   glm::vec4 colour;        // sRGB, opaque
 };
@@ -20,6 +20,8 @@ inline constexpr MethodStyle kMethodStyles[] = {
     {"inter", "INTER", {0.86f, 0.17f, 0.15f, 1.0f}},
     {"artn", "ARTN", {0.16f, 0.66f, 0.22f, 1.0f}},
     {"artn+", "ARTN+", {0.15f, 0.38f, 0.88f, 1.0f}},
+    // Last, so the rows above keep their indices (render tests and the bench index this table).
+    {"hermite", "HERMITE", {0.93f, 0.62f, 0.08f, 1.0f}},
 };
 
 // The style with this id, or nullptr.

@@ -1,11 +1,12 @@
 // `inbetween generate [--model M | --style S --frames F] --clip F.bvh --start N`: one transition from a clip's keys
-// (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, ARTN or ARTN+, written as CSV of
-// global joint positions (cm).
+// (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, HERMITE, ARTN or ARTN+, written as
+// CSV of global joint positions (cm).
 #include <cstdio>
 #include <fstream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "core/hermite.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::cli {
@@ -14,15 +15,18 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween generate [--model MODEL.safetensors | --style martial|indian --frames 30|60]\n"
-    "                          --clip FILE.bvh --start N [--method inter|artn|artnplus]\n"
+    "                          --clip FILE.bvh --start N [--method inter|hermite|artn|artnplus]\n"
     "                          [--out out.csv] [--index K]\n\n"
     "Without --model it uses the shipped model assets/models/<style>-<f>.safetensors (default\n"
     "style martial, f = 30).\n"
     "Takes the keys of Definition 3 from the clip: x_1 = frame N (0-based), g_2 = root of frame\n"
     "N+1 minus root of frame N, x_f = frame N+f−1 (f from the model), and writes the generated\n"
     "frames 1 … f as CSV: a header `frame,<joint>_x,<joint>_y,<joint>_z,...` then one row per frame,\n"
-    "global positions in cm, Y up. Default method artnplus; default output stdout. --index\n"
-    "overrides the model's ARTN+ index (1-based, in [2, f]).\n";
+    "global positions in cm, Y up. Methods: inter = linear interpolation of global positions,\n"
+    "hermite = cubic Hermite curve per coordinate, starting with the root velocity g_2 and ending\n"
+    "with the shipped end tangent (core/hermite.hpp kHermiteEnd), artn = the network, artnplus =\n"
+    "ARTN then linear interpolation from the model's index. Default method artnplus; default\n"
+    "output stdout. --index overrides the model's ARTN+ index (1-based, in [2, f]).\n";
 
 }  // namespace
 
@@ -45,8 +49,8 @@ int cmd_generate(const Argv& argv) {
   const std::string model_path = a.get_or("--model", shipped_model_path(style, static_cast<int>(*frames)).string());
   if (!a.get("--clip")) return fail("generate", "--clip is required");
   const std::string method = a.get_or("--method", "artnplus");
-  if (method != "inter" && method != "artn" && method != "artnplus")
-    return fail("generate", "flag --method: '" + method + "' is not one of inter, artn, artnplus");
+  if (method != "inter" && method != "hermite" && method != "artn" && method != "artnplus")
+    return fail("generate", "flag --method: '" + method + "' is not one of inter, hermite, artn, artnplus");
   auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
   auto clips = load_clips({*a.get("--clip")}, model->info.profile);
@@ -62,9 +66,14 @@ int cmd_generate(const Argv& argv) {
   auto index = a.get_int("--index", 0, 2, f);
   if (!index) return fail("generate", index.message());
   const JointPositions window = clip.positions.middleRows(*start, f);
+  const TransitionKeys keys = keys_of(window);
   TransitionGenerator gen(*model);
-  const Transition t = gen.generate(keys_of(window), static_cast<int>(*index));
-  const JointPositions& out = method == "inter" ? t.inter : method == "artn" ? t.artn : t.artn_plus;
+  const Transition t = gen.generate(keys, static_cast<int>(*index));
+  const JointPositions hermite = method == "hermite" ? interpolate_hermite(keys) : JointPositions();
+  const JointPositions& out = method == "inter"     ? t.inter
+                              : method == "hermite" ? hermite
+                              : method == "artn"    ? t.artn
+                                                    : t.artn_plus;
 
   std::string csv = "frame";
   for (const auto& n : model->info.profile.joint_names) csv += "," + n + "_x," + n + "_y," + n + "_z";

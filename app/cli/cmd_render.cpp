@@ -12,6 +12,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/transition.hpp"
 #include "render/figures.hpp"
@@ -40,9 +41,11 @@ const char* kHelp =
     "                   wrapping after --columns tiles (default 10)\n"
     "  --mode sequence  one PNG per frame into the folder --out (frame_0000.png, ...)\n"
     "  --mode mp4       the same frames as an H.264 MP4 through the ffmpeg program\n"
-    "Methods (colours of the paper's figures): gt = ground truth (grey), inter = INTER (red);\n"
+    "Methods (colours of the paper's figures): gt = ground truth (grey), inter = INTER (red),\n"
+    "hermite = HERMITE (amber; cubic Hermite from x_1, g_2 and x_f, see core/hermite.hpp);\n"
     "with --model also artn = ARTN (green) and artn+ = ARTN+ (blue), generated from the clip's\n"
-    "keys (F = the model's f). Default methods: gt,inter, or all four with --model.\n"
+    "keys (F = the model's f). Default methods: gt,inter, or gt,inter,artn,artn+ with --model\n"
+    "(name hermite in --methods to add it).\n"
     "--width/--height set the whole image (default from the layout); --yaw/--pitch the camera\n"
     "(default: a three-quarter view of the body's front); --fps the MP4 rate (default: clip's).\n"
     "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n";
@@ -67,6 +70,7 @@ const MethodSource kMethodSources[] = {
        return interpolate_linear(in.window.row(0), in.window.row(in.window.rows() - 1),
                                  static_cast<int>(in.window.rows()));
      }},
+    {"hermite", false, [](const MethodInputs& in) { return interpolate_hermite(keys_of(in.window)); }},
     {"artn", true, [](const MethodInputs& in) { return in.generated->artn; }},
     {"artn+", true, [](const MethodInputs& in) { return in.generated->artn_plus; }},
 };
@@ -266,7 +270,8 @@ int cmd_render(const Argv& argv) {
   for (const std::string& id : ids) {
     const MethodSource* source = find_source(id);
     const render::MethodStyle* style = render::find_method_style(id);
-    if (!source || !style) return fail("render", "flag --methods: unknown method '" + id + "' (gt, inter, artn, artn+)");
+    if (!source || !style)
+      return fail("render", "flag --methods: unknown method '" + id + "' (gt, inter, hermite, artn, artn+)");
     if (source->needs_model && !model) return fail("render", "flag --methods: " + id + " needs --model M.safetensors");
     input.tracks.push_back({std::string(style->label), style->colour, source->frames(method_inputs)});
   }

@@ -1,6 +1,6 @@
 // The paper's figures for `inbetween eval --report`, drawn offscreen (OSMesa) with render/plot:
-// boxplot.png (per-animation Eq. 1 error of INTER, ARTN, ARTN+: Figures 2, 3) and curves.png
-// (per-frame error of 4 sampled test animations with the ARTN+ index dashed: Figures 5, 6).
+// boxplot.png (per-animation Eq. 1 error of INTER, HERMITE, ARTN, ARTN+: Figures 2, 3) and
+// curves.png (per-frame error of 4 sampled test animations, ARTN+ index dashed: Figures 5, 6).
 #ifdef INBETWEEN_HAVE_RENDER
 #include <cstdio>
 
@@ -15,9 +15,18 @@ namespace inbetween::cli {
 
 namespace {
 
-constexpr const char* kMethodStyleIds[3] = {"inter", "artn", "artn+"};
+// The render/methods.hpp style id of a method.
+const char* method_style_id(Method m) {
+  switch (m) {
+    case Method::kInter: return "inter";
+    case Method::kHermite: return "hermite";
+    case Method::kArtn: return "artn";
+    case Method::kArtnPlus: return "artn+";
+  }
+  return "?";
+}
 
-glm::vec4 method_colour(int k) { return render::find_method_style(kMethodStyleIds[k])->colour; }
+glm::vec4 method_colour(int k) { return render::find_method_style(method_style_id(kMethods[k]))->colour; }
 
 Status draw_png(render::OffscreenContext& ctx, render::Renderer& r, const render::Figure& fig,
                 const std::filesystem::path& path) {
@@ -47,7 +56,7 @@ Status write_eval_figures(const std::filesystem::path& dir, const Model& m, cons
   render::BoxPlot bp;
   bp.title = title_of(m, "Eq. 1 error per test animation");
   bp.y_label = "error, unnormalized features (cm)";
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kMethodCount; ++k) {
     render::BoxGroup g{method_name(kMethods[k]), {}, method_colour(k)};
     for (const auto& a : ev.animations) g.values.push_back(static_cast<float>(a.whole[0][k]));
     bp.groups.push_back(std::move(g));
@@ -70,13 +79,14 @@ Status write_eval_figures(const std::filesystem::path& dir, const Model& m, cons
     lp.x_label = "frame";
     lp.y_label = "error, unnormalized features (cm)";
     lp.dashed_x = ev.index;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < kMethodCount; ++k)
       lp.series.push_back({method_name(kMethods[k]), std::vector<float>(a.curve[0][k].data(), a.curve[0][k].data() + a.curve[0][k].size()),
                            method_colour(k)});
     // ARTN+ equals ARTN up to the index: draw it wide and pale underneath so both stay visible.
-    lp.series[2].width_px = 6.0f;
-    lp.series[2].colour.a = 0.45f;
-    lp.series[2].underlay = true;
+    render::Series& artn_plus = lp.series[method_index(Method::kArtnPlus)];
+    artn_plus.width_px = 6.0f;
+    artn_plus.colour.a = 0.45f;
+    artn_plus.underlay = true;
     const float w = curves.width / 2.0f, h = (curves.height - 30) / 2.0f;
     render::add_line_plot(lp, {w * (p % 2), 34 + h * (p / 2), w, h - 4}, curves.overlay);
   }

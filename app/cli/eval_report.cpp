@@ -17,17 +17,36 @@ std::string fmt(double v, int digits = 2) {
   return buf;
 }
 
-// One Markdown table (Table 2 or 3) over the three spaces.
-void table(std::ostringstream& o, const char* title, const double (&v)[3][3], const Evaluation& ev,
+using SpaceMethodTable = double[kSpaceCount][kMethodCount];
+
+// The paper's number for method m (Tables 2, 3), "-" for a method the paper does not have.
+std::string paper_cell(const PaperRow& paper, Method m, bool tail) {
+  switch (m) {
+    case Method::kInter: return fmt(tail ? paper.tail_inter : paper.inter);
+    case Method::kArtn: return fmt(tail ? paper.tail_artn : paper.artn);
+    case Method::kArtnPlus: return fmt(tail ? paper.tail_artn_plus : paper.artn_plus);
+    case Method::kHermite: break;
+  }
+  return "-";
+}
+
+// One Markdown table (Table 2 or 3) over the three spaces, one column per method (kMethods).
+void table(std::ostringstream& o, const char* title, const SpaceMethodTable& v, const Evaluation& ev,
            const PaperRow* paper, bool tail) {
-  o << "\n" << title << "\n\n| space | INTER | ARTN | ARTN+ | index |\n|---|---:|---:|---:|---:|\n";
-  for (int s = 0; s < 3; ++s)
-    o << "| " << space_name(kSpaces[s]) << " | " << fmt(v[s][0]) << " | " << fmt(v[s][1]) << " | " << fmt(v[s][2])
-      << " | " << ev.index << " |\n";
+  o << "\n" << title << "\n\n| space |";
+  for (Method m : kMethods) o << " " << method_name(m) << " |";
+  o << " index |\n|---|";
+  for (int k = 0; k < kMethodCount; ++k) o << "---:|";
+  o << "---:|\n";
+  for (int s = 0; s < kSpaceCount; ++s) {
+    o << "| " << space_name(kSpaces[s]) << " |";
+    for (int k = 0; k < kMethodCount; ++k) o << " " << fmt(v[s][k]) << " |";
+    o << " " << ev.index << " |\n";
+  }
   if (paper) {
-    o << "| paper (" << paper->style << ", f = " << paper->frames << ") | "
-      << fmt(tail ? paper->tail_inter : paper->inter) << " | " << fmt(tail ? paper->tail_artn : paper->artn) << " | "
-      << fmt(tail ? paper->tail_artn_plus : paper->artn_plus) << " | " << paper->index << " |\n";
+    o << "| paper (" << paper->style << ", f = " << paper->frames << ") |";
+    for (Method m : kMethods) o << " " << paper_cell(*paper, m, tail) << " |";
+    o << " " << paper->index << " |\n";
   }
 }
 
@@ -43,10 +62,16 @@ Status write_text(const std::filesystem::path& p, const std::string& text) {
   return Status::ok();
 }
 
-std::string csv_table(const double (&v)[3][3]) {
-  std::string s = "space,inter,artn,artnplus\n";
-  for (int sp = 0; sp < 3; ++sp)
-    s += std::string(space_key(kSpaces[sp])) + "," + fmt(v[sp][0], 6) + "," + fmt(v[sp][1], 6) + "," + fmt(v[sp][2], 6) + "\n";
+// Header "space,inter,hermite,artn,artnplus" (kMethods order), one row per space.
+std::string csv_table(const SpaceMethodTable& v) {
+  std::string s = "space";
+  for (Method m : kMethods) (s += ',') += method_key(m);
+  s += '\n';
+  for (int sp = 0; sp < kSpaceCount; ++sp) {
+    s += space_key(kSpaces[sp]);
+    for (int k = 0; k < kMethodCount; ++k) (s += ',') += fmt(v[sp][k], 6);
+    s += '\n';
+  }
   return s;
 }
 
@@ -58,19 +83,20 @@ std::string eval_markdown(const Model& m, const Evaluation& ev, const std::strin
     << " test animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
   table(o, "Table 2: average Eq. 1 error over whole transitions", ev.whole, ev, paper, false);
   table(o, "Table 3: average Eq. 1 error from frame index to f (divided by f, as Eq. 1)", ev.tail, ev, paper, true);
-  o << "\nmean per-joint position error (global positions, cm): INTER " << fmt(ev.mpjpe_cm[0]) << ", ARTN "
-    << fmt(ev.mpjpe_cm[1]) << ", ARTN+ " << fmt(ev.mpjpe_cm[2]) << "\n";
+  o << "\nmean per-joint position error (global positions, cm):";
+  for (int k = 0; k < kMethodCount; ++k) o << (k ? ", " : " ") << method_name(kMethods[k]) << " " << fmt(ev.mpjpe_cm[k]);
+  o << "\n";
   if (paper) o << "paper numbers: Tables 2 and 3 of Rocha, Freire, Delgado (unnormalized feature space)\n";
   return o.str();
 }
 
 Json eval_json(const std::string& model_path, const Model& m, const Evaluation& ev, const std::string& split,
                const PaperRow* paper) {
-  auto spaces = [](const double (&v)[3][3]) {
+  auto spaces = [](const SpaceMethodTable& v) {
     Json j = Json::object();
-    for (int s = 0; s < 3; ++s) {
+    for (int s = 0; s < kSpaceCount; ++s) {
       Json row = Json::object();
-      for (int k = 0; k < 3; ++k) row.set(method_key(kMethods[k]), v[s][k]);
+      for (int k = 0; k < kMethodCount; ++k) row.set(method_key(kMethods[k]), v[s][k]);
       j.set(space_key(kSpaces[s]), row);
     }
     return j;
@@ -86,12 +112,15 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
   j.set("table2", spaces(ev.whole));
   j.set("table3", spaces(ev.tail));
   Json mp = Json::object();
-  for (int k = 0; k < 3; ++k) mp.set(method_key(kMethods[k]), ev.mpjpe_cm[k]);
+  for (int k = 0; k < kMethodCount; ++k) mp.set(method_key(kMethods[k]), ev.mpjpe_cm[k]);
   j.set("mpjpe_cm", mp);
   if (paper) {
     Json p = Json::object();
-    p.set("table2", Json(Json::Object{{"inter", paper->inter}, {"artn", paper->artn}, {"artnplus", paper->artn_plus}}));
-    p.set("table3", Json(Json::Object{{"inter", paper->tail_inter}, {"artn", paper->tail_artn}, {"artnplus", paper->tail_artn_plus}}));
+    // The paper has no HERMITE: null keeps every method key present.
+    p.set("table2", Json(Json::Object{{"inter", paper->inter}, {"hermite", nullptr}, {"artn", paper->artn},
+                                      {"artnplus", paper->artn_plus}}));
+    p.set("table3", Json(Json::Object{{"inter", paper->tail_inter}, {"hermite", nullptr}, {"artn", paper->tail_artn},
+                                      {"artnplus", paper->tail_artn_plus}}));
     p.set("index", paper->index);
     j.set("paper", p);
   } else {
@@ -108,15 +137,19 @@ Status write_eval_report(const std::filesystem::path& dir, const Model& m, const
   if (auto s = write_text(dir / "tables.md", eval_markdown(m, ev, split, paper)); !s) return s;
   if (auto s = write_text(dir / "table2.csv", csv_table(ev.whole)); !s) return s;
   if (auto s = write_text(dir / "table3.csv", csv_table(ev.tail)); !s) return s;
-  std::string rows = "clip,start,features_inter,features_artn,features_artnplus,global_inter,global_artn,global_artnplus,"
-                     "normalized_inter,normalized_artn,normalized_artnplus,tail_features_inter,tail_features_artn,"
-                     "tail_features_artnplus,mpjpe_inter,mpjpe_artn,mpjpe_artnplus\n";
+  // clip,start, then <space>_<method> (whole), tail_features_<method>, mpjpe_<method>, kMethods order.
+  std::string rows = "clip,start";
+  for (int s = 0; s < kSpaceCount; ++s)
+    for (Method m : kMethods) ((rows += ',') += space_key(kSpaces[s])) += std::string("_") + method_key(m);
+  for (Method m : kMethods) (rows += ",tail_features_") += method_key(m);
+  for (Method m : kMethods) (rows += ",mpjpe_") += method_key(m);
+  rows += "\n";
   for (const auto& a : ev.animations) {
     ((rows += std::filesystem::path(a.source).filename().string()) += ',') += std::to_string(a.window.start);
-    for (int s = 0; s < 3; ++s)
-      for (int k = 0; k < 3; ++k) (rows += ',') += fmt(a.whole[s][k], 6);
-    for (int k = 0; k < 3; ++k) (rows += ',') += fmt(a.tail[0][k], 6);
-    for (int k = 0; k < 3; ++k) (rows += ',') += fmt(a.mpjpe_cm[k], 6);
+    for (int s = 0; s < kSpaceCount; ++s)
+      for (int k = 0; k < kMethodCount; ++k) (rows += ',') += fmt(a.whole[s][k], 6);
+    for (int k = 0; k < kMethodCount; ++k) (rows += ',') += fmt(a.tail[0][k], 6);
+    for (int k = 0; k < kMethodCount; ++k) (rows += ',') += fmt(a.mpjpe_cm[k], 6);
     rows += "\n";
   }
   if (auto s = write_text(dir / "animations.csv", rows); !s) return s;

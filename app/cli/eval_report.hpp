@@ -1,5 +1,6 @@
-// Formatting an Evaluation: Markdown tables beside the paper's numbers, JSON, CSV files and
-// (with render/) the figures. Not for: computing errors (core/evaluation.hpp).
+// Formatting an Evaluation (INTER, HERMITE, ARTN, ARTN+): Markdown tables beside the paper's
+// numbers, JSON, CSV files and (with render/) the figures. Not for: computing errors
+// (core/evaluation.hpp).
 #pragma once
 
 #include <filesystem>

@@ -49,10 +49,38 @@ inbetween_cli_test(generate_shipped_default 0 "^frame,hip_x,hip_y,hip_z,.*\n30,"
 # otherwise (Table 1: martial f = 30 has 101 window-split and 142 file-split test windows).
 inbetween_cli_test(eval_model_split 0 "101 test animations \\(window split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial)
-inbetween_cli_test(eval_file_split_model 0 "142 test animations \\(file split\\)"
+inbetween_cli_test(eval_file_split_model 0 "142 test animations \\(file, test clip 08.bvh split\\)"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial)
-inbetween_cli_test(eval_split_override 0 "142 test animations \\(file split\\)"
+inbetween_cli_test(eval_split_override 0 "142 test animations \\(file, test clip 08.bvh split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file)
 inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
                    select --model ${shipped_m30} --frames 60 ${INBETWEEN_DATA_DIR}/martial)
+
+# The generalizing recipe's flags and the three-part split.
+inbetween_cli_test(train_bad_loss nonzero "flag --loss: loss \"cm\" is not one of normalized, features, eq1"
+                   train x --out ${scratch}/never.safetensors --loss cm)
+inbetween_cli_test(train_bad_facing nonzero "flag --facing: 'north' is not one of canonical, given"
+                   train x --out ${scratch}/never.safetensors --facing north)
+inbetween_cli_test(train_bad_residual nonzero "flag --residual: 'yes' is not one of on, off"
+                   train x --out ${scratch}/never.safetensors --residual yes)
+inbetween_cli_test(train_bad_rotations nonzero "flag --rotations: must be 1 or 4"
+                   train x --out ${scratch}/never.safetensors --rotations 2)
+inbetween_cli_test(train_unknown_test_clip nonzero "clip 99.bvh is not among the inputs"
+                   train ${INBETWEEN_DATA_DIR}/martial --out ${scratch}/never.safetensors --test-clip 99.bvh)
+inbetween_cli_test(train_missing_init_from nonzero "--init-from: .*nothing.safetensors"
+                   train ${INBETWEEN_DATA_DIR}/martial/04.bvh ${INBETWEEN_DATA_DIR}/martial/07.bvh
+                   ${INBETWEEN_DATA_DIR}/martial/09.bvh --out ${scratch}/never.safetensors
+                   --init-from ${scratch}/nothing.safetensors)
+inbetween_cli_test(eval_on_bad nonzero "flag --on: 'train' is not one of test, validation"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
+                   ${INBETWEEN_DATA_DIR}/martial --on train)
+inbetween_cli_test(eval_on_validation_needs_a_validation_clip nonzero "has no validation clip"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
+                   ${INBETWEEN_DATA_DIR}/martial --on validation)
+inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| HERMITE \\| ARTN \\| ARTN\\+ \\|"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
+                   ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_named_test_clip 0 "test clip 05.bvh"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
+                   ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh)
