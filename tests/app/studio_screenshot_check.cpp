@@ -1,6 +1,7 @@
-// Checks a studio screenshot against the layout file written with it: four panes, each showing
-// a skeleton in its method's colour (ground truth grey, INTER red, ARTN green, ARTN+ blue), and
-// an error plot holding curves in the three method colours. Prints what it found; exit 1 on failure.
+// Checks a studio screenshot against the layout file written with it: five panes (3 on top, 2
+// below, none overlapping), each titled and showing a skeleton in its method's colour (ground truth
+// grey, INTER red, HERMITE amber, ARTN green, ARTN+ blue), and an error plot holding curves in the
+// four method colours. Prints what it found; exit 1 on failure.
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
 
@@ -31,7 +32,7 @@ struct Rgb {
 };
 
 // The method colours of render/methods.hpp in 0..255.
-const Rgb kGrey{128, 128, 133}, kRed{219, 43, 38}, kGreen{41, 168, 56}, kBlue{38, 97, 224};
+const Rgb kGrey{128, 128, 133}, kRed{219, 43, 38}, kAmber{237, 158, 20}, kGreen{41, 168, 56}, kBlue{38, 97, 224};
 
 bool hue_matches(const unsigned char* p, Rgb c) {
   // Shading scales the colour: compare the direction of (r, g, b), and saturated ones by channel.
@@ -73,10 +74,32 @@ int main(int argc, char** argv) {
   };
   bool ok = true;
   const auto& panes = layout->find("panes")->as_array();
-  if (panes.size() != 4) std::printf("FAIL: %zu panes, expected 4\n", panes.size()), ok = false;
-  const Rgb colours[] = {kGrey, kRed, kGreen, kBlue};
-  const char* names[] = {"ground truth (grey)", "INTER (red)", "ARTN (green)", "ARTN+ (blue)"};
-  for (size_t i = 0; i < panes.size() && i < 4; ++i) {
+  constexpr size_t kPanes = 5;
+  if (panes.size() != kPanes) std::printf("FAIL: %zu panes, expected %zu\n", panes.size(), kPanes), ok = false;
+  const Rgb colours[kPanes] = {kGrey, kRed, kAmber, kGreen, kBlue};
+  const char* names[kPanes] = {"ground truth (grey)", "INTER (red)", "HERMITE (amber)", "ARTN (green)", "ARTN+ (blue)"};
+  const char* titles[kPanes] = {"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"};
+  // The layout: titles in order (ARTN+'s carries its index), 3 panes on top and 2 below, disjoint.
+  for (size_t i = 0; i < panes.size() && i < kPanes; ++i) {
+    const std::string title = panes[i].find("title")->as_string();
+    const std::string expected = titles[i];
+    const bool pass = title == expected || (i + 1 == kPanes && title.rfind(expected + "  (index", 0) == 0);
+    if (!pass) std::printf("FAIL: pane %zu is titled '%s', expected '%s'\n", i, title.c_str(), titles[i]), ok = false;
+  }
+  std::vector<Rect> rects;
+  for (const auto& p : panes) rects.push_back(rect(p));
+  if (rects.size() == kPanes) {
+    const bool rows = rects[0].y == rects[1].y && rects[1].y == rects[2].y && rects[3].y == rects[4].y &&
+                      rects[3].y >= rects[0].y + rects[0].h;
+    std::printf("%s panes in rows of 3 and 2\n", rows ? "ok  " : "FAIL"), ok = ok && rows;
+  }
+  for (size_t i = 0; i < rects.size(); ++i)
+    for (size_t k = i + 1; k < rects.size(); ++k) {
+      const Rect &a = rects[i], &b = rects[k];
+      if (a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h)
+        std::printf("FAIL: panes %zu and %zu overlap\n", i, k), ok = false;
+    }
+  for (size_t i = 0; i < panes.size() && i < kPanes; ++i) {
     Rect body = rect(panes[i]);  // without the title band and the frame label (text is coloured too)
     body.y += kTitleBandPx, body.h -= kTitleBandPx + kFrameLabelPx;
     const int n = count(img, w, body, colours[i]);
@@ -86,7 +109,7 @@ int main(int argc, char** argv) {
     ok = ok && pass;
   }
   const Rect plot = rect(*layout->find("error_plot"));
-  for (int m = 1; m < 4; ++m) {
+  for (size_t m = 1; m < kPanes; ++m) {
     const int n = count(img, w, plot, colours[m]);
     const bool pass = n >= kMinCurvePixels;
     std::printf("%s error plot: %d %s curve pixels\n", pass ? "ok  " : "FAIL", n, names[m]);

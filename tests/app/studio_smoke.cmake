@@ -1,6 +1,6 @@
 # The studio smoke test: runs the real inbetween-studio under Xvfb with a temporary HOME/XDG
 # folder, loading a model and a clip, keys at --start, until the result is drawn; saves a
-# screenshot and checks it holds four non-empty panes and the error plot.
+# screenshot and checks it holds five non-empty panes (3 + 2) and the error plot.
 # Without the data clip it fails under CI=true and passes (skips) otherwise.
 if(NOT EXISTS ${CLIP})
   if("$ENV{CI}" STREQUAL "true")

@@ -1,19 +1,29 @@
 // The studio's pane builder (app/studio/view/panes.cpp): what each pane draws, without GL.
 // Playing and scrubbing must only change the live pose, so the renderer's static-layer cache
-// (Scene::cache_static) holds: keys and onion skin are static, the current frame is live.
+// (Scene::cache_static) holds: keys and onion skin are static, the current frame is live. And the
+// layout: ground truth + four methods in 3 + 2 panes, 2×2 without ground truth, 1 overlaid.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app/studio/view/panes.hpp"
 #include "core/profile.hpp"
+#include "render/methods.hpp"
 
 namespace inbetween::studio {
 namespace {
 
-ViewInput four_tracks(int frame, bool onion) {
+const render::Viewport kArea{0, 0, 1280, 720};
+constexpr int kGapSlackPx = 4;  // a pane is its share of the area less the gaps between panes
+
+ViewInput five_tracks(int frame, bool onion) {
   ViewInput in;
   in.parents = cmu_aclstm_22_names().parents;
   const int J = static_cast<int>(in.parents.size());
-  for (const char* label : {"Ground truth", "INTER", "ARTN", "ARTN+"}) {
+  for (const char* label : {"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}) {
     PaneTrack t{label, {0.5f, 0.5f, 0.5f, 1}, JointPositions::Zero(30, 3 * J)};
     for (int r = 0; r < 30; ++r) t.frames.row(r).setConstant(static_cast<float>(r));  // frame r sits at r cm
     in.tracks.push_back(t);
@@ -23,14 +33,53 @@ ViewInput four_tracks(int frame, bool onion) {
   in.last = in.tracks[0].frames.row(29);
   in.frame = frame;
   in.onion_skin = onion;
-  in.area = {0, 0, 1280, 720};
+  in.area = kArea;
   return in;
+}
+
+// The same without ground truth (posed or edited keys): the four methods only.
+ViewInput method_tracks_only() {
+  ViewInput in = five_tracks(3, false);
+  in.tracks.erase(in.tracks.begin());
+  in.has_ground_truth = false;
+  in.ground_truth_note = "No ground truth: the keys are posed.";
+  return in;
+}
+
+bool overlap(const render::Viewport& a, const render::Viewport& b) {
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+bool inside(const render::Viewport& v, const render::Viewport& area) {
+  return v.width > 0 && v.height > 0 && v.x >= area.x && v.y >= area.y && v.x + v.width <= area.x + area.width &&
+         v.y + v.height <= area.y + area.height;
+}
+
+// Every viewport inside `area`, none overlapping another.
+void expect_disjoint_inside(const std::vector<render::Viewport>& v, const render::Viewport& area) {
+  for (size_t i = 0; i < v.size(); ++i) {
+    EXPECT_TRUE(inside(v[i], area)) << "pane " << i;
+    for (size_t k = i + 1; k < v.size(); ++k) EXPECT_FALSE(overlap(v[i], v[k])) << "panes " << i << " and " << k;
+  }
+}
+
+void expect_same(const render::Viewport& a, const render::Viewport& b) {
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+}
+
+std::vector<std::string> titles(const std::vector<render::Scene>& panes) {
+  std::vector<std::string> out;
+  for (const auto& p : panes) out.push_back(p.overlay.labels.empty() ? "" : p.overlay.labels.front().text);
+  return out;
 }
 
 TEST(StudioPanes, CurrentFrameIsLiveAndTheRestIsStatic) {
   for (bool onion : {false, true}) {
-    const auto a = build_panes(four_tracks(7, onion)), b = build_panes(four_tracks(12, onion));
-    ASSERT_EQ(a.size(), 4u);
+    const auto a = build_panes(five_tracks(7, onion)), b = build_panes(five_tracks(12, onion));
+    ASSERT_EQ(a.size(), 5u);
     for (size_t p = 0; p < a.size(); ++p) {
       EXPECT_TRUE(a[p].cache_static);
       ASSERT_EQ(a[p].live.size(), 1u) << "pane " << p;
@@ -45,6 +94,96 @@ TEST(StudioPanes, CurrentFrameIsLiveAndTheRestIsStatic) {
       }
     }
   }
+}
+
+TEST(StudioPanes, MethodTracksAddHermiteBetweenInterAndArtn) {
+  Transition t;
+  t.inter = JointPositions::Constant(30, 66, 1.0f);
+  t.hermite = JointPositions::Constant(30, 66, 2.0f);
+  t.artn = JointPositions::Constant(30, 66, 3.0f);
+  t.artn_plus = JointPositions::Constant(30, 66, 4.0f);
+  const JointPositions gt = JointPositions::Zero(30, 66);
+  for (bool with_gt : {true, false}) {
+    const auto tracks = method_tracks(with_gt ? std::optional<JointPositions>(gt) : std::nullopt, t);
+    const std::vector<std::string> expected =
+        with_gt ? std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}
+                : std::vector<std::string>{"INTER", "HERMITE", "ARTN", "ARTN+"};
+    ASSERT_EQ(tracks.size(), expected.size());
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      EXPECT_EQ(tracks[i].label, expected[i]);
+      EXPECT_EQ(tracks[i].frames(0, 0), with_gt ? static_cast<float>(i) : static_cast<float>(i + 1)) << expected[i];
+    }
+    const auto& hermite = tracks[with_gt ? 2 : 1];
+    EXPECT_EQ(hermite.colour, render::find_method_style("hermite")->colour);
+  }
+}
+
+TEST(StudioPanes, FivePanesThreeOnTopAndTwoBelow) {
+  const auto v = pane_viewports(kArea, Layout::kPanes, 5);
+  ASSERT_EQ(v.size(), 5u);
+  expect_disjoint_inside(v, kArea);
+  for (int i : {1, 2}) EXPECT_EQ(v[i].y, v[0].y) << "top row";
+  EXPECT_EQ(v[4].y, v[3].y) << "bottom row";
+  EXPECT_GT(v[3].y, v[0].y + v[0].height - 1);
+  for (const auto& p : v) EXPECT_EQ(p.height, v[0].height) << "one height: a body is as big in every pane";
+  for (int first : {0, 3}) EXPECT_EQ(v[first].x, kArea.x) << "both rows span the area";
+  for (int last : {2, 4}) EXPECT_EQ(v[last].x + v[last].width, kArea.x + kArea.width);
+  EXPECT_EQ(v[3].y + v[3].height, kArea.y + kArea.height);
+  EXPECT_NEAR(v[0].width, kArea.width / 3, kGapSlackPx);
+  EXPECT_NEAR(v[3].width, kArea.width / 2, kGapSlackPx);
+
+  // build_panes lays the five tracks out the same, in order.
+  const auto panes = build_panes(five_tracks(5, false));
+  ASSERT_EQ(panes.size(), 5u);
+  for (size_t p = 0; p < panes.size(); ++p) expect_same(panes[p].viewport, v[p]);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}));
+  EXPECT_EQ(pane_count(five_tracks(5, false)), 5);
+}
+
+TEST(StudioPanes, FourPanesTwoByTwoWithoutGroundTruth) {
+  const auto v = pane_viewports(kArea, Layout::kPanes, 4);
+  ASSERT_EQ(v.size(), 4u);
+  expect_disjoint_inside(v, kArea);
+  EXPECT_EQ(v[1].y, v[0].y);
+  EXPECT_EQ(v[3].y, v[2].y);
+  EXPECT_EQ(v[2].x, v[0].x);
+  EXPECT_EQ(v[3].x, v[1].x);
+  EXPECT_GT(v[2].y, v[0].y + v[0].height - 1);
+  EXPECT_NEAR(v[0].width, kArea.width / 2, kGapSlackPx);
+  EXPECT_NEAR(v[0].height, kArea.height / 2, kGapSlackPx);
+
+  const ViewInput in = method_tracks_only();
+  EXPECT_EQ(pane_count(in), 4);
+  const auto panes = build_panes(in);
+  ASSERT_EQ(panes.size(), 4u);
+  for (size_t p = 0; p < panes.size(); ++p) expect_same(panes[p].viewport, v[p]);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"INTER", "HERMITE", "ARTN", "ARTN+"}));
+}
+
+TEST(StudioPanes, BeforeAResultEveryPaneIsLaidOutWithItsTitle) {
+  // Keys from a clip (ground truth) but nothing generated yet: the five panes, keys only.
+  ViewInput in = five_tracks(0, false);
+  in.tracks.clear();
+  in.has_ground_truth = false;
+  const auto panes = build_panes(in);
+  ASSERT_EQ(panes.size(), 5u);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}));
+  for (const auto& p : panes) EXPECT_TRUE(p.live.empty());
+  in.ground_truth_note = "No ground truth: the keys are posed.";
+  EXPECT_EQ(build_panes(in).size(), 4u);
+}
+
+TEST(StudioPanes, OverlayIsOnePaneWithEveryTrack) {
+  ViewInput in = five_tracks(3, false);
+  in.layout = Layout::kOverlay;
+  EXPECT_EQ(pane_viewports(kArea, Layout::kOverlay, 5).size(), 1u);
+  EXPECT_EQ(pane_count(in), 1);
+  const auto panes = build_panes(in);
+  ASSERT_EQ(panes.size(), 1u);
+  EXPECT_EQ(panes[0].live.size(), 5u);
+  std::vector<std::string> labels;
+  for (const auto& l : panes[0].overlay.labels) labels.push_back(l.text);
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "HERMITE"), labels.end());
 }
 
 }  // namespace

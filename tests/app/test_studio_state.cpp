@@ -1,5 +1,5 @@
 // The studio's document and commands without a window: keys from clips, pose editing as FK,
-// mirror, undo/redo with drag coalescing, the generation worker and the project file.
+// mirror, undo/redo with drag coalescing, the generation worker, the error curves and the project file.
 // Fixtures are built here (a synthetic skeleton written to a temporary BVH, a small random model).
 #include <gtest/gtest.h>
 
@@ -214,6 +214,49 @@ TEST(GenerationWorker, LatestRequestWinsAndResultsCarryTheirRevision) {
   ASSERT_EQ(c.per_frame[0].size(), 30);
   EXPECT_NEAR(c.per_frame[0][0], 0, kPositionToleranceCm);
   EXPECT_NEAR(c.per_frame[0][29], 0, kPositionToleranceCm);
+}
+
+TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  TransitionGenerator generator(*s.model());
+  const Transition t = generator.generate(s.transition_keys());
+  const JointPositions truth = *s.ground_truth();
+  EXPECT_EQ((std::vector<std::string>(kCurveMethodIds.begin(), kCurveMethodIds.end())),
+            (std::vector<std::string>{"inter", "hermite", "artn", "artn+"}));
+  for (ErrorSpace space : {ErrorSpace::kFeatures, ErrorSpace::kGlobal, ErrorSpace::kNormalized}) {
+    SCOPED_TRACE(space_name(space));
+    const ErrorCurves c = error_curves(t, truth, space, s.model()->info.normalizer);
+    // Each curve is its own method's, in the requested space.
+    const FeatureMatrix gt = in_space(truth, space, &s.model()->info.normalizer);
+    const JointPositions* methods[] = {&t.inter, &t.hermite, &t.artn, &t.artn_plus};
+    for (int m = 0; m < kCurveMethods; ++m) {
+      const FeatureMatrix p = in_space(*methods[m], space, &s.model()->info.normalizer);
+      ASSERT_EQ(c.per_frame[m].size(), 30) << kCurveMethodIds[m];
+      EXPECT_TRUE(c.per_frame[m].isApprox(frame_errors(p, gt))) << kCurveMethodIds[m];
+      EXPECT_FLOAT_EQ(c.eq1[m], eq1_error(p, gt)) << kCurveMethodIds[m];
+    }
+    // HERMITE is not INTER (it starts with the root's velocity g_2).
+    EXPECT_GT((c.per_frame[1] - c.per_frame[0]).cwiseAbs().maxCoeff(), kPositionToleranceCm);
+  }
+  // In global positions HERMITE starts on x_1 and rests on x_f: no error at frame 1 nor at frame f.
+  // (In feature spaces the root slot is a velocity, which the keys do not pin at x_f.)
+  const ErrorCurves c = error_curves(t, truth, ErrorSpace::kGlobal, s.model()->info.normalizer);
+  EXPECT_NEAR(c.per_frame[1][0], 0, kPositionToleranceCm);
+  EXPECT_NEAR(c.per_frame[1][29], 0, kPositionToleranceCm);
+  EXPECT_GT(c.per_frame[1].segment(1, 28).maxCoeff(), kPositionToleranceCm);  // an error between the keys
+
+  // By hand: every method is the truth but HERMITE, 3 cm off in one coordinate of frame 11, so its
+  // curve alone sets the plot's scale.
+  constexpr float kOffCm = 3.0f;
+  Transition exact;
+  exact.inter = exact.hermite = exact.artn = exact.artn_plus = truth;
+  exact.hermite(10, 4) += kOffCm;
+  const ErrorCurves e = error_curves(exact, truth, ErrorSpace::kGlobal, s.model()->info.normalizer);
+  EXPECT_NEAR(e.per_frame[1][10], kOffCm, kPositionToleranceCm);
+  EXPECT_NEAR(e.eq1[1], kOffCm / 30, kPositionToleranceCm);
+  EXPECT_NEAR(e.max_error, kOffCm, kPositionToleranceCm);
+  for (int m : {0, 2, 3}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << kCurveMethodIds[m];
 }
 
 TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {

@@ -1,6 +1,7 @@
 // inbetween-studio-offscreen: the studio's no-display fallback. Opens the same work as the
-// window would (flags, or the autosaved session), generates INTER / ARTN / ARTN+ and writes the
-// four panes side by side to a PNG through OSMesa, printing its path. Not for: interaction.
+// window would (flags, or the autosaved session), generates INTER / HERMITE / ARTN / ARTN+ and
+// writes the window's panes (3 + 2 with ground truth, else 2×2, or the overlay) to a PNG through
+// OSMesa, printing its path. Not for: interaction.
 #include <cstdio>
 #include <filesystem>
 
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
   in.onion_skin = true;  // a still picture: show the whole motion
   in.frame = state.keys().frames / 2;
   in.area = {0, 0, o.width, o.height};
-  const auto panes = pane_viewports(in.area, in.layout);
+  const auto panes = pane_viewports(in.area, in.layout, pane_count(in));
   in.camera = frame_camera(in, panes.front().aspect(), 30, 12);
 
   if (Status s = renderer->begin_frame(o.width, o.height, {0.93f, 0.93f, 0.92f}); !s) return fail(s.message());

@@ -1,4 +1,4 @@
-// Per-frame and Eq. 1 errors of the three methods (see error_curves.hpp).
+// Per-frame and Eq. 1 errors of the four methods (see error_curves.hpp).
 #include "app/studio/state/error_curves.hpp"
 
 namespace inbetween::studio {
@@ -8,8 +8,8 @@ ErrorCurves error_curves(const Transition& t, const JointPositions& truth, Error
   c.space = space;
   c.index = t.index;
   const FeatureMatrix gt = in_space(truth, space, &z);
-  const JointPositions* methods[3] = {&t.inter, &t.artn, &t.artn_plus};
-  for (int m = 0; m < 3; ++m) {
+  const std::array<const JointPositions*, kCurveMethods> methods = {&t.inter, &t.hermite, &t.artn, &t.artn_plus};
+  for (int m = 0; m < kCurveMethods; ++m) {
     const FeatureMatrix p = in_space(*methods[m], space, &z);
     c.per_frame[m] = frame_errors(p, gt);
     c.eq1[m] = eq1_error(p, gt);

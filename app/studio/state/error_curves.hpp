@@ -1,5 +1,5 @@
-// What the error panel shows: per-frame errors of INTER, ARTN and ARTN+ against the ground truth
-// and each method's Eq. 1 total, in one named space (core/metrics.hpp). Not for: plotting.
+// What the error panel shows: per-frame errors of INTER, HERMITE, ARTN and ARTN+ against the
+// ground truth and each method's Eq. 1 total, in one named space (core/metrics.hpp). Not for: plotting.
 #pragma once
 #include <array>
 #include <string>
@@ -10,12 +10,17 @@
 
 namespace inbetween::studio {
 
+// The methods with a curve, in curve order, as ids of render/methods.hpp (for names and colours).
+inline constexpr int kCurveMethods = 4;
+inline constexpr std::array<const char*, kCurveMethods> kCurveMethodIds = {"inter", "hermite", "artn", "artn+"};
+inline constexpr int kArtnPlusCurve = 3;  // ARTN+ equals ARTN up to its index: the panel draws it apart
+
 struct ErrorCurves {
   ErrorSpace space = ErrorSpace::kFeatures;
-  std::array<Eigen::VectorXf, 3> per_frame;  // [INTER, ARTN, ARTN+], (f)
-  std::array<float, 3> eq1{};                // Eq. 1 over the whole transition
-  float max_error = 0;                       // over all curves (plot scale)
-  int index = 0;                             // ARTN+ index (1-based)
+  std::array<Eigen::VectorXf, kCurveMethods> per_frame;  // [INTER, HERMITE, ARTN, ARTN+], each (f)
+  std::array<float, kCurveMethods> eq1{};                // Eq. 1 over the whole transition, same order
+  float max_error = 0;                                   // over all curves (plot scale)
+  int index = 0;                                         // ARTN+ index (1-based)
 };
 
 // Curves of the transition against `truth` (f, 3J); the normalizer is read for kNormalized.

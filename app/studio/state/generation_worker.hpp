@@ -1,4 +1,4 @@
-// Generates INTER, ARTN and ARTN+ off the UI thread: one std::thread with its own
+// Generates INTER, HERMITE, ARTN and ARTN+ off the UI thread: one std::thread with its own
 // TransitionGenerator, a latest-request-wins slot (a newer request replaces a pending one) and
 // results tagged with the revision they were requested for. The UI polls without blocking.
 // Not for: deciding what to generate (StudioState) or drawing.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <utility>
 
 #include "render/methods.hpp"
 #include "render/onion_skin.hpp"
@@ -24,25 +26,71 @@ render::SkeletonDraw single_pose(const Eigen::RowVectorXf& pose, const std::vect
 
 glm::vec4 with_alpha(glm::vec4 c, float a) { return {c.r, c.g, c.b, a}; }
 
+const render::MethodStyle& style(const char* id) { return *render::find_method_style(id); }
+
+// The methods in pane order (ids of render/methods.hpp) and where a Transition keeps each.
+struct PaneMethod {
+  const char* id;
+  JointPositions Transition::*frames;
+};
+constexpr PaneMethod kPaneMethods[] = {
+    {"inter", &Transition::inter}, {"hermite", &Transition::hermite}, {"artn", &Transition::artn}, {"artn+", &Transition::artn_plus}};
+constexpr int kMethodCount = static_cast<int>(std::size(kPaneMethods));
+
+// One pane: its title and colour, and the track it plays (nullptr: not generated yet, or no
+// ground truth for a stale result).
+struct PaneSlot {
+  std::string title;
+  glm::vec4 colour;
+  const PaneTrack* track;
+};
+
+std::vector<PaneSlot> pane_slots(const ViewInput& in) {
+  std::vector<PaneSlot> slots;
+  const bool ground_truth_pane = in.has_ground_truth || in.ground_truth_note.empty();
+  if (ground_truth_pane && !in.has_ground_truth) slots.push_back({"Ground truth", style("gt").colour, nullptr});
+  for (const auto& t : in.tracks) slots.push_back({t.label, t.colour, &t});
+  // Before the first result: the methods' titles over their keys.
+  const int methods_given = static_cast<int>(in.tracks.size()) - (in.has_ground_truth ? 1 : 0);
+  for (int m = std::max(0, methods_given); m < kMethodCount; ++m) {
+    const render::MethodStyle& s = style(kPaneMethods[m].id);
+    slots.push_back({std::string(s.label), s.colour, nullptr});
+  }
+  return slots;
+}
+
 }  // namespace
 
 std::vector<PaneTrack> method_tracks(const std::optional<JointPositions>& gt, const Transition& t) {
   std::vector<PaneTrack> out;
-  auto style = [](const char* id) { return *render::find_method_style(id); };
-  if (gt) out.push_back({"Ground truth", style("gt").colour, *gt});
-  out.push_back({"INTER", style("inter").colour, t.inter});
-  out.push_back({"ARTN", style("artn").colour, t.artn});
-  out.push_back({"ARTN+", style("artn+").colour, t.artn_plus});
+  if (gt) out.push_back({std::string(style("gt").label), style("gt").colour, *gt});
+  for (const PaneMethod& m : kPaneMethods) out.push_back({std::string(style(m.id).label), style(m.id).colour, t.*m.frames});
   return out;
 }
 
-std::vector<render::Viewport> pane_viewports(const render::Viewport& a, Layout layout) {
-  if (layout == Layout::kOverlay) return {a};
-  const int w = (a.width - kPaneGapPx) / 2, h = (a.height - kPaneGapPx) / 2;
-  return {{a.x, a.y, w, h},
-          {a.x + w + kPaneGapPx, a.y, a.width - w - kPaneGapPx, h},
-          {a.x, a.y + h + kPaneGapPx, w, a.height - h - kPaneGapPx},
-          {a.x + w + kPaneGapPx, a.y + h + kPaneGapPx, a.width - w - kPaneGapPx, a.height - h - kPaneGapPx}};
+int pane_count(const ViewInput& in) {
+  return in.layout == Layout::kOverlay ? 1 : static_cast<int>(pane_slots(in).size());
+}
+
+std::vector<render::Viewport> pane_viewports(const render::Viewport& a, Layout layout, int panes) {
+  if (layout == Layout::kOverlay || panes <= 1) return {a};
+  // Splits `length` px from `start` into n spans with kPaneGapPx between; the last takes the rest.
+  auto split = [](int start, int length, int n) {
+    std::vector<std::pair<int, int>> spans;  // (start, length) px
+    const int each = (length - (n - 1) * kPaneGapPx) / n;
+    for (int i = 0; i < n; ++i) {
+      const int s = start + i * (each + kPaneGapPx);
+      spans.push_back({s, i + 1 == n ? start + length - s : each});
+    }
+    return spans;
+  };
+  const int top = (panes + 1) / 2;
+  const auto rows = split(a.y, a.height, 2);
+  std::vector<render::Viewport> out;
+  for (int r = 0; r < 2; ++r)
+    for (const auto& [x, w] : split(a.x, a.width, r == 0 ? top : panes - top))
+      out.push_back({x, rows[r].first, w, rows[r].second});
+  return out;
 }
 
 render::OrbitCamera frame_camera(const ViewInput& in, float aspect, float yaw_deg, float pitch_deg) {
@@ -59,7 +107,7 @@ render::OrbitCamera frame_camera(const ViewInput& in, float aspect, float yaw_de
 
 std::vector<render::Scene> build_panes(const ViewInput& in) {
   std::vector<render::Scene> panes;
-  const std::vector<render::Viewport> viewports = pane_viewports(in.area, in.layout);
+  const std::vector<render::Viewport> viewports = pane_viewports(in.area, in.layout, pane_count(in));
   float floor_cm = 1e9f;
   auto lowest = [&](const Eigen::RowVectorXf& pose) {
     for (Eigen::Index j = 1; j < pose.size(); j += 3) floor_cm = std::min(floor_cm, pose[j]);
@@ -119,23 +167,20 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     return panes;
   }
 
-  // Four panes: ground truth (or a note why there is none), INTER, ARTN, ARTN+.
-  std::vector<const PaneTrack*> order;
-  if (!in.has_ground_truth) order.push_back(nullptr);
-  for (const auto& t : in.tracks) order.push_back(&t);
-  static const char* kTitles[] = {"Ground truth", "INTER", "ARTN", "ARTN+"};
-  for (size_t p = 0; p < viewports.size(); ++p) {
+  // One pane per slot: ground truth (when the keys have one), INTER, HERMITE, ARTN, ARTN+.
+  const std::vector<PaneSlot> slots = pane_slots(in);
+  for (size_t p = 0; p < slots.size(); ++p) {
+    const PaneSlot& slot = slots[p];
     render::Scene s = base_scene(viewports[p]);
-    const PaneTrack* t = p < order.size() ? order[p] : nullptr;
-    const glm::vec4 colour = t ? t->colour : render::find_method_style("gt")->colour;
-    add_keys(s, colour, kKeyGhostOpacity);
-    if (t) add_track(s, *t, in.frame);
-    std::string title = t ? t->label : kTitles[p];
-    if (t && t->label == "ARTN+" && in.artn_plus_index > 0) title += "  (index " + std::to_string(in.artn_plus_index) + ")";
-    s.overlay.labels.push_back({title, {static_cast<float>(s.viewport.width) / 2, 10.0f}, colour, 2,
+    add_keys(s, slot.colour, kKeyGhostOpacity);
+    if (slot.track) add_track(s, *slot.track, in.frame);
+    std::string title = slot.title;
+    if (slot.track && slot.title == style("artn+").label && in.artn_plus_index > 0)
+      title += "  (index " + std::to_string(in.artn_plus_index) + ")";
+    s.overlay.labels.push_back({title, {static_cast<float>(s.viewport.width) / 2, 10.0f}, slot.colour, 2,
                                 render::Anchor::kTopCentre});
-    if (!t) {
-      const std::string note = p == 0 && !in.ground_truth_note.empty() ? "no ground truth (posed keys)" : "generating...";
+    if (!slot.track) {
+      const std::string note = in.tracks.empty() || in.stale ? "generating..." : "no ground truth for these keys";
       s.overlay.labels.push_back({note, {static_cast<float>(s.viewport.width) / 2, 34.0f}, {0.35f, 0.35f, 0.38f, 1}, 2,
                                   render::Anchor::kTopCentre});
     }

@@ -1,6 +1,7 @@
-// The studio's panes as render::Scenes: ground truth, INTER, ARTN and ARTN+ in a 2×2 grid
-// sharing one camera, or one overlay view with the paper's colours; keys shown as faint ghosts,
-// optional onion skin. Used by the window and by the offscreen fallback (same picture).
+// The studio's panes as render::Scenes: ground truth, INTER, HERMITE, ARTN and ARTN+ sharing one
+// camera (3 on top and 2 below; 2×2 when the keys have no ground truth), or one overlay view with
+// the methods' colours; keys as faint ghosts, optional onion skin. Used by the window and by the
+// offscreen fallback (same picture).
 // Not for: GL calls (render/renderer.hpp) or input.
 #pragma once
 #include <optional>
@@ -23,9 +24,11 @@ struct PaneTrack {
 
 struct ViewInput {
   std::vector<int> parents;
-  std::vector<PaneTrack> tracks;  // ground truth first when present, then INTER, ARTN, ARTN+
-  bool has_ground_truth = false;
-  std::string ground_truth_note;  // shown in the ground-truth pane when there is none
+  std::vector<PaneTrack> tracks;  // ground truth first when present, then INTER, HERMITE, ARTN, ARTN+
+  bool has_ground_truth = false;  // tracks[0] is the ground truth
+  // Why the keys have no ground truth; empty when they have one. Empty keeps the ground-truth pane
+  // in the layout even while its track is missing (a stale result), so the panes do not jump.
+  std::string ground_truth_note;
   KeyPose first, last;            // the keys (ghosts; drawn alone before any result)
   int frame = 0;                  // transition frame shown, 0-based
   int artn_plus_index = 0;        // 1-based, for the ARTN+ pane label
@@ -38,11 +41,18 @@ struct ViewInput {
   render::Viewport area;          // where the panes go, framebuffer pixels (top-left origin)
 };
 
-// Tracks of one result in the paper's colours: [ground truth], INTER, ARTN, ARTN+.
+// Tracks of one result in the methods' colours (render/methods.hpp): [ground truth], INTER,
+// HERMITE, ARTN, ARTN+.
 std::vector<PaneTrack> method_tracks(const std::optional<JointPositions>& ground_truth, const Transition& t);
 
-// 2×2 (panes) or 1 (overlay) viewports inside `area`, with a small gap.
-std::vector<render::Viewport> pane_viewports(const render::Viewport& area, Layout layout);
+// How many panes build_panes(in) draws: 1 overlaid; else the ground truth's (when the keys have
+// one, see ground_truth_note) and one per method: 5, or 4 without ground truth.
+int pane_count(const ViewInput& in);
+
+// `panes` viewports inside `area` with a small gap, row by row from the top left: 1 overlaid;
+// else two rows, the top one holding ⌈panes/2⌉ (5 → 3 on top and 2 below, 4 → 2×2). Every row
+// spans the whole width; both rows have the same height, so a body has the same size in every pane.
+std::vector<render::Viewport> pane_viewports(const render::Viewport& area, Layout layout, int panes);
 
 // A camera looking at every frame of every track (or the keys) from `yaw_deg`/`pitch_deg`.
 render::OrbitCamera frame_camera(const ViewInput& input, float aspect, float yaw_deg, float pitch_deg);

@@ -30,12 +30,20 @@ ViewInput view_input(App& app) {
   in.stale = !current;
   in.frame = std::clamp(s.playback.frame, 0, s.keys().frames - 1);
   if (app.reframe && current) {
-    const auto panes = pane_viewports(in.area, in.layout);
+    const auto panes = pane_viewports(in.area, in.layout, pane_count(in));
     app.camera = frame_camera(in, panes.front().aspect(), app.camera.yaw_deg, app.camera.pitch_deg);
     app.reframe = false;
   }
   in.camera = app.camera;
   return in;
+}
+
+std::vector<render::Viewport> app_pane_viewports(const App& app) {
+  // Tracks do not change the count (a result brings the same panes its placeholders held).
+  ViewInput in;
+  in.layout = app.state.view.layout;
+  in.ground_truth_note = app.state.ground_truth_missing_reason();
+  return pane_viewports(app.pane_area, in.layout, pane_count(in));
 }
 
 Status write_layout(const std::string& path, const std::vector<render::Scene>& panes, const std::vector<std::string>& titles,

@@ -12,6 +12,10 @@ namespace inbetween::studio {
 // What to draw now; reframes the camera when asked to and a result for the keys is in.
 ViewInput view_input(App& app);
 
+// The panes' viewports this frame (framebuffer px), as view_input(app) lays them out: 1 overlaid,
+// else 5 when the keys have a ground truth and 4 when they do not. For input and gizmos.
+std::vector<render::Viewport> app_pane_viewports(const App& app);
+
 // Pane rectangles (with titles) and the error plot's rectangle as JSON, framebuffer pixels.
 Status write_layout(const std::string& path, const std::vector<render::Scene>& panes, const std::vector<std::string>& titles,
                     const render::Viewport& error_plot);

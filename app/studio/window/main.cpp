@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
         if (bench.edits >= Bench::kEdits) {
           std::printf("{\"width\": %d, \"height\": %d, \"panes\": %d, \"frame_ms_mean\": %.3f, \"fps\": %.1f, "
                       "\"edit_to_panes_ms_mean\": %.2f, \"edit_to_panes_ms_max\": %.2f, \"generate_ms_mean\": %.2f}\n",
-                      fb_w, fb_h, app->state.view.layout == Layout::kPanes ? 4 : 1, bench.frame_ms_sum / bench.frames_measured,
+                      fb_w, fb_h, pane_count(view), bench.frame_ms_sum / bench.frames_measured,
                       1e3 * bench.frames_measured / bench.frame_ms_sum, bench.latency_sum / bench.edits, bench.latency_max,
                       bench.generate_sum / bench.edits);
           running = false;

@@ -249,7 +249,7 @@ bool draw_menu_bar(App& app) {
   }
   if (ImGui::BeginMenu("View")) {
     ViewSettings& v = app.state.view;
-    if (ImGui::MenuItem("Four panes", nullptr, v.layout == Layout::kPanes)) v.layout = Layout::kPanes;
+    if (ImGui::MenuItem("Panes", nullptr, v.layout == Layout::kPanes)) v.layout = Layout::kPanes;
     if (ImGui::MenuItem("Overlay", nullptr, v.layout == Layout::kOverlay)) v.layout = Layout::kOverlay;
     ImGui::MenuItem("Onion skin", nullptr, &v.onion_skin);
     if (ImGui::MenuItem("Frame the motion")) app.reframe = true;
@@ -344,12 +344,12 @@ void draw_error_panel(App& app) {
   int space = static_cast<int>(s.view.error_space);
   const char* spaces[] = {space_name(ErrorSpace::kFeatures), space_name(ErrorSpace::kGlobal), space_name(ErrorSpace::kNormalized)};
   if (ImGui::Combo("##space", &space, spaces, 3)) s.view.error_space = static_cast<ErrorSpace>(space);
-  const char* ids[] = {"inter", "artn", "artn+"};
-  const char* names[] = {"INTER", "ARTN", "ARTN+"};
   ImGui::Text("Eq. 1 error, %s", space_name(s.view.error_space));
-  for (int m = 0; m < 3; ++m) {
-    if (app.curves) ImGui::TextColored(colour_of(ids[m]), "%-6s %8.3f", names[m], app.curves->eq1[m]);
-    else ImGui::TextColored(colour_of(ids[m]), "%-6s      -", names[m]);
+  for (int m = 0; m < kCurveMethods; ++m) {
+    const char* id = kCurveMethodIds[m];
+    const std::string name(render::find_method_style(id)->label);
+    if (app.curves) ImGui::TextColored(colour_of(id), "%-7s %8.3f", name.c_str(), app.curves->eq1[m]);
+    else ImGui::TextColored(colour_of(id), "%-7s        -", name.c_str());
   }
   if (app.curves) ImGui::TextDisabled("ARTN+ index %d (dashed)", app.curves->index);
   ImGui::EndGroup();
@@ -388,12 +388,12 @@ void draw_error_panel(App& app) {
     const float xi = x_of(static_cast<float>(c.index - 1));
     for (float y = top; y < bottom; y += 8) dl->AddLine({xi, y}, {xi, std::min(y + 4, bottom)}, IM_COL32(40, 90, 220, 255), 1.5f);
     // ARTN+ is ARTN up to the index: drawn wide and light underneath so both stay visible.
-    for (int m : {2, 1, 0}) {
+    for (int m = kCurveMethods - 1; m >= 0; --m) {
       std::vector<ImVec2> pts;
       for (Eigen::Index t = 0; t < c.per_frame[m].size(); ++t) pts.push_back({x_of(static_cast<float>(t)), y_of(c.per_frame[m][t])});
-      ImVec4 c = colour_of(ids[m]);
-      if (m == 2) c.w = 0.55f;
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), ImGui::GetColorU32(c), 0, m == 2 ? 5.0f : 2.0f);
+      ImVec4 colour = colour_of(kCurveMethodIds[m]);
+      if (m == kArtnPlusCurve) colour.w = 0.55f;
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), ImGui::GetColorU32(colour), 0, m == kArtnPlusCurve ? 5.0f : 2.0f);
     }
   }
   // Cursor at the timeline frame.

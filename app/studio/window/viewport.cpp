@@ -9,6 +9,7 @@
 
 #include "app/studio/state/picking.hpp"
 #include "app/studio/view/panes.hpp"
+#include "app/studio/window/frame.hpp"
 
 namespace inbetween::studio {
 
@@ -103,7 +104,7 @@ void handle_viewport_input(App& app) {
   ImGuiIO& io = ImGui::GetIO();
   const float scale = io.DisplayFramebufferScale.x;
   const float mx = io.MousePos.x * scale, my = io.MousePos.y * scale;
-  const auto panes = pane_viewports(app.pane_area, app.state.view.layout);
+  const auto panes = app_pane_viewports(app);
   StudioState& s = app.state;
   const int frames = s.keys().frames;
 
@@ -217,7 +218,7 @@ void handle_viewport_input(App& app) {
 void draw_viewport_gizmos(App& app) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
-  const auto panes = pane_viewports(app.pane_area, app.state.view.layout);
+  const auto panes = app_pane_viewports(app);
   const StudioState& s = app.state;
   const ImU32 ring_colour[3] = {IM_COL32(220, 50, 50, 255), IM_COL32(40, 170, 60, 255), IM_COL32(50, 90, 230, 255)};
   const ImVec2 m = ImGui::GetIO().MousePos;
@@ -226,7 +227,7 @@ void draw_viewport_gizmos(App& app) {
     if (app.show_velocity_arrow) {
       const Eigen::Vector3f root = joint_position(s.keys().first, 0);
       const ImVec2 a = to_screen(app.camera, vp, root, scale), b = to_screen(app.camera, vp, arrow_tip(app), scale);
-      const ImU32 c = IM_COL32(235, 140, 20, 255);
+      const ImU32 c = IM_COL32(150, 60, 190, 255);  // purple: no method's colour (HERMITE is amber)
       dl->AddLine(a, b, c, 3.0f);
       const float dx = b.x - a.x, dy = b.y - a.y, len = std::max(1.0f, std::hypot(dx, dy));
       const ImVec2 u{dx / len, dy / len}, n{-u.y, u.x};
