@@ -1,4 +1,4 @@
-// The studio's speed under Xvfb/llvmpipe: frame time with four panes at 1280x720 (target ≥ 60 fps)
+// The studio's speed under Xvfb/llvmpipe: frame time with its panes at 1280x720 (target ≥ 60 fps)
 // and the latency from a pose edit to updated panes. Runs the real inbetween-studio --bench
 // (it measures itself in its own frame loop) and prints its numbers with the ratio to the target.
 // Usage: bench_studio [--studio PATH] (default: ../app/studio/inbetween-studio from this binary).
@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
     return at == std::string::npos ? 0.0 : std::atof(json.c_str() + json.find(':', at) + 1);
   };
   const double fps = value("\"fps\"");
-  std::printf("four panes at 1280x720: %.1f fps = %.2fx the 60 fps target; pose edit -> updated panes %.1f ms "
+  std::printf("%d panes at 1280x720: %.1f fps = %.2fx the 60 fps target; pose edit -> updated panes %.1f ms "
               "(mean), %.1f ms (max)\n",
-              fps, fps / 60.0, value("edit_to_panes_ms_mean"), value("edit_to_panes_ms_max"));
+              static_cast<int>(value("\"panes\"")), fps, fps / 60.0, value("edit_to_panes_ms_mean"), value("edit_to_panes_ms_max"));
   return 0;
 }

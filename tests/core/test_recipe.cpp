@@ -130,6 +130,33 @@ TEST(Dataset, ThreePartFileSplitSharesNoClip) {
   EXPECT_FALSE(validate(window));
 }
 
+TEST(Dataset, NamedClipsByFileOrFolderAndFile) {
+  MotionClip a = ramp_clip(300), b = ramp_clip(300), c = ramp_clip(400), e = ramp_clip(500);
+  a.source = "data/martial/04.bvh";
+  b.source = "data/indian/04.bvh";
+  c.source = "data/indian/06.bvh";
+  e.source = "data/indian/07.bvh";
+  EXPECT_TRUE(clip_is_named(a, "04.bvh"));
+  EXPECT_TRUE(clip_is_named(a, "martial/04.bvh"));
+  EXPECT_FALSE(clip_is_named(a, "indian/04.bvh"));
+  EXPECT_FALSE(clip_is_named(a, "4.bvh"));
+  DatasetOptions o;
+  o.split = SplitMode::kFile;
+  o.test_clip = "04.bvh";
+  auto ambiguous = check_named_clips({a, b, c, e}, o);
+  ASSERT_FALSE(ambiguous);
+  EXPECT_NE(ambiguous.message().find("indian/04.bvh"), std::string::npos) << ambiguous.message();
+  o.test_clip = "indian/04.bvh";
+  o.validation_clip = "06.bvh";
+  ASSERT_TRUE(check_named_clips({a, b, c, e}, o));
+  const Dataset d = make_dataset({a, b, c, e}, o);
+  for (const Window& w : d.test) EXPECT_EQ(w.clip, 1);
+  for (const Window& w : d.validation) EXPECT_EQ(w.clip, 2);
+  for (const Window& w : d.train) EXPECT_TRUE(w.clip == 0 || w.clip == 3);
+  o.validation_clip = "indian/04.bvh";
+  EXPECT_FALSE(check_named_clips({a, b, c, e}, o));
+}
+
 TEST(Dataset, MirroringDoublesTrainingWindowsOnly) {
   DatasetOptions o;
   o.split = SplitMode::kFile;

@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include "core/artn_plus.hpp"
+#include "core/inter.hpp"
+#include "core/train/sequence_set.hpp"
 #include "core/synthetic.hpp"
 #include "core/train/trainer.hpp"
 #include "test_support.hpp"
@@ -195,5 +197,70 @@ TEST(ArtnPlus, SelectionStoresIndexInRange) {
   EXPECT_EQ(m->info.artn_plus_index, sel->index);
 }
 
+
+// The generalizing recipe: stored in the model, epoch 0 = INTER with its validation loss (Eq. 1,
+// cm) computed independently here, and a run that trains keeps the better of the two.
+TEST(Train, ResidualRecipeStartsFromInterAndIsStored) {
+  Fixture fx = make_fixture("train-recipe");
+  fx.options.recipe = Recipe::generalizing();
+  fx.options.epochs = 2;
+  std::vector<std::string> messages;
+  TrainCallbacks cb;
+  cb.on_message = [&](const std::string& m) { messages.push_back(m); };
+  auto r = train(fx.data, fx.profile, fx.options, cb, nullptr);
+  ASSERT_TRUE(r) << r.message();
+  auto m = load_model(fx.options.out);
+  ASSERT_TRUE(m) << m.message();
+  EXPECT_EQ(m->info.recipe, Recipe::generalizing());
+  // INTER's Eq. 1 error over frames 2 … f of the test windows, in cm, from the positions.
+  const InputPrep prep = input_prep(Recipe::generalizing(), fx.profile);
+  double inter = 0;
+  int terms = 0;
+  for (const Window& w : fx.data.test) {
+    const JointPositions p = prepared_positions(fx.data, w, prep);
+    const FeatureMatrix truth = to_features(p);
+    const FeatureMatrix lin = to_features(interpolate_linear(p.row(0), p.row(p.rows() - 1), static_cast<int>(p.rows())));
+    for (Eigen::Index t = 1; t < p.rows(); ++t, ++terms) inter += (lin.row(t) - truth.row(t)).norm();
+  }
+  inter /= terms;
+  bool found = false;
+  for (const auto& msg : messages)
+    if (msg.rfind("epoch 0", 0) == 0) {
+      found = true;
+      const double val0 = std::stod(msg.substr(msg.rfind(' ') + 1));
+      EXPECT_NEAR(val0, inter, 1e-3 * inter) << msg;
+    }
+  EXPECT_TRUE(found) << "no epoch-0 message";
+  EXPECT_LE(m->info.val_loss, inter * (1 + 1e-3));
+  EXPECT_LE(r->best_val_loss, inter * (1 + 1e-3));
+}
+
+TEST(Train, InitFromChecksWidthAndRecipe) {
+  Fixture fx = make_fixture("train-init-from");
+  fx.options.recipe = Recipe::generalizing();
+  fx.options.epochs = 1;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  const auto first = fx.options.out;
+  Fixture again = make_fixture("train-init-from-2");
+  again.options.recipe = Recipe::generalizing();
+  again.options.epochs = 1;
+  again.options.init_from = first;
+  auto ok = train(again.data, again.profile, again.options, {}, nullptr);
+  ASSERT_TRUE(ok) << ok.message();
+  // It starts from the first model: its epoch 0 is that model, so the result is no worse.
+  EXPECT_LE(load_model(again.options.out)->info.val_loss, load_model(first)->info.val_loss * (1 + 1e-6));
+  Fixture wider = make_fixture("train-init-from-3");
+  wider.options.recipe = Recipe::generalizing();
+  wider.options.shape = {66, 24, 24, 12, 8};
+  wider.options.init_from = first;
+  auto bad = train(wider.data, wider.profile, wider.options, {}, nullptr);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("width"), std::string::npos) << bad.message();
+  Fixture paper = make_fixture("train-init-from-4");
+  paper.options.init_from = first;
+  auto other = train(paper.data, paper.profile, paper.options, {}, nullptr);
+  ASSERT_FALSE(other);
+  EXPECT_NE(other.message().find("recipe"), std::string::npos) << other.message();
+}
 }  // namespace
 }  // namespace inbetween
