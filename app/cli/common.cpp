@@ -53,7 +53,12 @@ Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& 
   DatasetOptions base;
   base.frames = info.frames;
   if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
-    if (const Json* v = cfg->find("stride"); v && v->is_number()) base.stride = static_cast<int>(v->as_number());
+    // The window split depends on the stride, so a window-split model is evaluated at its own.
+    // A file split holds out whole clips: the training stride only thinned or thickened the
+    // training windows, and held-out clips are measured at the paper's Δ = 15 like every table.
+    const Json* split = cfg->find("split");
+    const bool file_split = split && split->is_string() && split->as_string() == "file";
+    if (const Json* v = cfg->find("stride"); v && v->is_number() && !file_split) base.stride = static_cast<int>(v->as_number());
     if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
     if (const Json* v = cfg->find("split"); v && v->is_string()) base.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();

@@ -28,9 +28,11 @@ inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--f
 // flag.
 Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base = {});
 
-// The dataset options a model was trained with (f, stride, fps, split and its seed, from its
-// training config), then any of --stride, --fps, --split, --seed given; --frames is refused (f
-// is the model's). So `eval` and `select` see the model's own test and training windows.
+// The dataset options a model was trained with (f, stride, fps, split and its seed, named and
+// validation clips, from its training config; a file-split model's stride is the default 15,
+// since its held-out clips do not depend on it), then any of --stride, --fps, --split, --seed
+// given; --frames is refused (f is the model's). So `eval` and `select` see the model's own
+// test, validation and training clips.
 Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a);
 
 // Positionals as paths; errors if none.
