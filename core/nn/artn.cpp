@@ -6,8 +6,8 @@
 #include "core/nn/artn.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cassert>
 #include <omp.h>
 #include <optional>
@@ -268,16 +268,21 @@ void step_forward(const St& st, const StepBiases<Scalar>& b, StepViews<Scalar>& 
 }
 
 // The loss of one step's predictions y against truth (both (D, B)), summed over the columns
-// (docs/artn.md "Loss"); divided by loss_count() it is the batch's loss.
+// (docs/artn.md "Loss"); divided by loss_count() it is the batch's loss. Plain loops in double:
+// the training step allocates nothing.
 template <class Scalar>
 double step_loss_sum(const SequenceBatch<Scalar>& batch, ConstMatView<Scalar> y, ConstMatView<Scalar> truth) {
-  const Matrix<double> e2 = (y - truth).template cast<double>().array().square().matrix();
   const bool weighted = batch.loss_weight.size() != 0;
-  if (batch.loss == LossKind::kSquared)
-    return weighted ? (batch.loss_weight.template cast<double>().transpose() * e2).sum() : e2.sum();
-  const Eigen::RowVectorXd s = weighted ? Eigen::RowVectorXd(batch.loss_weight.template cast<double>().transpose() * e2)
-                                        : Eigen::RowVectorXd(e2.colwise().sum());
-  return (s.array() + kFrameNormEpsilon).sqrt().sum();
+  double total = 0;
+  for (Index b = 0; b < y.cols(); ++b) {
+    double sum = 0;
+    for (Index d = 0; d < y.rows(); ++d) {
+      const double e = static_cast<double>(y(d, b)) - static_cast<double>(truth(d, b));
+      sum += (weighted ? static_cast<double>(batch.loss_weight(d)) : 1.0) * e * e;
+    }
+    total += batch.loss == LossKind::kSquared ? sum : std::sqrt(sum + kFrameNormEpsilon);
+  }
+  return total;
 }
 
 // How many terms the loss averages: (f − 1)·B·D for kSquared, (f − 1)·B for kFrameNorm.
