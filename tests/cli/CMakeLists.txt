@@ -30,8 +30,8 @@ inbetween_cli_test(generate_bad_method nonzero "--method: 'best' is not one of" 
 inbetween_cli_test(demo_synthetic 0 "synthetic \\(built-in\\)" demo --synthetic)
 
 # convert: flag errors, an exact f32 rewrite, and the fp16 drift check on real windows (the shipped
-# martial-30 model drifts above 1e-3 normalized, so f16 is refused and nothing is written).
-set(shipped_m30 ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors)
+# paper-protocol martial-30 model drifts above 1e-3 normalized, so f16 is refused and nothing is written).
+set(shipped_m30 ${PROJECT_SOURCE_DIR}/assets/models/paper/martial-30.safetensors)
 inbetween_cli_test(convert_bad_dtype nonzero "--dtype: 'f8' is not one of f16, f32" convert --model m --out o --dtype f8)
 inbetween_cli_test(convert_needs_out nonzero "--out is required" convert --model m)
 inbetween_cli_test(convert_f32 0 "wrote .*m30-f32.safetensors \\(f32 weights"
