@@ -189,6 +189,9 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   const auto t_prep = Clock::now();
   const SequenceSet train_set(d, d.augmented, info.normalizer, prep);
   const SequenceSet val_set(d, d.validation_or_test(), info.normalizer, prep);
+  if (val_set.size() == 0)
+    return Error{"no validation windows: early stopping needs held-out windows (a file split needs at least two "
+                 "clips, three with a validation clip; or use --split window)"};
   say("prepared " + std::to_string(train_set.size()) + " training and " + std::to_string(val_set.size()) +
       " validation sequences of " + std::to_string(f) + " frames in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
 

@@ -84,3 +84,5 @@ inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| HERMITE \\| ARTN 
 inbetween_cli_test(eval_named_test_clip 0 "test clip 05.bvh"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh)
+inbetween_cli_test(train_needs_held_out_windows nonzero "no validation windows"
+                   train ${INBETWEEN_DATA_DIR}/martial/04.bvh --out ${scratch}/never.safetensors)
