@@ -6,7 +6,6 @@
 
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
-#include "core/train/sequence_set.hpp"
 
 namespace inbetween {
 

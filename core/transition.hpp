@@ -10,7 +10,7 @@
 #include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/model_file.hpp"
-#include "core/train/sequence_set.hpp"
+#include "core/network_inputs.hpp"
 
 namespace inbetween {
 
