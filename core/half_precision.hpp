@@ -1,6 +1,6 @@
 // What fp16 weights do to ARTN's outputs: the measurement behind fp16 model files (`inbetween
-// convert`) and the fp16 inference snapshot that live regeneration uses (issue 3: "outputs within
-// 1e-3 normalized of fp32"). Not for: the conversion itself (half.hpp, model_file.hpp).
+// convert`) and the fp16 inference snapshot that live regeneration uses (outputs must stay within
+// 1e-3 normalized of fp32). Not for: the conversion itself (half.hpp, model_file.hpp).
 #pragma once
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 
 namespace inbetween {
 
-// Largest allowed |fp16 output − fp32 output| of any frame feature, normalized units (issue 3).
+// Largest allowed |fp16 output − fp32 output| of any frame feature, normalized units.
 inline constexpr double kHalfToleranceNormalized = 1e-3;
 
 // How far one way of running the network is from the exact float one over some windows.

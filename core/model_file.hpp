@@ -1,7 +1,7 @@
-// The model file: one safetensors file per trained model (issue 3 "Model file"), readable by
-// PyTorch and other tools without our code. Holds the ARTN weights by their docs/artn.md names,
-// μ and σ, the joint profile (names, parents, rest offsets), f, fps, the ARTN+ index, training
-// configuration, epochs, data fingerprint and code version. Not for: checkpoints' optimizer state
+// The model file: one safetensors file per trained model, readable by PyTorch and other tools
+// without our code. Holds the ARTN weights by their docs/artn.md names, μ and σ, the joint
+// profile (names, parents, rest offsets), f, fps, the ARTN+ index, training configuration and
+// recipe, epochs, data fingerprint and code version. Not for: checkpoints' optimizer state
 // (core/train/checkpoint.hpp adds that on top).
 #pragma once
 

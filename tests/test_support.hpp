@@ -1,6 +1,6 @@
 // Shared helpers for tests: where the real data lives and how a missing folder is handled.
 // Real-data tests skip with a message when ../shared/data is absent, except under CI=true,
-// where a missing folder is a failure (issue 2, section 10).
+// where a missing folder is a failure (CI must never pass by skipping the real data).
 #pragma once
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // `inbetween convert --model M --out OUT [--dtype f16|f32] [DIR...]`: rewrites a model file with
 // fp16 (or fp32) weights after measuring, on real windows, how far fp16 weights move ARTN's
-// outputs (issue 3: within 1e-3 normalized of fp32). Also reports the fp16 inference snapshot that
+// outputs (they must stay within 1e-3 normalized of fp32). Also reports the fp16 inference snapshot that
 // the studio's live regeneration uses. Refuses to write an fp16 file outside the tolerance.
 #include <cstdio>
 #include <filesystem>

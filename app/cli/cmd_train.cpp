@@ -1,4 +1,4 @@
-// `inbetween train DIR...`: trains an ARTN model (issue 3), draws a progress bar, writes the best
+// `inbetween train DIR...`: trains an ARTN model (the generalizing recipe, or the paper's with --paper), draws a progress bar, writes the best
 // model, a CSV log and resumable checkpoints; Ctrl-C checkpoints and exits; then runs ARTN+'s
 // Algorithm 1 on the training windows unless --no-select.
 #include <unistd.h>

@@ -1,7 +1,7 @@
-// ARTN training (issue 3 "Training"; paper §5.2–5.3): minibatches of 32, lr 5e-4, scheduled
-// sampling p = 0.2, validation loss each epoch, checkpoints that resume exactly, NaN/Inf stop,
-// early stopping on the validation loss. Not for: printing (the CLI draws the progress bar
-// from the callbacks) or the ARTN+ index (artn_plus.hpp).
+// ARTN training (paper §5.2–5.3, plus the generalizing recipe of recipe.hpp): minibatches of
+// 32, lr 5e-4, scheduled sampling p = 0.2, validation loss each epoch, checkpoints that resume
+// exactly, NaN/Inf stop, early stopping on the validation loss. Not for: printing (the CLI draws
+// the progress bar from the callbacks) or the ARTN+ index (artn_plus.hpp).
 #pragma once
 
 #include <atomic>

@@ -12,7 +12,7 @@ namespace inbetween {
 namespace {
 
 constexpr float kExactTol = 1e-6f;
-constexpr float kRoundTripTolCm = 1e-4f;  // issue 2 §7
+constexpr float kRoundTripTolCm = 1e-4f;  // features → positions must invert to 1e-4 cm
 
 // Two joints (root, one child), three frames, values chosen by hand.
 JointPositions tiny_motion() {

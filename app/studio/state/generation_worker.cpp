@@ -50,7 +50,7 @@ bool GenerationWorker::busy() const {
 }
 
 void GenerationWorker::run() {
-  // One thread for the network (issue 3's inference target): OpenMP teams would fight the UI and
+  // One thread for the network (one transition at B = 1 within the inference target): OpenMP teams would fight the UI and
   // the software rasterizer for two cores. omp_set_num_threads only affects this thread.
   nn::set_threads(1);
   std::shared_ptr<const Model> model;  // owns what `generator` refers to
