@@ -173,21 +173,19 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
         if (clip_is_named(d.clips[c], name)) return static_cast<int>(c);
       return -1;
     };
-    if (!o.test_clip.empty()) {
-      // Named clips: exactly those (check_named_clips has checked they exist).
-      if (const int t = named(o.test_clip); t >= 0) part[t] = kTest;
-      if (const int v = named(o.validation_clip); v >= 0 && part[v] == kTrain) part[v] = kValidation;
-      order.clear();
-    } else if (!o.validation_clip.empty()) {
-      if (const int v = named(o.validation_clip); v >= 0) {
-        part[v] = kValidation;
-        order.erase(std::find(order.begin(), order.end(), v));
-      }
+    // Named clips (check_named_clips has checked they exist) leave the seeded order; the parts
+    // that are not named are drawn from what is left, test first, then validation.
+    const int named_test = o.test_clip.empty() ? -1 : named(o.test_clip);
+    const int named_validation = o.validation_clip.empty() ? -1 : named(o.validation_clip);
+    for (auto [c, p] : {std::pair{named_test, kTest}, {named_validation, kValidation}}) {
+      if (c < 0 || part[c] != kTrain) continue;
+      part[c] = p;
+      order.erase(std::find(order.begin(), order.end(), c));
     }
     const int drawn_validation = o.validation_clip.empty() ? o.validation_clips : 0;
     size_t n_test = 0, next = 0;
     const double want = o.test_fraction * windows.size();
-    for (; next < order.size(); ++next) {
+    for (; named_test < 0 && next < order.size(); ++next) {
       if (n_test >= want || order.size() < 2) break;
       part[order[next]] = kTest;
       n_test += std::count_if(windows.begin(), windows.end(), [&](const Window& w) { return w.clip == order[next]; });

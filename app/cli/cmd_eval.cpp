@@ -18,17 +18,18 @@ namespace {
 const char* kHelp =
     "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
     "                      [--on test|validation] [--all] [--report OUTDIR] [--json]\n\n"
-    "Evaluates INTER, ARTN and ARTN+ (the model's index) on the test windows of the model's own\n"
-    "split: frames, stride, split mode and seed come from the model's training configuration, so\n"
-    "the numbers match the README; --split/--seed/--stride override them. --all uses every window of the\n"
-    "given clips (for clips the model never saw). --on validation evaluates the model's validation\n"
-    "clip instead of its test clip (file split with --validation-clips). Prints Table 2 (average Eq. 1 error over whole\n"
-    "transitions) and Table 3 (frames index … f, still divided by f as Eq. 1) in unnormalized\n"
+    "Evaluates INTER, HERMITE, ARTN and ARTN+ (the model's index) on the test windows of the\n"
+    "model's own split: frames, split mode, seed and held-out clips come from the model's training\n"
+    "configuration (and the stride, for a window split; a file split's held-out clips are measured\n"
+    "at stride 15), so the numbers match the README; --split/--seed/--stride/--test-clip override\n"
+    "them. --all uses every window of the given clips (for clips the model never saw). --on\n"
+    "validation evaluates the model's validation clip instead of its test clip. Prints Table 2\n"
+    "(average Eq. 1 error over whole transitions) and Table 3 (frames index … f, still divided by f as Eq. 1) in unnormalized\n"
     "features (cm, the headline), global positions (cm) and normalized features, with the paper's\n"
     "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
     "when built with render/, the figures boxplot.png and curves.png.\n"
     "--json prints {command, model, style, frames, index, split, animations,\n"
-    "table2: {<space>: {inter, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.\n";
+    "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.\n";
 
 }  // namespace
 

@@ -1,6 +1,7 @@
-// `inbetween train DIR...`: trains an ARTN model (the generalizing recipe, or the paper's with --paper), draws a progress bar, writes the best
-// model, a CSV log and resumable checkpoints; Ctrl-C checkpoints and exits; then runs ARTN+'s
-// Algorithm 1 on the training windows unless --no-select.
+// `inbetween train DIR...`: trains an ARTN model (the generalizing recipe, or the paper's with
+// --paper), draws a progress bar, writes the best model, a CSV log and resumable checkpoints;
+// Ctrl-C checkpoints and exits; then runs ARTN+'s Algorithm 1 (select_and_store_index) unless
+// --no-select.
 #include <unistd.h>
 
 #include <atomic>
@@ -102,10 +103,8 @@ int cmd_train(const Argv& argv) {
     field = v == "on";
     return Status::ok();
   };
-  bool mirror = recipe.mirror;
-  for (const Status& s : {on_off("--residual", recipe.residual), on_off("--mirror", mirror)})
+  for (const Status& s : {on_off("--residual", recipe.residual), on_off("--mirror", recipe.mirror)})
     if (!s) return fail("train", s.message());
-  recipe.mirror = mirror;
   if (a.get("--loss")) {
     auto loss = parse_loss_space(*a.get("--loss"));
     if (!loss) return fail("train", "flag --loss: " + loss.message());

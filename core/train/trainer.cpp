@@ -60,14 +60,11 @@ void set_loss(const Recipe& recipe, const Normalizer& z, nn::SequenceBatch<float
   }
 }
 
-// Free-running loss over every sequence of the set, in minibatches of B (last one smaller),
-// with the loss settings of `like`.
+// Free-running loss over every sequence of the set, in minibatches of B (last one smaller), with
+// the loss settings of `batch` (set_loss), which is also the gather buffer.
 double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B, nn::ArtnWorkspace<float>& ws,
-                       const nn::SequenceBatch<float>& like) {
+                       nn::SequenceBatch<float>& batch) {
   if (set.size() == 0) return 0;
-  nn::SequenceBatch<float> batch;
-  batch.loss = like.loss;
-  batch.loss_weight = like.loss_weight;
   std::vector<int> ids(set.size());
   std::iota(ids.begin(), ids.end(), 0);
   double sum = 0;
@@ -247,13 +244,12 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   }
 
   nn::ArtnWorkspace<float> ws, val_ws;
-  nn::SequenceBatch<float> batch;
-  batch.residual = o.recipe.residual;
-  batch.resize(shape.feature_dim, f, B);
+  nn::SequenceBatch<float> batch, val_batch;  // sized (and given their base) by SequenceSet::gather
   set_loss(o.recipe, info.normalizer, batch);
+  set_loss(o.recipe, info.normalizer, val_batch);
   if (!o.resume && (o.recipe.residual || start)) {
     // Epoch 0: INTER itself (or the starting model); later epochs must beat it to replace it.
-    const double val0 = validation_loss(net, val_set, B, val_ws, batch);
+    const double val0 = validation_loss(net, val_set, B, val_ws, val_batch);
     if (!std::isfinite(val0)) return Error{"validation loss of the untrained network is not finite"};
     state.best_val_loss = val0;
     state.best_epoch = 0;
@@ -307,7 +303,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
       }
     }
     const double train_loss = state.loss_sum / std::max(1, batches);
-    const double val = validation_loss(net, val_set, B, val_ws, batch);
+    const double val = validation_loss(net, val_set, B, val_ws, val_batch);
     state.epochs_done = epoch + 1;
     state.next_batch = 0;
     state.loss_sum = 0;

@@ -153,6 +153,15 @@ TEST(Dataset, NamedClipsByFileOrFolderAndFile) {
   for (const Window& w : d.test) EXPECT_EQ(w.clip, 1);
   for (const Window& w : d.validation) EXPECT_EQ(w.clip, 2);
   for (const Window& w : d.train) EXPECT_TRUE(w.clip == 0 || w.clip == 3);
+  // A named test clip with a drawn validation clip: validation is another clip, never the test one.
+  DatasetOptions drawn;
+  drawn.split = SplitMode::kFile;
+  drawn.test_clip = "indian/04.bvh";
+  drawn.validation_clips = 1;
+  const Dataset dv = make_dataset({a, b, c, e}, drawn);
+  ASSERT_FALSE(dv.validation.empty());
+  for (const Window& w : dv.validation) EXPECT_NE(w.clip, 1);
+  for (const Window& w : dv.test) EXPECT_EQ(w.clip, 1);
   o.validation_clip = "indian/04.bvh";
   EXPECT_FALSE(check_named_clips({a, b, c, e}, o));
 }
