@@ -1,6 +1,18 @@
 # inbetween::core — motion data, kinematics, datasets, features, ARTN. Eigen + std only.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(inbetween_core STATIC ${CORE_SOURCES})
+
+# Data assets the library reads at run time, embedded as string constants.
+set(INBETWEEN_ALIASES_JSON ${PROJECT_SOURCE_DIR}/assets/profiles/cmu-aclstm-22.aliases.json)
+set(EMBEDDED_ALIASES_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_aliases.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_ALIASES_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${INBETWEEN_ALIASES_JSON} -DOUT=${EMBEDDED_ALIASES_CPP}
+          -DSYMBOL=kCmuAclstm22AliasesJson -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${INBETWEEN_ALIASES_JSON} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding assets/profiles/cmu-aclstm-22.aliases.json"
+  VERBATIM)
+
+add_library(inbetween_core STATIC ${CORE_SOURCES} ${EMBEDDED_ALIASES_CPP})
 add_library(inbetween::core ALIAS inbetween_core)
 target_include_directories(inbetween_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(inbetween_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -36,20 +36,24 @@ inline void right_multiply_axis(Eigen::Matrix3d& m, int axis, double angle_deg) 
   m.col(k) = c * mk - s * mi;
 }
 
-// Rotation channels right-multiply `m` in channel order; position channels are added to `t`.
+// Rotation channels right-multiply `m` in channel order; position channels replace the matching
+// axis of `t` (which starts as the joint's OFFSET): a joint's position channels are its local
+// translation, not an addition to OFFSET (how Blender, MotionBuilder and LAFAN1 read them; files
+// with 6 channels on every joint, or a root OFFSET equal to frame 0's root position, depend on
+// it). An axis without a position channel keeps OFFSET's value.
 inline void apply_channels(const Joint& j, const double* frame_channels, Eigen::Matrix3d& m,
                            Eigen::Vector3d& t) {
   const double* v = frame_channels + j.first_channel;
   for (size_t c = 0; c < j.channels.size(); ++c) {
     switch (j.channels[c]) {
       case Channel::Xposition:
-        t.x() += v[c];
+        t.x() = v[c];
         break;
       case Channel::Yposition:
-        t.y() += v[c];
+        t.y() = v[c];
         break;
       case Channel::Zposition:
-        t.z() += v[c];
+        t.z() = v[c];
         break;
       case Channel::Xrotation:
         right_multiply_axis(m, 0, v[c]);

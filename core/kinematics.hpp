@@ -17,7 +17,8 @@ using JointPositions = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eige
 // composed in channel order: R = R(c1) * R(c2) * R(c3), the BVH convention.
 Eigen::Matrix3d joint_rotation(const Joint& j, const double* frame_channels);
 
-// Local translation: OFFSET plus any position channels.
+// Local translation: OFFSET, each axis that has a position channel replaced by the channel's
+// value (Xposition sets x, ...); axes without one keep OFFSET's.
 Eigen::Vector3d joint_translation(const Joint& j, const double* frame_channels);
 
 // Global positions of every joint (End Sites included) for every frame of the clip.

@@ -12,6 +12,8 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
+#include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/transition.hpp"
@@ -32,8 +34,14 @@ const char* kHelp =
     "                        [--methods gt,inter,...] [--model M.safetensors] [--at N,N,...]\n"
     "                        [--every K] [--width W] [--height H] [--columns C] [--yaw DEG]\n"
     "                        [--pitch DEG] [--fps FPS] [--no-onion]\n\n"
+    "                        [--skeleton profile|clip] [--mapping M.json] [--units U] [--up A]\n\n"
     "Draws the transition of clip frames N .. N+F-1 (0-based; x_1 = frame N, x_f = frame N+F-1)\n"
-    "with the 22-joint profile, offscreen (OSMesa), and writes:\n"
+    "offscreen (OSMesa). Any BVH rig: the model's own (acLSTM) rig is drawn with the 22-joint\n"
+    "profile by default, any other rig on its own skeleton, every joint (--skeleton clip; fingers\n"
+    "included, in cm with Y up whatever the file's units and axes), with ARTN and ARTN+ retargeted\n"
+    "through the model's profile and back (docs/retargeting.md); --skeleton profile shows what the\n"
+    "model sees instead. On another rig F counts the clip's frames and defaults to the model's\n"
+    "duration (f = 30 at 120 fps spans 8 frames of a 30 fps clip). It writes:\n"
     "  --mode panel     (default) one column per method: an onion-skin row (every K-th frame,\n"
     "                   keys highlighted) and one row per --at frame (default: the middle one)\n"
     "  --mode pose      every method overlaid at frame --at (default N)\n"
@@ -48,7 +56,8 @@ const char* kHelp =
     "(name hermite in --methods to add it).\n"
     "--width/--height set the whole image (default from the layout); --yaw/--pitch the camera\n"
     "(default: a three-quarter view of the body's front); --fps the MP4 rate (default: clip's).\n"
-    "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n";
+    "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n"
+    "Rig flags (other exporters' files):\n";
 
 // What every method column is made from.
 struct MethodInputs {
@@ -119,6 +128,113 @@ float facing_yaw_deg(const JointProfile& profile, const JointPositions& window) 
   const Eigen::Vector3f forward = across.cross(Eigen::Vector3f::UnitY());  // left x up = front
   if (forward.norm() < 1e-3f) return 30.0f;
   return static_cast<float>(std::atan2(forward.x(), forward.z()) * 180.0 / 3.14159265358979) + 35.0f;
+}
+
+// The transition drawn from a clip of any rig: on its own skeleton (every joint, cm, Y up for the
+// camera) or, for a foreign rig, on the model's profile after retargeting.
+struct DrawnClip {
+  FigureInput input;
+  int frames = 0;
+  double fps = 0;
+};
+
+Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bool own_skeleton,
+                                     const std::vector<std::string>& ids, const Args& a) {
+  const Clip& clip = rig.clip;
+  bool needs_model = false;
+  for (const std::string& id : ids) {
+    const MethodSource* source = find_source(id);
+    if (!source || !render::find_method_style(id))
+      return Error{"flag --methods: unknown method '" + id + "' (gt, inter, hermite, artn, artn+)"};
+    needs_model = needs_model || source->needs_model;
+  }
+  if (needs_model && !model) return Error{"flag --methods: artn and artn+ need --model M.safetensors"};
+  if (!own_skeleton && !model) return Error{"flag --skeleton profile: a foreign rig is retargeted to a model's profile; give --model"};
+  if ((needs_model || !own_skeleton) && !rig.mapping.usable())
+    return Error{mapping_error(rig.mapping, model->info.profile, clip.source) +
+                 " (INTER and HERMITE still draw on the clip's skeleton: --methods gt,inter,hermite; or give --mapping)"};
+  const int span = model ? model_span_frames(clip.fps(), model->info) + 1 : 30;
+  auto n = a.get_int("--frames", span, 3, 100000);
+  if (!n) return n.error();
+  if (clip.frame_count() < *n)
+    return Error{clip.source + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " + std::to_string(*n)};
+  auto start = a.get_int("--start", 0, 0, clip.frame_count() - *n);
+  if (!start) return Error{start.message() + " (" + clip.source + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
+                           std::to_string(*n) + ")"};
+  const int first = static_cast<int>(*start), last = first + static_cast<int>(*n) - 1;
+  std::optional<Retarget> retarget;
+  if (model && rig.mapping.usable()) {
+    auto r = make_retarget(clip, model->info.profile, rig.mapping, rig.space);
+    if (!r) return r.error();
+    retarget = std::move(*r);
+  }
+  DrawnClip out;
+  out.input.first_frame = first;
+  if (own_skeleton) {
+    std::optional<TransitionGenerator> gen;
+    if (retarget && needs_model) gen.emplace(*model);
+    auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr,
+                             model ? &model->info : nullptr, first, last);
+    if (!t) return t.error();
+    // Drawn in cm with Y up, whatever the file's unit and axes.
+    const Eigen::Matrix3f to_draw = static_cast<float>(rig.space.unit.cm) * to_y_up(rig.space.up);
+    auto draw = [&](const JointPositions& p) {
+      JointPositions d(p.rows(), p.cols());
+      for (Eigen::Index r = 0; r < p.rows(); ++r)
+        for (Eigen::Index j = 0; 3 * j < p.cols(); ++j)
+          d.block<1, 3>(r, 3 * j) = (to_draw * p.block<1, 3>(r, 3 * j).transpose()).transpose();
+      return d;
+    };
+    for (const Joint& j : clip.skeleton.joints) out.input.parents.push_back(j.parent);
+    const JointPositions truth = draw(t->truth);
+    out.input.keys.resize(2, truth.cols());
+    out.input.keys.row(0) = truth.row(0);
+    out.input.keys.row(1) = truth.row(truth.rows() - 1);
+    for (const std::string& id : ids) {
+      const render::MethodStyle* style = render::find_method_style(id);
+      const JointPositions& p = id == "gt" ? t->truth : id == "inter" ? t->inter : id == "hermite" ? t->hermite
+                              : id == "artn" ? t->artn : t->artn_plus;
+      out.input.tracks.push_back({std::string(style->label), style->colour, draw(p)});
+    }
+    // Facing from the mapped thighs, as facing_yaw_deg does with the buttocks.
+    out.frames = static_cast<int>(*n);
+    out.fps = clip.fps();
+    const auto& names = cmu_aclstm_22_names().joint_names;
+    const int lt = static_cast<int>(std::find(names.begin(), names.end(), "lThigh") - names.begin());
+    const int rt = static_cast<int>(std::find(names.begin(), names.end(), "rThigh") - names.begin());
+    const int jl = rig.mapping.skeleton_joint[lt], jr = rig.mapping.skeleton_joint[rt];
+    if (jl >= 0 && jr >= 0) {
+      const Eigen::Vector3f across = (truth.block<1, 3>(0, 3 * jl) - truth.block<1, 3>(0, 3 * jr)).transpose();
+      const Eigen::Vector3f forward = across.cross(Eigen::Vector3f::UnitY());
+      if (forward.norm() > 1e-3f)
+        out.input.yaw_deg = static_cast<float>(std::atan2(forward.x(), forward.z()) * 180.0 / 3.14159265358979) + 35.0f;
+    }
+    return out;
+  }
+  // The profile, retargeted: the clip sampled at the model's f frame times over the key span.
+  const int f = model->info.frames;
+  JointPositions sampled(f, rig.positions.cols());
+  for (int k = 0; k < f; ++k) {
+    const double row = first + static_cast<double>(k) * (last - first) / (f - 1);
+    const int lo = static_cast<int>(std::floor(row)), hi = std::min(lo + 1, last);
+    const float w = static_cast<float>(row - lo);
+    sampled.row(k) = (1 - w) * rig.positions.row(lo) + w * rig.positions.row(hi);
+  }
+  const JointPositions window = to_model(*retarget, sampled);
+  const Transition generated = TransitionGenerator(*model).generate(keys_of(window));
+  out.input.parents = model->info.profile.parents;
+  out.input.keys.resize(2, window.cols());
+  out.input.keys.row(0) = window.row(0);
+  out.input.keys.row(1) = window.row(f - 1);
+  out.input.yaw_deg = facing_yaw_deg(model->info.profile, window);
+  const MethodInputs method_inputs{window, &generated};
+  for (const std::string& id : ids) {
+    const render::MethodStyle* style = render::find_method_style(id);
+    out.input.tracks.push_back({std::string(style->label), style->colour, find_source(id)->frames(method_inputs)});
+  }
+  out.frames = f;
+  out.fps = clip.fps() * (f - 1) / std::max(1, last - first);
+  return out;
 }
 
 bool ffmpeg_available() { return std::system("ffmpeg -version > /dev/null 2>&1") == 0; }
@@ -202,12 +318,14 @@ int write_mp4(OffscreenPainter& painter, const FigureInput& input, int frames, i
 int cmd_render(const Argv& argv) {
   auto parsed = Args::parse(argv,
                             {"--clip", "--start", "--frames", "--mode", "--out", "--methods", "--model", "--at",
-                             "--every", "--width", "--height", "--columns", "--yaw", "--pitch", "--fps"},
+                             "--every", "--width", "--height", "--columns", "--yaw", "--pitch", "--fps", "--skeleton",
+                             "--mapping", "--units", "--up"},
                             {"--help", "--no-onion"});
   if (!parsed) return fail("render", parsed.message());
   const Args& a = *parsed;
   if (a.has("--help")) {
     std::fputs(kHelp, stdout);
+    std::fputs(kRigFlagsHelp, stdout);
     return 0;
   }
   if (!a.positionals().empty()) return fail("render", "unexpected argument '" + a.positionals().front() + "' (see --help)");
@@ -224,6 +342,35 @@ int cmd_render(const Argv& argv) {
     model.emplace(std::move(*loaded));
   }
   const JointProfile profile = model ? model->info.profile : cmu_aclstm_22_names();
+  auto rig = read_rig_input(*a.get("--clip"), profile, a);
+  if (!rig) return fail("render", rig.message());
+  const bool native = rig->mapping.by_name();
+  const std::string skeleton = a.get_or("--skeleton", native ? "profile" : "clip");
+  if (skeleton != "profile" && skeleton != "clip")
+    return fail("render", "flag --skeleton: '" + skeleton + "' is not one of profile, clip");
+  auto pitch = a.get_real("--pitch", 12.0, -89.0, 89.0);
+  if (!pitch) return fail("render", pitch.message());
+  auto yaw = a.get_real("--yaw", 0.0, -3600.0, 3600.0);
+  if (!yaw) return fail("render", yaw.message());
+  auto every = a.get_int("--every", 5, 1, 100000);
+  if (!every) return fail("render", every.message());
+  auto columns = a.get_int("--columns", 10, 1, 1000);
+  if (!columns) return fail("render", columns.message());
+  std::vector<std::string> ids = split_list(a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter"));
+  if (ids.empty()) return fail("render", "flag --methods: no method named");
+
+  FigureInput input;
+  int frames = 0;
+  double clip_fps = rig->clip.fps();
+  std::string source_name = rig->clip.source;
+  if (skeleton == "clip" || !native) {
+    // The clip's own skeleton (every joint), or the profile retargeted from a foreign rig.
+    auto drawn = clip_render_tracks(*rig, model ? &*model : nullptr, skeleton == "clip", ids, a);
+    if (!drawn) return fail("render", drawn.message());
+    frames = drawn->frames;
+    clip_fps = drawn->fps;
+    input = std::move(drawn->input);
+  } else {
   auto clips = load_clips({*a.get("--clip")}, profile);
   if (!clips) return fail("render", clips.message());
   MotionClip clip = std::move(clips->front());
@@ -231,7 +378,7 @@ int cmd_render(const Argv& argv) {
 
   auto frames_flag = a.get_int("--frames", model ? model->info.frames : 30, 2, 100000);
   if (!frames_flag) return fail("render", frames_flag.message());
-  const int frames = static_cast<int>(*frames_flag);
+  frames = static_cast<int>(*frames_flag);
   if (model && frames != model->info.frames)
     return fail("render", "flag --frames: " + std::to_string(frames) + " differs from the model's f = " +
                               std::to_string(model->info.frames));
@@ -241,31 +388,18 @@ int cmd_render(const Argv& argv) {
   auto start = a.get_int("--start", 0, 0, clip.frame_count() - frames);
   if (!start) return fail("render", start.message() + " (" + *a.get("--clip") + " has " +
                                         std::to_string(clip.frame_count()) + " frames, --frames " + std::to_string(frames) + ")");
-  auto every = a.get_int("--every", 5, 1, 100000);
-  if (!every) return fail("render", every.message());
-  auto columns = a.get_int("--columns", 10, 1, 1000);
-  if (!columns) return fail("render", columns.message());
-  auto pitch = a.get_real("--pitch", 12.0, -89.0, 89.0);
-  if (!pitch) return fail("render", pitch.message());
-  auto yaw = a.get_real("--yaw", 0.0, -3600.0, 3600.0);
-  if (!yaw) return fail("render", yaw.message());
-  auto fps = a.get_real("--fps", clip.fps, 1.0, 1000.0);
-  if (!fps) return fail("render", fps.message());
+  clip_fps = clip.fps;
 
   const JointPositions window = clip.positions.middleRows(*start, frames);
   std::optional<Transition> generated;
   if (model) generated = TransitionGenerator(*model).generate(keys_of(window));
 
-  std::vector<std::string> ids = split_list(a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter"));
-  if (ids.empty()) return fail("render", "flag --methods: no method named");
-  FigureInput input;
   input.parents = profile.parents;
   input.keys.resize(2, window.cols());  // x_1 and x_f, highlighted in every column
   input.keys.row(0) = window.row(0);
   input.keys.row(1) = window.row(frames - 1);
   input.first_frame = static_cast<int>(*start);
-  input.pitch_deg = static_cast<float>(*pitch);
-  input.yaw_deg = a.get("--yaw") ? static_cast<float>(*yaw) : facing_yaw_deg(profile, window);
+  input.yaw_deg = facing_yaw_deg(profile, window);
   const MethodInputs method_inputs{window, generated ? &*generated : nullptr};
   for (const std::string& id : ids) {
     const MethodSource* source = find_source(id);
@@ -275,6 +409,11 @@ int cmd_render(const Argv& argv) {
     if (source->needs_model && !model) return fail("render", "flag --methods: " + id + " needs --model M.safetensors");
     input.tracks.push_back({std::string(style->label), style->colour, source->frames(method_inputs)});
   }
+  }
+  input.pitch_deg = static_cast<float>(*pitch);
+  if (a.get("--yaw")) input.yaw_deg = static_cast<float>(*yaw);
+  auto fps = a.get_real("--fps", clip_fps, 1.0, 1000.0);
+  if (!fps) return fail("render", fps.message());
 
   auto at = parse_at(a, input.first_frame, frames, mode == "pose" ? 0 : frames / 2);
   if (!at) return fail("render", at.message());
@@ -355,7 +494,7 @@ int cmd_render(const Argv& argv) {
   if (!image) return fail("render", image.message());
   if (Status s = render::write_png(*image, out); !s) return fail("render", s.message());
   std::printf("wrote %s: %s, %dx%d, frames %d..%d of %s, methods %s\n", out.c_str(), mode.c_str(), image->width,
-              image->height, input.first_frame, input.first_frame + frames - 1, clip.source.c_str(),
+              image->height, input.first_frame, input.first_frame + frames - 1, source_name.c_str(),
               a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter").c_str());
   return 0;
 }

@@ -109,10 +109,11 @@ TEST(Kinematics, EveryRotationOrderBy90Degrees) {
   }
 }
 
-// root: OFFSET (1,2,3) + position channels (4,0,0), Zrotation 90  -> at (5,2,3)
-// arm:  OFFSET (1,0,0), Xrotation 90                              -> (5,2,3) + Rz(1,0,0) = (5,3,3)
-// end:  OFFSET (0,1,0)    -> (5,2,3) + Rz((1,0,0) + Rx(0,1,0)) = (5,2,3) + Rz(1,0,1) = (5,3,4)
-// (composing the other way round, Rx Rz (0,1,0) = (-1,0,0), would put the end at (4,3,3)).
+// root: OFFSET (1,2,3), position channels (4,0,0) replace it, Zrotation 90 -> at (4,0,0)
+//       (adding them to OFFSET, the old reading, would put it at (5,2,3))
+// arm:  OFFSET (1,0,0), Xrotation 90                              -> (4,0,0) + Rz(1,0,0) = (4,1,0)
+// end:  OFFSET (0,1,0)    -> (4,0,0) + Rz((1,0,0) + Rx(0,1,0)) = (4,0,0) + Rz(1,0,1) = (4,1,1)
+// (composing the other way round, Rx Rz (0,1,0) = (-1,0,0), would put the end at (3,1,1)).
 Skeleton chain_skeleton() {
   Skeleton s;
   s.joints = {
@@ -129,19 +130,20 @@ TEST(Kinematics, GlobalIsParentThenLocal) {
   const double frame[] = {4, 0, 0, 90, 90};
   std::vector<float> out(9);
   forward_kinematics_frame(s, frame, out.data());
-  EXPECT_TRUE(near(position(out, 0), {5, 2, 3}, kExactTol_cm));
-  EXPECT_TRUE(near(position(out, 1), {5, 3, 3}, kExactTol_cm));
-  EXPECT_TRUE(near(position(out, 2), {5, 3, 4}, kExactTol_cm));
-  EXPECT_TRUE(near(joint_translation(s.joints[0], frame), {5, 2, 3}, 0.0));
+  EXPECT_TRUE(near(position(out, 0), {4, 0, 0}, kExactTol_cm));
+  EXPECT_TRUE(near(position(out, 1), {4, 1, 0}, kExactTol_cm));
+  EXPECT_TRUE(near(position(out, 2), {4, 1, 1}, kExactTol_cm));
+  EXPECT_TRUE(near(joint_translation(s.joints[0], frame), {4, 0, 0}, 0.0));
 }
 
 // root:   Zrotation 90 at the origin
-// slider: OFFSET (1,0,0) + Yposition 5, then Zrotation 90   -> Rz(1,5,0) = (-5,1,0)
+// slider: OFFSET (1,2,0), Yposition 5 replaces its y (x and z keep OFFSET's 1 and 0), then
+//         Zrotation 90   -> Rz(1,5,0) = (-5,1,0)   (adding would give Rz(1,7,0) = (-7,1,0))
 // end:    OFFSET (2,0,0)   -> (-5,1,0) + Rz Rz (2,0,0) = (-5,1,0) + (-2,0,0) = (-7,1,0)
 TEST(Kinematics, PositionChannelsOnANonRootJoint) {
   Skeleton s;
   s.joints = {make_joint("root", -1, {0, 0, 0}, {Channel::Zrotation}, 0),
-              make_joint("slider", 0, {1, 0, 0}, {Channel::Yposition, Channel::Zrotation}, 1),
+              make_joint("slider", 0, {1, 2, 0}, {Channel::Yposition, Channel::Zrotation}, 1),
               make_joint("slider_end", 1, {2, 0, 0}, {}, 3, true)};
   const double frame[] = {90, 5, 90};
   std::vector<float> out(9);

@@ -1,0 +1,37 @@
+// A BVH file from any exporter as the commands use it: the clip, FK of every joint, its mapping
+// onto the model's profile (--mapping), units and up axis (--units, --up: guessed when absent).
+// Shared by `info`, `generate`, `render` and `export`. Not for: the model's own datasets.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/cli/args.hpp"
+#include "core/kinematics.hpp"
+#include "core/retarget.hpp"
+#include "core/rig_mapping.hpp"
+#include "core/rig_space.hpp"
+
+namespace inbetween::cli {
+
+inline const std::set<std::string> kRigFlags = {"--mapping", "--units", "--up"};
+inline constexpr const char* kRigFlagsHelp =
+    "  --mapping M.json   profile joint → file joint, for what the automatic mapping gets wrong\n"
+    "                     ({\"profile\": \"cmu-aclstm-22\", \"joints\": {\"rShldr\": \"R_UpperArm\", ...}})\n"
+    "  --units U          the file's length unit: mm, cm, in, cmu-asf, dm, m (default: guessed)\n"
+    "  --up A             the file's up axis: Y, -Y, Z, -Z (default: guessed)\n";
+
+struct RigInput {
+  Clip clip;
+  std::vector<std::string> warnings;  // from the reader
+  JointPositions positions;           // (frames, 3 × joints) FK, file units and axes
+  RigMapping mapping;
+  RigSpace space;
+};
+
+// Reads `path` and maps it onto `profile` with the rig flags of `a`; errors name the file or flag.
+Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const Args& a);
+
+}  // namespace inbetween::cli

@@ -1,0 +1,135 @@
+// Transitions on any clip's skeleton (see clip_transition.hpp).
+#include "core/clip_transition.hpp"
+
+#include <cmath>
+
+#include "core/hermite.hpp"
+#include "core/inter.hpp"
+
+namespace inbetween {
+namespace {
+
+// Rows of `m` at fractional row `r` (linear between neighbours), (1, cols).
+Eigen::RowVectorXf row_at(const JointPositions& m, double r) {
+  const int last = static_cast<int>(m.rows()) - 1;
+  const int lo = std::clamp(static_cast<int>(std::floor(r)), 0, last);
+  const int hi = std::min(lo + 1, last);
+  const float w = static_cast<float>(r - lo);
+  return (1 - w) * m.row(lo) + w * m.row(hi);
+}
+
+// (f, D) model frames → (n, D) clip frames, linear in time, rows 0 and n − 1 exact.
+JointPositions resample_rows(const JointPositions& m, int n) {
+  JointPositions out(n, m.cols());
+  for (int t = 0; t < n; ++t) out.row(t) = row_at(m, static_cast<double>(t) * (m.rows() - 1) / (n - 1));
+  out.row(0) = m.row(0);
+  out.row(n - 1) = m.row(m.rows() - 1);
+  return out;
+}
+
+// How far generated profile positions ((f, 3J), model cm) are from a rigid skeleton: mean over
+// frames and bones of | |x_k − x_parent| − the model's bone length | (cm).
+double bone_deviation_cm(const JointProfile& p, const JointPositions& g) {
+  double sum = 0;
+  long count = 0;
+  for (Eigen::Index f = 0; f < g.rows(); ++f)
+    for (int k = 1; k < p.joint_count(); ++k) {
+      const float len = (g.block<1, 3>(f, 3 * k) - g.block<1, 3>(f, 3 * p.parents[k])).norm();
+      sum += std::abs(len - p.rest_offsets_cm.row(k).norm());
+      ++count;
+    }
+  return count ? sum / count : 0;
+}
+
+// The generated directions with the clip's own lengths: from the hip's target down, each mapped
+// profile joint at its mapped ancestor plus the clip's distance between the two joints (lerped
+// between the key poses, so chains with joints between them keep their span) along the
+// generated direction. (n, 3J) file units; these are the positions the fit aims at.
+JointPositions on_clip_lengths(const Retarget& r, const JointPositions& keys_positions_start,
+                               const JointPositions& keys_positions_end, const JointPositions& targets) {
+  const JointProfile& p = r.profile;
+  const int n = static_cast<int>(targets.rows());
+  JointPositions out = targets;
+  for (int t = 0; t < n; ++t) {
+    const float u = n > 1 ? static_cast<float>(t) / (n - 1) : 0.f;
+    for (int k = 1; k < p.joint_count(); ++k) {
+      const int j = r.mapping.skeleton_joint[k];
+      if (j < 0) continue;
+      int a = p.parents[k];
+      while (a >= 0 && r.mapping.skeleton_joint[a] < 0) a = p.parents[a];
+      const int ja = r.mapping.skeleton_joint[a];
+      const float len = (1 - u) * (keys_positions_start.block<1, 3>(0, 3 * j) - keys_positions_start.block<1, 3>(0, 3 * ja)).norm() +
+                        u * (keys_positions_end.block<1, 3>(0, 3 * j) - keys_positions_end.block<1, 3>(0, 3 * ja)).norm();
+      const Eigen::RowVector3f d = targets.block<1, 3>(t, 3 * k) - targets.block<1, 3>(t, 3 * a);
+      if (d.norm() > 0) out.block<1, 3>(t, 3 * k) = out.block<1, 3>(t, 3 * a) + len * d.normalized();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int model_span_frames(double clip_fps, const ModelInfo& model) {
+  return std::max(1, static_cast<int>(std::lround((model.frames - 1) * clip_fps / model.fps)));
+}
+
+Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
+                                       TransitionGenerator* generator, const ModelInfo* model, int start, int end,
+                                       int index) {
+  const int frames = clip.frame_count();
+  if (start < 0 || end >= frames || end < start + 2)
+    return Error{clip.source + ": keys at frames " + std::to_string(start) + " and " + std::to_string(end) +
+                 " do not fit: the clip has frames 0 … " + std::to_string(frames - 1) +
+                 " and a transition needs end ≥ start + 2"};
+  ClipTransition t;
+  t.start = start, t.end = end;
+  const int n = end - start + 1;
+  t.truth = positions.middleRows(start, n);
+  t.inter = interpolate_linear(positions.row(start), positions.row(end), n);
+  // HERMITE starts with the velocity of the body's root: the hip (mapped) or the file's root.
+  const int hip = retarget ? retarget->mapping.skeleton_joint[0] : 0;
+  TransitionKeys keys;
+  keys.first = positions.row(start);
+  keys.last = positions.row(end);
+  keys.root_velocity = (positions.block<1, 3>(start + 1, 3 * hip) - positions.block<1, 3>(start, 3 * hip)).transpose();
+  keys.frames = n;
+  t.hermite = interpolate_hermite(keys);
+  if (!retarget || !generator || !model) return t;
+
+  // The model's f frames spread evenly over the key span; its g_2 is the root's move over one
+  // model frame of that span, read from the clip between frames.
+  const int f = model->frames;
+  const double step = static_cast<double>(n - 1) / (f - 1);  // clip frames per model frame
+  t.time_stretch = (n - 1) / static_cast<double>(model_span_frames(clip.fps(), *model));
+  JointPositions around(3, positions.cols());
+  around.row(0) = positions.row(start);
+  around.row(1) = row_at(positions, start + step);
+  around.row(2) = positions.row(end);
+  const JointPositions m = to_model(*retarget, around);
+  TransitionKeys mk;
+  mk.first = m.row(0);
+  mk.last = m.row(2);
+  mk.root_velocity = (m.block<1, 3>(1, 0) - m.block<1, 3>(0, 0)).transpose();
+  mk.frames = f;
+  const Transition generated = generator->generate(mk, index);
+  t.has_model = true;
+  t.index = generated.index;
+  const double cm = retarget->space.unit.cm;  // the fit's error in cm of the clip's own units
+  auto fit = [&](const JointPositions& method, ChannelMatrix& out_channels, JointPositions& out_positions, double& out_fit_cm,
+                 double& out_bones_cm) {
+    const JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
+                                                   from_model(*retarget, resample_rows(method, n)));
+    out_channels = fit_channels(clip, *retarget, start, end, targets);
+    Clip fitted;
+    fitted.skeleton = clip.skeleton;
+    fitted.channels = out_channels;
+    out_positions = forward_kinematics(fitted);
+    out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;
+    out_bones_cm = bone_deviation_cm(retarget->profile, method);
+  };
+  fit(generated.artn, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
+  fit(generated.artn_plus, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm, t.artn_plus_bone_deviation_cm);
+  return t;
+}
+
+}  // namespace inbetween

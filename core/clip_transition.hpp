@@ -1,0 +1,43 @@
+// Transitions on a clip's own skeleton, whatever its rig: the keys are two frames of the clip
+// (start and end, 0-based), INTER and HERMITE run on every joint of the clip directly, ARTN and
+// ARTN+ run on the model's profile through retargeting (retarget.hpp) and come back as channel
+// values on the clip's skeleton. Shared by `generate`, `render`, `export` and the studio.
+// Not for: the paper's evaluation on profile windows (transition.hpp, evaluation.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "core/retarget.hpp"
+#include "core/transition.hpp"
+
+namespace inbetween {
+
+// Clip frames the model's f frames span at the model's rate: round((f − 1) · clip fps / model fps).
+// 29 for f = 30 on a 120 fps clip (the model's own rate), 7 on a 30 fps clip.
+int model_span_frames(double clip_fps, const ModelInfo& model);
+
+struct ClipTransition {
+  int start = 0, end = 0;  // key frames of the clip (0-based); n = end − start + 1 rows below
+  // (n, 3 × clip joints) global positions in the file's units and axes, End Sites included.
+  JointPositions truth, inter, hermite, artn, artn_plus;
+  // (n, channels) the learned methods as BVH channel values on the clip's skeleton.
+  ChannelMatrix artn_channels, artn_plus_channels;
+  bool has_model = false;
+  int index = 0;            // ARTN+ index used (1-based, of the model's f frames)
+  double time_stretch = 1;  // key span / the model's span (1 = the model's own rate)
+  // How far the fitted motion's mapped joints are from the generated directions laid out with
+  // the clip's own lengths (cm of the clip's unit, mean over frames and mapped joints), and how
+  // far the generated profile positions were from a rigid skeleton (mean | bone length − the
+  // model's | over frames and profile bones, model cm).
+  double artn_fit_cm = 0, artn_plus_fit_cm = 0, artn_bone_deviation_cm = 0, artn_plus_bone_deviation_cm = 0;
+};
+
+// `positions`: forward_kinematics(clip). `retarget` and `generator` may be null (no model: INTER
+// and HERMITE only). `index` 0 = the model's. Errors name the clip and the frames.
+Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
+                                       TransitionGenerator* generator, const ModelInfo* model, int start, int end,
+                                       int index = 0);
+
+}  // namespace inbetween
