@@ -40,6 +40,9 @@ Result<Retarget> make_retarget(const Clip& clip, const JointProfile& profile, co
   r.space = space;
   r.scale = static_cast<float>(chain_height(profile) / space.height);
   r.axes = to_y_up(space.up);
+  constexpr float kSameSize = 1e-4f;  // relative height difference of the same skeleton
+  r.own_rig = mapping.by_name() && space.up.axis == 1 && space.up.sign > 0 && std::abs(r.scale - 1) < kSameSize;
+  if (r.own_rig) r.scale = 1;
   return r;
 }
 
@@ -48,6 +51,10 @@ JointPositions to_model(const Retarget& r, const JointPositions& clip_positions)
   const int J = p.joint_count();
   const Eigen::MatrixX3f rest = rest_positions(p);
   JointPositions out(clip_positions.rows(), 3 * J);
+  if (r.own_rig) {
+    for (int k = 0; k < J; ++k) out.middleCols(3 * k, 3) = clip_positions.middleCols(3 * r.mapping.skeleton_joint[k], 3);
+    return out;
+  }
   std::vector<Eigen::Vector3f> x(J);
   for (Eigen::Index f = 0; f < clip_positions.rows(); ++f) {
     for (int k = 0; k < J; ++k)

@@ -22,6 +22,10 @@ struct Retarget {
   RigSpace space;
   float scale = 1;                                    // model cm per file unit: profile height / clip height
   Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();  // file axes → Y up
+  // The model's own rig (every joint by name, Y up, the profile's size): to_model only selects
+  // the profile's joints, so the model sees exactly what it was trained on (its profile bones
+  // through unmapped joints, hip → abdomen → chest, are not rigid there).
+  bool own_rig = false;
 };
 
 // Errors when the mapping is not usable (the message names what is missing) or the clip's height
@@ -32,7 +36,8 @@ Result<Retarget> make_retarget(const Clip& clip, const JointProfile& profile, co
 // (frames, 3 × clip joints) file positions → (frames, 3J) model positions: axes turned to Y up,
 // scaled by `scale`, virtual joints placed (the model's rest offset from the mapped child, swung
 // with the parent→child bone), then every bone set to the model's length along its direction,
-// from the root down (the root keeps its scaled position).
+// from the root down (the root keeps its scaled position). The model's own rig: the profile's
+// joints, unchanged.
 JointPositions to_model(const Retarget& r, const JointPositions& clip_positions);
 
 // (frames, 3J) model positions → the same points in file units and axes (no change of lengths).

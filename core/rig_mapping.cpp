@@ -416,7 +416,9 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
   }
   // Hip: where the legs and the spine meet. Buttocks between it and the thighs; toe tips at the
   // end of the longest chain below each foot.
-  const int hip = t.lca(t.lca(limbs.thigh[0], limbs.thigh[1]), chest);
+  int hip = t.lca(t.lca(limbs.thigh[0], limbs.thigh[1]), chest);
+  if (hip < 0)  // no legs (an upper-body rig): the hip by name, above the chest
+    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest >= 0 && t.below(chest, j); });
   r.hip = tag(hip, "hip", MappedBy::kStructure);
   for (int s = 0; s < 2; ++s) {
     const int th = limbs.thigh[s];

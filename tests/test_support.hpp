@@ -16,6 +16,9 @@ inline std::filesystem::path data_dir() {
   return INBETWEEN_TEST_DATA_DIR;
 }
 
+// Real BVH files of other exporters and rigs (../shared/data/bvh-zoo), beside the acLSTM folder.
+inline std::filesystem::path zoo_dir() { return (data_dir() / ".." / "bvh-zoo").lexically_normal(); }
+
 inline bool running_in_ci() {
   const char* ci = std::getenv("CI");
   return ci && std::string(ci) == "true";
@@ -39,5 +42,15 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
         FAIL() << "CI=true but the real data is missing: "                             \
                << ::inbetween::test::data_dir();                                      \
       GTEST_SKIP() << "real data not found at " << ::inbetween::test::data_dir();      \
+    }                                                                                  \
+  } while (0)
+
+// Use at the top of a test of other exporters' files: skips (or fails under CI=true) without them.
+#define INBETWEEN_REQUIRE_ZOO()                                                        \
+  do {                                                                                 \
+    if (!std::filesystem::is_directory(::inbetween::test::zoo_dir())) {                \
+      if (::inbetween::test::running_in_ci())                                          \
+        FAIL() << "CI=true but the BVH zoo is missing: " << ::inbetween::test::zoo_dir(); \
+      GTEST_SKIP() << "BVH zoo not found at " << ::inbetween::test::zoo_dir();         \
     }                                                                                  \
   } while (0)

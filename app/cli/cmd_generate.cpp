@@ -3,9 +3,12 @@
 // CSV of global joint positions (cm).
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
+#include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/transition.hpp"
 
@@ -26,17 +29,91 @@ const char* kHelp =
     "hermite = cubic Hermite curve per coordinate, starting with the root velocity g_2 and ending\n"
     "with the shipped end tangent (core/hermite.hpp kHermiteEnd), artn = the network, artnplus =\n"
     "ARTN then linear interpolation from the model's index. Default method artnplus; default\n"
-    "output stdout. --index overrides the model's ARTN+ index (1-based, in [2, f]).\n";
+    "output stdout. --index overrides the model's ARTN+ index (1-based, in [2, f]).\n\n"
+    "Any BVH rig: a clip of another rig (or --skeleton clip) gets the transition on its own\n"
+    "skeleton: keys at clip frames N and --end E (default: N + the model's duration in the\n"
+    "clip's frames, e.g. N + 7 for f = 30 on a 30 fps clip), INTER and HERMITE on every joint,\n"
+    "ARTN and ARTN+ retargeted to the model's profile and fitted back as rotations of the clip's\n"
+    "joints (docs/retargeting.md); the CSV then has every joint of the clip (End Sites included)\n"
+    "in the file's own units and axes, one row per clip frame N … E, numbered as in the clip.\n"
+    "  --end E            last key frame (0-based), E ≥ N + 2\n"
+    "  --skeleton S       profile (the model's 22 joints; default for the model's own rig) or clip\n";
+
+// Writes `csv` to `path` atomically (or stdout when empty).
+int write_csv(const std::string& csv, const std::optional<std::string>& path) {
+  if (!path) {
+    std::fputs(csv.c_str(), stdout);
+    return 0;
+  }
+  const std::string tmp = *path + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!(o << csv) || !o.flush()) return fail("generate", tmp + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path->c_str()) != 0) return fail("generate", *path + ": cannot rename " + tmp + " into place");
+  return 0;
+}
+
+// The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
+int generate_on_clip(const RigInput& rig, const Model& model, const std::string& method, const Args& a) {
+  const Clip& clip = rig.clip;
+  const int span = model_span_frames(clip.fps(), model.info);
+  auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - 3));
+  if (!start) return fail("generate", start.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames)");
+  auto end = a.get_int("--end", *start + span, *start + 2, clip.frame_count() - 1);
+  if (!end) return fail("generate", end.message() + " (the clip has " + std::to_string(clip.frame_count()) +
+                                        " frames; the model's duration is " + std::to_string(span) + " of them)");
+  const bool learned = method == "artn" || method == "artnplus";
+  if (learned && !rig.mapping.usable())
+    return fail("generate", mapping_error(rig.mapping, model.info.profile, clip.source) +
+                                " (--method inter or hermite still work on this skeleton; or give --mapping)");
+  std::optional<Retarget> retarget;
+  std::optional<TransitionGenerator> gen;
+  if (learned) {
+    auto r = make_retarget(clip, model.info.profile, rig.mapping, rig.space);
+    if (!r) return fail("generate", r.message());
+    retarget = std::move(*r);
+    gen.emplace(model);
+  }
+  auto index = a.get_int("--index", 0, 2, model.info.frames);
+  if (!index) return fail("generate", index.message());
+  auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr, &model.info,
+                           static_cast<int>(*start), static_cast<int>(*end), static_cast<int>(*index));
+  if (!t) return fail("generate", t.message());
+  const JointPositions& out = method == "inter" ? t->inter : method == "hermite" ? t->hermite : method == "artn" ? t->artn : t->artn_plus;
+  std::string csv = "frame";
+  for (const Joint& j : clip.skeleton.joints) csv += "," + j.name + "_x," + j.name + "_y," + j.name + "_z";
+  csv += "\n";
+  char buf[32];
+  for (Eigen::Index r = 0; r < out.rows(); ++r) {
+    csv += std::to_string(t->start + r);
+    for (Eigen::Index c = 0; c < out.cols(); ++c) {
+      std::snprintf(buf, sizeof buf, ",%.6g", out(r, c));
+      csv += buf;
+    }
+    csv += "\n";
+  }
+  if (int rc = write_csv(csv, a.get("--out")); rc != 0) return rc;
+  if (a.get("--out"))
+    std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method.c_str(),
+                 clip.skeleton.joints.size(), t->start, t->end,
+                 learned ? (", fit " + std::to_string(method == "artn" ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
+  return 0;
+}
 
 }  // namespace
 
 int cmd_generate(const Argv& argv) {
   auto parsed =
-      Args::parse(argv, {"--model", "--style", "--frames", "--clip", "--start", "--method", "--out", "--index"}, {"--help"});
+      Args::parse(argv,
+                  {"--model", "--style", "--frames", "--clip", "--start", "--method", "--out", "--index", "--end",
+                   "--skeleton", "--mapping", "--units", "--up"},
+                  {"--help"});
   if (!parsed) return fail("generate", parsed.message());
   const Args& a = *parsed;
   if (a.has("--help")) {
     std::fputs(kHelp, stdout);
+    std::fputs(kRigFlagsHelp, stdout);
     return 0;
   }
   if (a.get("--model") && (a.has("--style") || a.has("--frames")))
@@ -53,6 +130,15 @@ int cmd_generate(const Argv& argv) {
     return fail("generate", "flag --method: '" + method + "' is not one of inter, hermite, artn, artnplus");
   auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
+  auto rig = read_rig_input(*a.get("--clip"), model->info.profile, a);
+  if (!rig) return fail("generate", rig.message());
+  const std::string skeleton = a.get_or("--skeleton", rig->mapping.by_name() ? "profile" : "clip");
+  if (skeleton != "profile" && skeleton != "clip")
+    return fail("generate", "flag --skeleton: '" + skeleton + "' is not one of profile, clip");
+  if (skeleton == "clip" || a.has("--end")) return generate_on_clip(*rig, *model, method, a);
+  if (!rig->mapping.by_name())
+    return fail("generate", "flag --skeleton profile: " + *a.get("--clip") +
+                                " is another rig; its transition comes on its own skeleton (--skeleton clip)");
   auto clips = load_clips({*a.get("--clip")}, model->info.profile);
   if (!clips) return fail("generate", clips.message());
   const MotionClip& clip = clips->front();

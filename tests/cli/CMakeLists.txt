@@ -86,3 +86,25 @@ inbetween_cli_test(eval_named_test_clip 0 "test clip 05.bvh"
                    ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh)
 inbetween_cli_test(train_needs_held_out_windows nonzero "no validation windows"
                    train ${INBETWEEN_DATA_DIR}/martial/04.bvh --out ${scratch}/never.safetensors)
+
+# Any rig: `info` on other exporters' files (facts of ../shared/data/bvh-zoo/SOURCES.md), generate
+# and render on their own skeletons, and the rig flags' errors.
+set(zoo ${INBETWEEN_DATA_DIR}/../bvh-zoo)
+set(shipped_default_m30 ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors)
+inbetween_cli_test(info_inches 0 "23 joints \\+ 7 End Sites, 72 channels; 1064 frames.*units: in \\(guessed.*up axis: Y.*rShldr +<- RightArm +\\(alias\\)"
+                   info ${zoo}/pymo_walk_120fps.bvh)
+inbetween_cli_test(info_zup_mm_json 0 "\"unit\":\"mm\".*\"up\":\\{\"axis\":\"Z\"" info --json ${zoo}/video2bvh_zup_mm.bvh)
+inbetween_cli_test(info_positions 0 "wrote .*zoo-positions.csv: 9 frames × 28 joints"
+                   info ${zoo}/xsens_mvn_tpose.bvh --positions ${scratch}/zoo-positions.csv)
+inbetween_cli_test(info_positions_one_file nonzero "--positions: give exactly one .bvh file"
+                   info ${zoo}/xsens_mvn_tpose.bvh ${zoo}/xsens_mvn_tpose.bvh --positions p.csv)
+inbetween_cli_test(info_broken_names_line nonzero "broken.bvh:11" info broken.bvh)
+inbetween_cli_test(info_bad_units nonzero "flag --units: unit 'furlong' is not one of mm, cm" info ${zoo}/xsens_mvn_tpose.bvh --units furlong)
+inbetween_cli_test(info_bad_up nonzero "flag --up: up axis 'X' is not one of Y, -Y, Z, -Z" info ${zoo}/xsens_mvn_tpose.bvh --up X)
+inbetween_cli_test(info_missing_mapping nonzero "flag --mapping: nope.json: cannot open" info ${zoo}/xsens_mvn_tpose.bvh --mapping nope.json)
+inbetween_cli_test(generate_foreign_rig 0 "wrote .*zoo-gen.csv: artnplus on the clip's 27 joints, frames 100..114, fit"
+                   generate --model ${shipped_default_m30} --clip ${zoo}/momask_template22_m.bvh --start 100 --out ${scratch}/zoo-gen.csv)
+inbetween_cli_test(generate_foreign_end_range nonzero "--end: 800 is out of range"
+                   generate --model ${shipped_default_m30} --clip ${zoo}/momask_template22_m.bvh --start 700 --end 800)
+inbetween_cli_test(render_foreign_rig 0 "wrote .*zoo-render.png: panel.*frames 300..329"
+                   render --model ${shipped_default_m30} --clip ${zoo}/pymo_walk_120fps.bvh --start 300 --out ${scratch}/zoo-render.png)

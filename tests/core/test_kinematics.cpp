@@ -163,13 +163,14 @@ TEST(Kinematics, SeveralRootsUseTheirOwnColumns) {
   const double frame[] = {4, 0, 0, 90, 90, 90};
   std::vector<float> out(15);
   forward_kinematics_frame(s, frame, out.data());
-  EXPECT_TRUE(near(position(out, 2), {5, 3, 4}, kExactTol_cm));
+  EXPECT_TRUE(near(position(out, 2), {4, 1, 1}, kExactTol_cm));
   EXPECT_TRUE(near(position(out, 3), {0, 0, 7}, kExactTol_cm));
   EXPECT_TRUE(near(position(out, 4), {0, 0, 6}, kExactTol_cm));
 }
 
-// forward_kinematics(clip) row f equals forward_kinematics_frame on row f; an all-zero row is
-// the rest pose (each joint at the sum of its ancestors' offsets: end at (2,3,3)).
+// forward_kinematics(clip) row f equals forward_kinematics_frame on row f; an all-zero row puts
+// the root at the origin (its position channels replace OFFSET) and the rest of the chain at
+// its offsets from there: end at (1,0,0) + (0,1,0) = (1,1,0).
 TEST(Kinematics, ClipRowsMatchSingleFrames) {
   Clip clip;
   clip.skeleton = chain_skeleton();
@@ -180,8 +181,8 @@ TEST(Kinematics, ClipRowsMatchSingleFrames) {
   const JointPositions p = forward_kinematics(clip);
   ASSERT_EQ(p.rows(), 3);
   ASSERT_EQ(p.cols(), 9);
-  EXPECT_TRUE(near(p.row(0).segment<3>(6).cast<double>(), {2, 3, 3}, kExactTol_cm));
-  EXPECT_TRUE(near(p.row(1).segment<3>(6).cast<double>(), {5, 3, 4}, kExactTol_cm));
+  EXPECT_TRUE(near(p.row(0).segment<3>(6).cast<double>(), {1, 1, 0}, kExactTol_cm));
+  EXPECT_TRUE(near(p.row(1).segment<3>(6).cast<double>(), {4, 1, 1}, kExactTol_cm));
   for (Eigen::Index f = 0; f < 3; ++f) {
     std::vector<float> one(9);
     forward_kinematics_frame(clip.skeleton, clip.channels.row(f).data(), one.data());

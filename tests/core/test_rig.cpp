@@ -1,0 +1,450 @@
+// Tests of other exporters' rigs: position channels (hand-built fixtures), joint-name reading,
+// the mapping onto the profile (every file of ../shared/data/bvh-zoo against the facts of its
+// SOURCES.md, the structural fallback on renamed joints, user mapping files, a partial rig), the
+// units and up-axis guesses, retargeting and the fit back to channels.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/bvh.hpp"
+#include "core/clip_transition.hpp"
+#include "core/dataset.hpp"
+#include "core/kinematics.hpp"
+#include "core/model_file.hpp"
+#include "core/profile.hpp"
+#include "core/retarget.hpp"
+#include "core/rig_mapping.hpp"
+#include "core/rig_names.hpp"
+#include "core/rig_space.hpp"
+#include "test_support.hpp"
+
+namespace inbetween {
+namespace {
+
+constexpr float kPositionTol = 1e-4f;     // FK of hand-built fixtures (float output)
+constexpr double kRetargetTol_cm = 1e-3;  // the model's own rig through to_model: unchanged
+// Fitting a clip's own motion back, mean over mapped joints: joints between mapped ones (spine
+// joints between hip and chest) start from slerped rotations, so the hip's best-fitting turn
+// cannot put all three of its targets exactly where they were.
+constexpr double kFitTol_cm = 0.5;
+constexpr double kBoneTol_cm = 1e-3;      // to_model: bones take the model's length
+
+Eigen::Vector3f at(const JointPositions& p, int row, int joint) { return p.block<1, 3>(row, 3 * joint).transpose(); }
+
+Clip parse(const std::string& text) {
+  auto c = parse_bvh(text, "fixture.bvh");
+  EXPECT_TRUE(c) << (c ? "" : c.message());
+  return c ? *c : Clip{};
+}
+
+// Six channels on every joint whose position values equal the OFFSETs (as exporters that key
+// every joint's translation write them): bones keep their OFFSET length instead of doubling.
+TEST(PositionChannels, SixChannelsOnEveryJointReplaceTheOffsets) {
+  const Clip c = parse(R"(HIERARCHY
+ROOT hip
+{
+  OFFSET 0 95 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT thigh
+  {
+    OFFSET 10 -5 0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 -40 0
+    }
+  }
+}
+MOTION
+Frames: 1
+Frame Time: 0.033333
+0 95 0 0 0 0 10 -5 0 0 0 0
+)");
+  const JointPositions p = forward_kinematics(c);
+  // Root OFFSET (0, 95, 0) equals frame 0's root position: the body stands at 95, not 190.
+  EXPECT_LT((at(p, 0, 0) - Eigen::Vector3f(0, 95, 0)).norm(), kPositionTol);
+  EXPECT_LT((at(p, 0, 1) - Eigen::Vector3f(10, 90, 0)).norm(), kPositionTol);
+  EXPECT_LT((at(p, 0, 2) - Eigen::Vector3f(10, 50, 0)).norm(), kPositionTol);
+}
+
+// A joint with only some of the three position channels: the others keep OFFSET's values.
+TEST(PositionChannels, MissingAxesKeepTheOffset) {
+  const Clip c = parse(R"(HIERARCHY
+ROOT root
+{
+  OFFSET 1 2 3
+  CHANNELS 2 Yposition Zrotation
+  End Site
+  {
+    OFFSET 0 0 1
+  }
+}
+MOTION
+Frames: 1
+Frame Time: 0.1
+7 0
+)");
+  const JointPositions p = forward_kinematics(c);
+  EXPECT_LT((at(p, 0, 0) - Eigen::Vector3f(1, 7, 3)).norm(), kPositionTol);  // y from the channel, x z from OFFSET
+  EXPECT_LT((at(p, 0, 1) - Eigen::Vector3f(1, 7, 4)).norm(), kPositionTol);
+}
+
+TEST(JointWords, SidesAndBasesOfTheUsualNamingSchemes) {
+  struct Case {
+    const char* name;
+    Side side;
+    const char* base;
+  };
+  const Case cases[] = {
+      {"LeftUpLeg", Side::kLeft, "upleg"},      {"mixamorig:RightForeArm", Side::kRight, "forearm"},
+      {"Bip01 L Thigh", Side::kLeft, "thigh"},  {"upperleg01.L", Side::kLeft, "upperleg"},
+      {"lShldr", Side::kLeft, "shldr"},         {"rFoot_end", Side::kRight, "footend"},
+      {"Left_hip", Side::kLeft, "hip"},         {"Shoulder_R", Side::kRight, "shoulder"},
+      {"LHipJoint", Side::kLeft, "hipjoint"},   {"lhand", Side::kLeft, "hand"},
+      {"lowerback", Side::kNone, "lowerback"},  {"Spine2", Side::kNone, "spine"},
+      {"RightHand_End", Side::kRight, "handend"}, {"DEF-thigh.R", Side::kRight, "thigh"},
+      {"joint_Root", Side::kNone, "jointroot"}, {"hip", Side::kNone, "hip"},
+  };
+  for (const Case& c : cases) {
+    const JointWords w = joint_words(c.name);
+    EXPECT_EQ(w.side, c.side) << c.name;
+    EXPECT_EQ(w.base, c.base) << c.name;
+  }
+}
+
+TEST(RigMapping, EmbeddedAliasesParseAndBadAliasFilesAreRefused) {
+  EXPECT_EQ(cmu_aclstm_22_aliases().profile, "cmu-aclstm-22");
+  EXPECT_NE(cmu_aclstm_22_aliases().find("shldr"), nullptr);
+  auto bad = parse_joint_aliases(R"({"profile": "p", "aliases": {"hand": ["Hand"]}})", "a.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("a.json: aliases.hand"), std::string::npos) << bad.message();
+}
+
+// Facts of ../shared/data/bvh-zoo/SOURCES.md (read from the files' headers, not from our code):
+// joints + End Sites, frames, fps, unit and up axis, and a few joints a person picked by hand.
+struct ZooFacts {
+  const char* file;
+  int joints, end_sites, frames;
+  double fps;
+  const char* unit;  // "" = unclear in SOURCES.md
+  const char* up;
+  std::map<std::string, std::string> picked;  // profile joint → file joint ("" = virtual)
+};
+
+const std::vector<ZooFacts>& zoo_facts() {
+  static const std::vector<ZooFacts> facts = {
+      {"makehuman_tpose.bvh", 173, 49, 1, 24, "dm", "Z", {{"hip", "root"}, {"rThigh", "upperleg01.R"}, {"lHand", "wrist.L"}}},
+      {"mocapbank_biovision_crlf.bvh", 19, 5, 455, 30, "cm", "Y",
+       {{"chest", "Chest2"}, {"lCollar", "LeftCollar"}, {"lShldr", "LeftShoulder"}, {"rThigh", "RightHip"}}},
+      {"pymo_walk_120fps.bvh", 23, 7, 1064, 120, "in", "Y", {{"neck", ""}, {"rShldr", "RightArm"}, {"rCollar", "RightShoulder"}}},
+      {"cmu_cgspeed_mixed_eol.bvh", 31, 7, 278, 120, "cmu-asf", "Y",
+       {{"lButtock", ""}, {"lThigh", "LeftUpLeg"}, {"chest", "Spine1"}, {"neck", ""}, {"head", "Head"}}},
+      {"cmu_amc2bvh_jumping_jacks.bvh", 31, 7, 125, 30, "cmu-asf", "Y",
+       {{"lThigh", "LeftHip"}, {"lShin", "LeftKnee"}, {"lHand", "LeftWrist"}, {"rForeArm", "RightElbow"}}},
+      {"animdrawings_dab_zup.bvh", 27, 7, 339, 30, "", "Z", {{"chest", "Spine3"}, {"rHand", "RightHand"}}},
+      {"rokoko_dance_100fps.bvh", 60, 13, 1007, 100, "cm", "Y",
+       {{"rShldr", "RightArm"}, {"rCollar", "RightShoulder"}, {"chest", "Spine2"}, {"rButtock", ""}}},
+      {"video2bvh_zup_mm.bvh", 22, 5, 900, 30, "mm", "Z", {{"head", "Neck1"}, {"lThigh", "LeftUpLeg"}}},
+      {"momask_smpl24_cm.bvh", 24, 5, 720, 60, "cm", "Y",
+       {{"hip", "Pelvis"}, {"rFoot", "Right_ankle"}, {"rFoot_end", "Right_foot_end"}, {"lCollar", "Left_collar"}}},
+      {"momask_template22_m.bvh", 22, 5, 720, 60, "m", "Y", {{"rFoot", "RightFoot"}, {"rShldr", "RightArm"}}},
+      {"sl_poser_walk_noindent.bvh", 51, 13, 36, 33.333, "cm", "Y", {{"lShldr", "lShldr"}, {"lThigh", "lThigh"}, {"chest", "chest"}}},
+      {"xsens_mvn_tpose.bvh", 23, 5, 9, 60, "cm", "Y", {{"chest", "Chest4"}, {"rShin", "RightKnee"}, {"rFoot_end", "RightToe_end"}}},
+      {"bvhio_rotonly_root_m.bvh", 22, 5, 194, 30, "m", "Y", {{"hip", "Hips"}, {"rShldr", "UpperArm_R"}, {"rCollar", "Shoulder_R"}}},
+  };
+  return facts;
+}
+
+int index_of(const JointProfile& p, const std::string& name) {
+  for (int k = 0; k < p.joint_count(); ++k)
+    if (p.joint_names[k] == name) return k;
+  return -1;
+}
+
+TEST(RigMapping, EveryZooFileLoadsMapsAndGuessesItsUnitsAndAxes) {
+  INBETWEEN_REQUIRE_ZOO();
+  const JointProfile profile = cmu_aclstm_22_names();
+  for (const ZooFacts& f : zoo_facts()) {
+    auto clip = read_bvh(test::zoo_dir() / f.file);
+    ASSERT_TRUE(clip) << clip.message();
+    int joints = 0, ends = 0;
+    for (const Joint& j : clip->skeleton.joints) (j.end_site ? ends : joints) += 1;
+    EXPECT_EQ(joints, f.joints) << f.file;
+    EXPECT_EQ(ends, f.end_sites) << f.file;
+    EXPECT_EQ(clip->frame_count(), f.frames) << f.file;
+    EXPECT_NEAR(clip->fps(), f.fps, 0.01) << f.file;
+    const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+    EXPECT_TRUE(m.usable()) << f.file << ": " << mapping_error(m, profile, f.file);
+    for (const auto& [pj, fj] : f.picked) {
+      const int k = index_of(profile, pj);
+      ASSERT_GE(k, 0) << pj;
+      const int j = m.skeleton_joint[k];
+      EXPECT_EQ(j >= 0 ? clip->skeleton.joints[j].name : std::string(), fj) << f.file << ": " << pj;
+    }
+    const JointPositions positions = forward_kinematics(*clip);
+    auto space = rig_space(*clip, positions, profile, m);
+    ASSERT_TRUE(space) << space.message();
+    if (*f.unit) EXPECT_STREQ(space->unit.name, f.unit) << f.file << " height " << space->height;
+    EXPECT_EQ(space->up.name(), f.up) << f.file;
+  }
+}
+
+TEST(RigMapping, TheModelsOwnRigMapsByName) {
+  INBETWEEN_REQUIRE_DATA();
+  auto clip = read_bvh(test::data_dir() / "martial" / "03.bvh");
+  ASSERT_TRUE(clip) << clip.message();
+  const JointProfile profile = cmu_aclstm_22_names();
+  const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+  EXPECT_TRUE(m.by_name());
+  auto old = map_profile(clip->skeleton, profile, "03.bvh");
+  ASSERT_TRUE(old);
+  EXPECT_EQ(m.skeleton_joint, old->skeleton_joint);
+}
+
+// Names carry nothing: every joint renamed "j<index>". The structural fallback must find the same
+// legs and arms (and tell left from right by the pose) as the names did.
+TEST(RigMapping, StructuralFallbackFindsTheLimbsOfARenamedRig) {
+  INBETWEEN_REQUIRE_ZOO();
+  const JointProfile profile = cmu_aclstm_22_names();
+  for (const char* file : {"momask_template22_m.bvh", "mocapbank_biovision_crlf.bvh", "rokoko_dance_100fps.bvh"}) {
+    auto clip = read_bvh(test::zoo_dir() / file);
+    ASSERT_TRUE(clip) << clip.message();
+    const RigMapping named = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+    Clip renamed = *clip;
+    for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) renamed.skeleton.joints[j].name = "j" + std::to_string(j);
+    const RigMapping found = map_rig(renamed, profile, cmu_aclstm_22_aliases());
+    for (const char* pj : {"hip", "chest", "rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot", "rForeArm", "rHand",
+                           "lForeArm", "lHand"}) {
+      const int k = index_of(profile, pj);
+      EXPECT_EQ(found.skeleton_joint[k], named.skeleton_joint[k]) << file << ": " << pj;
+      EXPECT_EQ(found.how[k], MappedBy::kStructure) << file << ": " << pj;
+    }
+  }
+}
+
+TEST(RigMapping, AUserMappingWinsAndItsMistakesNameTheFile) {
+  INBETWEEN_REQUIRE_ZOO();
+  auto clip = read_bvh(test::zoo_dir() / "momask_template22_m.bvh");
+  ASSERT_TRUE(clip);
+  const JointProfile profile = cmu_aclstm_22_names();
+  auto user = parse_user_mapping(R"({"profile": "cmu-aclstm-22", "joints": {"rHand": "RightForeArm", "rForeArm": "RightArm",
+                                     "rShldr": "RightShoulder", "rCollar": null}})",
+                                 "my.json");
+  ASSERT_TRUE(user) << user.message();
+  const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*user);
+  EXPECT_TRUE(m.usable()) << mapping_error(m, profile, "template");
+  EXPECT_EQ(clip->skeleton.joints[m.skeleton_joint[index_of(profile, "rHand")]].name, "RightForeArm");
+  EXPECT_EQ(m.how[index_of(profile, "rHand")], MappedBy::kUser);
+  EXPECT_EQ(m.how[index_of(profile, "rCollar")], MappedBy::kVirtual);
+  auto wrong = parse_user_mapping(R"({"joints": {"rHand": "NoSuchJoint", "tail": "Hips"}})", "my.json");
+  ASSERT_TRUE(wrong);
+  const RigMapping w = map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*wrong);
+  ASSERT_FALSE(w.usable());
+  const std::string msg = mapping_error(w, profile, "template.bvh");
+  EXPECT_NE(msg.find("my.json: rHand → NoSuchJoint: no joint NoSuchJoint"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("my.json: tail is not a joint of profile cmu-aclstm-22"), std::string::npos) << msg;
+  auto not_json = parse_user_mapping("{\"joints\": [", "bad.json");
+  ASSERT_FALSE(not_json);
+  EXPECT_EQ(not_json.message().rfind("bad.json: ", 0), 0u) << not_json.message();
+  // The saved form reads back to the same mapping.
+  auto again = parse_user_mapping(format_user_mapping(m, clip->skeleton, profile), "saved.json");
+  ASSERT_TRUE(again) << again.message();
+  EXPECT_EQ(map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*again).skeleton_joint, m.skeleton_joint);
+}
+
+// An upper body only: still read and described; the model's message names every missing joint.
+TEST(RigMapping, APartialRigNamesWhatIsMissing) {
+  const Clip c = parse(R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 100 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Spine
+  {
+    OFFSET 0 20 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    JOINT Neck
+    {
+      OFFSET 0 25 0
+      CHANNELS 3 Zrotation Xrotation Yrotation
+      JOINT Head
+      {
+        OFFSET 0 8 0
+        CHANNELS 3 Zrotation Xrotation Yrotation
+        End Site
+        {
+          OFFSET 0 10 0
+        }
+      }
+    }
+    JOINT LeftArm
+    {
+      OFFSET 15 22 0
+      CHANNELS 3 Zrotation Xrotation Yrotation
+      JOINT LeftForeArm
+      {
+        OFFSET 28 0 0
+        CHANNELS 3 Zrotation Xrotation Yrotation
+        JOINT LeftHand
+        {
+          OFFSET 25 0 0
+          CHANNELS 3 Zrotation Xrotation Yrotation
+          End Site
+          {
+            OFFSET 8 0 0
+          }
+        }
+      }
+    }
+    JOINT RightArm
+    {
+      OFFSET -15 22 0
+      CHANNELS 3 Zrotation Xrotation Yrotation
+      JOINT RightForeArm
+      {
+        OFFSET -28 0 0
+        CHANNELS 3 Zrotation Xrotation Yrotation
+        JOINT RightHand
+        {
+          OFFSET -25 0 0
+          CHANNELS 3 Zrotation Xrotation Yrotation
+          End Site
+          {
+            OFFSET -8 0 0
+          }
+        }
+      }
+    }
+  }
+}
+MOTION
+Frames: 1
+Frame Time: 0.033333
+0 100 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0
+)");
+  const JointProfile profile = cmu_aclstm_22_names();
+  const RigMapping m = map_rig(c, profile, cmu_aclstm_22_aliases());
+  ASSERT_FALSE(m.usable());
+  EXPECT_EQ(mapping_error(m, profile, "upper.bvh"),
+            "skeleton of upper.bvh does not fit profile cmu-aclstm-22: no joint for rButtock, rThigh, rShin, rFoot, "
+            "rFoot_end, lButtock, lThigh, lShin, lFoot, lFoot_end");
+  EXPECT_EQ(c.skeleton.joints[m.skeleton_joint[index_of(profile, "lHand")]].name, "LeftHand");
+}
+
+// The model's own rig goes through to_model unchanged (scale 1, Y up, same bone lengths).
+TEST(Retarget, TheModelsOwnRigIsUnchanged) {
+  INBETWEEN_REQUIRE_DATA();
+  const std::filesystem::path file = test::data_dir() / "martial" / "03.bvh";
+  auto profile = profile_for_clips({file}, cmu_aclstm_22_names());
+  ASSERT_TRUE(profile) << profile.message();
+  auto clip = read_bvh(file);
+  ASSERT_TRUE(clip);
+  const JointPositions all = forward_kinematics(*clip).topRows(200);
+  const RigMapping m = map_rig(*clip, *profile, cmu_aclstm_22_aliases());
+  auto space = rig_space(*clip, all, *profile, m);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(*clip, *profile, m, *space);
+  ASSERT_TRUE(r) << r.message();
+  EXPECT_NEAR(r->scale, 1.0f, 1e-5f);
+  auto mp = map_profile(clip->skeleton, *profile, "03.bvh");
+  ASSERT_TRUE(mp);
+  EXPECT_LT((to_model(*r, all) - select_joints(all, *mp)).cwiseAbs().maxCoeff(), kRetargetTol_cm);
+}
+
+// A Z-up rig in millimetres: the model sees it Y up, on the model's bone lengths.
+TEST(Retarget, AZUpMillimetreRigStandsUpOnTheModelsBones) {
+  INBETWEEN_REQUIRE_ZOO();
+  INBETWEEN_REQUIRE_DATA();
+  auto profile = profile_for_clips({test::data_dir() / "martial" / "03.bvh"}, cmu_aclstm_22_names());
+  ASSERT_TRUE(profile);
+  auto clip = read_bvh(test::zoo_dir() / "video2bvh_zup_mm.bvh");
+  ASSERT_TRUE(clip);
+  const JointPositions all = forward_kinematics(*clip);
+  const RigMapping m = map_rig(*clip, *profile, cmu_aclstm_22_aliases());
+  auto space = rig_space(*clip, all, *profile, m);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(*clip, *profile, m, *space);
+  ASSERT_TRUE(r) << r.message();
+  const JointPositions x = to_model(*r, all.topRows(50));
+  const int head = index_of(*profile, "head");
+  for (int f = 0; f < x.rows(); ++f) {
+    EXPECT_GT(x(f, 3 * head + 1) - x(f, 1), 40.0f) << "frame " << f;  // head above hip by about 60 cm
+    for (int k = 1; k < profile->joint_count(); ++k)
+      EXPECT_NEAR((at(x, f, k) - at(x, f, profile->parents[k])).norm(), profile->rest_offsets_cm.row(k).norm(), kBoneTol_cm);
+  }
+  // Back to the file: the hip where it was (mm, Z up).
+  const JointPositions back = from_model(*r, x);
+  EXPECT_LT((at(back, 0, 0) - at(all, 0, m.skeleton_joint[0])).norm(), 1e-2f);
+}
+
+// Fitting a clip's own motion as the target: the keys are its rows bit for bit and the fitted
+// channels reproduce the mapped joints (the fit is exact for a rigid motion of the same rig).
+TEST(Retarget, FittingAClipsOwnMotionReproducesIt) {
+  INBETWEEN_REQUIRE_ZOO();
+  const JointProfile profile = cmu_aclstm_22_names();
+  for (const char* file : {"momask_template22_m.bvh", "bvhio_rotonly_root_m.bvh", "sl_poser_walk_noindent.bvh"}) {
+    auto clip = read_bvh(test::zoo_dir() / file);
+    ASSERT_TRUE(clip);
+    const JointPositions all = forward_kinematics(*clip);
+    const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+    auto space = rig_space(*clip, all, profile, m);
+    ASSERT_TRUE(space);
+    Retarget r;
+    r.profile = profile;
+    r.mapping = m;
+    r.space = *space;
+    const int start = 5, end = 20, n = end - start + 1;
+    JointPositions targets = JointPositions::Zero(n, profile.feature_dim());
+    for (int t = 0; t < n; ++t)
+      for (int k = 0; k < profile.joint_count(); ++k)
+        if (m.skeleton_joint[k] >= 0) targets.block<1, 3>(t, 3 * k) = all.block<1, 3>(start + t, 3 * m.skeleton_joint[k]);
+    const ChannelMatrix channels = fit_channels(*clip, r, start, end, targets);
+    EXPECT_EQ(channels.row(0), clip->channels.row(start)) << file;
+    EXPECT_EQ(channels.row(n - 1), clip->channels.row(end)) << file;
+    Clip fitted = *clip;
+    fitted.channels = channels;
+    const double cm = space->unit.cm;
+    EXPECT_LT(mean_target_distance(r, forward_kinematics(fitted), targets) * cm, kFitTol_cm) << file;
+  }
+}
+
+// INTER and HERMITE on a whole foreign skeleton start and end on the keys; ARTN and ARTN+ come
+// back on the clip's own skeleton with the keys as given.
+TEST(ClipTransition, EveryMethodKeepsTheKeysOnAForeignSkeleton) {
+  INBETWEEN_REQUIRE_ZOO();
+  auto clip = read_bvh(test::zoo_dir() / "pymo_walk_120fps.bvh");
+  ASSERT_TRUE(clip);
+  const JointPositions all = forward_kinematics(*clip);
+  const JointProfile profile = cmu_aclstm_22_names();
+  const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+  auto t = clip_transition(*clip, all, nullptr, nullptr, nullptr, 100, 129);
+  ASSERT_TRUE(t) << t.message();
+  for (const JointPositions* p : {&t->inter, &t->hermite}) {
+    EXPECT_EQ(p->row(0), all.row(100));
+    EXPECT_EQ(p->row(29), all.row(129));
+  }
+  // With the shipped model: the keys are the clip's frames, the fit follows the generated motion.
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/martial-30.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  auto space = rig_space(*clip, all, model->info.profile, m);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(*clip, model->info.profile, m, *space);
+  ASSERT_TRUE(r) << r.message();
+  TransitionGenerator gen(*model);
+  auto g = clip_transition(*clip, all, &*r, &gen, &model->info, 100, 129);
+  ASSERT_TRUE(g) << g.message();
+  ASSERT_TRUE(g->has_model);
+  for (const JointPositions* p : {&g->artn, &g->artn_plus}) {
+    EXPECT_EQ(p->row(0), all.row(100));
+    EXPECT_EQ(p->row(29), all.row(129));
+    EXPECT_GT((p->row(15) - t->inter.row(15)).cwiseAbs().maxCoeff(), 0.0f);  // the network did something
+  }
+  EXPECT_LT(g->artn_fit_cm, 1.0);
+  EXPECT_NEAR(g->time_stretch, 1.0, 1e-9);  // 29 frames of a 120 fps clip = the model's span
+  auto bad = clip_transition(*clip, all, nullptr, nullptr, nullptr, 1060, 1070);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("frames 0 … 1063"), std::string::npos) << bad.message();
+}
+
+}  // namespace
+}  // namespace inbetween
