@@ -132,4 +132,41 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   return t;
 }
 
+ChannelMatrix channels_for_positions(const Clip& clip, const Retarget* retarget, int start, int end,
+                                     const JointPositions& positions, double* out_fit) {
+  if (!retarget) {
+    Retarget none;  // J = 0: slerp only
+    if (out_fit) *out_fit = 0;
+    return fit_channels(clip, none, start, end, JointPositions(end - start + 1, 0));
+  }
+  const JointProfile& p = retarget->profile;
+  JointPositions targets = JointPositions::Zero(positions.rows(), p.feature_dim());
+  for (int k = 0; k < p.joint_count(); ++k)
+    if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) targets.middleCols(3 * k, 3) = positions.middleCols(3 * j, 3);
+  targets = on_clip_lengths(*retarget, positions.topRows(1), positions.bottomRows(1), targets);
+  ChannelMatrix channels = fit_channels(clip, *retarget, start, end, targets);
+  if (out_fit) {
+    Clip fitted;
+    fitted.skeleton = clip.skeleton;
+    fitted.channels = channels;
+    *out_fit = mean_target_distance(*retarget, forward_kinematics(fitted), targets);
+  }
+  return channels;
+}
+
+double rigid_deviation(const Skeleton& s, const JointPositions& positions) {
+  double sum = 0;
+  long count = 0;
+  for (size_t j = 0; j < s.joints.size(); ++j) {
+    const int parent = s.joints[j].parent;
+    const double rest = s.joints[j].offset_cm.norm();
+    if (parent < 0 || rest <= 0) continue;
+    for (Eigen::Index f = 0; f < positions.rows(); ++f) {
+      sum += std::abs((positions.block<1, 3>(f, 3 * j) - positions.block<1, 3>(f, 3 * parent)).norm() - rest);
+      ++count;
+    }
+  }
+  return count ? sum / count : 0;
+}
+
 }  // namespace inbetween

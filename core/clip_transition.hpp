@@ -40,4 +40,17 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
                                        TransitionGenerator* generator, const ModelInfo* model, int start, int end,
                                        int index = 0);
 
+// Channel values (n, channels) for positions of every clip joint ((n, 3 × clip joints), file
+// units, e.g. INTER's or HERMITE's): the mapped joints' positions are the fit's targets
+// (fit_channels); without a usable mapping (`retarget` null) the local rotations are slerped
+// between the keys. Rows 0 and n − 1 are the clip's key rows bit for bit. The targets are the
+// positions' directions laid out with the clip's lengths, as for ARTN; `out_fit` (may be null)
+// gets the mean distance of the fitted mapped joints from them (file units).
+ChannelMatrix channels_for_positions(const Clip& clip, const Retarget* retarget, int start, int end,
+                                     const JointPositions& positions, double* out_fit = nullptr);
+
+// How far positions of every clip joint are from a rigid skeleton: mean over frames and bones
+// (joints with a parent and an OFFSET longer than 0) of | |p_j − p_parent| − |OFFSET_j| |, file units.
+double rigid_deviation(const Skeleton& s, const JointPositions& positions);
+
 }  // namespace inbetween

@@ -217,7 +217,7 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
         targets_of[j].push_back(std::move(t));
       }
   }
-  const int hip = r.mapping.skeleton_joint[0];
+  const int hip = J > 0 ? r.mapping.skeleton_joint[0] : -1;  // J = 0: no targets, slerp only
   int carrier = hip;  // the joint whose position channels move the hip
   while (carrier >= 0 && ch[carrier].position_col[0] < 0 && ch[carrier].position_col[1] < 0 && ch[carrier].position_col[2] < 0)
     carrier = s.joints[carrier].parent;

@@ -51,7 +51,8 @@ JointPositions from_model(const Retarget& r, const JointPositions& model_positio
 // (one descendant: the smallest swing, so the twist stays the interpolated one; several: the
 // weighted best-fitting rotation, Kabsch), and the joint that carries the hip's translation puts
 // the hip on its target. Joints outside the profile (fingers, eyes) keep the interpolated local
-// rotations. Angles are unwrapped to the interpolated ones (no 360° jumps).
+// rotations. Angles are unwrapped to the interpolated ones (no 360° jumps). A Retarget with an
+// empty profile (J = 0, targets (n, 0)) gives the slerped rotations alone.
 ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int end, const JointPositions& targets);
 
 // Mean distance (file units) between the mapped joints of `positions` ((n, 3 × clip joints)) and

@@ -18,6 +18,7 @@ int cmd_select(const Argv& args);    // ARTN+ Algorithm 1 (cmd_select.cpp)
 int cmd_generate(const Argv& args);  // one transition to CSV (cmd_generate.cpp)
 int cmd_eval(const Argv& args);      // Tables 2, 3 and figures (cmd_eval.cpp)
 int cmd_convert(const Argv& args);
+int cmd_export(const Argv& args);    // a transition as BVH on the clip's skeleton (cmd_export.cpp)
 int cmd_info(const Argv& args);      // what a BVH file holds and how it maps (cmd_info.cpp)   // fp16/fp32 model files with a drift check (cmd_convert.cpp)
 
 }  // namespace inbetween::cli

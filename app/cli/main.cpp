@@ -24,6 +24,7 @@ const Command kCommands[] = {
     {"eval", inbetween::cli::cmd_eval, "Tables 2 and 3 (INTER, ARTN, ARTN+) beside the paper's, reports and figures"},
     {"convert", inbetween::cli::cmd_convert, "rewrite a model with fp16/fp32 weights after measuring the fp16 drift"},
     {"info", inbetween::cli::cmd_info, "what a BVH file holds: joints, channels, rate, units, up axis, mapping"},
+    {"export", inbetween::cli::cmd_export, "a transition as BVH motion on the clip's own skeleton, alone or spliced"},
     {"generate", inbetween::cli::cmd_generate, "one transition (INTER, ARTN or ARTN+) from a clip to CSV"},
 #ifdef INBETWEEN_HAVE_RENDER
     {"render", inbetween::cli::cmd_render, "write PNGs offscreen: pose, film strip, side-by-side panel, MP4"},

@@ -446,5 +446,37 @@ TEST(ClipTransition, EveryMethodKeepsTheKeysOnAForeignSkeleton) {
   EXPECT_NE(bad.message().find("frames 0 … 1063"), std::string::npos) << bad.message();
 }
 
+// Export: the fitted channels spliced into the clip and written as BVH read back with every
+// frame outside the transition unchanged, the keys bit for bit, and FK of the transition equal
+// to what clip_transition drew.
+TEST(ClipTransition, SplicedExportReadsBackWithTheClipUnchangedOutsideTheTransition) {
+  INBETWEEN_REQUIRE_ZOO();
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/martial-30.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  for (const char* file : {"pymo_walk_120fps.bvh", "cmu_amc2bvh_jumping_jacks.bvh"}) {
+    auto clip = read_bvh(test::zoo_dir() / file);
+    ASSERT_TRUE(clip);
+    const JointPositions all = forward_kinematics(*clip);
+    const RigMapping m = map_rig(*clip, model->info.profile, cmu_aclstm_22_aliases());
+    auto space = rig_space(*clip, all, model->info.profile, m);
+    ASSERT_TRUE(space);
+    auto r = make_retarget(*clip, model->info.profile, m, *space);
+    ASSERT_TRUE(r) << r.message();
+    TransitionGenerator gen(*model);
+    const int start = 40, end = start + model_span_frames(clip->fps(), model->info);
+    auto t = clip_transition(*clip, all, &*r, &gen, &model->info, start, end);
+    ASSERT_TRUE(t) << t.message();
+    Clip spliced = *clip;
+    spliced.channels.middleRows(start, t->artn_plus_channels.rows()) = t->artn_plus_channels;
+    auto back = parse_bvh(format_bvh(spliced), "spliced.bvh");
+    ASSERT_TRUE(back) << back.message();
+    ASSERT_EQ(back->frame_count(), clip->frame_count());
+    EXPECT_EQ(back->channels.topRows(start + 1), clip->channels.topRows(start + 1)) << file;
+    EXPECT_EQ(back->channels.bottomRows(clip->frame_count() - end), clip->channels.bottomRows(clip->frame_count() - end)) << file;
+    const JointPositions read = forward_kinematics(*back).middleRows(start, end - start + 1);
+    EXPECT_LT((read - t->artn_plus).cwiseAbs().maxCoeff(), 1e-3f) << file;
+  }
+}
+
 }  // namespace
 }  // namespace inbetween

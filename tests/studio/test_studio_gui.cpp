@@ -1,0 +1,620 @@
+// The studio's first minute, driven like a user: the real inbetween-studio in its own Xvfb
+// (1600x900 screen, window opened at 1280x720 on an empty config), real X input events from
+// xdotool, and a drop of a BVH file through XDND as a file manager sends it. Each step waits on
+// the state report the studio keeps (--report-state: the document in the state library's project
+// format, and where every panel and control is on screen), asserts on it, and saves a screenshot
+// (F12) to <build>/tests/studio/gui/; pixels are checked where the state cannot tell (bodies
+// drawn inside their panes). Not for: unit-level checks (test_studio_first_minute.cpp).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/select.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/studio/state/project_file.hpp"
+#include "core/json.hpp"
+#include "test_support.hpp"
+#include "xdnd_drop.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using namespace inbetween;
+using namespace inbetween::studio;
+
+namespace {
+
+constexpr int kScreenWidth = 1600, kScreenHeight = 900;
+constexpr int kWindowWidth = 1280, kWindowHeight = 720;
+constexpr double kStepTimeoutS = 30;       // llvmpipe on a busy core: generation and a frame can take a while
+constexpr double kKeyHoldS = 0.12;         // ImGui 1.86 samples keys once a frame: hold them
+constexpr float kBodyMarginPx = 2;         // a body counts as inside a pane up to this overhang
+constexpr int kMinBodyPixels = 300;        // a body in a ~420x280 pane covers thousands of pixels
+constexpr int kIdleFramesPerSecondMax = 4;  // idle: one frame a second, plus settling after a wake
+constexpr int kColourTolerance = 40;       // channel spread of a saturated method colour, 0..255
+
+// ---- processes (each one we start, ended by its pid) ----
+
+struct Child {
+  pid_t pid = -1;
+  ~Child() { stop(); }
+  void stop() {
+    if (pid <= 0) return;
+    ::kill(pid, SIGTERM);
+    for (int i = 0; i < 50; ++i) {
+      if (::waitpid(pid, nullptr, WNOHANG) == pid) return void(pid = -1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    pid = -1;
+  }
+  bool running() const { return pid > 0 && ::waitpid(pid, nullptr, WNOHANG) == 0; }
+};
+
+std::vector<std::string> environment_with(const std::vector<std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    bool replaced = false;
+    for (const auto& x : extra) replaced = replaced || entry.substr(0, entry.find('=') + 1) == x.substr(0, x.find('=') + 1);
+    if (!replaced) env.push_back(entry);
+  }
+  env.insert(env.end(), extra.begin(), extra.end());
+  return env;
+}
+
+// Starts `args` with `env`; stdout/stderr to `log` (appended). fd `keep_fd` stays open (Xvfb -displayfd).
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& log, int keep_fd = -1) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  (void)keep_fd;
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+// Runs a program to its end; its exit code (−1 when it could not start) and its stdout.
+int run(const std::vector<std::string>& args, const std::vector<std::string>& env, std::string* out = nullptr) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return -1;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipe_fds[1]);
+  std::string text;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
+  ::close(pipe_fds[0]);
+  if (rc != 0) return -1;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::optional<fs::path> find_program(const char* name) {
+  for (const char* dir : {"/usr/bin", "/usr/local/bin", "/bin"})
+    if (fs::exists(fs::path(dir) / name)) return fs::path(dir) / name;
+  return std::nullopt;
+}
+
+// ---- screenshots ----
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  const unsigned char* at(int x, int y) const { return rgba.data() + 4 * (static_cast<size_t>(y) * width + x); }
+};
+
+std::optional<Image> load_png(const fs::path& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!data) return std::nullopt;
+  Image image{w, h, std::vector<unsigned char>(data, data + 4 * static_cast<size_t>(w) * h)};
+  stbi_image_free(data);
+  return image;
+}
+
+// Pixels of a saturated colour (a method's skeleton: INTER red, HERMITE amber, ARTN green, ARTN+
+// blue) in a rectangle; shading scales the colour, so the direction of (r, g, b) is compared.
+int count_colour(const Image& img, int x0, int y0, int x1, int y1, int r, int g, int b) {
+  int n = 0;
+  const float n2 = std::sqrt(float(r * r + g * g + b * b));
+  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) {
+      const unsigned char* p = img.at(x, y);
+      const float n1 = std::sqrt(float(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+      if (n1 < 40) continue;
+      const float cosine = (p[0] * r + p[1] * g + p[2] * b) / (n1 * n2);
+      const int spread = std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
+      n += cosine > 0.97f && spread > kColourTolerance;
+    }
+  return n;
+}
+
+// ---- the studio as a user sees it ----
+
+struct Rect {
+  double x = 0, y = 0, width = 0, height = 0;
+  double right() const { return x + width; }
+  double bottom() const { return y + height; }
+  int cx() const { return static_cast<int>(std::lround(x + width / 2)); }
+  int cy() const { return static_cast<int>(std::lround(y + height / 2)); }
+};
+
+Rect rect_of(const Json& j) {
+  auto n = [&](const char* k) { return j.find(k) && j.find(k)->is_number() ? j.find(k)->as_number() : 0.0; };
+  return {n("x"), n("y"), n("width"), n("height")};
+}
+
+std::string str(const Json& j, const char* key) {
+  const Json* v = j.find(key);
+  return v && v->is_string() ? v->as_string() : "";
+}
+double num(const Json& j, const char* key) {
+  const Json* v = j.find(key);
+  return v && v->is_number() ? v->as_number() : -1;
+}
+bool flag(const Json& j, const char* key) {
+  const Json* v = j.find(key);
+  return v && v->is_bool() && v->as_bool();
+}
+const Json& member(const Json& j, const char* key) {
+  static const Json kNull;
+  const Json* v = j.find(key);
+  return v ? *v : kNull;
+}
+
+class StudioGui : public ::testing::Test {
+ protected:
+  fs::path work, home, shots, report, log;
+  std::string display;
+  std::vector<std::string> env;
+  Child xvfb, studio;
+  std::string window_id;
+  int shot_number = 0;
+  fs::path xdotool;
+
+  void SetUp() override {
+    INBETWEEN_REQUIRE_DATA();
+    auto xvfb_exe = find_program("Xvfb");
+    auto xdotool_exe = find_program("xdotool");
+    if (!xvfb_exe || !xdotool_exe) {
+      if (inbetween::test::running_in_ci()) FAIL() << "CI=true but Xvfb or xdotool is missing (tools/quickstart installs them)";
+      GTEST_SKIP() << "Xvfb or xdotool not installed";
+    }
+    xdotool = *xdotool_exe;
+    work = fs::path(INBETWEEN_BINARY_DIR) / "tests" / "studio" / "gui";
+    fs::remove_all(work);
+    home = work / "home";
+    shots = work / "home" / "shots";
+    fs::create_directories(home / ".config");
+    fs::create_directories(work / "projects");
+    report = work / "state.json";
+    log = work / "studio.log";
+    // The pictures folder as xdg-user-dirs names it: where F12 writes.
+    std::ofstream(home / ".config" / "user-dirs.dirs") << "XDG_PICTURES_DIR=\"$HOME/shots\"\n";
+
+    // Xvfb picks a free display and writes its number to the pipe (-displayfd).
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    xvfb.pid = spawn({xvfb_exe->string(), "-displayfd", std::to_string(fds[1]), "-screen", "0",
+                      std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24", "-nolisten", "tcp"},
+                     environment_with({}), work / "xvfb.log", fds[1]);
+    ::close(fds[1]);
+    ASSERT_GT(xvfb.pid, 0) << "cannot start Xvfb";
+    std::string number;
+    char c = 0;
+    fd_set set;
+    FD_ZERO(&set);
+    FD_SET(fds[0], &set);
+    timeval tv{20, 0};
+    if (select(fds[0] + 1, &set, nullptr, nullptr, &tv) > 0)
+      while (::read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+    ::close(fds[0]);
+    ASSERT_FALSE(number.empty()) << "Xvfb did not report its display";
+    display = ":" + number;
+    env = environment_with({"DISPLAY=" + display, "HOME=" + home.string(), "XDG_CONFIG_HOME=" + (home / ".config").string()});
+    env.erase(std::remove_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("XDG_PICTURES_DIR=", 0) == 0; }),
+              env.end());
+
+    studio.pid = spawn({INBETWEEN_STUDIO_EXE, "--width", std::to_string(kWindowWidth), "--height", std::to_string(kWindowHeight),
+                        "--report-state", report.string()},
+                       env, log);
+    ASSERT_GT(studio.pid, 0) << "cannot start " << INBETWEEN_STUDIO_EXE;
+    std::string out;
+    ASSERT_EQ(run({xdotool.string(), "search", "--sync", "--name", "^Inbetween Studio$"}, env, &out), 0) << "no studio window";
+    window_id = out.substr(0, out.find('\n'));
+    wait_for("the first result is drawn", [](const Json& s) { return flag(member(s, "result"), "up_to_date"); });
+  }
+
+  void TearDown() override {
+    studio.stop();
+    xvfb.stop();
+  }
+
+  std::string studio_log() const {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  std::optional<Json> read_state() const {
+    std::ifstream in(report);
+    if (!in) return std::nullopt;
+    std::stringstream s;
+    s << in.rdbuf();
+    auto j = parse_json(s.str());
+    if (!j) return std::nullopt;
+    return *j;
+  }
+
+  // Waits until the studio's report satisfies `ok`; fails the test (with the last report) on timeout.
+  Json wait_for(const std::string& what, const std::function<bool(const Json&)>& ok, double timeout_s = kStepTimeoutS) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    std::optional<Json> last;
+    while (std::chrono::steady_clock::now() < until) {
+      if (!studio.running()) {
+        ADD_FAILURE() << "the studio exited while waiting for: " << what << "\n" << studio_log();
+        throw std::runtime_error("studio exited");
+      }
+      if (auto s = read_state()) {
+        last = std::move(s);
+        if (ok(*last)) return *last;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ADD_FAILURE() << "timed out after " << timeout_s << " s waiting for: " << what << "\nlast report:\n"
+                  << (last ? write_json_pretty(*last).substr(0, 6000) : "(none)");
+    throw std::runtime_error("timeout: " + what);
+  }
+  Json state() { return wait_for("a state report", [](const Json&) { return true; }); }
+  // Idle and up to date: nothing plays or generates, so the screen is what the user now sees.
+  Json settled(const std::string& what, const std::function<bool(const Json&)>& ok = [](const Json&) { return true; }) {
+    return wait_for(what, [&](const Json& s) { return flag(s, "idle") && flag(member(s, "result"), "up_to_date") && ok(s); });
+  }
+
+  Rect control(const Json& s, const std::string& name) {
+    const Json* c = member(s, "controls").find(name);
+    if (!c) {
+      ADD_FAILURE() << "no control '" << name << "' on screen";
+      throw std::runtime_error("no control " + name);
+    }
+    return rect_of(*c);
+  }
+  Rect wait_control(const std::string& name) {
+    const Json s = wait_for("control '" + name + "' on screen", [&](const Json& j) { return member(j, "controls").find(name) != nullptr; });
+    return control(s, name);
+  }
+
+  void xdo(const std::vector<std::string>& args) {
+    std::vector<std::string> a{xdotool.string()};
+    a.insert(a.end(), args.begin(), args.end());
+    ASSERT_EQ(run(a, env), 0) << "xdotool failed";
+  }
+  void move(int x, int y) { xdo({"mousemove", "--window", window_id, std::to_string(x), std::to_string(y)}); }
+  void click_at(int x, int y) {
+    move(x, y);
+    xdo({"sleep", "0.1", "mousedown", "1", "sleep", "0.1", "mouseup", "1", "sleep", "0.1"});
+  }
+  void click(const std::string& name) {
+    const Rect r = wait_control(name);
+    click_at(r.cx(), r.cy());
+  }
+  void key(const std::string& combo) {
+    // "ctrl+shift+z" → hold each key, as fingers do.
+    std::vector<std::string> keys;
+    std::stringstream in(combo);
+    for (std::string k; std::getline(in, k, '+');) keys.push_back(k);
+    std::vector<std::string> a;
+    for (const auto& k : keys) a.insert(a.end(), {"keydown", k});
+    a.insert(a.end(), {"sleep", std::to_string(kKeyHoldS)});
+    for (auto it = keys.rbegin(); it != keys.rend(); ++it) a.insert(a.end(), {"keyup", *it});
+    xdo(a);
+  }
+  void type(const std::string& text) { xdo({"type", "--delay", "40", text}); }
+  // Clicks a text field (its text is selected on click), types `text` and presses Enter.
+  void type_into(const std::string& field, const std::string& text) {
+    click(field);
+    type(text);
+    key("Return");
+  }
+
+  // F12, then the PNG the studio wrote moves to <build>/tests/studio/gui/NN-name.png.
+  Image screenshot(const std::string& name) {
+    const std::string before = str(state(), "last_screenshot");
+    key("F12");
+    const Json s = wait_for("the F12 screenshot", [&](const Json& j) {
+      return str(j, "last_screenshot") != before && !str(j, "last_screenshot").empty();
+    });
+    const fs::path written = str(s, "last_screenshot");
+    EXPECT_EQ(written.parent_path(), shots) << "F12 wrote outside the pictures folder";
+    char prefix[16];
+    std::snprintf(prefix, sizeof prefix, "%02d-", ++shot_number);
+    const fs::path kept = work / (prefix + name + ".png");
+    fs::rename(written, kept);
+    auto img = load_png(kept);
+    if (!img) {
+      ADD_FAILURE() << "cannot read " << kept;
+      throw std::runtime_error("bad screenshot");
+    }
+    return *img;
+  }
+
+  // Every pane's current pose lies inside its pane (state) and each method's pane shows its
+  // colour (pixels).
+  void expect_bodies_inside_panes(const Json& s, const Image& img) {
+    const auto& panes = member(s, "panes").as_array();
+    ASSERT_GE(panes.size(), 4u);
+    struct Colour {
+      const char* title;
+      int r, g, b;
+    };
+    const Colour colours[] = {{"INTER", 219, 43, 38}, {"HERMITE", 237, 158, 20}, {"ARTN", 41, 168, 56}, {"ARTN+", 38, 97, 224}};
+    for (const Json& p : panes) {
+      const Rect pane = rect_of(p);
+      const std::string title = str(p, "title");
+      ASSERT_NE(p.find("body"), nullptr) << "pane '" << title << "' draws no current pose";
+      const Rect body = rect_of(*p.find("body"));
+      EXPECT_GE(body.x, pane.x - kBodyMarginPx) << title;
+      EXPECT_GE(body.y, pane.y - kBodyMarginPx) << title;
+      EXPECT_LE(body.right(), pane.right() + kBodyMarginPx) << title;
+      EXPECT_LE(body.bottom(), pane.bottom() + kBodyMarginPx) << title;
+      for (const Colour& c : colours)
+        if (title.rfind(c.title, 0) == 0 && (title.size() == std::strlen(c.title) || title[std::strlen(c.title)] == ' ')) {
+          const int n = count_colour(img, static_cast<int>(pane.x), static_cast<int>(pane.y) + 40, static_cast<int>(pane.right()),
+                                     static_cast<int>(pane.bottom()) - 30, c.r, c.g, c.b);
+          EXPECT_GE(n, kMinBodyPixels) << "pane '" << title << "' shows " << n << " pixels of its colour";
+        }
+    }
+  }
+
+  Project document(const Json& s) {
+    auto p = project_from_json(member(s, "document"), "state report");
+    if (!p) {
+      ADD_FAILURE() << p.message();
+      throw std::runtime_error("bad document");
+    }
+    return *p;
+  }
+};
+
+TEST_F(StudioGui, FirstMinute) {
+  try {
+    const fs::path martial = (inbetween::test::data_dir() / "martial").lexically_normal();
+    // ---- pause, so the panes hold still ----
+    click("timeline.play");
+    Json s = settled("playback paused", [](const Json& j) {
+      return !flag(member(member(j, "document"), "playback"), "playing");
+    });
+
+    // ---- 1. the menu bar is there and opens ----
+    {
+      const Rect menu = rect_of(member(member(s, "layout"), "menu_bar"));
+      ASSERT_GT(menu.height, 0);
+      for (const char* w : {"window.Inspector", "window.Timeline", "window.Errors"})
+        EXPECT_GE(control(s, w).y, menu.bottom() - 0.5) << w << " covers the menu bar";
+      click("menu.File");
+      s = wait_for("the File menu opens", [](const Json& j) { return str(j, "open_menu") == "File"; });
+      EXPECT_NE(member(s, "controls").find("menu.File.Open project..."), nullptr);
+      screenshot("menu-file-open");
+      const Rect inspector = control(s, "window.Inspector");  // a click beside the menu closes it
+      click_at(inspector.cx(), static_cast<int>(inspector.bottom()) - 12);
+      wait_for("the File menu closes", [](const Json& j) { return str(j, "open_menu").empty(); });
+    }
+
+    // ---- load a clip through the file browser (File > Load clip..., path field, Open) ----
+    {
+      click("menu.File");
+      click("menu.File.Load clip...");
+      wait_for("the file browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      type_into("browser.path", martial.string());
+      wait_for("the browser shows the martial folder", [&](const Json& j) {
+        return fs::path(str(member(j, "browser"), "folder")).lexically_normal() == martial;
+      });
+      click("browser.entry.03.bvh");
+      screenshot("browser-03-selected");
+      click("browser.open");
+      s = settled("03.bvh loaded and giving the keys", [](const Json& j) {
+        return str(member(j, "keys"), "clip") == "03.bvh" && !flag(member(j, "browser"), "open");
+      });
+      EXPECT_EQ(num(member(s, "keys"), "frames"), 30);
+    }
+
+    // ---- load a clip by drag and drop (XDND from a file manager) ----
+    {
+      // XDND positions are screen coordinates: "Position: X,Y (screen: 0)".
+      std::string out;
+      ASSERT_EQ(run({xdotool.string(), "getwindowgeometry", window_id}, env, &out), 0);
+      int wx = 0, wy = 0;
+      const size_t at = out.find("Position: ");
+      ASSERT_NE(at, std::string::npos) << out;
+      ASSERT_EQ(std::sscanf(out.c_str() + at, "Position: %d,%d", &wx, &wy), 2) << out;
+      const Rect panes = rect_of(member(member(state(), "layout"), "panes"));
+      const std::string problem = studio::test::xdnd_drop(display, std::stoul(window_id), wx + panes.cx(), wy + panes.cy(),
+                                            "file://" + (martial / "04.bvh").string() + "\r\n");
+      ASSERT_TRUE(problem.empty()) << problem;
+      s = settled("04.bvh dropped in", [](const Json& j) {
+        for (const Json& c : member(j, "clips").as_array())
+          if (c.is_string() && c.as_string() == "04.bvh") return true;
+        return false;
+      });
+      EXPECT_EQ(str(member(s, "keys"), "clip"), "03.bvh");  // a second clip does not replace the keys
+      screenshot("dropped-04");
+    }
+
+    // ---- 4. a new start frame: the camera follows, every body is inside its pane ----
+    for (int start : {1200, 500}) {
+      type_into("keys.start", std::to_string(start));
+      s = settled("keys at start " + std::to_string(start) + ", framed", [&](const Json& j) {
+        return num(member(j, "keys"), "start") == start && !flag(j, "reframe_pending");
+      });
+      EXPECT_EQ(num(member(s, "keys"), "end"), start + 29);
+      expect_bodies_inside_panes(s, screenshot("start-" + std::to_string(start)));
+    }
+    // A wrong start frame is said, not applied.
+    type_into("keys.start", "99999");
+    s = settled("a wrong start frame is refused", [](const Json& j) { return flag(j, "status_is_warning"); });
+    EXPECT_EQ(num(member(s, "keys"), "start"), 500);
+    EXPECT_NE(str(s, "status").find("99999"), std::string::npos) << str(s, "status");
+
+    // ---- 2 + 3. switch models with the Model drop-down: f = 30 → 60 → 30 ----
+    type_into("keys.start", "1200");
+    settled("keys at 1200", [](const Json& j) { return num(member(j, "keys"), "start") == 1200; });
+    for (const auto& [file, f] : {std::pair{"martial-60.safetensors", 60}, {"martial-30.safetensors", 30}}) {
+      click("inspector.model");
+      wait_for("the Model drop-down opens", [](const Json& j) { return str(j, "open_menu") == "model"; }, 10);
+      click(std::string("model.") + file);
+      s = settled(std::string("model ") + file + " with its f", [&](const Json& j) {
+        return str(member(j, "model"), "file") == file && num(member(j, "result"), "frames") == f;
+      });
+      const Json& keys = member(s, "keys");
+      EXPECT_EQ(num(keys, "frames"), f);
+      EXPECT_EQ(num(keys, "end"), 1200 + f - 1) << "the end key did not follow start + f - 1";
+      EXPECT_EQ(num(member(s, "result"), "artn_plus_index"), num(member(s, "model"), "artn_plus_index"))
+          << "ARTN+ does not use the model's index";
+      EXPECT_EQ(str(s, "length_warning"), "");
+      expect_bodies_inside_panes(s, screenshot(std::string("model-") + file));
+    }
+
+    // ---- 5. the layout follows the window: resize to the whole 1600x900 screen ----
+    {
+      xdo({"windowsize", window_id, std::to_string(kScreenWidth), std::to_string(kScreenHeight)});
+      s = settled("the window is 1600x900", [](const Json& j) {
+        return num(member(j, "display"), "width") == kScreenWidth && num(member(j, "display"), "height") == kScreenHeight;
+      });
+      const Rect inspector = control(s, "window.Inspector"), timeline = control(s, "window.Timeline"),
+                 errors = control(s, "window.Errors");
+      const Rect panes = rect_of(member(member(s, "layout"), "panes"));
+      EXPECT_NEAR(inspector.bottom(), kScreenHeight, 1);
+      EXPECT_NEAR(timeline.x, inspector.right(), 1);
+      EXPECT_NEAR(timeline.right(), kScreenWidth, 1) << "the Timeline kept its old width";
+      EXPECT_NEAR(errors.right(), kScreenWidth, 1) << "the Errors panel kept its old width";
+      EXPECT_NEAR(errors.bottom(), kScreenHeight, 1) << "the Errors panel kept its old place";
+      EXPECT_NEAR(timeline.bottom(), errors.y, 1);
+      EXPECT_NEAR(panes.bottom(), timeline.y, 1);
+      EXPECT_NEAR(panes.right(), kScreenWidth, 1);
+      for (const Json& p : member(s, "panes").as_array()) EXPECT_LE(rect_of(p).bottom(), timeline.y + 1);
+      expect_bodies_inside_panes(s, screenshot("resized-1600x900"));
+    }
+
+    // ---- pick a joint (click it), rotate it with the gizmo ----
+    const Project before_rotate = document(state());
+    {
+      const Rect elbow = control(state(), "joint.rForeArm");
+      click_at(elbow.cx(), elbow.cy());
+      s = settled("rForeArm selected", [](const Json& j) { return str(j, "selected_joint") == "rForeArm"; });
+      const Rect ring = wait_control("ring.z");
+      const Rect centre = control(s, "joint.rForeArm");
+      screenshot("joint-picked");
+      // Drag along the ring: a third of a turn about the joint, in small steps.
+      move(ring.cx(), ring.cy());
+      xdo({"sleep", "0.1", "mousedown", "1", "sleep", "0.1"});
+      const double a0 = std::atan2(ring.y - centre.y, ring.x - centre.x), radius = std::hypot(ring.x - centre.x, ring.y - centre.y);
+      for (int i = 1; i <= 12; ++i) {
+        const double a = a0 + 0.1 * i;
+        move(static_cast<int>(centre.x + radius * std::cos(a)), static_cast<int>(centre.y + radius * std::sin(a)));
+        xdo({"sleep", "0.05"});
+      }
+      xdo({"mouseup", "1", "sleep", "0.1"});
+      s = settled("the gizmo drag is one undo step", [](const Json& j) {
+        return flag(member(j, "keys"), "edited") && str(member(j, "undo"), "label") == "rotate rForeArm";
+      });
+      screenshot("joint-rotated");
+    }
+    const Project rotated = document(s);
+    EXPECT_FALSE(rotated.keys.last.isApprox(before_rotate.keys.last)) << "the gizmo drag did not move the end key";
+
+    // ---- undo, redo ----
+    key("ctrl+z");
+    s = settled("undo", [](const Json& j) { return flag(member(j, "undo"), "can_redo"); });
+    EXPECT_TRUE(document(s).keys == before_rotate.keys) << "undo did not restore the keys before the drag";
+    screenshot("undone");
+    key("ctrl+shift+z");
+    s = settled("redo", [](const Json& j) { return !flag(member(j, "undo"), "can_redo"); });
+    EXPECT_TRUE(document(s).keys == rotated.keys) << "redo did not bring the drag back";
+
+    // ---- save the project, change the keys, reopen it ----
+    const fs::path project = work / "projects" / "first-minute.json";
+    {
+      click("menu.File");
+      click("menu.File.Save project as...");
+      wait_for("the save browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      type_into("browser.path", (work / "projects").string());
+      wait_for("the projects folder", [&](const Json& j) { return fs::path(str(member(j, "browser"), "folder")) == work / "projects"; });
+      type_into("browser.file_name", "first-minute.json");
+      s = settled("the project is saved", [&](const Json& j) { return str(j, "project_path") == project.string(); });
+      auto saved = read_project(project);
+      ASSERT_TRUE(saved.is_ok()) << saved.message();
+      EXPECT_TRUE(saved->keys == rotated.keys);
+      EXPECT_EQ(saved->model.filename(), "martial-30.safetensors");
+    }
+    type_into("keys.start", "300");
+    settled("other keys", [](const Json& j) { return num(member(j, "keys"), "start") == 300; });
+    {
+      click("menu.File");
+      click("menu.File.Open project...");
+      wait_for("the open browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      type_into("browser.path", project.string());
+      s = settled("the project is open again", [&](const Json& j) {
+        return !flag(member(j, "browser"), "open") && num(member(j, "keys"), "start") == 1200;
+      });
+      EXPECT_TRUE(document(s).keys == rotated.keys) << "the reopened project's keys differ from the saved ones";
+      EXPECT_FALSE(flag(member(s, "undo"), "can_undo")) << "undo would leave the opened project";
+      screenshot("project-reopened");
+    }
+
+    // ---- 6. idle: paused, nothing dragged or generating, the studio sleeps ----
+    {
+      move(kScreenWidth - 5, kScreenHeight - 5);
+      s = settled("idle");
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      const double frames_before = num(state(), "frames_drawn");
+      std::this_thread::sleep_for(std::chrono::seconds(3));
+      const double drawn = num(state(), "frames_drawn") - frames_before;
+      EXPECT_LE(drawn, 3 * kIdleFramesPerSecondMax) << "the idle studio drew " << drawn << " frames in 3 s";
+    }
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "stopped at: " << e.what() << "\nstudio log:\n" << studio_log();
+  }
+}
+
+}  // namespace
