@@ -4,6 +4,7 @@
 // units and up-axis guesses, retargeting and the fit back to channels.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "core/bvh.hpp"
@@ -184,7 +185,9 @@ TEST(RigMapping, EveryZooFileLoadsMapsAndGuessesItsUnitsAndAxes) {
     const JointPositions positions = forward_kinematics(*clip);
     auto space = rig_space(*clip, positions, profile, m);
     ASSERT_TRUE(space) << space.message();
-    if (*f.unit) EXPECT_STREQ(space->unit.name, f.unit) << f.file << " height " << space->height;
+    if (*f.unit) {
+      EXPECT_STREQ(space->unit.name, f.unit) << f.file << " height " << space->height;
+    }
     EXPECT_EQ(space->up.name(), f.up) << f.file;
   }
 }
@@ -404,7 +407,9 @@ TEST(Retarget, FittingAClipsOwnMotionReproducesIt) {
     Clip fitted = *clip;
     fitted.channels = channels;
     const double cm = space->unit.cm;
-    EXPECT_LT(mean_target_distance(r, forward_kinematics(fitted), targets) * cm, kFitTol_cm) << file;
+    const double fit_cm = mean_target_distance(r, forward_kinematics(fitted), targets) * cm;
+    std::printf("%s: fitted mapped joints %.3f cm from the clip's own motion (mean, frames %d-%d)\n", file, fit_cm, start, end);
+    EXPECT_LT(fit_cm, kFitTol_cm) << file;
   }
 }
 
