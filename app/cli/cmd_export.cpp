@@ -2,7 +2,6 @@
 // transition as BVH motion on the clip's own skeleton (rotations fitted to the generated
 // positions, core/retarget.hpp), alone or spliced into the whole clip, with a CSV of positions.
 #include <cstdio>
-#include <fstream>
 #include <optional>
 
 #include "app/cli/commands.hpp"
@@ -32,16 +31,6 @@ const char* kHelp =
     "It prints how far the exported motion's mapped joints are from the generated directions laid\n"
     "out with the clip's bone lengths, and how far the generated positions were from a rigid\n"
     "skeleton (mean bone-length deviation), both in cm.\n";
-
-int write_text(const std::string& text, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!(o << text) || !o.flush()) return fail("export", tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return fail("export", path + ": cannot rename " + tmp + " into place");
-  return 0;
-}
 
 }  // namespace
 
@@ -118,19 +107,8 @@ int cmd_export(const Argv& argv) {
     exported.skeleton = clip.skeleton;
     exported.channels = channels;
     const JointPositions p = forward_kinematics(exported);
-    std::string csv = "frame";
-    for (const Joint& j : clip.skeleton.joints) csv += "," + j.name + "_x," + j.name + "_y," + j.name + "_z";
-    csv += "\n";
-    char buf[32];
-    for (Eigen::Index r = 0; r < p.rows(); ++r) {
-      csv += std::to_string(t->start + r);
-      for (Eigen::Index c = 0; c < p.cols(); ++c) {
-        std::snprintf(buf, sizeof buf, ",%.6g", p(r, c));
-        csv += buf;
-      }
-      csv += "\n";
-    }
-    if (int rc = write_text(csv, *csv_path); rc != 0) return rc;
+    if (Status s = write_text_atomically(joint_positions_csv(clip.skeleton, p, t->start), *csv_path); !s)
+      return fail("export", s.message());
   }
   std::printf("wrote %s: %s, frames %d..%d of %s%s (%d frames, %zu joints)\n", a.get("--out")->c_str(), method.c_str(), t->start,
               t->end, clip.source.c_str(), a.has("--splice") ? " spliced into the whole clip" : "",

@@ -39,21 +39,6 @@ const char* kHelp =
     "  --end E            last key frame (0-based), E ≥ N + 2\n"
     "  --skeleton S       profile (the model's 22 joints; default for the model's own rig) or clip\n";
 
-// Writes `csv` to `path` atomically (or stdout when empty).
-int write_csv(const std::string& csv, const std::optional<std::string>& path) {
-  if (!path) {
-    std::fputs(csv.c_str(), stdout);
-    return 0;
-  }
-  const std::string tmp = *path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!(o << csv) || !o.flush()) return fail("generate", tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path->c_str()) != 0) return fail("generate", *path + ": cannot rename " + tmp + " into place");
-  return 0;
-}
-
 // The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
 int generate_on_clip(const RigInput& rig, const Model& model, const std::string& method, const Args& a) {
   const Clip& clip = rig.clip;
@@ -81,21 +66,13 @@ int generate_on_clip(const RigInput& rig, const Model& model, const std::string&
                            static_cast<int>(*start), static_cast<int>(*end), static_cast<int>(*index));
   if (!t) return fail("generate", t.message());
   const JointPositions& out = method == "inter" ? t->inter : method == "hermite" ? t->hermite : method == "artn" ? t->artn : t->artn_plus;
-  std::string csv = "frame";
-  for (const Joint& j : clip.skeleton.joints) csv += "," + j.name + "_x," + j.name + "_y," + j.name + "_z";
-  csv += "\n";
-  char buf[32];
-  for (Eigen::Index r = 0; r < out.rows(); ++r) {
-    csv += std::to_string(t->start + r);
-    for (Eigen::Index c = 0; c < out.cols(); ++c) {
-      std::snprintf(buf, sizeof buf, ",%.6g", out(r, c));
-      csv += buf;
-    }
-    csv += "\n";
+  const std::string csv = joint_positions_csv(clip.skeleton, out, t->start);
+  if (!a.get("--out")) {
+    std::fputs(csv.c_str(), stdout);
+    return 0;
   }
-  if (int rc = write_csv(csv, a.get("--out")); rc != 0) return rc;
-  if (a.get("--out"))
-    std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method.c_str(),
+  if (Status s = write_text_atomically(csv, *a.get("--out")); !s) return fail("generate", s.message());
+  std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method.c_str(),
                  clip.skeleton.joints.size(), t->start, t->end,
                  learned ? (", fit " + std::to_string(method == "artn" ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
   return 0;

@@ -2,7 +2,6 @@
 // channels, rotation orders, frames, rate, warnings), a guess of its units and up axis, and how
 // it maps onto the model's profile; --positions writes FK of every joint for every frame.
 #include <cstdio>
-#include <fstream>
 #include <map>
 
 #include "app/cli/commands.hpp"
@@ -153,28 +152,6 @@ void print_text(const Json& j) {
   for (const Json& p : m.find("problems")->as_array()) std::printf("  problem: %s\n", p.as_string().c_str());
 }
 
-Status write_positions(const RigInput& in, const std::string& path) {
-  std::string csv = "frame";
-  for (const Joint& j : in.clip.skeleton.joints) csv += "," + j.name + "_x," + j.name + "_y," + j.name + "_z";
-  csv += "\n";
-  char buf[32];
-  for (Eigen::Index r = 0; r < in.positions.rows(); ++r) {
-    csv += std::to_string(r);
-    for (Eigen::Index c = 0; c < in.positions.cols(); ++c) {
-      std::snprintf(buf, sizeof buf, ",%.6g", in.positions(r, c));
-      csv += buf;
-    }
-    csv += "\n";
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!(o << csv) || !o.flush()) return Error{tmp + ": cannot write"};
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Error{path + ": cannot rename " + tmp + " into place"};
-  return Status::ok();
-}
-
 }  // namespace
 
 int cmd_info(const Argv& argv) {
@@ -204,7 +181,8 @@ int cmd_info(const Argv& argv) {
     if (a.has("--json")) all.push_back(j);
     else print_text(j);
     if (auto out = a.get("--positions")) {
-      if (auto s = write_positions(*in, *out); !s) return fail("info", s.message());
+      if (auto s = write_text_atomically(joint_positions_csv(in->clip.skeleton, in->positions, 0), *out); !s)
+        return fail("info", s.message());
       std::fprintf(stderr, "wrote %s: %d frames × %zu joints\n", out->c_str(), in->clip.frame_count(),
                    in->clip.skeleton.joints.size());
     }

@@ -1,6 +1,9 @@
 // Reading a clip of any rig with the rig flags (see rig_input.hpp).
 #include "app/cli/rig_input.hpp"
 
+#include <cstdio>
+#include <fstream>
+
 #include "core/bvh.hpp"
 
 namespace inbetween::cli {
@@ -24,6 +27,32 @@ Result<RigInput> read_rig_input(const std::string& path, const JointProfile& pro
                            space.message()};
   in.space = *space;
   return in;
+}
+
+std::string joint_positions_csv(const Skeleton& s, const JointPositions& positions, int first_frame) {
+  std::string csv = "frame";
+  for (const Joint& j : s.joints) csv += "," + j.name + "_x," + j.name + "_y," + j.name + "_z";
+  csv += "\n";
+  char buf[32];
+  for (Eigen::Index r = 0; r < positions.rows(); ++r) {
+    csv += std::to_string(first_frame + r);
+    for (Eigen::Index c = 0; c < positions.cols(); ++c) {
+      std::snprintf(buf, sizeof buf, ",%.6g", positions(r, c));
+      csv += buf;
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+Status write_text_atomically(const std::string& text, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!(o << text) || !o.flush()) return Error{tmp + ": cannot write"};
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Error{path + ": cannot rename " + tmp + " into place"};
+  return Status::ok();
 }
 
 }  // namespace inbetween::cli

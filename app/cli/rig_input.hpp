@@ -31,6 +31,13 @@ struct RigInput {
   RigSpace space;
 };
 
+// CSV of every joint's position per frame: a header `frame,<joint>_x,<joint>_y,<joint>_z,...`
+// then one row per frame numbered from `first_frame`, `%.6g` values (the file's units and axes).
+std::string joint_positions_csv(const Skeleton& s, const JointPositions& positions, int first_frame);
+
+// Writes `text` to `path` + ".tmp", then renames it over `path`; errors name the file.
+Status write_text_atomically(const std::string& text, const std::string& path);
+
 // Reads `path` and maps it onto `profile` with the rig flags of `a`; errors name the file or flag.
 Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const Args& a);
 
