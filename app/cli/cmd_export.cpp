@@ -26,8 +26,8 @@ const char* kHelp =
     "positions on every mapped joint (without a usable mapping: rotations slerped between the keys).\n"
     "Joints outside the profile (fingers, eyes) slerp their rotations between the keys.\n"
     "--splice writes the whole clip with frames N+1 … E−1 replaced (every other frame unchanged);\n"
-    "without it the file holds frames N … E only. --csv also writes FK of the exported frames\n"
-    "(every joint, the file's units and axes). Files are written atomically (name.tmp, rename).\n"
+    "without it the file holds frames N … E only. --csv also writes FK of the transition's frames\n"
+    "(every joint, the file's units and axes), numbered as in the written file. Files are written atomically (name.tmp, rename).\n"
     "It prints how far the exported motion's mapped joints are from the generated directions laid\n"
     "out with the clip's bone lengths, and how far the generated positions were from a rigid\n"
     "skeleton (mean bone-length deviation), both in cm.\n";
@@ -107,7 +107,7 @@ int cmd_export(const Argv& argv) {
     exported.skeleton = clip.skeleton;
     exported.channels = channels;
     const JointPositions p = forward_kinematics(exported);
-    if (Status s = write_text_atomically(joint_positions_csv(clip.skeleton, p, t->start), *csv_path); !s)
+    if (Status s = write_text_atomically(joint_positions_csv(clip.skeleton, p, a.has("--splice") ? t->start : 0), *csv_path); !s)
       return fail("export", s.message());
   }
   std::printf("wrote %s: %s, frames %d..%d of %s%s (%d frames, %zu joints)\n", a.get("--out")->c_str(), method.c_str(), t->start,
