@@ -381,6 +381,35 @@ Status Parser::parse_frames(Clip* clip, long long frames, std::vector<std::strin
   return Status::ok();
 }
 
+// Joint::position_channels_add: a non-root joint whose position channels are all (near) 0 in
+// every frame while its OFFSET is not. Replacing OFFSET with them would put the joint on its
+// parent; the file means "no extra translation". One warning names how many joints.
+void mark_additive_position_channels(Clip& clip, const std::string& source, std::vector<std::string>* out_warnings) {
+  constexpr double kZeroFraction = 1e-3;  // |value| below this × |OFFSET| counts as 0
+  int marked = 0;
+  std::string first;
+  for (Joint& j : clip.skeleton.joints) {
+    const double offset = j.offset_cm.norm();
+    if (j.parent < 0 || offset <= 0) continue;
+    bool has_position = false, all_zero = true;
+    for (size_t c = 0; c < j.channels.size() && all_zero; ++c) {
+      if (j.channels[c] != Channel::Xposition && j.channels[c] != Channel::Yposition && j.channels[c] != Channel::Zposition)
+        continue;
+      has_position = true;
+      const auto column = clip.channels.col(j.first_channel + static_cast<Eigen::Index>(c));
+      all_zero = column.size() == 0 || column.cwiseAbs().maxCoeff() <= kZeroFraction * offset;
+    }
+    if (has_position && all_zero) {
+      j.position_channels_add = true;
+      if (marked++ == 0) first = j.name;
+    }
+  }
+  if (marked && out_warnings)
+    out_warnings->push_back(source + ": " + std::to_string(marked) + " joints (" + first +
+                            ", ...) have position channels that are 0 in every frame while their OFFSET is not; read "
+                            "as additions to OFFSET (MakeHuman's convention), not as the joints' translations");
+}
+
 Result<Clip> Parser::parse(std::vector<std::string>* out_warnings) {
   Clip clip;
   clip.source = source_;
@@ -413,6 +442,7 @@ Result<Clip> Parser::parse(std::vector<std::string>* out_warnings) {
   }
 
   if (Status st = parse_frames(&clip, frames, out_warnings); !st) return Error{st.message()};
+  mark_additive_position_channels(clip, source_, out_warnings);
   return clip;
 }
 

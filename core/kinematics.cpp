@@ -40,20 +40,21 @@ inline void right_multiply_axis(Eigen::Matrix3d& m, int axis, double angle_deg) 
 // axis of `t` (which starts as the joint's OFFSET): a joint's position channels are its local
 // translation, not an addition to OFFSET (how Blender, MotionBuilder and LAFAN1 read them; files
 // with 6 channels on every joint, or a root OFFSET equal to frame 0's root position, depend on
-// it). An axis without a position channel keeps OFFSET's value.
+// it). An axis without a position channel keeps OFFSET's value. Joints the reader marked
+// position_channels_add (channels 0 in every frame, skeleton.hpp) add them to OFFSET instead.
 inline void apply_channels(const Joint& j, const double* frame_channels, Eigen::Matrix3d& m,
                            Eigen::Vector3d& t) {
   const double* v = frame_channels + j.first_channel;
   for (size_t c = 0; c < j.channels.size(); ++c) {
     switch (j.channels[c]) {
       case Channel::Xposition:
-        t.x() = v[c];
+        t.x() = j.position_channels_add ? t.x() + v[c] : v[c];
         break;
       case Channel::Yposition:
-        t.y() = v[c];
+        t.y() = j.position_channels_add ? t.y() + v[c] : v[c];
         break;
       case Channel::Zposition:
-        t.z() = v[c];
+        t.z() = j.position_channels_add ? t.z() + v[c] : v[c];
         break;
       case Channel::Xrotation:
         right_multiply_axis(m, 0, v[c]);

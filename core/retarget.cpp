@@ -273,7 +273,8 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
     for (int j = 0; j < joints; ++j) {
       const JointChannels& c = ch[j];
       for (int axis = 0; axis < 3; ++axis)
-        if (c.position_col[axis] >= 0) o[c.position_col[axis]] = T[j][axis];
+        if (c.position_col[axis] >= 0)
+          o[c.position_col[axis]] = T[j][axis] - (s.joints[j].position_channels_add ? s.joints[j].offset_cm[axis] : 0.0);
       if (c.rotations != 3) continue;  // 1 or 2 rotation channels: their lerped angles stay
       const Eigen::Vector3d ref(o[c.rotation_col[0]], o[c.rotation_col[1]], o[c.rotation_col[2]]);
       const Eigen::Vector3d deg = euler_degrees(R[j], c.rotation_axis, ref);

@@ -18,6 +18,11 @@ struct Joint {
   std::vector<Channel> channels;  // in file order; rotation order = order of rotation channels
   bool end_site = false;          // true for an "End Site" (no channels, no children)
   int first_channel = 0;          // column of channels[0] in Clip::channels
+  // Position channels are the joint's local translation and replace OFFSET (BVH's convention,
+  // Blender's and MotionBuilder's reading). True when the reader found a non-root joint whose
+  // position channels stay 0 in every frame while its OFFSET does not (MakeHuman writes them so):
+  // then they are read as additions to OFFSET, else every bone of the file would collapse.
+  bool position_channels_add = false;
 };
 
 struct Skeleton {

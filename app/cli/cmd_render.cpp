@@ -154,7 +154,9 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     return Error{mapping_error(rig.mapping, model->info.profile, clip.source) +
                  " (INTER and HERMITE still draw on the clip's skeleton: --methods gt,inter,hermite; or give --mapping)"};
   const int span = model ? model_span_frames(clip.fps(), model->info) + 1 : 30;
-  auto n = a.get_int("--frames", span, 3, 100000);
+  // Ground truth alone draws any clip, even a single pose (a T-pose file); a transition needs 3 frames.
+  const bool truth_only = ids.size() == 1 && ids[0] == "gt";
+  auto n = a.get_int("--frames", std::min(span, truth_only ? clip.frame_count() : span), truth_only ? 1 : 3, 100000);
   if (!n) return n.error();
   if (clip.frame_count() < *n)
     return Error{clip.source + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " + std::to_string(*n)};
@@ -173,8 +175,12 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   if (own_skeleton) {
     std::optional<TransitionGenerator> gen;
     if (retarget && needs_model) gen.emplace(*model);
-    auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr,
-                             model ? &model->info : nullptr, first, last);
+    Result<ClipTransition> t = ClipTransition{};
+    if (truth_only)
+      t->truth = rig.positions.middleRows(first, last - first + 1);
+    else
+      t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr,
+                          model ? &model->info : nullptr, first, last);
     if (!t) return t.error();
     // Drawn in cm with Y up, whatever the file's unit and axes.
     const Eigen::Matrix3f to_draw = static_cast<float>(rig.space.unit.cm) * to_y_up(rig.space.up);

@@ -115,3 +115,15 @@ inbetween_cli_test(export_splice_native 0 "spliced into the whole clip \\(2750 f
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
 inbetween_cli_test(export_bad_method nonzero "--method: 'best' is not one of" export --clip x.bvh --out o.bvh --method best)
 inbetween_cli_test(export_end_and_frames nonzero "give --end or --frames, not both" export --clip x.bvh --out o.bvh --end 9 --frames 5)
+# Every zoo file draws on its own skeleton; those long enough for the model's duration also get
+# INTER, HERMITE, ARTN and ARTN+ drawn on it.
+foreach(f makehuman_tpose xsens_mvn_tpose)
+  inbetween_cli_test(render_zoo_${f} 0 "wrote .*zoo-${f}.png: pose"
+                     render --clip ${zoo}/${f}.bvh --methods gt --mode pose --out ${scratch}/zoo-${f}.png)
+endforeach()
+foreach(f mocapbank_biovision_crlf pymo_walk_120fps cmu_cgspeed_mixed_eol cmu_amc2bvh_jumping_jacks animdrawings_dab_zup
+          rokoko_dance_100fps video2bvh_zup_mm momask_smpl24_cm momask_template22_m sl_poser_walk_noindent bvhio_rotonly_root_m)
+  inbetween_cli_test(render_zoo_${f} 0 "wrote .*zoo-${f}.png: panel"
+                     render --model ${shipped_default_m30} --clip ${zoo}/${f}.bvh --start 10
+                     --methods gt,inter,hermite,artn,artn+ --out ${scratch}/zoo-${f}.png)
+endforeach()

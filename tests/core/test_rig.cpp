@@ -90,6 +90,41 @@ Frame Time: 0.1
   EXPECT_LT((at(p, 0, 1) - Eigen::Vector3f(1, 7, 4)).norm(), kPositionTol);
 }
 
+// MakeHuman writes position channels that stay 0 on every non-root joint: read as "no extra
+// translation" (added to OFFSET) with a warning, not as translations that collapse every bone.
+TEST(PositionChannels, ChannelsThatAreZeroInEveryFrameAddToTheOffset) {
+  std::vector<std::string> warnings;
+  auto c = parse_bvh(R"(HIERARCHY
+ROOT root
+{
+  OFFSET 0 90 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT thigh
+  {
+    OFFSET 10 -5 0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 -40 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.033333
+0 90 0 0 0 0 0 0 0 0 0 0
+0 91 0 0 0 0 0.000001 0 0 0 0 0
+)", "makehuman-like.bvh", &warnings);
+  ASSERT_TRUE(c) << c.message();
+  EXPECT_FALSE(c->skeleton.joints[0].position_channels_add);  // the root's are its translation
+  EXPECT_TRUE(c->skeleton.joints[1].position_channels_add);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("makehuman-like.bvh: 1 joints (thigh, ...) have position channels that are 0"), std::string::npos)
+      << warnings[0];
+  const JointPositions p = forward_kinematics(*c);
+  EXPECT_LT((at(p, 1, 1) - Eigen::Vector3f(10, 86, 0)).norm(), kPositionTol);
+}
+
 TEST(JointWords, SidesAndBasesOfTheUsualNamingSchemes) {
   struct Case {
     const char* name;
