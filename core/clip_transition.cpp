@@ -169,4 +169,21 @@ double rigid_deviation(const Skeleton& s, const JointPositions& positions) {
   return count ? sum / count : 0;
 }
 
+double velocity_change(const JointPositions& positions, int t) {
+  double worst = 0;
+  for (Eigen::Index j = 0; 3 * j < positions.cols(); ++j) {
+    const Eigen::RowVector3f a = positions.block<1, 3>(t + 1, 3 * j) - 2 * positions.block<1, 3>(t, 3 * j) +
+                                 positions.block<1, 3>(t - 1, 3 * j);
+    worst = std::max(worst, static_cast<double>(a.norm()));
+  }
+  return worst;
+}
+
+double max_velocity_change(const JointPositions& positions, int skip_from, int skip_to) {
+  double worst = 0;
+  for (int t = 1; t + 1 < positions.rows(); ++t)
+    if (t < skip_from || t > skip_to) worst = std::max(worst, velocity_change(positions, t));
+  return worst;
+}
+
 }  // namespace inbetween

@@ -53,4 +53,12 @@ ChannelMatrix channels_for_positions(const Clip& clip, const Retarget* retarget,
 // (joints with a parent and an OFFSET longer than 0) of | |p_j − p_parent| − |OFFSET_j| |, file units.
 double rigid_deviation(const Skeleton& s, const JointPositions& positions);
 
+// The largest change of a joint's velocity at frame t (1 ≤ t < frames − 1) of positions
+// (frames, 3 × joints): max over joints of |(p_{t+1} − p_t) − (p_t − p_{t−1})|, file units per
+// frame. A spliced transition plays without a jump when this at its keys is no larger than
+// elsewhere in the clip (max_velocity_change over the clip's other frames).
+double velocity_change(const JointPositions& positions, int t);
+// The largest velocity_change over frames 1 … frames − 2 except those in [skip_from, skip_to].
+double max_velocity_change(const JointPositions& positions, int skip_from = -1, int skip_to = -2);
+
 }  // namespace inbetween

@@ -14,6 +14,9 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr float kMinBoneCm = 1e-4f;     // a generated bone shorter than this has no direction
 constexpr double kEulerCheck = 1e-6;    // an Euler candidate must rebuild the rotation this well
+// Kabsch needs two independent directions: below this ratio of the second to the first singular
+// value of the direction correlation, the targets fix no twist (see best_rotation).
+constexpr double kDegenerateTwist = 0.1;
 
 // Global rest positions of the profile (J, 3) cm.
 Eigen::MatrixX3f rest_positions(const JointProfile& p) {
@@ -161,6 +164,15 @@ Eigen::Matrix3d best_rotation(const std::vector<Eigen::Vector3d>& from, const st
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
   for (size_t i = 0; i < from.size(); ++i) H += weight[i] * from[i].normalized() * to[i].normalized().transpose();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.singularValues()[1] < kDegenerateTwist * svd.singularValues()[0]) {
+    // The directions are (nearly) parallel (PyMO's two collars start where the head bone does,
+    // all pointing up): they fix no turn about their common axis, and Kabsch would pick one at
+    // random (a 180° flip). Take the smallest swing of their weighted mean instead, which keeps
+    // the interpolated twist.
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < from.size(); ++i) a += weight[i] * from[i].normalized(), b += weight[i] * to[i].normalized();
+    return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+  }
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
   return svd.matrixV() * D * svd.matrixU().transpose();

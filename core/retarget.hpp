@@ -49,7 +49,8 @@ JointPositions from_model(const Retarget& r, const JointPositions& model_positio
 // slerped between the keys (translations lerped), then, from the root down, each mapped joint
 // turns so the bones to its nearest mapped descendants point along the generated directions
 // (one descendant: the smallest swing, so the twist stays the interpolated one; several: the
-// weighted best-fitting rotation, Kabsch), and the joint that carries the hip's translation puts
+// weighted best-fitting rotation, Kabsch, or the swing of their mean when they are nearly
+// parallel and fix no twist), and the joint that carries the hip's translation puts
 // the hip on its target. Joints outside the profile (fingers, eyes) keep the interpolated local
 // rotations. Angles are unwrapped to the interpolated ones (no 360° jumps). A Retarget with an
 // empty profile (J = 0, targets (n, 0)) gives the slerped rotations alone.

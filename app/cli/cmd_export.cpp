@@ -102,6 +102,12 @@ int cmd_export(const Argv& argv) {
     out.channels = channels;
   }
   if (Status s = write_bvh(out, *a.get("--out")); !s) return fail("export", s.message());
+  double at_keys = 0, elsewhere = 0;
+  if (a.has("--splice") && t->start >= 1 && t->end + 1 < clip.frame_count()) {
+    const JointPositions played = forward_kinematics(out);
+    at_keys = std::max(velocity_change(played, t->start), velocity_change(played, t->end));
+    elsewhere = max_velocity_change(played, t->start, t->end);
+  }
   if (auto csv_path = a.get("--csv")) {
     Clip exported;
     exported.skeleton = clip.skeleton;
@@ -117,6 +123,10 @@ int cmd_export(const Argv& argv) {
               fit_cm);
   std::printf("generated positions vs a rigid skeleton: %.3f cm mean bone-length deviation (%s)\n", rigid_cm,
               learned ? "the model's profile bones" : "the clip's bones");
+  if (elsewhere > 0)
+    std::printf("jump at the keys: largest per-joint velocity change %.3f cm/frame at the keys, %.3f cm/frame elsewhere in the clip "
+                "(outside the transition)%s\n",
+                at_keys * cm, elsewhere * cm, at_keys <= elsewhere ? "" : "  [larger at the keys]");
   if (learned && std::abs(t->time_stretch - 1) > 0.2)
     std::printf("note: the keys span %.2f× the model's duration; the model's frames were stretched to fit\n", t->time_stretch);
   return 0;

@@ -110,7 +110,7 @@ inbetween_cli_test(render_foreign_rig 0 "wrote .*zoo-render.png: panel.*frames 3
                    render --model ${shipped_default_m30} --clip ${zoo}/pymo_walk_120fps.bvh --start 300 --out ${scratch}/zoo-render.png)
 inbetween_cli_test(export_foreign_rig 0 "wrote .*zoo-export.bvh: artnplus, frames 400..424 of .*rokoko_dance_100fps.bvh \\(25 frames, 73 joints\\).*generated directions"
                    export --model ${shipped_default_m30} --clip ${zoo}/rokoko_dance_100fps.bvh --start 400 --out ${scratch}/zoo-export.bvh)
-inbetween_cli_test(export_splice_native 0 "spliced into the whole clip \\(2750 frames, 57 joints\\)"
+inbetween_cli_test(export_splice_native 0 "spliced into the whole clip \\(2750 frames, 57 joints\\).*jump at the keys: largest per-joint velocity change [0-9.]+ cm/frame at the keys, [0-9.]+ cm/frame elsewhere in the clip \\(outside the transition\\)\n"
                    export --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 1200 --splice --method inter --out ${scratch}/spliced.bvh)
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
 inbetween_cli_test(export_bad_method nonzero "--method: 'best' is not one of" export --clip x.bvh --out o.bvh --method best)

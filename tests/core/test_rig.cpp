@@ -515,6 +515,15 @@ TEST(ClipTransition, SplicedExportReadsBackWithTheClipUnchangedOutsideTheTransit
     EXPECT_EQ(back->channels.bottomRows(clip->frame_count() - end), clip->channels.bottomRows(clip->frame_count() - end)) << file;
     const JointPositions read = forward_kinematics(*back).middleRows(start, end - start + 1);
     EXPECT_LT((read - t->artn_plus).cwiseAbs().maxCoeff(), 1e-3f) << file;
+    // The jump at the keys, printed for both files. Definition 3 gives the root's velocity only,
+    // so a limb moving fast at a key kinks there with every method (INTER too: the 30 fps jumping
+    // jacks' hands). Asserted where the motion is smooth (PyMO's walk, start key): a fit that
+    // flipped the chest (PyMO's collars are parallel) made it 7.8 in/frame against 0.62.
+    const JointPositions played = forward_kinematics(*back);
+    const double elsewhere = max_velocity_change(played, start, end);
+    if (std::string(file) == "pymo_walk_120fps.bvh") EXPECT_LE(velocity_change(played, start), elsewhere) << file;
+    std::printf("%s: velocity change at the keys %.4f, %.4f; elsewhere up to %.4f (file units/frame)\n", file,
+                velocity_change(played, start), velocity_change(played, end), elsewhere);
   }
 }
 

@@ -68,7 +68,11 @@ struct Child {
     ::waitpid(pid, nullptr, 0);
     pid = -1;
   }
-  bool running() const { return pid > 0 && ::waitpid(pid, nullptr, WNOHANG) == 0; }
+  // False once it exited (then reaped, so stop() never signals a reused pid).
+  bool running() {
+    if (pid > 0 && ::waitpid(pid, nullptr, WNOHANG) == pid) pid = -1;
+    return pid > 0;
+  }
 };
 
 std::vector<std::string> environment_with(const std::vector<std::string>& extra) {
@@ -259,8 +263,14 @@ class StudioGui : public ::testing::Test {
                         "--report-state", report.string()},
                        env, log);
     ASSERT_GT(studio.pid, 0) << "cannot start " << INBETWEEN_STUDIO_EXE;
+    // The studio's X window, by its title (searched until it maps, for at most kStepTimeoutS).
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kStepTimeoutS);
     std::string out;
-    ASSERT_EQ(run({xdotool.string(), "search", "--sync", "--name", "^Inbetween Studio$"}, env, &out), 0) << "no studio window";
+    while (run({xdotool.string(), "search", "--name", "^Inbetween Studio$"}, env, &out) != 0 || out.empty()) {
+      ASSERT_TRUE(studio.running()) << "the studio exited:\n" << studio_log();
+      ASSERT_LT(std::chrono::steady_clock::now(), until) << "no studio window after " << kStepTimeoutS << " s";
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
     window_id = out.substr(0, out.find('\n'));
     wait_for("the first result is drawn", [](const Json& s) { return flag(member(s, "result"), "up_to_date"); });
   }
@@ -321,7 +331,20 @@ class StudioGui : public ::testing::Test {
     return rect_of(*c);
   }
   Rect wait_control(const std::string& name) {
-    const Json s = wait_for("control '" + name + "' on screen", [&](const Json& j) { return member(j, "controls").find(name) != nullptr; });
+    // Where it stays: a popup that just opened measures itself, then moves, over its first frames.
+    // Idle, or the same place in two frames (while playing the studio never idles).
+    std::optional<Rect> seen;
+    double seen_frame = -1;
+    const Json s = wait_for("control '" + name + "' on screen", [&](const Json& j) {
+      const Json* c = member(j, "controls").find(name);
+      if (!c) return false;
+      const Rect r = rect_of(*c);
+      const double frame = num(j, "frames_drawn");
+      if (flag(j, "idle")) return true;
+      const bool same = seen && seen->x == r.x && seen->y == r.y && seen->width == r.width && frame > seen_frame;
+      if (!seen || frame > seen_frame) seen = r, seen_frame = frame;
+      return same;
+    });
     return control(s, name);
   }
 
@@ -351,9 +374,10 @@ class StudioGui : public ::testing::Test {
     xdo(a);
   }
   void type(const std::string& text) { xdo({"type", "--delay", "40", text}); }
-  // Clicks a text field (its text is selected on click), types `text` and presses Enter.
+  // Clicks a text field, selects what it holds (Ctrl+A), types `text` and presses Enter.
   void type_into(const std::string& field, const std::string& text) {
     click(field);
+    key("ctrl+a");
     type(text);
     key("Return");
   }
@@ -586,6 +610,7 @@ TEST_F(StudioGui, FirstMinute) {
       ASSERT_TRUE(saved.is_ok()) << saved.message();
       EXPECT_TRUE(saved->keys == rotated.keys);
       EXPECT_EQ(saved->model.filename(), "martial-30.safetensors");
+      screenshot("project-saved");
     }
     type_into("keys.start", "300");
     settled("other keys", [](const Json& j) { return num(member(j, "keys"), "start") == 300; });
@@ -593,7 +618,13 @@ TEST_F(StudioGui, FirstMinute) {
       click("menu.File");
       click("menu.File.Open project...");
       wait_for("the open browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
-      type_into("browser.path", project.string());
+      // The folder in the path field, then the keyboard: Down picks the only project, Enter opens it.
+      type_into("browser.path", project.parent_path().string());
+      wait_for("the projects folder", [&](const Json& j) { return fs::path(str(member(j, "browser"), "folder")) == work / "projects"; });
+      wait_control("browser.entry.first-minute.json");
+      key("Down");
+      screenshot("browser-project-picked");
+      key("Return");
       s = settled("the project is open again", [&](const Json& j) {
         return !flag(member(j, "browser"), "open") && num(member(j, "keys"), "start") == 1200;
       });
