@@ -22,6 +22,16 @@ inbetween_target_defaults(inbetween_studio_view)
 
 set(STUDIO_DEFAULT_MODEL "${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors")
 
+# The studio's own tests live in tests/studio. tests/ is configured after app/, so they are added
+# at the end of the top-level directory, where inbetween_add_test exists (once, should tests/ add
+# them itself one day).
+function(inbetween_add_studio_tests)
+  if(INBETWEEN_BUILD_TESTS AND COMMAND inbetween_add_test AND NOT TARGET test_studio_first_minute)
+    include(${PROJECT_SOURCE_DIR}/tests/studio/studio_tests.cmake)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL inbetween_add_studio_tests)
+
 # The no-display fallback renders through OSMesa in its own executable (one GL provider each).
 if(TARGET inbetween::render_offscreen)
   add_executable(inbetween-studio-offscreen ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/offscreen_main.cpp)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/select.h>
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -87,22 +88,24 @@ std::vector<std::string> environment_with(const std::vector<std::string>& extra)
   return env;
 }
 
-// Starts `args` with `env`; stdout/stderr to `log` (appended). fd `keep_fd` stays open (Xvfb -displayfd).
-pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& log, int keep_fd = -1) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  (void)keep_fd;
+// Starts `args` with `env`; stdout/stderr to `log` (appended). Inherited fds stay open (Xvfb's
+// -displayfd). The child gets SIGTERM when the test process dies, even killed by a timeout, so no
+// Xvfb or studio outlives a run.
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& log) {
   std::vector<char*> argv, envp;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(1);  // the parent died before prctl
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
+  ::execve(argv[0], argv.data(), envp.data());
+  ::_exit(127);
 }
 
 // Runs a program to its end; its exit code (−1 when it could not start) and its stdout.
@@ -226,7 +229,9 @@ class StudioGui : public ::testing::Test {
     }
     xdotool = *xdotool_exe;
     work = fs::path(INBETWEEN_BINARY_DIR) / "tests" / "studio" / "gui";
-    fs::remove_all(work);
+    std::error_code ec;
+    fs::remove_all(work, ec);
+    ASSERT_FALSE(ec) << "cannot empty " << work << ": " << ec.message();
     home = work / "home";
     shots = work / "home" / "shots";
     fs::create_directories(home / ".config");
@@ -236,24 +241,28 @@ class StudioGui : public ::testing::Test {
     // The pictures folder as xdg-user-dirs names it: where F12 writes.
     std::ofstream(home / ".config" / "user-dirs.dirs") << "XDG_PICTURES_DIR=\"$HOME/shots\"\n";
 
-    // Xvfb picks a free display and writes its number to the pipe (-displayfd).
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    xvfb.pid = spawn({xvfb_exe->string(), "-displayfd", std::to_string(fds[1]), "-screen", "0",
-                      std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24", "-nolisten", "tcp"},
-                     environment_with({}), work / "xvfb.log", fds[1]);
-    ::close(fds[1]);
-    ASSERT_GT(xvfb.pid, 0) << "cannot start Xvfb";
+    // Xvfb picks a free display and writes its number to the pipe (-displayfd). Another Xvfb
+    // starting at the same moment (a parallel test) can take the same number first: try again.
     std::string number;
-    char c = 0;
-    fd_set set;
-    FD_ZERO(&set);
-    FD_SET(fds[0], &set);
-    timeval tv{20, 0};
-    if (select(fds[0] + 1, &set, nullptr, nullptr, &tv) > 0)
-      while (::read(fds[0], &c, 1) == 1 && c != '\n') number += c;
-    ::close(fds[0]);
-    ASSERT_FALSE(number.empty()) << "Xvfb did not report its display";
+    for (int attempt = 0; attempt < 3 && number.empty(); ++attempt) {
+      xvfb.stop();
+      int fds[2];
+      ASSERT_EQ(::pipe(fds), 0);
+      xvfb.pid = spawn({xvfb_exe->string(), "-displayfd", std::to_string(fds[1]), "-screen", "0",
+                        std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24", "-nolisten", "tcp"},
+                       environment_with({}), work / "xvfb.log");
+      ::close(fds[1]);
+      ASSERT_GT(xvfb.pid, 0) << "cannot start Xvfb";
+      char c = 0;
+      fd_set set;
+      FD_ZERO(&set);
+      FD_SET(fds[0], &set);
+      timeval tv{20, 0};
+      if (select(fds[0] + 1, &set, nullptr, nullptr, &tv) > 0)
+        while (::read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+      ::close(fds[0]);
+    }
+    ASSERT_FALSE(number.empty()) << "Xvfb did not report its display:\n" << read_text(work / "xvfb.log");
     display = ":" + number;
     env = environment_with({"DISPLAY=" + display, "HOME=" + home.string(), "XDG_CONFIG_HOME=" + (home / ".config").string()});
     env.erase(std::remove_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("XDG_PICTURES_DIR=", 0) == 0; }),
@@ -267,7 +276,8 @@ class StudioGui : public ::testing::Test {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kStepTimeoutS);
     std::string out;
     while (run({xdotool.string(), "search", "--name", "^Inbetween Studio$"}, env, &out) != 0 || out.empty()) {
-      ASSERT_TRUE(studio.running()) << "the studio exited:\n" << studio_log();
+      ASSERT_TRUE(studio.running()) << "the studio exited before its window showed:\n"
+                                    << studio_log() << "\nXvfb (" << display << "):\n" << read_text(work / "xvfb.log");
       ASSERT_LT(std::chrono::steady_clock::now(), until) << "no studio window after " << kStepTimeoutS << " s";
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
@@ -280,12 +290,13 @@ class StudioGui : public ::testing::Test {
     xvfb.stop();
   }
 
-  std::string studio_log() const {
-    std::ifstream in(log);
+  static std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
   }
+  std::string studio_log() const { return read_text(log); }
 
   std::optional<Json> read_state() const {
     std::ifstream in(report);

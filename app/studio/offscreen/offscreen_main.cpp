@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   if (!parsed) return fail(parsed.message());
   StudioOptions o = *parsed;
   if (o.help) return std::fputs(kStudioHelp, stdout), 0;
-  if (o.screenshot.empty()) o.screenshot = (fs::current_path() / "inbetween-studio.png").string();
+  if (o.screenshot.empty()) o.screenshot = default_picture_path("inbetween-studio.png").string();
 
   StudioState state;
   const fs::path model = o.model.empty() ? fs::path(INBETWEEN_STUDIO_DEFAULT_MODEL) : fs::path(o.model);

@@ -25,6 +25,77 @@ Status ensure_dir(const fs::path& dir) {
   return Status::ok();
 }
 
+fs::path user_dir_from(const std::string& text, const std::string& key, const std::string& home) {
+  // Lines look like XDG_PICTURES_DIR="$HOME/Pictures"; '#' starts a comment (xdg-user-dirs(1)).
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(at, end - at);
+    at = end + 1;
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    line = line.substr(first);
+    if (line.rfind(key + "=", 0) != 0) continue;
+    std::string value = line.substr(key.size() + 1);
+    while (!value.empty() && (value.back() == '\r' || value.back() == ' ')) value.pop_back();
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+    if (value.rfind("$HOME", 0) == 0) value = home + value.substr(5);
+    if (value.empty() || value.front() != '/') return {};
+    return fs::path(value);
+  }
+  return {};
+}
+
+fs::path pictures_dir() {
+  if (const char* env = std::getenv("XDG_PICTURES_DIR"); env && *env == '/') return fs::path(env);
+  const char* home = std::getenv("HOME");
+  if (!home || !*home) return {};
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const fs::path config_home = xdg && *xdg ? fs::path(xdg) : fs::path(home) / ".config";
+  if (auto text = read_text_file(config_home / "user-dirs.dirs"))
+    if (fs::path p = user_dir_from(*text, "XDG_PICTURES_DIR", home); !p.empty()) return p;
+  return fs::path(home) / "Pictures";
+}
+
+fs::path screenshot_folder(const Settings& s) {
+  if (!s.screenshot_folder.empty()) return s.screenshot_folder;
+  if (fs::path p = pictures_dir(); !p.empty()) return p;
+  return config_dir().empty() ? fs::current_path() : config_dir();
+}
+
+fs::path default_picture_path(const std::string& file_name) {
+  Settings settings;
+  if (!config_dir().empty())
+    if (auto read = read_settings(config_dir() / "settings.json")) settings = *read;
+  const fs::path folder = screenshot_folder(settings);
+  if (ensure_dir(folder)) return folder / file_name;
+  return fs::current_path() / file_name;
+}
+
+Status save_settings(const fs::path& file, const Settings& s) {
+  Json j = Json::object();
+  j.set("format", "inbetween-studio-settings");
+  j.set("screenshot_folder", s.screenshot_folder.string());
+  return write_text_file_atomic(file, write_json_pretty(j) + "\n");
+}
+
+Result<Settings> read_settings(const fs::path& file) {
+  Settings s;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return s;
+  auto text = read_text_file(file);
+  if (!text) return text.error();
+  auto j = parse_json(*text);
+  if (!j) return Error{file.string() + ": " + j.message()};
+  if (!j->is_object()) return Error{file.string() + ": expected a JSON object"};
+  if (const Json* f = j->find("screenshot_folder")) {
+    if (!f->is_string()) return Error{file.string() + ": screenshot_folder: expected a string"};
+    s.screenshot_folder = f->as_string();
+  }
+  return s;
+}
+
 void RecentFiles::add(std::vector<fs::path>& list, const fs::path& p) {
   std::error_code ec;
   fs::path abs = fs::absolute(p, ec);

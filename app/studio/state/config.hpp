@@ -24,6 +24,27 @@ struct RecentFiles {
   static void add(std::vector<std::filesystem::path>& list, const std::filesystem::path& p);
 };
 
+// The user's pictures folder as XDG names it: $XDG_PICTURES_DIR, else XDG_PICTURES_DIR in
+// user-dirs.dirs of the config home, else ~/Pictures. Empty when HOME is not set either.
+std::filesystem::path pictures_dir();
+// One entry of a user-dirs.dirs text (`XDG_PICTURES_DIR="$HOME/Pictures"` lines; $HOME expanded);
+// empty when the key is missing or its value is not an absolute path.
+std::filesystem::path user_dir_from(const std::string& user_dirs_text, const std::string& key, const std::string& home);
+
+// What the user set in the studio's settings window (settings.json in the config folder).
+struct Settings {
+  std::filesystem::path screenshot_folder;  // where F12 writes; empty = pictures_dir()
+};
+Status save_settings(const std::filesystem::path& file, const Settings& s);
+// A missing file is the defaults; a malformed one is an error naming the field.
+Result<Settings> read_settings(const std::filesystem::path& file);
+// Where F12 writes now: the chosen folder, else pictures_dir(), else the config folder's parent.
+std::filesystem::path screenshot_folder(const Settings& s);
+
+// Where a picture named `file_name` goes when no path was given (the no-display fallback): the
+// screenshot folder of the saved settings, created when missing; else the current folder.
+std::filesystem::path default_picture_path(const std::string& file_name);
+
 Status save_recent(const std::filesystem::path& file, const RecentFiles& r);
 // A missing file is an empty list; a malformed one is an error naming the field.
 Result<RecentFiles> read_recent(const std::filesystem::path& file);

@@ -10,7 +10,7 @@ const char* const kStudioHelp =
     "                        [--project P.json] [--no-restore] [--layout panes|overlay]\n"
     "                        [--width W] [--height H]\n"
     "                        [--screenshot OUT.png] [--exit-after-frames N]\n"
-    "                        [--edit-joint JOINT:AXIS:DEG] [--bench]\n\n"
+    "                        [--edit-joint JOINT:AXIS:DEG] [--bench] [--report-state OUT.json]\n\n"
     "Opens the authoring studio: keys from a clip (x_1 = frame N, x_f = N + f - 1) or posed by hand,\n"
     "INTER / HERMITE / ARTN / ARTN+ generated live, panes sharing one camera (ground truth and the\n"
     "four methods) and per-frame error curves.\n"
@@ -24,6 +24,8 @@ const char* const kStudioHelp =
     "  --exit-after-frames N  quit after N frames (smoke tests)\n"
     "  --edit-joint J:A:D   rotate joint J of the end key about axis A (x, y or z) by D degrees\n"
     "  --bench              measure frame time and edit-to-panes latency, print JSON, quit\n"
+    "  --report-state OUT   keep OUT.json up to date with the document and where each control is\n"
+    "                       on screen (scripted GUI tests)\n"
     "Without a display the studio says so and writes the side-by-side PNG offscreen instead.\n"
     "Config (imgui.ini, recent files, autosave) lives in $XDG_CONFIG_HOME/inbetween or ~/.config/inbetween.\n";
 
@@ -55,7 +57,7 @@ Result<StudioOptions> parse_studio_options(const std::vector<std::string>& args)
     if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a == "--model" || a == "--project" || a == "--screenshot" || a == "--clip" || a == "--layout" ||
-               a == "--edit-joint") {
+               a == "--edit-joint" || a == "--report-state") {
       auto v = value();
       if (!v) return v.error();
       if (a == "--model") o.model = *v;
@@ -63,6 +65,7 @@ Result<StudioOptions> parse_studio_options(const std::vector<std::string>& args)
       else if (a == "--screenshot") o.screenshot = *v;
       else if (a == "--clip") o.clips.push_back(*v);
       else if (a == "--edit-joint") o.edit_joint = *v;
+      else if (a == "--report-state") o.report_state = *v;
       else if (*v == "panes" || *v == "overlay") o.layout = *v;
       else return Error{"flag --layout: '" + *v + "' is not panes or overlay"};
     } else if (a == "--start" || a == "--end") {

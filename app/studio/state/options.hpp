@@ -22,6 +22,9 @@ struct StudioOptions {
   std::string layout = "panes";       // panes | overlay
   int width = 1280, height = 720;
   bool bench = false;                 // print frame-time and edit-latency numbers as JSON
+  // Scripted GUI tests: after every drawn frame that changed it, the document and where each
+  // panel and control is on screen as JSON (written atomically), so a test can click like a user.
+  std::string report_state;
   bool help = false;
 };
 

@@ -44,6 +44,28 @@ Eigen::Vector3f body_left(const JointProfile& profile, const KeyPose& pose);
 // left direction, then swap r*/l* partners, so the pose stays where it is and faces the same way.
 void mirror_pose(const JointProfile& profile, KeyPose& pose);
 
+// How many profile joints hang directly below `joint` (0: a leaf of the profile, whose rotation
+// moves no joint the model sees).
+int child_count(const JointProfile& profile, int joint);
+
+// The rotation that turns `joint`'s rest frame into the pose, as positions show it (global frame):
+// the best fit (Kabsch) of the rest offsets of its children onto their offsets in the pose; with
+// one child (or children in a line) the shortest turn of that bone, so a twist about it reads as
+// none. Identity for a leaf.
+Eigen::Quaternionf rotation_from_rest(const JointProfile& profile, const KeyPose& pose, int joint);
+
+// `joint`'s rotation relative to its parent's (both from rotation_from_rest): what a BVH channel
+// triple of the joint would hold.
+Eigen::Quaternionf local_rotation(const JointProfile& profile, const KeyPose& pose, int joint);
+
+// Euler angles in the BVH channel order of the CMU skeletons, "Zrotation Xrotation Yrotation":
+// R = Rz(z) · Rx(x) · Ry(y), degrees (z, x, y), x in [−90, 90].
+Eigen::Vector3f euler_zxy_deg(const Eigen::Quaternionf& rotation);
+Eigen::Quaternionf from_euler_zxy_deg(const Eigen::Vector3f& zxy_deg);
+
+// Turns `joint`'s subtree about the joint so that its local_rotation becomes `local`.
+void set_local_rotation(const JointProfile& profile, KeyPose& pose, int joint, const Eigen::Quaternionf& local);
+
 // Largest |bone length − rest length| over the profile's bones (cm): 0 for FK-edited rest poses.
 float max_bone_length_change_cm(const JointProfile& profile, const KeyPose& pose, const KeyPose& reference);
 

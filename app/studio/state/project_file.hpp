@@ -34,7 +34,8 @@ Result<Project> read_project(const std::filesystem::path& path);
 
 // Loads the model and clips the project names and restores keys, selection, playback and view.
 // Problems with single clips are reported in state.messages and skipped; a model that cannot be
-// loaded or keys that do not fit are errors (the state keeps what it had for those).
+// loaded or keys that do not fit are errors (the state keeps what it had for those). The undo
+// history starts empty at the opened work.
 Status apply_project(StudioState& state, const Project& p);
 
 // Reads a whole small text file; errors name the path.

@@ -12,6 +12,7 @@ Status apply_options(StudioState& state, const StudioOptions& o) {
     auto index = state.load_clip(o.clips[i]);
     if (!index) return Error{"--clip " + o.clips[i] + ": " + index.message()};
     if (i == 0) {
+      state.end_follows_model = !o.end.has_value();
       const int start = o.start.value_or(0);
       if (Status s = state.set_keys_from_clip(*index, start, o.end.value_or(-1)); !s)
         return Error{"--start/--end: " + s.message()};

@@ -22,6 +22,11 @@ bool same_joints(const JointProfile& a, const JointProfile& b) {
   return a.joint_names == b.joint_names && a.parents == b.parents;
 }
 
+// The part of the keys that says where they are in time (not how they are posed).
+bool same_source(const KeyState& a, const KeyState& b) {
+  return a.clip == b.clip && a.start == b.start && a.end == b.end && a.frames == b.frames;
+}
+
 }  // namespace
 
 const char* key_name(KeyId k) { return k == KeyId::kFirst ? "start key" : "end key"; }
@@ -60,10 +65,28 @@ KeyState demo_keys(const JointProfile& profile, int frames) {
 void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
   const bool had = model_ != nullptr;
   const bool same = had && same_joints(model_->info.profile, model->info.profile);
+  const int old_frames = had ? model_->info.frames : 0;
   model_ = std::move(model);
   model_path_ = std::move(path);
-  ++revision_;
-  if (same) return;
+  ++revision_, ++framing_revision_;
+  if (same) {
+    // The same skeleton with another f: keys that follow the model's length take the new one.
+    // Part of loading the model, not an undo step (as loading a model of another skeleton is not).
+    const int f = model_->info.frames;
+    if (keys_.clip >= 0 && !keys_.edited && end_follows_model) {
+      const int n = clips_[keys_.clip].clip.frame_count();
+      const int end = std::min(n - 1, keys_.start + f - 1);
+      if (end != keys_.end && check_clip_range(keys_.clip, keys_.start, end)) {
+        const JointPositions& p = clips_[keys_.clip].clip.positions;
+        keys_.last = p.row(end);
+        keys_.end = end;
+        keys_.frames = end - keys_.start + 1;
+      }
+    } else if (keys_.clip < 0 && keys_.frames == old_frames && f != old_frames) {
+      keys_.frames = std::clamp(f, kMinFrames, kMaxFrames);
+    }
+    return;
+  }
   // Another skeleton: re-read the clips with the new profile, reset keys that no longer fit.
   std::vector<ClipEntry> kept;
   int old_key_clip = keys_.clip, new_key_clip = -1;
@@ -82,7 +105,9 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
       keys_.end < clips_[new_key_clip].clip.frame_count()) {
     const KeyState k = keys_;
     keys_.clip = new_key_clip;
-    if (!set_keys_from_clip(new_key_clip, k.start, k.end)) keys_ = demo_keys(profile(), model_->info.frames);
+    const int n = clips_[new_key_clip].clip.frame_count();
+    const int end = end_follows_model ? std::min(n - 1, k.start + model_->info.frames - 1) : k.end;
+    if (!set_keys_from_clip(new_key_clip, k.start, end)) keys_ = demo_keys(profile(), model_->info.frames);
     history_.clear();
   } else {
     keys_ = demo_keys(profile(), model_->info.frames);
@@ -131,6 +156,7 @@ void StudioState::edit(const char* label, Edit&& apply) {
   apply(keys_);
   if (keys_ == before) return;
   ++revision_;
+  if (!same_source(before, keys_)) ++framing_revision_;
   if (!drag_open_) history_.push(std::move(before), label);
 }
 
@@ -158,6 +184,7 @@ void StudioState::set_demo_keys() {
   if (!model_) return;
   KeyState demo = demo_keys(profile(), model_->info.frames);
   edit("demo keys", [&](KeyState& k) { k = demo; });
+  ++framing_revision_;  // the demo pair stands elsewhere than clip keys of the same length
 }
 
 Status StudioState::copy_pose_from_clip(KeyId key, int clip, int frame) {
@@ -180,7 +207,22 @@ void StudioState::rotate_joint(KeyId key, int joint, const Eigen::Quaternionf& r
   });
 }
 
+Status StudioState::set_joint_angles(KeyId key, int joint, const Eigen::Vector3f& zxy_deg) {
+  if (joint < 0 || joint >= profile().joint_count()) return Error{"no joint selected"};
+  if (!zxy_deg.allFinite()) return Error{"rotation: the angles must be numbers"};
+  const std::string& name = profile().joint_names[joint];
+  if (child_count(profile(), joint) == 0)
+    return Error{name + " is an end of the model's skeleton: nothing the model sees hangs below it, so turning it "
+                 "changes no joint. Turn its parent " + profile().joint_names[profile().parents[joint]] + " instead."};
+  edit("rotate joint", [&](KeyState& k) {
+    set_local_rotation(profile(), key == KeyId::kFirst ? k.first : k.last, joint, from_euler_zxy_deg(zxy_deg));
+    k.edited = true;
+  });
+  return Status::ok();
+}
+
 void StudioState::move_root(KeyId key, const Eigen::Vector3f& delta_cm) {
+  if (!delta_cm.allFinite()) return;
   edit("move root", [&](KeyState& k) {
     translate_pose(key == KeyId::kFirst ? k.first : k.last, delta_cm);
     k.edited = true;
@@ -232,6 +274,7 @@ Status StudioState::restore_keys(const KeyState& k) {
     if (k.end - k.start + 1 != k.frames) return Error{"keys.frames: does not match keys.source start..end"};
   }
   edit("restore keys", [&](KeyState& s) { s = k; });
+  ++framing_revision_;
   return Status::ok();
 }
 
@@ -250,15 +293,19 @@ void StudioState::end_drag() {
 
 bool StudioState::undo() {
   end_drag();
+  const KeyState before = keys_;
   if (!history_.undo(keys_)) return false;
   ++revision_;
+  if (!same_source(before, keys_)) ++framing_revision_;
   return true;
 }
 
 bool StudioState::redo() {
   end_drag();
+  const KeyState before = keys_;
   if (!history_.redo(keys_)) return false;
   ++revision_;
+  if (!same_source(before, keys_)) ++framing_revision_;
   return true;
 }
 

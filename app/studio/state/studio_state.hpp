@@ -68,7 +68,9 @@ class StudioState {
  public:
   // ---- model ----
   // Loads a model file; clips are re-read with its profile (those that do not fit are dropped
-  // with a message) and keys whose joint count differs become the demo keys.
+  // with a message) and keys whose joint count differs become the demo keys. Keys that follow
+  // the model's length take the new model's f: clip keys while `end_follows_model` (end =
+  // start + f − 1, clamped to the clip), posed keys whose length was the old model's f.
   Status load_model(const std::filesystem::path& path);
   // Takes an already loaded model (tests, the default model).
   void set_model(std::shared_ptr<const Model> model, std::filesystem::path path);
@@ -92,10 +94,13 @@ class StudioState {
   void set_demo_keys();
   Status copy_pose_from_clip(KeyId key, int clip, int frame);
   void rotate_joint(KeyId key, int joint, const Eigen::Quaternionf& rotation);
-  void move_root(KeyId key, const Eigen::Vector3f& delta_cm);
+  // Sets `joint`'s local rotation (pose_edit.hpp: relative to its parent, Z X Y degrees) by
+  // turning its subtree; an error for a leaf of the profile or angles that are not finite.
+  Status set_joint_angles(KeyId key, int joint, const Eigen::Vector3f& zxy_deg);
+  void move_root(KeyId key, const Eigen::Vector3f& delta_cm);  // ignored unless finite
   void mirror(KeyId key);
   void reset_to_rest(KeyId key);
-  void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);
+  void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);  // ignored unless finite
   Status set_frames(int frames);  // posed keys only: the transition length f
   // Replaces the whole key state (project restore); validated against the model and clips.
   Status restore_keys(const KeyState& keys);
@@ -119,12 +124,23 @@ class StudioState {
   // Non-empty when f differs from the length the model was trained for.
   std::string length_warning() const;
 
+  // Bumped when what the keys show moves as a whole: another model, clip, start or end frame,
+  // transition length, the demo keys or restored keys (not pose edits, so a drag never moves the
+  // camera under the mouse). The window frames the camera again when it changes.
+  std::uint64_t framing_revision() const { return framing_revision_; }
+
+  // The opened or restored work is the bottom of the undo history.
+  void clear_history() { history_.clear(); }
+
   // Bumped by every change of keys or model: results carry the revision they were made for.
   std::uint64_t revision() const { return revision_; }
 
   Selection selection;
   Playback playback;
   ViewSettings view;
+  // Clip keys: the end key follows the start at start + f − 1 with the model's f, also when the
+  // model changes (the "End = start + f − 1" box); false once the user picks an end frame.
+  bool end_follows_model = true;
 
   // Messages for the status bar / error popup (newest last).
   std::vector<std::string> messages;
@@ -145,6 +161,7 @@ class StudioState {
   KeyState drag_before_;
   std::string drag_label_;
   std::uint64_t revision_ = 1;
+  std::uint64_t framing_revision_ = 1;
 };
 
 // The demo key pair on a profile: a relaxed stance and, `frames` − 1 frames later, a step forward

@@ -15,6 +15,8 @@ namespace {
 
 constexpr int kPaneGapPx = 4;
 constexpr float kKeyGhostOpacity = 0.16f;
+constexpr float kGlyphPx = 12.0f;           // overlay text at scale 2: a 6 px glyph cell, doubled
+constexpr float kTitleBandOpacity = 0.8f;
 
 render::SkeletonDraw single_pose(const Eigen::RowVectorXf& pose, const std::vector<int>& parents, glm::vec4 colour) {
   render::SkeletonDraw d;
@@ -177,13 +179,17 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     std::string title = slot.title;
     if (slot.track && slot.title == style("artn+").label && in.artn_plus_index > 0)
       title += "  (index " + std::to_string(in.artn_plus_index) + ")";
-    s.overlay.labels.push_back({title, {static_cast<float>(s.viewport.width) / 2, 10.0f}, slot.colour, 2,
-                                render::Anchor::kTopCentre});
-    if (!slot.track) {
-      const std::string note = in.tracks.empty() || in.stale ? "generating..." : "no ground truth for these keys";
-      s.overlay.labels.push_back({note, {static_cast<float>(s.viewport.width) / 2, 34.0f}, {0.35f, 0.35f, 0.38f, 1}, 2,
-                                  render::Anchor::kTopCentre});
-    }
+    const float centre = static_cast<float>(s.viewport.width) / 2;
+    s.overlay.labels.push_back({title, {centre, 10.0f}, slot.colour, 2, render::Anchor::kTopCentre});
+    std::string note;
+    if (!slot.track) note = in.tracks.empty() || in.stale ? "generating..." : "no ground truth for these keys";
+    if (!note.empty()) s.overlay.labels.push_back({note, {centre, 34.0f}, {0.35f, 0.35f, 0.38f, 1}, 2, render::Anchor::kTopCentre});
+    // A band of the sky's colour behind the titles: a body zoomed in or standing tall does not
+    // run through them.
+    const float text_w = kGlyphPx * static_cast<float>(std::max(title.size(), note.size()));
+    const float band_bottom = note.empty() ? 32.0f : 56.0f;
+    s.overlay.rects.push_back({{centre - text_w / 2 - 8, 4.0f}, {centre + text_w / 2 + 8, band_bottom},
+                               {s.background_top.r, s.background_top.g, s.background_top.b, kTitleBandOpacity}});
     frame_label(s, frames);
     panes.push_back(std::move(s));
   }

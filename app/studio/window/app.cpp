@@ -2,7 +2,10 @@
 #include "app/studio/window/app.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <sstream>
 
 #include "app/studio/state/project_file.hpp"
@@ -25,11 +28,14 @@ void show_error(App& app, const std::string& message) {
   app.error_popup = app.error_popup.empty() ? message : app.error_popup + "\n\n" + message;
 }
 
+// A project's camera: where the user left it, or framed anew when it followed the keys.
 void restore_camera(App& app) {
   const ViewSettings& v = app.state.view;
   app.camera.yaw_deg = v.yaw_deg, app.camera.pitch_deg = v.pitch_deg, app.camera.distance_cm = v.distance_cm;
   app.camera.target_cm = {v.target_cm.x(), v.target_cm.y(), v.target_cm.z()};
+  app.camera_moved_by_user = v.camera_set;
   app.reframe = !v.camera_set;
+  app.framed_revision = app.state.framing_revision();
 }
 
 }  // namespace
@@ -43,6 +49,9 @@ Status start_session(App& app) {
     auto recent = read_recent(app.config_folder / "recent.json");
     if (recent) app.recent = *recent;
     else show_error(app, "Recent files: " + recent.message());
+    auto settings = read_settings(app.config_folder / "settings.json");
+    if (settings) app.settings = *settings;
+    else show_error(app, "Settings: " + settings.message() + "\nUsing the defaults.");
   }
   const fs::path model = app.options.model.empty() ? fs::path(INBETWEEN_STUDIO_DEFAULT_MODEL) : fs::path(app.options.model);
   if (Status s = app.state.load_model(model); !s) {
@@ -52,7 +61,7 @@ Status start_session(App& app) {
   } else {
     app.recent.add_model(model);
   }
-  app.browser.folder = fs::exists(INBETWEEN_DEFAULT_DATA_DIR) ? fs::path(INBETWEEN_DEFAULT_DATA_DIR) : fs::current_path();
+  app.browser.folder = fs::exists(INBETWEEN_DEFAULT_DATA_DIR) ? fs::path(INBETWEEN_DEFAULT_DATA_DIR).lexically_normal() : fs::current_path();
 
   const fs::path autosave_file = app.config_folder / "autosave.json";
   std::error_code ec;
@@ -67,10 +76,43 @@ Status start_session(App& app) {
   }
   if (Status s = apply_options(app.state, app.options); !s) show_error(app, s.message());
   for (const auto& c : app.options.clips) app.recent.add_clip(c);
-  app.end_follows_model = !app.options.end.has_value();
-  if (app.options.restore == false || app.status.empty()) app.reframe = !app.state.view.camera_set || !app.options.clips.empty();
+  // What the flags or the autosave opened is where undo stops.
+  app.state.clear_history();
+  if (!app.options.clips.empty() || app.status.empty()) {
+    // Fresh work (flags or no autosave): the camera frames it.
+    app.camera_moved_by_user = false;
+    app.reframe = true;
+  }
+  app.framed_revision = app.state.framing_revision();
   app.state.playback.frame = std::min(app.state.playback.frame, app.state.keys().frames - 1);
   return Status::ok();
+}
+
+void frame_the_motion(App& app) {
+  app.reframe = true;
+  app.camera_moved_by_user = false;
+  app.framed_revision = app.state.framing_revision();
+}
+
+void follow_keys(App& app) {
+  if (app.state.framing_revision() == app.framed_revision) return;
+  app.framed_revision = app.state.framing_revision();
+  if (!app.camera_moved_by_user) app.reframe = true;
+  else app.status = "The camera stays where you moved it: press F (or Home) to frame the new keys.";
+}
+
+Result<fs::path> next_screenshot_path(const App& app) {
+  const fs::path folder = screenshot_folder(app.settings);
+  if (Status s = ensure_dir(folder); !s) return Error{"screenshot folder " + s.message()};
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const int ms = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
+  char text[80];
+  std::tm local{};
+  localtime_r(&t, &local);
+  const size_t n = std::strftime(text, sizeof text, "inbetween-studio-%Y%m%d-%H%M%S", &local);
+  std::snprintf(text + n, sizeof text - n, "-%03d.png", ms);
+  return folder / text;
 }
 
 void update_generation(App& app) {
@@ -101,10 +143,8 @@ void open_path(App& app, const fs::path& path) {
     if (!index) return show_error(app, "Could not load the clip:\n" + index.message());
     app.recent.add_clip(path);
     const MotionClip& c = app.state.clips()[*index].clip;
-    if (app.state.keys().clip < 0 && !app.state.keys().edited) {
-      if (Status s = app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.model()->info.frames - 1)); s)
-        app.reframe = true;
-    }
+    if (app.state.keys().clip < 0 && !app.state.keys().edited)
+      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.model()->info.frames - 1));
     app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
   } else if (ext == ".safetensors") {
     if (Status s = app.state.load_model(path); !s) return show_error(app, "Could not load the model:\n" + s.message());
@@ -135,7 +175,7 @@ void store_camera(App& app) {
   ViewSettings& v = app.state.view;
   v.yaw_deg = app.camera.yaw_deg, v.pitch_deg = app.camera.pitch_deg, v.distance_cm = app.camera.distance_cm;
   v.target_cm = {app.camera.target_cm.x, app.camera.target_cm.y, app.camera.target_cm.z};
-  v.camera_set = !app.reframe;
+  v.camera_set = app.camera_moved_by_user;
 }
 
 void autosave(App& app, bool force) {

@@ -14,16 +14,26 @@
 #include "app/studio/state/generation_worker.hpp"
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/studio_state.hpp"
+#include "app/studio/view/dock_layout.hpp"
 #include "render/camera.hpp"
 
 namespace inbetween::studio {
 
 enum class BrowseFor { kNone, kClip, kModel, kProjectOpen, kProjectSave };
 
+// Which files the browser lists besides folders.
+enum class BrowseFilter { kForPurpose = 0, kAllSupported = 1, kEverything = 2 };
+
 struct FileBrowser {
   BrowseFor purpose = BrowseFor::kNone;
   std::filesystem::path folder;
-  char file_name[256] = "project.json";  // for saving
+  char path_text[1024] = "";              // the path field: a folder to go to or a file to open
+  std::filesystem::path path_shown;       // the folder path_text was last filled from
+  char file_name[256] = "project.json";   // for saving
+  char name_filter[64] = "";              // listed names contain this (case-insensitive)
+  BrowseFilter filter = BrowseFilter::kForPurpose;
+  int highlighted = -1;                   // keyboard selection in the listing (folders first)
+  std::string problem;                    // why the last path typed did not open
 };
 
 struct ViewportDrag {
@@ -32,7 +42,22 @@ struct ViewportDrag {
   int pane = 0;               // the pane the drag started in
   Eigen::Vector3f grab_cm;    // gizmo: where the ray met the ring's plane at the last step
   float press_x = 0, press_y = 0;
+  float arrow_frames = 0;     // velocity: the arrow's scale (frames of travel), fixed while dragging
   bool moved = false;
+};
+
+// A window-space rectangle of a control, for the state report (logical px, top-left origin).
+struct ControlRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+
+// Joint angles the user typed, shown until the keys change by other means: angles read back from
+// positions could differ by a twist about the bone, which positions do not show.
+struct TypedAngles {
+  std::uint64_t revision = 0;  // keys revision right after they were applied
+  KeyId key = KeyId::kLast;
+  int joint = -1;
+  Eigen::Vector3f zxy_deg = Eigen::Vector3f::Zero();
 };
 
 struct App {
@@ -64,25 +89,42 @@ struct App {
   std::vector<KeyPress> key_presses;
   std::string error_popup;                 // shown as a modal until dismissed
   std::string status;                      // one line at the bottom
+  bool status_is_warning = false;          // a field was wrong: the status line is drawn in amber
   bool want_screenshot = false;
-  std::string screenshot_path;
+  std::string last_screenshot;             // where F12 wrote last
+  Settings settings;
+  bool show_settings = false;
+  char settings_folder_text[1024] = "";
 
   render::OrbitCamera camera;
   bool reframe = true;  // frame the motion on the next result
+  // The user orbited, panned or zoomed since the camera was last framed: new keys do not move it
+  // (F, Home or View > Frame the motion frames it again and follows the keys from then on).
+  bool camera_moved_by_user = false;
+  std::uint64_t framed_revision = 0;  // state.framing_revision() the camera follows
   ViewportDrag drag;
-  render::Viewport pane_area;  // where the panes were laid out this frame (framebuffer px)
+  DockSizes dock;               // panel sizes the user dragged
+  DockLayout layout;            // where the panels sit this frame (logical px)
+  render::Viewport pane_area;   // where the panes were laid out this frame (framebuffer px)
   render::Viewport error_plot;  // the error plot's rectangle this frame (logical px)
-  float panel_left = 0;        // right edge of the inspector docked at the left (logical px)
-  float panel_bottom = 1e9f;   // top of the panels docked at the bottom (logical px)
-  // Pose sliders: rotation applied since the slider was grabbed (degrees about x, y, z).
-  float rotate_deg[3] = {0, 0, 0};
-  float root_move_cm[3] = {0, 0, 0};
+  float root_move_cm[3] = {0, 0, 0};  // "Move root" fields: offset applied since they were grabbed
+  TypedAngles typed_angles;
+  char start_text[16] = "";             // the start-frame field while it is being typed in
+  bool start_editing = false;           // the start-frame field has the keyboard
   bool show_velocity_arrow = true;
   int copy_clip = 0, copy_frame = 0;
-  bool end_follows_model = true;  // end key = start + f − 1
   double last_edit_time_s = -1;   // bench: when the newest edit happened
-  double frame_ms = 0;            // smoothed frame time
+  double frame_ms = 0;            // smoothed time to build and draw a frame (not the idle wait)
+
+  // Scripted tests (--report-state): controls by name, and the menu open this frame.
+  std::vector<std::pair<std::string, ControlRect>> controls;
+  std::string open_menu;
+  std::uint64_t frames_drawn = 0;
+  std::uint64_t input_events = 0;  // GLFW input callbacks so far (the idle wait's wake-up reason)
 };
+
+// Records the last ImGui item's rectangle as control `name` when a state report is written.
+void note_control(App& app, const std::string& name);
 
 // Flags → model, clips, keys; else the autosave; else the default model and the demo keys.
 // Problems go to app.error_popup; the app always ends up with a model and keys when the default
@@ -104,5 +146,16 @@ std::vector<std::filesystem::path> model_choices(const App& app);
 
 // Camera ↔ state.view.
 void store_camera(App& app);
+
+// Frames the camera again on the next result and follows new keys from then on (F, Home, menu).
+void frame_the_motion(App& app);
+
+// Called once a frame: when the keys moved as a whole (another clip, start, model, ...) the camera
+// frames them again, unless the user moved it since it was last framed (then the status says so).
+void follow_keys(App& app);
+
+// Screenshot file for F12: the settings' folder (else the pictures folder), created when missing,
+// named by the time to the millisecond. Errors name the folder.
+Result<std::filesystem::path> next_screenshot_path(const App& app);
 
 }  // namespace inbetween::studio

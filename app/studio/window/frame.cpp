@@ -65,4 +65,99 @@ Status write_layout(const std::string& path, const std::vector<render::Scene>& p
   return write_text_file_atomic(path, write_json_pretty(j) + "\n");
 }
 
+namespace {
+
+Json rect_json(float x, float y, float w, float h) {
+  Json r = Json::object();
+  r.set("x", x), r.set("y", y), r.set("width", w), r.set("height", h);
+  return r;
+}
+
+Json panel_json(const PanelRect& r) { return rect_json(r.x, r.y, r.width, r.height); }
+
+}  // namespace
+
+Json state_report(const App& app, const std::vector<render::Scene>& panes, float display_w, float display_h, float scale) {
+  const StudioState& s = app.state;
+  Json j = Json::object();
+  j.set("format", "inbetween-studio-state");
+  j.set("frames_drawn", static_cast<double>(app.frames_drawn));
+  j.set("display", rect_json(0, 0, display_w, display_h));
+  j.set("document", project_to_json(project_of(s)));
+
+  Json model = Json::object();
+  model.set("file", s.model_path().filename().string());
+  model.set("frames", s.model()->info.frames);
+  model.set("artn_plus_index", s.model()->info.artn_plus_index);
+  j.set("model", model);
+  Json keys = Json::object();
+  keys.set("clip", s.keys().clip >= 0 ? s.clips()[s.keys().clip].path.filename().string() : "");
+  keys.set("start", s.keys().start), keys.set("end", s.keys().end), keys.set("frames", s.keys().frames);
+  keys.set("edited", s.keys().edited);
+  keys.set("end_follows_model", s.end_follows_model);
+  keys.set("revision", static_cast<double>(s.revision()));
+  j.set("keys", keys);
+  Json clips = Json::array();
+  for (const auto& c : s.clips()) clips.push_back(c.path.filename().string());
+  j.set("clips", clips);
+  Json result = Json::object();
+  const bool up_to_date = app.result && app.result->revision == s.revision() && !app.worker.busy();
+  result.set("up_to_date", up_to_date);
+  result.set("frames", app.result ? static_cast<double>(app.result->transition.inter.rows()) : 0.0);
+  result.set("artn_plus_index", app.result ? app.result->transition.index : 0);
+  result.set("preview", app.result ? app.result->preview : false);
+  j.set("result", result);
+  Json undo = Json::object();
+  undo.set("can_undo", s.history().can_undo());
+  undo.set("can_redo", s.history().can_redo());
+  undo.set("steps", static_cast<double>(s.history().undo_count()));
+  undo.set("label", s.history().can_undo() ? s.history().undo_label() : "");
+  j.set("undo", undo);
+  j.set("selected_joint", s.selection.joint >= 0 ? s.profile().joint_names[s.selection.joint] : "");
+  j.set("length_warning", s.length_warning());
+  j.set("status", app.status);
+  j.set("status_is_warning", app.status_is_warning);
+  j.set("error_popup", app.error_popup);
+  j.set("open_menu", app.open_menu);
+  j.set("camera_moved_by_user", app.camera_moved_by_user);
+  j.set("reframe_pending", app.reframe);
+  j.set("project_path", app.project_path.string());
+  j.set("last_screenshot", app.last_screenshot);
+  Json browser = Json::object();
+  browser.set("open", app.browser.purpose != BrowseFor::kNone);
+  browser.set("folder", app.browser.folder.string());
+  j.set("browser", browser);
+
+  Json layout = Json::object();
+  layout.set("menu_bar", panel_json(app.layout.menu_bar));
+  layout.set("inspector", panel_json(app.layout.inspector));
+  layout.set("timeline", panel_json(app.layout.timeline));
+  layout.set("errors", panel_json(app.layout.errors));
+  layout.set("panes", panel_json(app.layout.panes));
+  j.set("layout", layout);
+  Json controls = Json::object();
+  for (const auto& [name, r] : app.controls) controls.set(name, rect_json(r.x, r.y, r.width, r.height));
+  j.set("controls", controls);
+
+  // Each pane, and the extent of the poses drawn live in it (the current frame of its track).
+  Json pane_list = Json::array();
+  for (const render::Scene& p : panes) {
+    Json pj = rect_json(static_cast<float>(p.viewport.x) / scale, static_cast<float>(p.viewport.y) / scale,
+                        static_cast<float>(p.viewport.width) / scale, static_cast<float>(p.viewport.height) / scale);
+    pj.set("title", p.overlay.labels.empty() ? "" : p.overlay.labels.front().text);
+    float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+    for (const render::SkeletonDraw& d : p.live)
+      for (Eigen::Index r = 0; r < d.poses.rows(); ++r)
+        for (Eigen::Index c = 0; c + 2 < d.poses.cols(); c += 3) {
+          const glm::vec3 q = render::project_to_pixels(p.camera, p.viewport, {d.poses(r, c), d.poses(r, c + 1), d.poses(r, c + 2)});
+          x0 = std::min(x0, q.x / scale), y0 = std::min(y0, q.y / scale);
+          x1 = std::max(x1, q.x / scale), y1 = std::max(y1, q.y / scale);
+        }
+    if (x1 >= x0) pj.set("body", rect_json(x0, y0, x1 - x0, y1 - y0));
+    pane_list.push_back(pj);
+  }
+  j.set("panes", pane_list);
+  return j;
+}
+
 }  // namespace inbetween::studio

@@ -5,8 +5,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/studio/view/panes.hpp"
 #include "render/methods.hpp"
@@ -20,17 +22,24 @@ namespace {
 constexpr const char* kInspector = "Inspector";
 constexpr const char* kTimeline = "Timeline";
 constexpr const char* kErrors = "Errors";
+constexpr const char* kBrowser = "Open file";
 
 ImVec4 colour_of(const char* id) {
   const glm::vec4 c = render::find_method_style(id)->colour;
   return {c.r, c.g, c.b, c.a};
 }
 
-const ImVec4 kWarning{0.85f, 0.45f, 0.0f, 1.0f};
+const ImVec4 kWarning{0.80f, 0.40f, 0.0f, 1.0f};
 
-void browse(App& app, BrowseFor purpose) {
-  app.browser.purpose = purpose;
-  ImGui::SetWindowFocus("Open file");
+void text_warning(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
+void set_status(App& app, std::string text, bool warning = false) {
+  app.status = std::move(text);
+  app.status_is_warning = warning;
 }
 
 void undoable_item(StudioState& s, const char* label) {
@@ -38,18 +47,44 @@ void undoable_item(StudioState& s, const char* label) {
   if (ImGui::IsItemDeactivated()) s.end_drag();
 }
 
+// A panel docked at `r` (placed every frame, so it follows the window; never moved by the user;
+// kept behind floating windows). Returns ImGui::Begin's result and the size after the user's
+// drag of an edge, which the caller may adopt.
+bool begin_docked(const char* name, const PanelRect& r, ImVec2& size_after, ImGuiWindowFlags extra = 0) {
+  ImGui::SetNextWindowPos({r.x, r.y}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({r.width, r.height}, ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings | extra;
+  const bool open = ImGui::Begin(name, nullptr, flags);
+  size_after = ImGui::GetWindowSize();
+  return open;
+}
+
+void note_window(App& app, const char* name) {
+  if (app.options.report_state.empty()) return;
+  const ImVec2 p = ImGui::GetWindowPos(), z = ImGui::GetWindowSize();
+  app.controls.push_back({std::string("window.") + name, {p.x, p.y, z.x, z.y}});
+}
+
 void model_section(App& app) {
   StudioState& s = app.state;
   const ModelInfo& m = s.model()->info;
   const std::string current = s.model_path().filename().string();
-  if (ImGui::BeginCombo("Model", current.c_str())) {
+  // "##model-file": the header above is labelled "Model" too, and two items with one label in a
+  // window share an ID, so the drop-down would never open.
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##model-file", current.c_str())) {
+    app.open_menu = "model";
     for (const fs::path& p : model_choices(app)) {
-      if (ImGui::Selectable(p.filename().string().c_str(), p == s.model_path())) open_path(app, p);
+      const std::string name = p.filename().string();
+      if (ImGui::Selectable(name.c_str(), p == s.model_path())) open_path(app, p);
+      note_control(app, "model." + name);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.string().c_str());
     }
-    if (ImGui::Selectable("Open a model file...")) browse(app, BrowseFor::kModel);
+    if (ImGui::Selectable("Open a model file...")) open_browser(app, BrowseFor::kModel);
     ImGui::EndCombo();
   }
+  note_control(app, "inspector.model");
   ImGui::TextWrapped("Style %s, f = %d frames at %.0f fps, %d epochs (weights of epoch %d), ARTN+ index %d%s",
                      m.style.c_str(), m.frames, m.fps, m.epochs, m.best_epoch,
                      m.artn_plus_index > 0 ? m.artn_plus_index : m.frames, m.artn_plus_index > 0 ? "" : " (not selected)");
@@ -58,7 +93,8 @@ void model_section(App& app) {
 
 void clips_section(App& app) {
   StudioState& s = app.state;
-  if (ImGui::Button("Load clip...")) browse(app, BrowseFor::kClip);
+  if (ImGui::Button("Load clip...")) open_browser(app, BrowseFor::kClip);
+  note_control(app, "inspector.load_clip");
   ImGui::SameLine();
   ImGui::TextDisabled("or drop .bvh files here");
   if (ImGui::BeginTable("clips", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
@@ -79,8 +115,8 @@ void clips_section(App& app) {
                                              std::min(c.clip.frame_count() - 1, start + s.model()->info.frames - 1));
             !st)
           app.error_popup = st.message();
-        app.reframe = true;
       }
+      note_control(app, "clip." + c.path.filename().string());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.path.string().c_str());
       ImGui::TableNextColumn();
       ImGui::Text("%d", c.clip.frame_count());
@@ -98,6 +134,43 @@ void clips_section(App& app) {
   }
 }
 
+// The start frame typed into a field (applied on Enter or when the field is left) or dragged on
+// a slider; a wrong value leaves the keys as they are and says why.
+void start_frame_field(App& app, int clip_frames) {
+  StudioState& s = app.state;
+  const KeyState& k = s.keys();
+  const int f = s.model()->info.frames;
+  auto apply = [&](int start) {
+    int end = s.end_follows_model ? start + f - 1 : std::max(k.end, start + kMinFrames - 1);
+    if (s.end_follows_model) end = std::min(end, clip_frames - 1);
+    if (Status st = s.set_keys_from_clip(k.clip, start, end); !st) set_status(app, "Start frame: " + st.message(), true);
+    else if (app.status_is_warning) set_status(app, "");
+  };
+  if (!app.start_editing) std::snprintf(app.start_text, sizeof app.start_text, "%d", k.start);
+  ImGui::SetNextItemWidth(90);
+  const bool enter = ImGui::InputText("##start-text", app.start_text, sizeof app.start_text,
+                                      ImGuiInputTextFlags_CharsDecimal | ImGuiInputTextFlags_EnterReturnsTrue |
+                                          ImGuiInputTextFlags_AutoSelectAll);
+  note_control(app, "keys.start");
+  if (ImGui::IsItemActivated()) app.start_editing = true;
+  const bool left = ImGui::IsItemDeactivated();
+  if (enter || left) {
+    app.start_editing = false;
+    char* end = nullptr;
+    const long v = std::strtol(app.start_text, &end, 10);
+    if (app.start_text[0] == '\0' || *end != '\0') {
+      set_status(app, std::string("Start frame: '") + app.start_text + "' is not a whole number", true);
+    } else if (v != k.start) {
+      apply(static_cast<int>(std::clamp<long>(v, -1, 1L << 30)));
+    }
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  int start = k.start;
+  if (ImGui::SliderInt("##start-slider", &start, 0, std::max(0, clip_frames - kMinFrames), "start frame %d")) apply(start);
+  undoable_item(s, "start frame");
+}
+
 void keys_section(App& app) {
   StudioState& s = app.state;
   const KeyState& k = s.keys();
@@ -105,20 +178,18 @@ void keys_section(App& app) {
   if (k.clip >= 0) {
     const ClipEntry& c = s.clips()[k.clip];
     const int n = c.clip.frame_count();
-    ImGui::Text("Keys from %s%s", c.path.filename().string().c_str(), k.edited ? " (edited)" : "");
-    int start = k.start;
-    if (ImGui::SliderInt("Start frame", &start, 0, std::max(0, n - 3))) {
-      int end = app.end_follows_model ? start + f - 1 : std::max(k.end, start + 2);
-      end = std::min(end, n - 1);
-      if (Status st = s.set_keys_from_clip(k.clip, start, end); !st) app.status = st.message();
-    }
-    undoable_item(s, "start frame");
-    if (ImGui::Checkbox("End = start + f - 1", &app.end_follows_model) && app.end_follows_model)
-      if (Status st = s.set_keys_from_clip(k.clip, k.start, std::min(n - 1, k.start + f - 1)); !st) app.status = st.message();
-    if (!app.end_follows_model) {
+    ImGui::Text("Keys from %s%s (frames 0..%d)", c.path.filename().string().c_str(), k.edited ? " (edited)" : "", n - 1);
+    ImGui::TextUnformatted("Start frame");
+    start_frame_field(app, n);
+    if (ImGui::Checkbox("End = start + f - 1", &s.end_follows_model) && s.end_follows_model)
+      if (Status st = s.set_keys_from_clip(k.clip, k.start, std::min(n - 1, k.start + f - 1)); !st)
+        set_status(app, st.message(), true);
+    note_control(app, "keys.end_follows");
+    if (!s.end_follows_model) {
       int end = k.end;
-      if (ImGui::SliderInt("End frame", &end, k.start + 2, n - 1))
-        if (Status st = s.set_end_frame(end); !st) app.status = st.message();
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::SliderInt("##end", &end, k.start + kMinFrames - 1, n - 1, "end frame %d"))
+        if (Status st = s.set_end_frame(end); !st) set_status(app, st.message(), true);
       undoable_item(s, "end frame");
     } else {
       ImGui::TextDisabled("End frame %d (f = %d)", k.end, f);
@@ -129,8 +200,8 @@ void keys_section(App& app) {
     if (ImGui::SliderInt("Frames f", &frames, kMinFrames, 4 * f)) (void)s.set_frames(frames);
     undoable_item(s, "transition length");
   }
-  if (const std::string w = s.length_warning(); !w.empty()) ImGui::TextColored(kWarning, "%s", w.c_str());
-  if (ImGui::Button("Demo keys")) s.set_demo_keys(), app.reframe = true;
+  if (const std::string w = s.length_warning(); !w.empty()) text_warning(w);
+  if (ImGui::Button("Demo keys")) s.set_demo_keys();
   ImGui::SameLine();
   ImGui::BeginDisabled(!s.history().can_undo());
   if (ImGui::Button("Undo")) s.undo();
@@ -145,6 +216,47 @@ void keys_section(App& app) {
   }
 }
 
+// The selected joint's rotation relative to its parent, Z X Y degrees (pose_edit.hpp): shown as
+// it is now, typed or dragged as absolute values.
+void rotation_fields(App& app) {
+  StudioState& s = app.state;
+  const Selection sel = s.selection;
+  const JointProfile& p = s.profile();
+  if (sel.joint < 0) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("Click a joint in a pane (or pick one above) to turn it.");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  if (child_count(p, sel.joint) == 0) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("%s is an end of the model's skeleton: no joint the model sees hangs below it, so turning it "
+                        "changes nothing. Turn %s to move it.",
+                        p.joint_names[sel.joint].c_str(), p.joint_names[p.parents[sel.joint]].c_str());
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  TypedAngles& typed = app.typed_angles;
+  const bool keep_typed = typed.revision == s.revision() && typed.key == sel.key && typed.joint == sel.joint;
+  Eigen::Vector3f zxy = keep_typed ? typed.zxy_deg : euler_zxy_deg(local_rotation(p, s.pose(sel.key), sel.joint));
+  ImGui::SetNextItemWidth(-110);
+  if (ImGui::DragFloat3("Z X Y (deg)", zxy.data(), 0.5f, -180, 180, "%.1f")) {
+    if (Status st = s.set_joint_angles(sel.key, sel.joint, zxy); !st) {
+      set_status(app, st.message(), true);
+    } else {
+      typed = {s.revision(), sel.key, sel.joint, zxy};
+      app.last_edit_time_s = ImGui::GetTime();
+    }
+  }
+  note_control(app, "pose.rotate");
+  undoable_item(s, "rotate joint");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s relative to its parent, in the BVH channel order Z X Y (R = Rz Rx Ry).\n"
+                      "Drag, or Ctrl+click / double-click a field to type an angle.\n"
+                      "Positions do not show a twist about a bone with one child: read back, it counts as 0.",
+                      p.joint_names[sel.joint].c_str());
+}
+
 void pose_section(App& app) {
   StudioState& s = app.state;
   Selection& sel = s.selection;
@@ -153,6 +265,7 @@ void pose_section(App& app) {
   ImGui::RadioButton("Start key", &key, 0);
   ImGui::SameLine();
   ImGui::RadioButton("End key", &key, 1);
+  const int key_frame = sel.key == KeyId::kFirst ? 0 : s.keys().frames - 1;
   if (key != static_cast<int>(sel.key)) {
     sel.key = static_cast<KeyId>(key);
     s.playback.playing = false;
@@ -164,28 +277,27 @@ void pose_section(App& app) {
       if (ImGui::Selectable(p.joint_names[j].c_str(), j == sel.joint)) sel.joint = j;
     ImGui::EndCombo();
   }
-  ImGui::BeginDisabled(sel.joint < 0);
-  // Rotation about the world axes since the slider was grabbed; applied as the difference to the
-  // previous value, so the subtree ends exactly at R(slider) · (pose at grab).
-  float before[3] = {app.rotate_deg[0], app.rotate_deg[1], app.rotate_deg[2]};
-  if (ImGui::DragFloat3("Rotate (deg)", app.rotate_deg, 0.5f, -180, 180, "%.0f") && sel.joint >= 0) {
-    auto rot = [](const float* d) {
-      const float r = 3.14159265f / 180;
-      return Eigen::Quaternionf(Eigen::AngleAxisf(d[2] * r, Eigen::Vector3f::UnitZ()) *
-                                Eigen::AngleAxisf(d[1] * r, Eigen::Vector3f::UnitY()) *
-                                Eigen::AngleAxisf(d[0] * r, Eigen::Vector3f::UnitX()));
-    };
-    s.rotate_joint(sel.key, sel.joint, rot(app.rotate_deg) * rot(before).inverse());
-    app.last_edit_time_s = ImGui::GetTime();
+  note_control(app, "pose.joint");
+  if (sel.joint >= 0 && s.playback.frame != key_frame) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("The gizmo edits the %s, shown at frame %d.", key_name(sel.key), key_frame + 1);
+    ImGui::PopTextWrapPos();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Go there")) s.playback.playing = false, s.playback.frame = key_frame;
   }
-  if (ImGui::IsItemActivated()) s.begin_drag("rotate joint");
-  if (ImGui::IsItemDeactivated()) s.end_drag(), app.rotate_deg[0] = app.rotate_deg[1] = app.rotate_deg[2] = 0;
-  ImGui::EndDisabled();
+  rotation_fields(app);
   float move_before[3] = {app.root_move_cm[0], app.root_move_cm[1], app.root_move_cm[2]};
+  ImGui::SetNextItemWidth(-110);
   if (ImGui::DragFloat3("Move root (cm)", app.root_move_cm, 0.5f, -500, 500, "%.0f")) {
-    s.move_root(sel.key, Eigen::Vector3f(app.root_move_cm[0] - move_before[0], app.root_move_cm[1] - move_before[1],
-                                         app.root_move_cm[2] - move_before[2]));
-    app.last_edit_time_s = ImGui::GetTime();
+    const Eigen::Vector3f delta(app.root_move_cm[0] - move_before[0], app.root_move_cm[1] - move_before[1],
+                                app.root_move_cm[2] - move_before[2]);
+    if (!delta.allFinite()) {
+      std::copy(move_before, move_before + 3, app.root_move_cm);
+      set_status(app, "Move root: the offsets must be numbers (cm)", true);
+    } else {
+      s.move_root(sel.key, delta);
+      app.last_edit_time_s = ImGui::GetTime();
+    }
   }
   if (ImGui::IsItemActivated()) s.begin_drag("move root");
   if (ImGui::IsItemDeactivated()) s.end_drag(), app.root_move_cm[0] = app.root_move_cm[1] = app.root_move_cm[2] = 0;
@@ -204,94 +316,181 @@ void pose_section(App& app) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70);
     ImGui::DragInt("##copyframe", &app.copy_frame, 1, 0, c.clip.frame_count() - 1);
+    app.copy_frame = std::clamp(app.copy_frame, 0, c.clip.frame_count() - 1);
     ImGui::SameLine();
     if (ImGui::Button("Copy pose"))
       if (Status st = s.copy_pose_from_clip(sel.key, app.copy_clip, app.copy_frame); !st) app.error_popup = st.message();
   }
   Eigen::Vector3f v = s.keys().root_velocity;
-  if (ImGui::DragFloat3("Root velocity", v.data(), 0.05f, -50, 50, "%.2f")) s.set_root_velocity(v);
+  ImGui::SetNextItemWidth(-110);
+  if (ImGui::DragFloat3("Root velocity", v.data(), 0.01f, -50, 50, "%.2f")) {
+    if (v.allFinite()) s.set_root_velocity(v);
+    else set_status(app, "Root velocity: the components must be numbers (cm per frame)", true);
+  }
   undoable_item(s, "root velocity");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("g_2 = x_2 - x_1 of the root, cm per frame");
   ImGui::Checkbox("Velocity arrow (drag its tip)", &app.show_velocity_arrow);
+}
+
+// The menu-bar status, shortened until it fits `room` px.
+std::string status_that_fits(const App& app, bool stale, float room) {
+  if (!app.result) return "generating...";
+  char text[160];
+  const char* state = stale ? "generating..." : "up to date";
+  const char* preview = app.result->preview ? " (fp16 preview)" : "";
+  std::snprintf(text, sizeof text, "%s  generate %.1f ms%s  frame %.1f ms", state, app.result->generate_ms, preview, app.frame_ms);
+  if (ImGui::CalcTextSize(text).x <= room) return text;
+  std::snprintf(text, sizeof text, "%s  %.1f ms%s", state, app.result->generate_ms, app.result->preview ? " fp16" : "");
+  if (ImGui::CalcTextSize(text).x <= room) return text;
+  return state;
+}
+
+bool menu_item(App& app, const char* menu, const char* label, const char* shortcut = nullptr, bool selected = false,
+               bool enabled = true) {
+  const bool chosen = ImGui::MenuItem(label, shortcut, selected, enabled);
+  note_control(app, std::string("menu.") + menu + "." + label);
+  return chosen;
+}
+
+bool begin_menu(App& app, const char* label, bool enabled = true) {
+  const bool open = ImGui::BeginMenu(label, enabled);
+  note_control(app, std::string("menu.") + label);
+  if (open) app.open_menu = label;
+  return open;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool listed_file(const FileBrowser& b, const fs::path& p) {
+  const std::string ext = lower(p.extension().string());
+  const bool supported = ext == ".bvh" || ext == ".safetensors" || ext == ".json";
+  bool kind = true;
+  switch (b.filter) {
+    case BrowseFilter::kForPurpose:
+      kind = b.purpose == BrowseFor::kClip    ? ext == ".bvh"
+             : b.purpose == BrowseFor::kModel ? ext == ".safetensors"
+                                              : ext == ".json";
+      break;
+    case BrowseFilter::kAllSupported: kind = supported; break;
+    case BrowseFilter::kEverything: kind = true; break;
+  }
+  if (!kind) return false;
+  return b.name_filter[0] == '\0' || lower(p.filename().string()).find(lower(b.name_filter)) != std::string::npos;
+}
+
+void go_to_folder(FileBrowser& b, const fs::path& folder) {
+  b.folder = folder;
+  b.highlighted = -1;
+  b.problem.clear();
 }
 
 }  // namespace
 
+void note_control(App& app, const std::string& name) {
+  if (app.options.report_state.empty()) return;
+  const ImVec2 a = ImGui::GetItemRectMin(), z = ImGui::GetItemRectMax();
+  app.controls.push_back({name, {a.x, a.y, z.x - a.x, z.y - a.y}});
+}
+
+void open_browser(App& app, BrowseFor purpose) {
+  FileBrowser& b = app.browser;
+  b.purpose = purpose;
+  b.highlighted = -1;
+  b.problem.clear();
+  b.filter = BrowseFilter::kForPurpose;
+  ImGui::SetWindowFocus(kBrowser);
+}
+
 bool draw_menu_bar(App& app) {
   bool keep_running = true;
-  if (!ImGui::BeginMainMenuBar()) return true;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Load clip...")) browse(app, BrowseFor::kClip);
-    if (ImGui::MenuItem("Open model...")) browse(app, BrowseFor::kModel);
+  app.open_menu.clear();
+  if (!ImGui::BeginMainMenuBar()) {
+    app.layout.menu_bar.height = ImGui::GetFrameHeight();
+    return true;
+  }
+  app.layout.menu_bar.height = ImGui::GetWindowHeight();
+  if (begin_menu(app, "File")) {
+    if (menu_item(app, "File", "Load clip...")) open_browser(app, BrowseFor::kClip);
+    if (menu_item(app, "File", "Open model...")) open_browser(app, BrowseFor::kModel);
     ImGui::Separator();
-    if (ImGui::MenuItem("Open project...")) browse(app, BrowseFor::kProjectOpen);
-    if (ImGui::MenuItem("Save project", "Ctrl+S")) {
-      if (app.project_path.empty()) browse(app, BrowseFor::kProjectSave);
+    if (menu_item(app, "File", "Open project...")) open_browser(app, BrowseFor::kProjectOpen);
+    if (menu_item(app, "File", "Save project", "Ctrl+S")) {
+      if (app.project_path.empty()) open_browser(app, BrowseFor::kProjectSave);
       else save_project_to(app, app.project_path);
     }
-    if (ImGui::MenuItem("Save project as...")) browse(app, BrowseFor::kProjectSave);
-    if (ImGui::BeginMenu("Recent", !app.recent.clips.empty() || !app.recent.projects.empty())) {
+    if (menu_item(app, "File", "Save project as...")) open_browser(app, BrowseFor::kProjectSave);
+    if (begin_menu(app, "Recent", !app.recent.clips.empty() || !app.recent.projects.empty())) {
       for (const auto& p : app.recent.projects)
         if (ImGui::MenuItem(p.string().c_str())) open_path(app, p);
       for (const auto& p : app.recent.clips)
         if (ImGui::MenuItem(p.string().c_str())) open_path(app, p);
       ImGui::EndMenu();
+      app.open_menu = "File";
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Screenshot", "F12")) app.want_screenshot = true;
+    if (menu_item(app, "File", "Screenshot", "F12")) app.want_screenshot = true;
+    if (menu_item(app, "File", "Settings...")) app.show_settings = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) keep_running = false;
+    if (menu_item(app, "File", "Quit")) keep_running = false;
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, app.state.history().can_undo())) app.state.undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, app.state.history().can_redo())) app.state.redo();
+  if (begin_menu(app, "Edit")) {
+    if (menu_item(app, "Edit", "Undo", "Ctrl+Z", false, app.state.history().can_undo())) app.state.undo();
+    if (menu_item(app, "Edit", "Redo", "Ctrl+Shift+Z", false, app.state.history().can_redo())) app.state.redo();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  if (begin_menu(app, "View")) {
     ViewSettings& v = app.state.view;
-    if (ImGui::MenuItem("Panes", nullptr, v.layout == Layout::kPanes)) v.layout = Layout::kPanes;
-    if (ImGui::MenuItem("Overlay", nullptr, v.layout == Layout::kOverlay)) v.layout = Layout::kOverlay;
+    if (menu_item(app, "View", "Panes", nullptr, v.layout == Layout::kPanes)) v.layout = Layout::kPanes;
+    if (menu_item(app, "View", "Overlay", nullptr, v.layout == Layout::kOverlay)) v.layout = Layout::kOverlay;
     ImGui::MenuItem("Onion skin", nullptr, &v.onion_skin);
-    if (ImGui::MenuItem("Frame the motion")) app.reframe = true;
+    if (menu_item(app, "View", "Frame the motion", "F")) frame_the_motion(app);
     ImGui::EndMenu();
   }
+  // The status, right-aligned in the room the menus leave (shortened rather than cut off).
   const bool stale = app.worker.busy() || !app.result || app.result->revision != app.state.revision();
-  ImGui::SameLine(ImGui::GetWindowWidth() - 330);
-  if (app.result)
-    ImGui::TextDisabled("%s  generate %.1f ms%s  frame %.1f ms", stale ? "generating..." : "up to date",
-                        app.result->generate_ms, app.result->preview ? " (fp16 preview)" : "", app.frame_ms);
+  const float pad = ImGui::GetStyle().ItemSpacing.x * 2;
+  const float room = ImGui::GetWindowWidth() - ImGui::GetCursorPosX() - pad;
+  const std::string status = status_that_fits(app, stale, room);
+  const float width = ImGui::CalcTextSize(status.c_str()).x;
+  if (width <= room) {
+    ImGui::SameLine(ImGui::GetWindowWidth() - width - pad);
+    ImGui::TextDisabled("%s", status.c_str());
+    note_control(app, "menu.status");
+  }
   ImGui::EndMainMenuBar();
   return keep_running;
 }
 
 void draw_inspector(App& app) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos({vp->WorkPos.x, vp->WorkPos.y}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({kInspectorWidth, vp->WorkSize.y}, ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(kInspector)) return ImGui::End();
-  if (ImGui::GetWindowPos().x < 20 && ImGui::GetWindowSize().y > vp->WorkSize.y * 0.5f)
-    app.panel_left = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+  ImVec2 size;
+  const bool open = begin_docked(kInspector, app.layout.inspector, size);
+  if (std::abs(size.x - app.layout.inspector.width) > 0.5f) app.dock.inspector_width = size.x;
+  note_window(app, kInspector);
+  if (!open) return ImGui::End();
   if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) model_section(app);
   if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) clips_section(app);
   if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) keys_section(app);
   if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) pose_section(app);
   ImGui::Separator();
-  ImGui::TextWrapped("%s", app.status.c_str());
+  if (app.status_is_warning) text_warning(app.status);
+  else ImGui::TextWrapped("%s", app.status.c_str());
   ImGui::End();
 }
 
 void draw_timeline(App& app) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
   StudioState& s = app.state;
   Playback& pb = s.playback;
   const int frames = s.keys().frames;
-  ImGui::SetNextWindowPos({vp->WorkPos.x + kInspectorWidth, vp->WorkPos.y + vp->WorkSize.y - kErrorPanelHeight - kTimelineHeight},
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({vp->WorkSize.x - kInspectorWidth, kTimelineHeight}, ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(kTimeline, nullptr, ImGuiWindowFlags_NoScrollbar)) return ImGui::End();
-  if (ImGui::GetWindowPos().y > vp->WorkPos.y + vp->WorkSize.y * 0.4f && ImGui::GetWindowSize().x > vp->WorkSize.x * 0.3f)
-    app.panel_bottom = std::min(app.panel_bottom, ImGui::GetWindowPos().y);
+  ImVec2 size;
+  const bool open = begin_docked(kTimeline, app.layout.timeline, size, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoResize);
+  note_window(app, kTimeline);
+  if (!open) return ImGui::End();
   if (ImGui::Button(pb.playing ? "Pause" : "Play", {52, 0})) pb.toggle(frames);
+  note_control(app, "timeline.play");
   ImGui::SameLine();
   if (ImGui::ArrowButton("##back", ImGuiDir_Left)) pb.step(-1, frames);
   ImGui::SameLine();
@@ -301,6 +500,8 @@ void draw_timeline(App& app) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
   ImGui::SliderFloat("Speed", &pb.speed, 0.1f, 2.0f, "%.2fx");
+  if (!std::isfinite(pb.speed)) pb.speed = 1.0f;  // Ctrl+click lets the user type anything
+  pb.speed = std::clamp(pb.speed, 0.1f, 4.0f);
   ImGui::SameLine();
   ImGui::Checkbox("Onion", &s.view.onion_skin);
   ImGui::SameLine();
@@ -316,6 +517,7 @@ void draw_timeline(App& app) {
   if (s.keys().clip >= 0) std::snprintf(fmt, sizeof fmt, "frame %%d / %d  (clip %d)", frames, s.keys().start + pb.frame);
   else std::snprintf(fmt, sizeof fmt, "frame %%d / %d", frames);
   if (ImGui::SliderInt("##frame", &shown, 1, frames, fmt)) pb.frame = shown - 1, pb.playing = false;
+  note_control(app, "timeline.frame");
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float h = ImGui::GetFrameHeight();
   auto mark = [&](float t, ImU32 c) {
@@ -330,21 +532,22 @@ void draw_timeline(App& app) {
 }
 
 void draw_error_panel(App& app) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
   StudioState& s = app.state;
-  ImGui::SetNextWindowPos({vp->WorkPos.x + kInspectorWidth, vp->WorkPos.y + vp->WorkSize.y - kErrorPanelHeight},
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({vp->WorkSize.x - kInspectorWidth, kErrorPanelHeight}, ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(kErrors, nullptr, ImGuiWindowFlags_NoScrollbar)) return ImGui::End();
-  if (ImGui::GetWindowPos().y > vp->WorkPos.y + vp->WorkSize.y * 0.4f && ImGui::GetWindowSize().x > vp->WorkSize.x * 0.3f)
-    app.panel_bottom = std::min(app.panel_bottom, ImGui::GetWindowPos().y);
+  ImVec2 size;
+  const bool open = begin_docked(kErrors, app.layout.errors, size, ImGuiWindowFlags_NoScrollbar);
+  if (std::abs(size.y - app.layout.errors.height) > 0.5f) app.dock.errors_height = size.y;
+  note_window(app, kErrors);
+  if (!open) return ImGui::End();
   // Left column: the space and each method's Eq. 1 total.
   ImGui::BeginGroup();
-  ImGui::SetNextItemWidth(200);
   int space = static_cast<int>(s.view.error_space);
   const char* spaces[] = {space_name(ErrorSpace::kFeatures), space_name(ErrorSpace::kGlobal), space_name(ErrorSpace::kNormalized)};
+  float widest = 0;
+  for (const char* name : spaces) widest = std::max(widest, ImGui::CalcTextSize(name).x);
+  ImGui::SetNextItemWidth(widest + ImGui::GetFrameHeight() + 2 * ImGui::GetStyle().FramePadding.x);
   if (ImGui::Combo("##space", &space, spaces, 3)) s.view.error_space = static_cast<ErrorSpace>(space);
-  ImGui::Text("Eq. 1 error, %s", space_name(s.view.error_space));
+  note_control(app, "errors.space");
+  ImGui::TextUnformatted("Eq. 1 error");
   for (int m = 0; m < kCurveMethods; ++m) {
     const char* id = kCurveMethodIds[m];
     const std::string name(render::find_method_style(id)->label);
@@ -352,14 +555,23 @@ void draw_error_panel(App& app) {
     else ImGui::TextColored(colour_of(id), "%-7s        -", name.c_str());
   }
   if (app.curves) ImGui::TextDisabled("ARTN+ index %d (dashed)", app.curves->index);
+  if (s.view.error_space == ErrorSpace::kNormalized) {
+    ImGui::TextDisabled("(?) frames 1 and f");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The features hold the root's velocity g_t = root(t+1) - root(t). INTER matches the keys'\n"
+                        "positions at frames 1 and f but not the clip's velocity there, so its error is not 0\n"
+                        "at the ends. In cm that difference is a few hundredths; in z-scores it is divided by\n"
+                        "the velocity's small spread over the training set, so it shows.");
+  }
   ImGui::EndGroup();
   ImGui::SameLine();
   // The plot: click or drag to scrub.
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 size = ImGui::GetContentRegionAvail();
-  ImGui::InvisibleButton("plot", {std::max(size.x, 50.0f), std::max(size.y, 40.0f)});
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImGui::InvisibleButton("plot", {std::max(avail.x, 50.0f), std::max(avail.y, 40.0f)});
+  note_control(app, "errors.plot");
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 p1{p0.x + std::max(size.x, 50.0f), p0.y + std::max(size.y, 40.0f)};
+  const ImVec2 p1{p0.x + std::max(avail.x, 50.0f), p0.y + std::max(avail.y, 40.0f)};
   app.error_plot = {static_cast<int>(p0.x), static_cast<int>(p0.y), static_cast<int>(p1.x - p0.x), static_cast<int>(p1.y - p0.y)};
   dl->AddRectFilled(p0, p1, IM_COL32(250, 250, 248, 255));
   dl->AddRect(p0, p1, IM_COL32(160, 160, 160, 255));
@@ -370,19 +582,21 @@ void draw_error_panel(App& app) {
     const std::string why = s.ground_truth_missing_reason().empty()
                                 ? std::string(app.result ? "Comparing with the ground truth..." : "Generating...")
                                 : s.ground_truth_missing_reason();
-    dl->AddText({p0.x + 12, p0.y + 12}, IM_COL32(90, 90, 90, 255), why.c_str());
+    dl->PushClipRect(p0, p1, true);
+    dl->AddText(nullptr, 0, {p0.x + 12, p0.y + 12}, IM_COL32(90, 90, 90, 255), why.c_str(), nullptr, p1.x - p0.x - 24);
+    dl->PopClipRect();
   } else {
     const ErrorCurves& c = *app.curves;
     const float ymax = c.max_error > 0 ? c.max_error * 1.1f : 1.0f;
     auto y_of = [&](float e) { return bottom - (bottom - top) * e / ymax; };
-    char text[32];
+    char text[48];
     for (int g = 0; g <= 2; ++g) {
       const float e = ymax * static_cast<float>(g) / 2;
       dl->AddLine({left, y_of(e)}, {right, y_of(e)}, IM_COL32(220, 220, 220, 255));
       std::snprintf(text, sizeof text, "%.1f", e);
       dl->AddText({p0.x + 4, y_of(e) - 7}, IM_COL32(110, 110, 110, 255), text);
     }
-    std::snprintf(text, sizeof text, "frame 1 .. %d", frames);
+    std::snprintf(text, sizeof text, "frame 1 .. %d, %s", frames, space_name(s.view.error_space));
     dl->AddText({left, bottom + 2}, IM_COL32(110, 110, 110, 255), text);
     // ARTN+ index, dashed.
     const float xi = x_of(static_cast<float>(c.index - 1));
@@ -410,62 +624,196 @@ void draw_error_panel(App& app) {
 void draw_file_browser(App& app) {
   FileBrowser& b = app.browser;
   if (b.purpose == BrowseFor::kNone) return;
+  const bool saving = b.purpose == BrowseFor::kProjectSave;
   const char* title = b.purpose == BrowseFor::kClip          ? "Load a BVH clip"
                       : b.purpose == BrowseFor::kModel       ? "Open a model (.safetensors)"
                       : b.purpose == BrowseFor::kProjectOpen ? "Open a project (.json)"
                                                              : "Save the project as";
-  const char* ext = b.purpose == BrowseFor::kClip ? ".bvh" : b.purpose == BrowseFor::kModel ? ".safetensors" : ".json";
-  ImGui::SetNextWindowSize({520, 420}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({560, 460}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, {0.5f, 0.5f});
   bool open = true;
-  if (!ImGui::Begin("Open file", &open)) {
+  if (!ImGui::Begin(kBrowser, &open)) {
     ImGui::End();
     if (!open) b.purpose = BrowseFor::kNone;
     return;
   }
+  note_window(app, kBrowser);
+  const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
   ImGui::TextUnformatted(title);
-  ImGui::TextDisabled("%s", b.folder.string().c_str());
-  if (ImGui::Button("Up")) b.folder = b.folder.parent_path();
+  std::optional<fs::path> enter, chosen;
+
+  // The path field: a folder goes there, a file opens (or is the save target); Enter applies.
+  if (b.path_shown != b.folder) {
+    std::snprintf(b.path_text, sizeof b.path_text, "%s", b.folder.string().c_str());
+    b.path_shown = b.folder;
+  }
+  ImGui::SetNextItemWidth(-60);
+  const bool path_entered = ImGui::InputText("##path", b.path_text, sizeof b.path_text,
+                                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+  note_control(app, "browser.path");
   ImGui::SameLine();
-  if (ImGui::Button("Data folder") && fs::exists(INBETWEEN_DEFAULT_DATA_DIR)) b.folder = INBETWEEN_DEFAULT_DATA_DIR;
+  const bool go = ImGui::Button("Go");
+  if (path_entered || go) {
+    std::string typed = b.path_text;
+    if (typed.rfind("~/", 0) == 0 || typed == "~")
+      if (const char* home = std::getenv("HOME")) typed = std::string(home) + typed.substr(1);
+    fs::path target(typed);
+    if (target.is_relative()) target = b.folder / target;
+    std::error_code ec;
+    if (typed.empty()) {
+      b.problem = "Type a folder or a file path.";
+    } else if (fs::is_directory(target, ec)) {
+      go_to_folder(b, target.lexically_normal());
+    } else if (saving && fs::is_directory(target.parent_path(), ec)) {
+      chosen = target;
+    } else if (fs::is_regular_file(target, ec)) {
+      chosen = target;
+    } else {
+      b.problem = target.string() + ": no such file or folder";
+    }
+    b.path_shown.clear();  // refill the field from the folder
+  }
+  if (ImGui::Button("Up")) go_to_folder(b, b.folder.parent_path());
   ImGui::SameLine();
-  if (ImGui::Button("Models")) b.folder = INBETWEEN_STUDIO_MODELS_DIR;
+  if (ImGui::Button("Data folder") && fs::exists(INBETWEEN_DEFAULT_DATA_DIR))
+    go_to_folder(b, fs::path(INBETWEEN_DEFAULT_DATA_DIR).lexically_normal());
+  ImGui::SameLine();
+  if (ImGui::Button("Models")) go_to_folder(b, fs::path(INBETWEEN_STUDIO_MODELS_DIR).lexically_normal());
+  ImGui::SameLine();
+  if (ImGui::Button("Home") && std::getenv("HOME")) go_to_folder(b, std::getenv("HOME"));
+  ImGui::SameLine();
+  const char* filters[] = {b.purpose == BrowseFor::kClip    ? ".bvh clips"
+                           : b.purpose == BrowseFor::kModel ? ".safetensors models"
+                                                            : ".json projects",
+                           ".bvh, .safetensors, .json", "all files"};
+  int filter = static_cast<int>(b.filter);
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::Combo("##filter", &filter, filters, 3)) b.filter = static_cast<BrowseFilter>(filter), b.highlighted = -1;
+  note_control(app, "browser.filter");
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputTextWithHint("##name-filter", "names containing...", b.name_filter, sizeof b.name_filter)) b.highlighted = -1;
+  note_control(app, "browser.name_filter");
+
   std::vector<fs::directory_entry> dirs, files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(b.folder, fs::directory_options::skip_permission_denied, ec)) {
     std::error_code ec2;
-    if (e.is_directory(ec2)) dirs.push_back(e);
-    else if (e.path().extension() == ext) files.push_back(e);
+    if (e.is_directory(ec2)) {
+      if (e.path().filename().string().rfind('.', 0) != 0) dirs.push_back(e);
+    } else if (listed_file(b, e.path())) {
+      files.push_back(e);
+    }
   }
-  if (ec) ImGui::TextColored(kWarning, "Cannot list this folder: %s", ec.message().c_str());
+  if (ec) text_warning("Cannot list " + b.folder.string() + ": " + ec.message());
   auto by_name = [](const auto& a, const auto& c) { return a.path().filename() < c.path().filename(); };
   std::sort(dirs.begin(), dirs.end(), by_name), std::sort(files.begin(), files.end(), by_name);
-  const float footer = b.purpose == BrowseFor::kProjectSave ? 60 : 10;
+  const int count = static_cast<int>(dirs.size() + files.size());
+  auto entry = [&](int i) { return i < static_cast<int>(dirs.size()) ? dirs[i].path() : files[i - dirs.size()].path(); };
+  auto activate = [&](int i) {
+    if (i < 0 || i >= count) return;
+    if (i < static_cast<int>(dirs.size())) enter = entry(i);
+    else if (saving) std::snprintf(b.file_name, sizeof b.file_name, "%s", entry(i).filename().string().c_str());
+    else chosen = entry(i);
+  };
+
+  // Keyboard: Up/Down pick an entry, Enter opens it, Backspace goes up (when no field is typed in).
+  if (focused && !ImGui::GetIO().WantTextInput) {
+    std::vector<App::KeyPress> rest;
+    for (const App::KeyPress& k : app.key_presses) {
+      if (k.key == GLFW_KEY_DOWN) b.highlighted = std::min(count - 1, b.highlighted + 1);
+      else if (k.key == GLFW_KEY_UP) b.highlighted = std::max(0, b.highlighted - 1);
+      else if (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER) activate(b.highlighted);
+      else if (k.key == GLFW_KEY_BACKSPACE) enter = b.folder.parent_path();
+      else rest.push_back(k);
+    }
+    app.key_presses = std::move(rest);  // handled here, not by the viewport
+  }
+
+  const float footer = ImGui::GetFrameHeightWithSpacing() * (saving ? 2.0f : 1.0f) + (b.problem.empty() ? 0 : 40);
   ImGui::BeginChild("entries", {0, -footer}, true);
-  std::optional<fs::path> enter, chosen;
-  for (const auto& d : dirs)
-    if (ImGui::Selectable((d.path().filename().string() + "/").c_str())) enter = d.path();
-  for (const auto& f : files)
-    if (ImGui::Selectable(f.path().filename().string().c_str())) chosen = f.path();
+  for (int i = 0; i < count; ++i) {
+    const bool is_dir = i < static_cast<int>(dirs.size());
+    const std::string name = entry(i).filename().string() + (is_dir ? "/" : "");
+    // One click selects, a double click (or Enter) opens.
+    if (ImGui::Selectable(name.c_str(), i == b.highlighted, ImGuiSelectableFlags_AllowDoubleClick)) {
+      b.highlighted = i;
+      if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) activate(i);
+      else if (saving && !is_dir) activate(i);
+    }
+    note_control(app, "browser.entry." + name);
+    if (i == b.highlighted && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
+  }
+  if (count == 0) ImGui::TextDisabled("(no %s here)", filters[static_cast<int>(b.filter)]);
   ImGui::EndChild();
-  if (b.purpose == BrowseFor::kProjectSave) {
-    ImGui::InputText("File name", b.file_name, sizeof b.file_name);
-    if (ImGui::Button("Save")) chosen = b.folder / b.file_name;
+  if (!b.problem.empty()) text_warning(b.problem);
+  if (saving) {
+    ImGui::SetNextItemWidth(-60);
+    const bool save_enter = ImGui::InputText("##file-name", b.file_name, sizeof b.file_name,
+                                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    note_control(app, "browser.file_name");
+    ImGui::SameLine();
+    if ((ImGui::Button("Save") || save_enter)) {
+      const std::string name = b.file_name;
+      if (name.empty() || name.find('/') != std::string::npos) b.problem = "Type a file name (no folders) for the project.";
+      else chosen = b.folder / (fs::path(name).extension().empty() ? name + ".json" : name);
+    }
+    note_control(app, "browser.save");
+  } else {
+    ImGui::BeginDisabled(b.highlighted < 0 || b.highlighted >= count);
+    if (ImGui::Button(b.highlighted >= 0 && b.highlighted < static_cast<int>(dirs.size()) ? "Open folder" : "Open", {120, 0}))
+      activate(b.highlighted);
+    note_control(app, "browser.open");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("double-click or Enter opens; Backspace goes up");
   }
   ImGui::End();
-  if (enter) b.folder = *enter;
+  if (enter) go_to_folder(b, *enter);
   if (chosen) {
-    if (b.purpose == BrowseFor::kProjectSave) save_project_to(app, *chosen);
+    if (saving) save_project_to(app, *chosen);
     else open_path(app, *chosen);
     b.purpose = BrowseFor::kNone;
   }
   if (!open) b.purpose = BrowseFor::kNone;
 }
 
+void draw_settings(App& app) {
+  if (!app.show_settings) return;
+  ImGui::SetNextWindowSize({520, 0}, ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, {0.5f, 0.5f});
+  if (!ImGui::Begin("Settings", &app.show_settings, ImGuiWindowFlags_NoCollapse)) return ImGui::End();
+  if (ImGui::IsWindowAppearing())
+    std::snprintf(app.settings_folder_text, sizeof app.settings_folder_text, "%s", app.settings.screenshot_folder.string().c_str());
+  ImGui::TextUnformatted("Screenshot folder (F12); empty = your pictures folder");
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputTextWithHint("##shots", pictures_dir().string().c_str(), app.settings_folder_text, sizeof app.settings_folder_text);
+  if (ImGui::Button("Apply")) {
+    const fs::path folder(app.settings_folder_text);
+    if (!folder.empty() && folder.is_relative()) {
+      set_status(app, "Settings: the screenshot folder must be an absolute path", true);
+    } else {
+      Settings next = app.settings;
+      next.screenshot_folder = folder;
+      if (Status s = ensure_dir(screenshot_folder(next)); !s) {
+        set_status(app, "Settings: " + s.message(), true);
+      } else {
+        app.settings = next;
+        if (Status w = save_settings(app.config_folder / "settings.json", app.settings); !w && !app.config_folder.empty())
+          set_status(app, "Settings: " + w.message(), true);
+        else set_status(app, "Screenshots go to " + screenshot_folder(app.settings).string());
+      }
+    }
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("now: %s", screenshot_folder(app.settings).string().c_str());
+  ImGui::End();
+}
+
 void draw_messages(App& app) {
   if (!app.error_popup.empty() && !ImGui::IsPopupOpen("Problem")) ImGui::OpenPopup("Problem");
   ImGui::SetNextWindowSize({520, 0}, ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Problem", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_menu = "Problem";
     ImGui::PushTextWrapPos(500);
     ImGui::TextUnformatted(app.error_popup.c_str());
     ImGui::PopTextWrapPos();
@@ -473,6 +821,7 @@ void draw_messages(App& app) {
       app.error_popup.clear();
       ImGui::CloseCurrentPopup();
     }
+    note_control(app, "problem.ok");
     ImGui::EndPopup();
   }
 }
@@ -481,23 +830,18 @@ void handle_shortcuts(App& app) {
   const ImGuiIO& io = ImGui::GetIO();
   for (const App::KeyPress& k : app.key_presses) {
     if (k.key == GLFW_KEY_F12) app.want_screenshot = true;
-    if (io.WantCaptureKeyboard || !(k.mods & GLFW_MOD_CONTROL)) continue;
+    if (io.WantCaptureKeyboard) continue;
+    if ((k.key == GLFW_KEY_F || k.key == GLFW_KEY_HOME) && !(k.mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT))) frame_the_motion(app);
+    if (!(k.mods & GLFW_MOD_CONTROL)) continue;
     if (k.key == GLFW_KEY_Z) {
       if (k.mods & GLFW_MOD_SHIFT) app.state.redo();
       else app.state.undo();
     }
     if (k.key == GLFW_KEY_S) {
-      if (app.project_path.empty()) app.browser.purpose = BrowseFor::kProjectSave;
+      if (app.project_path.empty()) open_browser(app, BrowseFor::kProjectSave);
       else save_project_to(app, app.project_path);
     }
   }
-}
-
-render::Viewport pane_area_from_panels(const App& app, float display_w, float display_h, float scale) {
-  const float top = ImGui::GetFrameHeight();  // below the menu bar
-  const float left = app.panel_left, bottom = app.panel_bottom > top + 100 ? app.panel_bottom : display_h;
-  return {static_cast<int>(left * scale), static_cast<int>(top * scale), static_cast<int>((display_w - left) * scale),
-          static_cast<int>((bottom - top) * scale)};
 }
 
 }  // namespace inbetween::studio
