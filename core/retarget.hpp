@@ -7,6 +7,9 @@
 
 #include <Eigen/Core>
 
+#include <filesystem>
+
+#include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/profile.hpp"
 #include "core/result.hpp"
@@ -59,5 +62,12 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
 // Mean distance (file units) between the mapped joints of `positions` ((n, 3 × clip joints)) and
 // `targets` ((n, 3J)), over frames and mapped joints.
 double mean_target_distance(const Retarget& r, const JointPositions& positions, const JointPositions& targets);
+
+// A clip of any rig as the model sees it: the model's own rig as load_clips reads it (profile
+// joints, unchanged); another rig mapped automatically (or by `user`), retargeted with to_model
+// (guessed units and up axis) and resampled to `fps` (0 = keep the clip's). Errors name the file
+// and, for a rig the model cannot use, every missing joint.
+Result<MotionClip> model_view_of_clip(const std::filesystem::path& path, const JointProfile& profile, double fps,
+                                      const UserMapping* user = nullptr);
 
 }  // namespace inbetween

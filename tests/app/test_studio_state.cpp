@@ -19,6 +19,7 @@
 #include "app/studio/state/studio_state.hpp"
 #include "core/bvh.hpp"
 #include "core/dataset.hpp"
+#include "core/kinematics.hpp"
 #include "core/profile.hpp"
 #include "core/synthetic.hpp"
 
@@ -109,19 +110,52 @@ TEST(StudioState, OtherLengthWarnsAndBadRangesAreErrors) {
   EXPECT_EQ(s.keys().frames, 40);                           // failed commands change nothing
 }
 
+// A rig without legs cannot be used by the model: a clear error naming what is missing.
 TEST(StudioState, ClipThatDoesNotFitTheProfileIsAClearError) {
   StudioState s;
   s.set_model(fixture().model, "test.safetensors");
-  Clip c = synthetic_clip(10);
-  for (auto& j : c.skeleton.joints)
-    if (j.name == "lShldr") j.name = "leftShoulder";
-  const fs::path path = fixture().dir / "renamed.bvh";
-  ASSERT_TRUE(write_bvh(c, path).is_ok());
+  const fs::path path = fixture().dir / "upper-body.bvh";
+  {
+    std::ofstream o(path);
+    o << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         " JOINT Head\n {\n  OFFSET 0 60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
+         "MOTION\nFrames: 3\nFrame Time: 0.0083333\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n";
+  }
   auto r = s.load_clip(path);
   ASSERT_FALSE(r.is_ok());
   EXPECT_NE(r.message().find("does not fit profile"), std::string::npos) << r.message();
   EXPECT_NE(r.message().find("lShldr"), std::string::npos) << r.message();
   EXPECT_TRUE(s.clips().empty());
+}
+
+// Another rig (Mixamo-style names, no buttocks or abdomen names the model knows) is retargeted to
+// the model's skeleton: it loads, with the profile's 22 joints and the hip where the file has it.
+TEST(StudioState, AClipOfAnotherRigIsRetargetedToTheModelsSkeleton) {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");
+  Clip c = synthetic_clip(60);
+  const std::pair<const char*, const char*> names[] = {
+      {"hip", "Hips"}, {"abdomen", "Spine"}, {"chest", "Spine2"}, {"neck", "Neck"}, {"head", "Head"},
+      {"rCollar", "RightShoulder"}, {"rShldr", "RightArm"}, {"rForeArm", "RightForeArm"}, {"rHand", "RightHand"},
+      {"lCollar", "LeftShoulder"}, {"lShldr", "LeftArm"}, {"lForeArm", "LeftForeArm"}, {"lHand", "LeftHand"},
+      {"rButtock", "RightHipJoint"}, {"rThigh", "RightUpLeg"}, {"rShin", "RightLeg"}, {"rFoot", "RightFoot"},
+      {"lButtock", "LeftHipJoint"}, {"lThigh", "LeftUpLeg"}, {"lShin", "LeftLeg"}, {"lFoot", "LeftFoot"}};
+  for (auto& j : c.skeleton.joints)
+    for (const auto& [from, to] : names)
+      if (j.name == from) j.name = to;
+  const fs::path path = fixture().dir / "mixamo-like.bvh";
+  ASSERT_TRUE(write_bvh(c, path).is_ok());
+  auto r = s.load_clip(path);
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  const MotionClip& loaded = s.clips()[*r].clip;
+  EXPECT_EQ(loaded.positions.cols(), 66);
+  EXPECT_EQ(loaded.frame_count(), 60);
+  const JointPositions all = forward_kinematics(c);
+  for (int f = 0; f < 60; ++f) {  // the hip: scaled by the height ratio of the same body, ≈ 1
+    const Eigen::RowVector3f hip = all.block<1, 3>(f, 0);
+    const float off = (loaded.positions.block<1, 3>(f, 0) - hip).norm();
+    EXPECT_LT(off, 0.02f * hip.norm() + 0.5f) << "frame " << f;
+  }
 }
 
 TEST(PoseEdit, RotatingAJointMovesOnlyItsSubtreeAndKeepsBoneLengths) {

@@ -2,6 +2,8 @@
 // studio_state.hpp).
 #include "app/studio/state/studio_state.hpp"
 
+#include "core/retarget.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -91,13 +93,13 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
   std::vector<ClipEntry> kept;
   int old_key_clip = keys_.clip, new_key_clip = -1;
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i) {
-    auto clips = load_clips({clips_[i].path}, profile());
-    if (!clips) {
-      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " + clips.message());
+    auto clip = model_view_of_clip(clips_[i].path, profile(), model_->info.fps);
+    if (!clip) {
+      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " + clip.message());
       continue;
     }
     if (i == old_key_clip) new_key_clip = static_cast<int>(kept.size());
-    kept.push_back({clips_[i].path, std::move(clips->front())});
+    kept.push_back({clips_[i].path, std::move(*clip)});
   }
   clips_ = std::move(kept);
   history_.clear();
@@ -125,13 +127,14 @@ Result<int> StudioState::load_clip(const std::filesystem::path& path) {
   if (!model_) return Error{"no model loaded: open a model before loading clips"};
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i)
     if (clips_[i].path == path) return i;
-  auto clips = load_clips({path}, profile());
-  if (!clips) return clips.error();
-  if (clips->empty()) return Error{path.string() + ": no clip read"};
-  if (clips->front().frame_count() < kMinFrames)
-    return Error{path.string() + ": only " + std::to_string(clips->front().frame_count()) +
+  // Any rig: the model's own as read, another retargeted to the model's skeleton and rate
+  // (core/retarget.hpp model_view_of_clip; the studio shows what the model sees).
+  auto clip = model_view_of_clip(path, profile(), model_->info.fps);
+  if (!clip) return clip.error();
+  if (clip->frame_count() < kMinFrames)
+    return Error{path.string() + ": only " + std::to_string(clip->frame_count()) +
                  " frames; a transition needs at least " + std::to_string(kMinFrames)};
-  clips_.push_back({path, std::move(clips->front())});
+  clips_.push_back({path, std::move(*clip)});
   return static_cast<int>(clips_.size()) - 1;
 }
 
