@@ -113,7 +113,7 @@ int cmd_export(const Argv& argv) {
     exported.skeleton = clip.skeleton;
     exported.channels = channels;
     const JointPositions p = forward_kinematics(exported);
-    if (Status s = write_text_atomically(joint_positions_csv(clip.skeleton, p, a.has("--splice") ? t->start : 0), *csv_path); !s)
+    if (Status s = write_text_file_atomic(*csv_path, joint_positions_csv(clip.skeleton, p, a.has("--splice") ? t->start : 0)); !s)
       return fail("export", s.message());
   }
   std::printf("wrote %s: %s, frames %d..%d of %s%s (%d frames, %zu joints)\n", a.get("--out")->c_str(), method.c_str(), t->start,

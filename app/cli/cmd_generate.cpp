@@ -2,7 +2,6 @@
 // (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, HERMITE, ARTN or ARTN+, written as
 // CSV of global joint positions (cm).
 #include <cstdio>
-#include <fstream>
 #include <optional>
 
 #include "app/cli/commands.hpp"
@@ -71,7 +70,7 @@ int generate_on_clip(const RigInput& rig, const Model& model, const std::string&
     std::fputs(csv.c_str(), stdout);
     return 0;
   }
-  if (Status s = write_text_atomically(csv, *a.get("--out")); !s) return fail("generate", s.message());
+  if (Status s = write_text_file_atomic(*a.get("--out"), csv); !s) return fail("generate", s.message());
   std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method.c_str(),
                  clip.skeleton.joints.size(), t->start, t->end,
                  learned ? (", fit " + std::to_string(method == "artn" ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
@@ -116,9 +115,7 @@ int cmd_generate(const Argv& argv) {
   if (!rig->mapping.by_name())
     return fail("generate", "flag --skeleton profile: " + *a.get("--clip") +
                                 " is another rig; its transition comes on its own skeleton (--skeleton clip)");
-  auto clips = load_clips({*a.get("--clip")}, model->info.profile);
-  if (!clips) return fail("generate", clips.message());
-  const MotionClip& clip = clips->front();
+  const MotionClip clip = profile_clip(*rig);
   const int f = model->info.frames;
   auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - f));
   if (!start) return fail("generate", start.message() + " (the clip has " + std::to_string(clip.frame_count()) +
@@ -154,12 +151,8 @@ int cmd_generate(const Argv& argv) {
     std::fputs(csv.c_str(), stdout);
     return 0;
   }
-  const std::string path = *a.get("--out"), tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!(o << csv) || !o.flush()) return fail("generate", tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return fail("generate", path + ": cannot rename " + tmp + " into place");
+  const std::string path = *a.get("--out");
+  if (Status st = write_text_file_atomic(path, csv); !st) return fail("generate", st.message());
   std::fprintf(stderr, "wrote %s: %s, %d frames (ARTN+ index %d)\n", path.c_str(), method.c_str(), f, t.index);
   return 0;
 }

@@ -181,7 +181,7 @@ int cmd_info(const Argv& argv) {
     if (a.has("--json")) all.push_back(j);
     else print_text(j);
     if (auto out = a.get("--positions")) {
-      if (auto s = write_text_atomically(joint_positions_csv(in->clip.skeleton, in->positions, 0), *out); !s)
+      if (auto s = write_text_file_atomic(*out, joint_positions_csv(in->clip.skeleton, in->positions, 0)); !s)
         return fail("info", s.message());
       std::fprintf(stderr, "wrote %s: %d frames × %zu joints\n", out->c_str(), in->clip.frame_count(),
                    in->clip.skeleton.joints.size());

@@ -377,9 +377,7 @@ int cmd_render(const Argv& argv) {
     clip_fps = drawn->fps;
     input = std::move(drawn->input);
   } else {
-  auto clips = load_clips({*a.get("--clip")}, profile);
-  if (!clips) return fail("render", clips.message());
-  MotionClip clip = std::move(clips->front());
+  MotionClip clip = profile_clip(*rig);
   if (model && std::abs(clip.fps - model->info.fps) > 1e-6) clip = resample(clip, model->info.fps);
 
   auto frames_flag = a.get_int("--frames", model ? model->info.frames : 30, 2, 100000);

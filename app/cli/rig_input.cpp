@@ -2,7 +2,8 @@
 #include "app/cli/rig_input.hpp"
 
 #include <cstdio>
-#include <fstream>
+
+#include <cassert>
 
 #include "core/bvh.hpp"
 
@@ -22,11 +23,21 @@ Result<RigInput> read_rig_input(const std::string& path, const JointProfile& pro
   }
   in.mapping = map_rig(in.clip, profile, cmu_aclstm_22_aliases(), user ? &*user : nullptr);
   const std::string units = a.get_or("--units", ""), up = a.get_or("--up", "");
+  if (auto u = length_unit_named(units); !units.empty() && !u) return Error{"flag --units: " + u.message()};
+  if (auto x = up_axis_named(up); !up.empty() && !x) return Error{"flag --up: " + x.message()};
   auto space = rig_space(in.clip, in.positions, profile, in.mapping, units, up);
-  if (!space) return Error{std::string(a.has("--units") && !length_unit_named(units) ? "flag --units: " : "flag --up: ") +
-                           space.message()};
+  if (!space) return space.error();
   in.space = *space;
   return in;
+}
+
+MotionClip profile_clip(const RigInput& in) {
+  assert(in.mapping.by_name());
+  MotionClip m;
+  m.source = in.clip.source;
+  m.fps = in.clip.fps();
+  m.positions = select_joints(in.positions, ProfileMapping{in.mapping.skeleton_joint});
+  return m;
 }
 
 std::string joint_positions_csv(const Skeleton& s, const JointPositions& positions, int first_frame) {
@@ -43,16 +54,6 @@ std::string joint_positions_csv(const Skeleton& s, const JointPositions& positio
     csv += "\n";
   }
   return csv;
-}
-
-Status write_text_atomically(const std::string& text, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!(o << text) || !o.flush()) return Error{tmp + ": cannot write"};
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Error{path + ": cannot rename " + tmp + " into place"};
-  return Status::ok();
 }
 
 }  // namespace inbetween::cli

@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "app/cli/args.hpp"
+#include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/retarget.hpp"
 #include "core/rig_mapping.hpp"
 #include "core/rig_space.hpp"
+#include "core/text_file.hpp"
 
 namespace inbetween::cli {
 
@@ -35,8 +37,9 @@ struct RigInput {
 // then one row per frame numbered from `first_frame`, `%.6g` values (the file's units and axes).
 std::string joint_positions_csv(const Skeleton& s, const JointPositions& positions, int first_frame);
 
-// Writes `text` to `path` + ".tmp", then renames it over `path`; errors name the file.
-Status write_text_atomically(const std::string& text, const std::string& path);
+// The model's own rig (mapping.by_name()) as load_clips reads it: the profile's joints of the FK
+// already computed, so the file is not read twice.
+MotionClip profile_clip(const RigInput& in);
 
 // Reads `path` and maps it onto `profile` with the rig flags of `a`; errors name the file or flag.
 Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const Args& a);

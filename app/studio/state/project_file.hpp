@@ -9,6 +9,7 @@
 
 #include "app/studio/state/studio_state.hpp"
 #include "core/json.hpp"
+#include "core/text_file.hpp"  // read_text_file, write_text_file_atomic for the studio files
 
 namespace inbetween::studio {
 
@@ -38,9 +39,5 @@ Result<Project> read_project(const std::filesystem::path& path);
 // history starts empty at the opened work.
 Status apply_project(StudioState& state, const Project& p);
 
-// Reads a whole small text file; errors name the path.
-Result<std::string> read_text_file(const std::filesystem::path& path);
-// Writes `path` + ".tmp" then renames it over `path`.
-Status write_text_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace inbetween::studio
