@@ -3,7 +3,7 @@
 // augmentation). Global positions in cm, Y up, as everywhere in core. Not for: kinematics.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <vector>
 
 #include "core/kinematics.hpp"

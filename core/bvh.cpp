@@ -14,6 +14,8 @@
 #include <optional>
 #include <system_error>
 
+#include "core/text_file.hpp"
+
 namespace inbetween {
 namespace {
 
@@ -331,7 +333,7 @@ Status Parser::parse_frames(Clip* clip, long long frames, std::vector<std::strin
     for (;;) {
       while (p < end && is_blank(*p)) ++p;
       if (p == end || is_line_end(*p)) break;
-      if (k == columns) {  // too many values: count them all for the message
+      if (k >= columns) {  // too many values: count them all for the message, store none
         while (p < end && !is_space(*p)) ++p;
         ++k;
         continue;
@@ -599,30 +601,7 @@ std::string format_bvh(const Clip& clip) {
 Status write_bvh(const Clip& clip, const std::filesystem::path& path) {
   const std::string where = path.string();
   if (Status st = check_writable(clip, where); !st) return st;
-  const std::string text = format_bvh(clip);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  const std::string tmp_name = tmp.string();
-  std::FILE* file = std::fopen(tmp_name.c_str(), "wb");
-  if (!file)
-    return Error{where + ": cannot write " + tmp_name + ": " +
-                 std::generic_category().message(errno)};
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const int write_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    std::filesystem::remove(tmp, ec);
-    return Error{where + ": cannot write " + tmp_name + ": " +
-                 std::generic_category().message(written ? errno : write_errno)};
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return Error{where + ": cannot rename " + tmp_name + " to it: " + ec.message()};
-  }
-  return Status::ok();
+  return write_text_file_atomic(path, format_bvh(clip));
 }
 
 }  // namespace inbetween

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numeric>
 
 #include "core/body_frame.hpp"
 #include "core/bvh.hpp"
+#include "core/recipe.hpp"
 #include "core/rng.hpp"
 
 namespace inbetween {
@@ -94,6 +96,15 @@ MotionClip resample(const MotionClip& clip, double fps) {
   return out;
 }
 
+MotionClip time_warped(const MotionClip& clip, double speed) {
+  MotionClip out = resample(clip, clip.fps / speed);
+  out.fps = clip.fps;
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "@%gx", speed);
+  out.source = clip.source + tag;
+  return out;
+}
+
 Status validate(const DatasetOptions& o) {
   if (o.frames < 3) return Error{"--frames: " + std::to_string(o.frames) + " is below 3"};
   if (o.stride < 1) return Error{"--stride: " + std::to_string(o.stride) + " is below 1"};
@@ -102,6 +113,8 @@ Status validate(const DatasetOptions& o) {
   if (o.validation_clips < 0 || o.validation_clips > 1000) return Error{"--validation-clips must be in [0, 1000]"};
   if (o.validation_clips > 0 && o.split != SplitMode::kFile)
     return Error{"--validation-clips needs --split file (whole clips are held out)"};
+  for (double s : o.time_warps)
+    if (!valid_time_warp(s)) return Error{"--time-warp: speed " + std::to_string(s) + " is not in [0.25, 4] or is 1"};
   return Status::ok();
 }
 
@@ -201,6 +214,18 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
   std::sort(d.train.begin(), d.train.end(), by_position);
   std::sort(d.test.begin(), d.test.end(), by_position);
   std::sort(d.validation.begin(), d.validation.end(), by_position);
+  if (!o.time_warps.empty()) {
+    // Warped copies of the clips that hold training windows; their windows are training only.
+    std::vector<int> train_clips;
+    for (const Window& w : d.train)
+      if (train_clips.empty() || train_clips.back() != w.clip) train_clips.push_back(w.clip);
+    for (double speed : o.time_warps)
+      for (int c : train_clips) {
+        d.clips.push_back(time_warped(d.clips[c], speed));
+        const int warped = static_cast<int>(d.clips.size()) - 1;
+        for (int s = 0; s + o.frames <= d.clips[warped].frame_count(); s += o.stride) d.train.push_back({warped, s});
+      }
+  }
   for (int m = 0; m < (o.mirror_map.empty() ? 1 : 2); ++m)
     for (int q = 0; q < (o.augment ? 4 : 1); ++q)
       for (Window w : d.train) {
@@ -263,6 +288,7 @@ std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOpt
   // Added fields mix in only when set, so the paper protocol's fingerprints stay as they were.
   if (!o.mirror_map.empty()) mix(o.mirror_map.data(), sizeof(int) * o.mirror_map.size());
   if (o.validation_clips != 0) mix(&o.validation_clips, sizeof o.validation_clips);
+  if (!o.time_warps.empty()) mix(o.time_warps.data(), sizeof(double) * o.time_warps.size());
   for (const std::string* n : {&o.test_clip, &o.validation_clip}) mix(n->data(), n->size());
   mix(&o.seed, sizeof o.seed);
   mix(&o.fps, sizeof o.fps);

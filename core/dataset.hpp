@@ -45,6 +45,9 @@ struct DatasetOptions {
   // Non-empty: every training window is also used mirrored; joint j ↔ mirror_map[j]
   // (body_frame.hpp mirror_map). Only training windows are mirrored.
   std::vector<int> mirror_map;
+  // Speed factors s (valid_time_warp): every clip holding training windows is also added played
+  // s× as fast (time_warped), and its windows join the training windows. Empty = off.
+  std::vector<double> time_warps;
   // File split only: after the test clips, this many whole clips (in the same seeded order) hold
   // the validation windows (early stopping and every choice of setting). 0 = validate on test
   // (the paper's protocol).
@@ -80,6 +83,9 @@ Result<JointProfile> profile_for_clips(const std::vector<std::filesystem::path>&
 
 // Resamples positions linearly from the clip's rate to `fps`.
 MotionClip resample(const MotionClip& clip, double fps);
+// The clip played `speed`× as fast at its own rate: frame k is the source at frame k · speed
+// (linear between frames), floor((n − 1) / speed) + 1 frames; source "<source>@<speed>x".
+MotionClip time_warped(const MotionClip& clip, double speed);
 
 Status validate(const DatasetOptions& o);
 // A clip is named `name` when its path is `name` or ends with "/" + name ("08.bvh", "martial/08.bvh").

@@ -3,7 +3,7 @@
 // Not for: choosing joints (profile.hpp) or windows (dataset.hpp).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <vector>
 
 #include "core/kinematics.hpp"

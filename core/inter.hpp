@@ -2,7 +2,7 @@
 // Not for: ARTN or ARTN+ (core/nn, core/artn_plus).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
 #include "core/kinematics.hpp"
 

@@ -3,7 +3,7 @@
 // Not for: generating motion.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <string>
 
 #include "core/features.hpp"

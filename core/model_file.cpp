@@ -9,6 +9,8 @@
 
 namespace inbetween {
 
+const char* library_version() { return INBETWEEN_VERSION; }
+
 namespace {
 
 std::string hex64(std::uint64_t v) {

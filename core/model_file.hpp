@@ -20,6 +20,10 @@ namespace inbetween {
 
 inline constexpr const char* kModelFormat = "inbetween-artn/1";
 
+// The version of the library that runs (INBETWEEN_VERSION when it was built), so a program that
+// includes this header needs none of the library's compile definitions.
+const char* library_version();
+
 struct ModelInfo {
   std::string style;             // "martial", "indian", or what the trainer was told
   int frames = 30;               // f the model was trained for
@@ -34,7 +38,7 @@ struct ModelInfo {
   Recipe recipe;                 // how inputs are prepared and outputs read (metadata "recipe";
                                  // files without it are the paper's recipe)
   std::uint64_t data_fingerprint = 0;
-  std::string code_version = INBETWEEN_VERSION;
+  std::string code_version = library_version();
   JointProfile profile;
   Normalizer normalizer;
 };

@@ -3,7 +3,7 @@
 // recipe-dependent preparation (canonical facing). Not for: batching or the trainer (core/train).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <vector>
 
 #include "core/body_frame.hpp"

@@ -3,7 +3,7 @@
 // can be posed and drawn without any BVH. Not for: reading files or kinematics.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <string>
 #include <vector>
 

@@ -22,6 +22,10 @@ Result<LossSpace> parse_loss_space(const std::string& name) {
 
 Recipe Recipe::paper() { return Recipe{}; }
 
+bool valid_time_warp(double speed) {
+  return std::isfinite(speed) && speed >= 0.25 && speed <= 4 && std::abs(speed - 1) > 1e-9;
+}
+
 Recipe Recipe::generalizing() {
   Recipe r;
   r.residual = true;
@@ -39,6 +43,12 @@ Json recipe_json(const Recipe& r) {
   j.set("canonical_facing", r.canonical_facing);
   j.set("mirror", r.mirror);
   j.set("weight_decay", r.weight_decay);
+  // Only when set, so the files of models trained without it read as before.
+  if (!r.time_warp.empty()) {
+    Json speeds = Json::array();
+    for (double s : r.time_warp) speeds.push_back(s);
+    j.set("time_warp", speeds);
+  }
   return j;
 }
 
@@ -62,6 +72,14 @@ Result<Recipe> recipe_from_json(const Json& j, const std::string& where) {
     if (!v->is_number() || !std::isfinite(v->as_number()) || v->as_number() < 0 || v->as_number() > 1e3)
       return Error{where + ": \"weight_decay\" must be a number in [0, 1000]"};
     r.weight_decay = v->as_number();
+  }
+  if (const Json* v = j.find("time_warp")) {
+    if (!v->is_array()) return Error{where + ": \"time_warp\" must be an array of speed factors"};
+    for (const Json& s : v->as_array()) {
+      if (!s.is_number() || !valid_time_warp(s.as_number()))
+        return Error{where + ": \"time_warp\" entries must be numbers in [0.25, 4], not 1"};
+      r.time_warp.push_back(s.as_number());
+    }
   }
   return r;
 }

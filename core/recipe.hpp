@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/json.hpp"
 #include "core/result.hpp"
@@ -34,11 +35,18 @@ struct Recipe {
   bool mirror = false;
   // AdamW's decoupled weight decay λ (0 = off).
   double weight_decay = 0;
+  // Time-warp augmentation: every training clip is also used played s× as fast for each speed
+  // factor s here (resampled linearly, dataset.hpp time_warped); empty = off. Validation and test
+  // clips are never warped.
+  std::vector<double> time_warp;
 
   static Recipe paper();         // everything off: the paper's protocol
   static Recipe generalizing();  // the default of `inbetween train` (README "Generalization")
   bool operator==(const Recipe&) const = default;
 };
+
+// A usable time-warp speed factor: finite, in [0.25, 4] and not 1.
+bool valid_time_warp(double speed);
 
 Json recipe_json(const Recipe& r);
 // Errors name `where` and the field. Absent fields keep the paper's value.

@@ -310,23 +310,4 @@ double mean_target_distance(const Retarget& r, const JointPositions& positions, 
   return count ? sum / count : 0;
 }
 
-Result<MotionClip> model_view_of_clip(const std::filesystem::path& path, const JointProfile& profile, double fps,
-                                      const UserMapping* user) {
-  auto clip = read_bvh(path);
-  if (!clip) return clip.error();
-  const JointPositions all = forward_kinematics(*clip);
-  const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases(), user);
-  if (!m.usable()) return Error{mapping_error(m, profile, path.string())};
-  auto space = rig_space(*clip, all, profile, m);
-  if (!space) return Error{path.string() + ": " + space.message()};
-  auto r = make_retarget(*clip, profile, m, *space);
-  if (!r) return r.error();
-  MotionClip out;
-  out.source = path.string();
-  out.fps = clip->fps();
-  out.positions = to_model(*r, all);
-  if (fps > 0 && !r->own_rig && std::abs(out.fps - fps) > 1e-6) out = resample(out, fps);
-  return out;
-}
-
 }  // namespace inbetween

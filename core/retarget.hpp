@@ -5,7 +5,7 @@
 // Not for: finding the mapping (rig_mapping.hpp) or units (rig_space.hpp).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
 #include <filesystem>
 
@@ -62,12 +62,5 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
 // Mean distance (file units) between the mapped joints of `positions` ((n, 3 × clip joints)) and
 // `targets` ((n, 3J)), over frames and mapped joints.
 double mean_target_distance(const Retarget& r, const JointPositions& positions, const JointPositions& targets);
-
-// A clip of any rig as the model sees it: the model's own rig as load_clips reads it (profile
-// joints, unchanged); another rig mapped automatically (or by `user`), retargeted with to_model
-// (guessed units and up axis) and resampled to `fps` (0 = keep the clip's). Errors name the file
-// and, for a rig the model cannot use, every missing joint.
-Result<MotionClip> model_view_of_clip(const std::filesystem::path& path, const JointProfile& profile, double fps,
-                                      const UserMapping* user = nullptr);
 
 }  // namespace inbetween

@@ -4,7 +4,7 @@
 // Not for: which joint is which (rig_mapping.hpp).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <string>
 #include <vector>
 

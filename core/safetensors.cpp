@@ -13,6 +13,7 @@
 
 #include "core/half.hpp"
 #include "core/json.hpp"
+#include "core/text_file.hpp"
 
 namespace inbetween {
 
@@ -344,28 +345,7 @@ Result<TensorDict> decode_safetensors(std::span<const std::uint8_t> file, std::s
 Status write_safetensors(const std::filesystem::path& path, const TensorDict& dict) {
   Result<std::vector<std::uint8_t>> bytes = encode_safetensors(dict);
   if (!bytes) return Error{path.string() + ": " + bytes.message()};
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Error{tmp.string() + ": cannot open for writing"};
-    out.write(reinterpret_cast<const char*>(bytes->data()), static_cast<std::streamsize>(bytes->size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      return Error{tmp.string() + ": write failed (disk full?)"};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return Error{path.string() + ": cannot rename " + tmp.string() + " into place: " + ec.message()};
-  }
-  return Status::ok();
+  return write_file_atomic(path, std::span<const std::uint8_t>(*bytes));
 }
 
 Result<TensorDict> read_safetensors(const std::filesystem::path& path) {

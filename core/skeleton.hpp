@@ -3,7 +3,7 @@
 // Not for: joint selection (profile.hpp) or positions (kinematics.hpp).
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <string>
 #include <vector>
 

@@ -3,7 +3,7 @@
 // and the studio's worker thread. Not for: training.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <functional>
 #include <vector>
 

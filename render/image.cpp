@@ -1,6 +1,7 @@
 // Framebuffer read-back and PNG files (see image.hpp). stb is compiled here with static
 // linkage, so it never clashes with another copy in the same executable.
 #include "render/image.hpp"
+#include "core/text_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -39,21 +40,16 @@ Status write_png(const Image& image, const std::string& path, int compression_le
   std::error_code ec;
   if (target.has_parent_path() && !std::filesystem::is_directory(target.parent_path(), ec))
     return Error{path + ": folder " + target.parent_path().string() + " does not exist"};
-  const std::string temporary = path + ".tmp";
   stbi_write_png_compression_level = compression_level;
   // One filter for every row (Sub: our images are smooth left to right) instead of trying all
   // five per row: about 2x faster to write and no larger for rendered frames.
   stbi_write_force_png_filter = 1;
-  if (!stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-    std::filesystem::remove(temporary, ec);
-    return Error{path + ": cannot write PNG (" + std::strerror(errno) + ")"};
-  }
-  std::filesystem::rename(temporary, target, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    return Error{path + ": cannot rename the finished PNG into place (" + ec.message() + ")"};
-  }
-  return Status::ok();
+  // The core's atomic writer: a temporary beside the target, flushed, renamed, removed on failure.
+  return write_file_atomic_with(target, [&](const std::filesystem::path& temporary) -> Status {
+    if (!stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4))
+      return Error{path + ": cannot write PNG (" + std::strerror(errno) + ")"};
+    return Status::ok();
+  });
 }
 
 Result<Image> read_png(const std::string& path) {

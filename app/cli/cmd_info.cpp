@@ -7,6 +7,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/rig_input.hpp"
+#include "core/clip_export.hpp"
 #include "core/json.hpp"
 
 namespace inbetween::cli {

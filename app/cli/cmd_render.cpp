@@ -16,6 +16,7 @@
 #include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/text_file.hpp"
 #include "core/transition.hpp"
 #include "render/figures.hpp"
 #include "render/methods.hpp"
@@ -290,31 +291,27 @@ int write_mp4(OffscreenPainter& painter, const FigureInput& input, int frames, i
   const fs::path target(out);
   if (target.has_parent_path() && !fs::is_directory(target.parent_path()))
     return fail("render", out + ": folder " + target.parent_path().string() + " does not exist");
-  const std::string temporary = out + ".tmp.mp4";
-  char command[1024];
-  std::snprintf(command, sizeof command,
-                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s %dx%d -r %.6g -i - "
-                "-c:v libx264 -pix_fmt yuv420p -movflags +faststart '%s'",
-                width, height, fps, temporary.c_str());
-  std::FILE* pipe = popen(command, "w");
-  if (!pipe) return fail("render", "cannot start ffmpeg");
-  for (int t = 0; t < frames; ++t) {
-    auto image = painter.paint(sequence_frame(input, t, width, height, camera));
-    if (!image || std::fwrite(image->rgba.data(), 1, image->rgba.size(), pipe) != image->rgba.size()) {
-      pclose(pipe);
-      std::error_code ec;
-      fs::remove(temporary, ec);
-      return fail("render", image ? "ffmpeg stopped reading frames" : image.message());
+  // ffmpeg writes the temporary (named with .mp4 so it picks the container); the helper renames
+  // it into place or removes it.
+  const Status written = write_file_atomic_with(target, [&](const fs::path& temporary) -> Status {
+    char command[1024];
+    std::snprintf(command, sizeof command,
+                  "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s %dx%d -r %.6g -i - "
+                  "-c:v libx264 -pix_fmt yuv420p -movflags +faststart '%s'",
+                  width, height, fps, temporary.c_str());
+    std::FILE* pipe = popen(command, "w");
+    if (!pipe) return Error{"cannot start ffmpeg"};
+    for (int t = 0; t < frames; ++t) {
+      auto image = painter.paint(sequence_frame(input, t, width, height, camera));
+      if (!image || std::fwrite(image->rgba.data(), 1, image->rgba.size(), pipe) != image->rgba.size()) {
+        pclose(pipe);
+        return Error{image ? std::string("ffmpeg stopped reading frames") : image.message()};
+      }
     }
-  }
-  if (pclose(pipe) != 0) {
-    std::error_code ec;
-    fs::remove(temporary, ec);
-    return fail("render", "ffmpeg failed writing " + out);
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) return fail("render", out + ": cannot rename " + temporary + " into place (" + ec.message() + ")");
+    if (pclose(pipe) != 0) return Error{"ffmpeg failed writing " + out};
+    return Status::ok();
+  }, /*keep_extension=*/true);
+  if (!written) return fail("render", written.message());
   std::printf("wrote %s: %d frames, %dx%d, %.6g fps\n", out.c_str(), frames, width, height, fps);
   return 0;
 }

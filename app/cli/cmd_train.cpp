@@ -4,9 +4,11 @@
 // --no-select.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
@@ -51,6 +53,8 @@ const char* kHelp =
     "  --facing canonical|given         turn each transition to face +Z (default canonical)\n"
     "  --mirror on|off       also train on left/right mirrored windows (default on)\n"
     "  --rotations 1|4       ×4 quarter-turn copies of training windows (default 1; --paper 4)\n"
+    "  --time-warp S,S...    also train on every training clip played S× as fast (e.g. 0.8,1.25;\n"
+    "                        each in [0.25, 4]; default off)\n"
     "  --weight-decay X      AdamW decoupled weight decay (default 0.5; --paper 0)\n"
     "  --validation-clips N  file split: clips held out for validation (default 1; --paper 0)\n"
     "  --test-clip NAME, --validation-clip NAME   file split: name the held-out clips (e.g. 08.bvh)\n"
@@ -77,7 +81,7 @@ int cmd_train(const Argv& argv) {
   std::set<std::string> flags = kDatasetFlags;
   for (const char* f : {"--out", "--epochs", "--batch", "--lr", "--optimizer", "--momentum", "--clip", "--teacher-p",
                         "--patience", "--threads", "--checkpoint-every", "--checkpoint", "--log", "--style", "--hidden",
-                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay",
+                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay", "--time-warp",
                         "--init-from"})
     flags.insert(f);
   auto parsed = Args::parse(argv, flags, {"--resume", "--no-select", "--help", "--paper"});
@@ -118,6 +122,22 @@ int cmd_train(const Argv& argv) {
   auto weight_decay = a.get_real("--weight-decay", recipe.weight_decay, 0, 1000);
   if (!weight_decay) return fail("train", weight_decay.message());
   recipe.weight_decay = *weight_decay;
+  if (a.get("--time-warp")) {
+    // Comma-separated speed factors, e.g. 0.8,1.25.
+    const std::string list = *a.get("--time-warp");
+    size_t from = 0;
+    while (from <= list.size()) {
+      const size_t comma = std::min(list.find(',', from), list.size());
+      const std::string item = list.substr(from, comma - from);
+      char* end = nullptr;
+      const double speed = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size() || !valid_time_warp(speed))
+        return fail("train", "flag --time-warp: '" + item + "' is not a speed factor in [0.25, 4] other than 1");
+      recipe.time_warp.push_back(speed);
+      from = comma + 1;
+    }
+  }
+  dopt->time_warps = recipe.time_warp;
   auto rotations = a.get_int("--rotations", paper ? 4 : 1, 1, 4);
   if (!rotations) return fail("train", rotations.message());
   if (*rotations != 1 && *rotations != 4) return fail("train", "flag --rotations: must be 1 or 4");

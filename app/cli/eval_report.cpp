@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/cli/eval_figures.hpp"
+#include "core/text_file.hpp"
 
 namespace inbetween::cli {
 
@@ -50,17 +51,7 @@ void table(std::ostringstream& o, const char* title, const SpaceMethodTable& v, 
   }
 }
 
-Status write_text(const std::filesystem::path& p, const std::string& text) {
-  const auto tmp = p.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!(f << text) || !f.flush()) return Error{tmp + ": cannot write"};
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, p, ec);
-  if (ec) return Error{p.string() + ": cannot rename into place: " + ec.message()};
-  return Status::ok();
-}
+Status write_text(const std::filesystem::path& p, const std::string& text) { return write_text_file_atomic(p, text); }
 
 // Header "space,inter,hermite,artn,artnplus" (kMethods order), one row per space.
 std::string csv_table(const SpaceMethodTable& v) {

@@ -12,6 +12,7 @@
 #include "core/dataset.hpp"
 #include "core/kinematics.hpp"
 #include "core/retarget.hpp"
+#include "core/rig_clip.hpp"
 #include "core/rig_mapping.hpp"
 #include "core/rig_space.hpp"
 #include "core/text_file.hpp"
@@ -25,17 +26,8 @@ inline constexpr const char* kRigFlagsHelp =
     "  --units U          the file's length unit: mm, cm, in, cmu-asf, dm, m (default: guessed)\n"
     "  --up A             the file's up axis: Y, -Y, Z, -Z (default: guessed)\n";
 
-struct RigInput {
-  Clip clip;
-  std::vector<std::string> warnings;  // from the reader
-  JointPositions positions;           // (frames, 3 × joints) FK, file units and axes
-  RigMapping mapping;
-  RigSpace space;
-};
-
-// CSV of every joint's position per frame: a header `frame,<joint>_x,<joint>_y,<joint>_z,...`
-// then one row per frame numbered from `first_frame`, `%.6g` values (the file's units and axes).
-std::string joint_positions_csv(const Skeleton& s, const JointPositions& positions, int first_frame);
+// The clip, FK, mapping, units and up axis, and the retargeting when the mapping is usable.
+using RigInput = RigClip;
 
 // The model's own rig (mapping.by_name()) as load_clips reads it: the profile's joints of the FK
 // already computed, so the file is not read twice.

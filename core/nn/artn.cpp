@@ -15,6 +15,7 @@
 
 #include "core/nn/activation.hpp"
 #include "core/nn/init.hpp"
+#include "core/nn/packed_isa.hpp"
 #include "core/nn/lstm.hpp"
 
 namespace inbetween::nn {
@@ -84,7 +85,7 @@ struct ArtnWorkspace<Scalar>::State {
   // Training always packs (its backward needs Wᵀ panels); inference packs for B ≥ kPackedMinBatch.
   MatmulBackend backend_for(Index batch, bool training) const {
     if (forced_backend) return *forced_backend;
-    if constexpr (std::is_same_v<Scalar, float> && packed::kAvailable)
+    if constexpr (std::is_same_v<Scalar, float> && packed::detail::kCompiledWithKernels)
       return training || batch >= kPackedMinBatch ? MatmulBackend::kPacked : MatmulBackend::kRowMajor;
     return MatmulBackend::kEigen;
   }

@@ -22,7 +22,7 @@
 // beyond summation order.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <cstddef>
 #include <cstdint>
 #include <memory>

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
+#include <new>
 #include <omp.h>
 
 #if defined(__AVX512F__)
@@ -314,6 +316,60 @@ void vector_panels_any(const VectorPanels& a, const float* x, Index ldx, Index n
 
 }  // namespace
 
+bool available() noexcept {
+#if defined(__AVX512F__)
+  return true;
+#else
+  return false;
+#endif
+}
+
+AlignedFloats::AlignedFloats(const AlignedFloats& other) {
+  resize(other.size_);
+  if (size_ > 0) std::memcpy(data_, other.data_, static_cast<size_t>(size_) * sizeof(float));
+}
+
+AlignedFloats::AlignedFloats(AlignedFloats&& other) noexcept : data_(other.data_), size_(other.size_) {
+  other.data_ = nullptr;
+  other.size_ = 0;
+}
+
+AlignedFloats& AlignedFloats::operator=(const AlignedFloats& other) {
+  if (this != &other) {
+    resize(other.size_);
+    if (size_ > 0) std::memcpy(data_, other.data_, static_cast<size_t>(size_) * sizeof(float));
+  }
+  return *this;
+}
+
+AlignedFloats& AlignedFloats::operator=(AlignedFloats&& other) noexcept {
+  if (this != &other) {
+    ::operator delete[](data_, std::align_val_t{kAlignBytes});
+    data_ = other.data_;
+    size_ = other.size_;
+    other.data_ = nullptr;
+    other.size_ = 0;
+  }
+  return *this;
+}
+
+AlignedFloats::~AlignedFloats() { ::operator delete[](data_, std::align_val_t{kAlignBytes}); }
+
+void AlignedFloats::resize(Index n) {
+  if (n == size_) return;
+  ::operator delete[](data_, std::align_val_t{kAlignBytes});
+  data_ = nullptr;
+  size_ = 0;
+  if (n <= 0) return;
+  data_ = static_cast<float*>(::operator new[](static_cast<size_t>(n) * sizeof(float), std::align_val_t{kAlignBytes}));
+  size_ = n;
+}
+
+void AlignedFloats::assign_zero(Index n) {
+  resize(n);
+  if (size_ > 0) std::memset(data_, 0, static_cast<size_t>(size_) * sizeof(float));
+}
+
 void PanelMatrix::resize(Index n_rows, Index n_depth) {
   rows = n_rows;
   depth = n_depth;
@@ -486,7 +542,7 @@ void gemm_rowmajor(const RowMajorPart* parts, int n_parts, Index rows, const flo
 }
 
 void VectorPanels::resize(Index n_rows, Index n_depth, bool half_precision) {
-  half = half_precision && kAvailable;
+  half = half_precision && available();
   rows = n_rows;
   depth = n_depth;
   const size_t n = static_cast<size_t>(panels() * kRows * depth);
@@ -494,7 +550,7 @@ void VectorPanels::resize(Index n_rows, Index n_depth, bool half_precision) {
     f16.assign(n, 0);
     f32.resize(0);
   } else {
-    f32 = Eigen::VectorXf::Zero(static_cast<Index>(n));
+    f32.assign_zero(static_cast<Index>(n));
     f16.clear();
   }
 }

@@ -3,9 +3,12 @@
 // Weights are packed ONCE per batch into panels; each step then multiplies them by the step's
 // column block in place. Not a general BLAS: float only, C = A·X or C += A·X, nothing else.
 // Without AVX-512 the same functions run plain loops (correct, slow); callers use Eigen instead.
+// Nothing in this header depends on the compiler's ISA flags: a program that includes it with
+// the baseline flags sees the same types and answers as the library built with -march=native.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -13,11 +16,33 @@ namespace inbetween::nn::packed {
 
 using Index = Eigen::Index;
 
-#if defined(__AVX512F__)
-inline constexpr bool kAvailable = true;
-#else
-inline constexpr bool kAvailable = false;
-#endif
+// Whether the library was compiled with the AVX-512 kernels (defined in packed_gemm.cpp, so every
+// caller gets the library's answer, not its own translation unit's flags).
+bool available() noexcept;
+
+// Floats in one block aligned to kAlignBytes (a cache line, one AVX-512 register), whatever
+// EIGEN_MAX_ALIGN_BYTES is: the panel kernels use aligned loads. resize() keeps no values.
+class AlignedFloats {
+ public:
+  static constexpr std::size_t kAlignBytes = 64;
+  AlignedFloats() = default;
+  AlignedFloats(const AlignedFloats& other);
+  AlignedFloats(AlignedFloats&& other) noexcept;
+  AlignedFloats& operator=(const AlignedFloats& other);
+  AlignedFloats& operator=(AlignedFloats&& other) noexcept;
+  ~AlignedFloats();
+  Index size() const { return size_; }
+  float* data() { return data_; }
+  const float* data() const { return data_; }
+  float& operator[](Index i) { return data_[i]; }
+  float operator[](Index i) const { return data_[i]; }
+  void resize(Index n);            // contents unspecified afterwards
+  void assign_zero(Index n);       // resize(n), then every value 0
+
+ private:
+  float* data_ = nullptr;
+  Index size_ = 0;
+};
 
 inline constexpr Index kPanelRows = 32;  // rows per panel: two 16-float registers
 inline constexpr Index kTileCols = 8;    // columns per register tile
@@ -25,7 +50,7 @@ inline constexpr Index kTileCols = 8;    // columns per register tile
 // A (rows, depth) in panels of kPanelRows rows, element (m, k) at
 // data[((m / 32) · depth + k) · 32 + m % 32]; the padding rows of the last panel are zero.
 struct PanelMatrix {
-  Eigen::VectorXf data;  // Eigen aligns it to 64 bytes under AVX-512
+  AlignedFloats data;
   Index rows = 0;
   Index depth = 0;
   Index panels() const { return (rows + kPanelRows - 1) / kPanelRows; }
@@ -41,7 +66,7 @@ void pack_panels(PanelMatrix& a, Index row0, Index k0, const float* src, Index n
 // X (depth, cols) in tiles of kTileCols columns, element (k, j) at
 // data[((j / 8) · depth + k) · 8 + j % 8]; the padding columns of the last tile are zero.
 struct TileMatrix {
-  Eigen::VectorXf data;
+  AlignedFloats data;
   Index depth = 0;
   Index cols = 0;
   Index tiles() const { return (cols + kTileCols - 1) / kTileCols; }
@@ -83,7 +108,7 @@ struct VectorPanels {
   bool half = false;
   Index rows = 0;
   Index depth = 0;
-  Eigen::VectorXf f32;          // when !half
+  AlignedFloats f32;            // when !half
   std::vector<uint16_t> f16;    // when half
   Index panels() const { return (rows + kRows - 1) / kRows; }
   void resize(Index n_rows, Index n_depth, bool half_precision);

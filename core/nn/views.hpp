@@ -3,7 +3,7 @@
 // Not owning: the caller keeps the storage alive.
 #pragma once
 
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
 namespace inbetween::nn {
 

@@ -2,6 +2,8 @@
 // kernels or to Eigen, and the packing of weights, snapshots and deltas (see weight_operator.hpp).
 #include "core/nn/weight_operator.hpp"
 
+#include "core/nn/packed_isa.hpp"
+
 #include <cassert>
 #include <type_traits>
 
@@ -10,7 +12,7 @@ namespace inbetween::nn {
 namespace {
 
 template <class Scalar>
-constexpr bool kPackedScalar = std::is_same_v<Scalar, float> && packed::kAvailable;
+constexpr bool kPackedScalar = std::is_same_v<Scalar, float> && packed::detail::kCompiledWithKernels;
 
 }  // namespace
 

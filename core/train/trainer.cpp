@@ -176,7 +176,12 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
                    " (pass the same --hidden)"};
     if (loaded->info.profile.joint_names != profile_names.joint_names)
       return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
-    if (!(loaded->info.recipe == o.recipe))
+    // The recipe fixes what the weights mean; time warping only adds training data, so a model
+    // may be fine-tuned with or without it.
+    Recipe loaded_meaning = loaded->info.recipe, run_meaning = o.recipe;
+    loaded_meaning.time_warp.clear();
+    run_meaning.time_warp.clear();
+    if (!(loaded_meaning == run_meaning))
       return Error{where + "its recipe " + write_json(recipe_json(loaded->info.recipe)) + " differs from this run's " +
                    write_json(recipe_json(o.recipe))};
     info.normalizer = loaded->info.normalizer;  // the weights expect the inputs they were trained on
@@ -271,8 +276,12 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     return save_checkpoint(o.checkpoint, model, opt, s);
   };
 
+  // Rates and the ETA count only this run's work: a resumed run starts mid-epoch, and the
+  // batches done before the resume took no time here.
+  long batches_run = 0;
   for (int epoch = state.epochs_done; epoch < o.epochs; ++epoch) {
     const auto t_epoch = Clock::now();
+    const int first_batch = state.next_batch;  // > 0 only in the epoch a resume lands in
     const std::vector<int> order = epoch_order(train_set.size(), o.seed, epoch);
     for (int b = state.next_batch; b < batches; ++b) {
       train_set.gather(order.data() + static_cast<size_t>(b) * B, B, batch);
@@ -289,6 +298,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
       state.loss_sum += loss;
       state.next_batch = b + 1;
       samples_run += B;
+      ++batches_run;
       if (cb.on_batch)
         cb.on_batch({epoch + 1, o.epochs, b + 1, batches, loss, samples_run / std::max(1e-9, seconds_since(t_run))});
       if (stop && stop->load()) {
@@ -327,8 +337,10 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     r.best_val_loss = state.best_val_loss;
     r.best_epoch = state.best_epoch;
     r.elapsed_s = seconds_since(t_run);
-    r.samples_per_s = static_cast<double>(batches) * B / std::max(1e-9, seconds_since(t_epoch));
-    r.eta_s = seconds_since(t_epoch) * (o.epochs - epoch - 1);
+    r.samples_per_s = static_cast<double>(batches - first_batch) * B / std::max(1e-9, seconds_since(t_epoch));
+    // Seconds per batch of this run (validation included) times the batches still to run.
+    const double remaining_batches = static_cast<double>(batches) * (o.epochs - epoch - 1);
+    r.eta_s = batches_run > 0 ? r.elapsed_s / static_cast<double>(batches_run) * remaining_batches : 0.0;
     if (log) log << r.epoch << ',' << r.train_loss << ',' << r.val_loss << ',' << r.best_val_loss << ',' << r.samples_per_s
                  << ',' << r.elapsed_s << '\n' << std::flush;
     if (cb.on_epoch) cb.on_epoch(r);

@@ -4,9 +4,11 @@ if(NOT TARGET inbetween::studio_state)
   return()
 endif()
 inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_state.cpp inbetween::studio_state)
+inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_project_file.cpp inbetween::studio_state)
 if(TARGET inbetween::studio_view AND TARGET inbetween::render_offscreen)
   # GL symbols come from OSMesa; build_panes itself makes no GL call.
   inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_panes.cpp inbetween::studio_view inbetween::render_offscreen)
+  inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_rig.cpp inbetween::studio_view inbetween::render_offscreen)
 endif()
 
 if(TARGET inbetween-studio)
@@ -25,7 +27,8 @@ if(TARGET inbetween-studio)
                      -DMODEL=${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/studio_smoke.cmake)
-    set_tests_properties(studio_smoke_xvfb PROPERTIES LABELS "studio_smoke;xvfb" TIMEOUT 180)
+    set_tests_properties(studio_smoke_xvfb PROPERTIES LABELS "studio_smoke;xvfb" TIMEOUT 180
+                         SKIP_REGULAR_EXPRESSION "SKIPPED: ")
   else()
     message(STATUS "xvfb-run not found: the studio smoke test is not registered")
   endif()

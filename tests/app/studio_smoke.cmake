@@ -1,12 +1,13 @@
 # The studio smoke test: runs the real inbetween-studio under Xvfb with a temporary HOME/XDG
 # folder, loading a model and a clip, keys at --start, until the result is drawn; saves a
 # screenshot and checks it holds five non-empty panes (3 + 2) and the error plot.
-# Without the data clip it fails under CI=true and passes (skips) otherwise.
+# Without the data clip it fails under CI=true and prints "SKIPPED:" otherwise, which ctest's
+# SKIP_REGULAR_EXPRESSION reports as skipped (not passed).
 if(NOT EXISTS ${CLIP})
   if("$ENV{CI}" STREQUAL "true")
     message(FATAL_ERROR "data clip ${CLIP} missing (CI=true)")
   endif()
-  message(STATUS "skipping: ${CLIP} missing")
+  message(STATUS "SKIPPED: data clip ${CLIP} missing")
   return()
 endif()
 file(REMOVE_RECURSE ${WORK})

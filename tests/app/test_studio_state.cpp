@@ -17,6 +17,7 @@
 #include "app/studio/state/picking.hpp"
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
+#include "app/studio/state/export.hpp"
 #include "core/bvh.hpp"
 #include "core/dataset.hpp"
 #include "core/kinematics.hpp"
@@ -111,7 +112,7 @@ TEST(StudioState, OtherLengthWarnsAndBadRangesAreErrors) {
 }
 
 // A rig without legs cannot be used by the model: a clear error naming what is missing.
-TEST(StudioState, ClipThatDoesNotFitTheProfileIsAClearError) {
+TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
   StudioState s;
   s.set_model(fixture().model, "test.safetensors");
   const fs::path path = fixture().dir / "upper-body.bvh";
@@ -122,10 +123,27 @@ TEST(StudioState, ClipThatDoesNotFitTheProfileIsAClearError) {
          "MOTION\nFrames: 3\nFrame Time: 0.0083333\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n";
   }
   auto r = s.load_clip(path);
-  ASSERT_FALSE(r.is_ok());
-  EXPECT_NE(r.message().find("does not fit profile"), std::string::npos) << r.message();
-  EXPECT_NE(r.message().find("lShldr"), std::string::npos) << r.message();
-  EXPECT_TRUE(s.clips().empty());
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_NE(s.messages.back().find("does not fit profile"), std::string::npos) << s.messages.back();
+  EXPECT_NE(s.messages.back().find("lShldr"), std::string::npos) << s.messages.back();
+  const ClipEntry& e = s.clips()[*r];
+  EXPECT_FALSE(e.model_can_use());
+  EXPECT_EQ(e.clip.frame_count(), 3);
+  EXPECT_EQ(e.rig->clip.skeleton.joints.size(), 3u);  // Hips, Head, its End Site
+  // Keys from it: the model gets nothing of it (no ground truth on the profile, no pose to copy).
+  ASSERT_TRUE(s.set_keys_from_clip(*r, 0, 2).is_ok());
+  EXPECT_FALSE(s.ground_truth().has_value());
+  EXPECT_FALSE(s.copy_pose_from_clip(KeyId::kLast, *r, 1).is_ok());
+  // INTER exports on its own skeleton; ARTN+ is refused, naming what is missing.
+  ExportChoice c;
+  c.method = Method::kInter;
+  ASSERT_TRUE(export_transition(s, c, fixture().dir / "upper-inter.bvh").is_ok());
+  c.method = Method::kArtnPlus;
+  auto refused = export_transition(s, c, fixture().dir / "upper-artnplus.bvh");
+  ASSERT_FALSE(refused.is_ok());
+  EXPECT_NE(refused.message().find("needs the model"), std::string::npos) << refused.message();
+  EXPECT_NE(refused.message().find("lShldr"), std::string::npos) << refused.message();
 }
 
 // Another rig (Mixamo-style names, no buttocks or abdomen names the model knows) is retargeted to
@@ -308,7 +326,9 @@ TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {
   EXPECT_TRUE(preview->preview);
   EXPECT_FALSE(exact->preview);
   const float diff_cm = (preview->transition.artn - exact->transition.artn).cwiseAbs().maxCoeff();
-  if (nn::packed::kAvailable) EXPECT_GT(diff_cm, 0.0f);  // fp16 panels need AVX-512; else exact
+  if (nn::packed::available()) {
+    EXPECT_GT(diff_cm, 0.0f);  // fp16 panels need AVX-512; else exact
+  }
   EXPECT_LT(diff_cm, kPreviewToleranceCm);
 }
 

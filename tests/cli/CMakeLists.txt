@@ -4,12 +4,22 @@ set(scratch ${PROJECT_BINARY_DIR}/test-scratch/cli)
 file(MAKE_DIRECTORY ${scratch})
 file(WRITE ${scratch}/broken.bvh "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.01\n0 0 0 0 0 0\n1 2\n")
 
-# inbetween_cli_test(<name> <exit|nonzero> <regex> <args...>)
+# inbetween_cli_test(<name> <exit|nonzero> <regex> <args...>). Arguments under the real data's
+# folder (../shared/data) are checked first by expect.cmake: missing, the test is skipped
+# (fails under CI=true).
+get_filename_component(data_root ${INBETWEEN_DATA_DIR} DIRECTORY)
 function(inbetween_cli_test name exit match)
+  set(needs "")
+  foreach(arg ${ARGN})
+    string(FIND "${arg}" "${data_root}/" at)
+    if(at EQUAL 0)
+      list(APPEND needs ${arg})
+    endif()
+  endforeach()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:inbetween>;${ARGN}" -DEXIT=${exit} "-DMATCH=${match}"
-                   -DWORKDIR=${scratch} -P ${expect})
-  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+                   "-DNEEDS=${needs}" -DWORKDIR=${scratch} -P ${expect})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
 
 inbetween_cli_test(help 0 "commands:" --help)

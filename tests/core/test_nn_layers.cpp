@@ -468,7 +468,7 @@ TEST(NnArtn, InferenceSnapshotsStayCloseToParameters) {
   const float half_error = scaled_error(from_half, exact);
   RecordProperty("half_snapshot_error", std::to_string(half_error));
   EXPECT_LE(half_error, kHalfSnapshotTol);
-  if (packed::kAvailable) {
+  if (packed::available()) {
     EXPECT_GT(half_error, 0.0f);  // it really is the fp16 copy
   }
 }
@@ -477,7 +477,7 @@ TEST(NnArtn, InferenceSnapshotsStayCloseToParameters) {
 // B = 32, the packed path), loss_only and forward_backward, at paper size (where Eigen's own
 // products would allocate their blocking buffers) and with 2 threads (the split path).
 TEST(NnArtn, NoAllocationAfterFirstCall) {
-  if (!packed::kAvailable) GTEST_SKIP() << "Eigen's own products allocate (no AVX-512 build)";
+  if (!packed::available()) GTEST_SKIP() << "Eigen's own products allocate (no AVX-512 build)";
   const int saved_threads = threads();
   set_threads(2);
   Artn<float> model(ArtnShape{});

@@ -190,6 +190,50 @@ TEST(Dataset, MirroringDoublesTrainingWindowsOnly) {
   EXPECT_EQ(p(0, 4), q(0, 1));
 }
 
+TEST(Dataset, TimeWarpAddsWarpedTrainingClipsOnly) {
+  // A 101-frame ramp (x = frame) played 1.25× as fast: floor(100 / 1.25) + 1 = 81 frames, frame
+  // k at source frame 1.25 k; 0.8× as fast: floor(100 / 0.8) + 1 = 126 frames, frame k at 0.8 k.
+  MotionClip ramp = ramp_clip(101);
+  ramp.fps = 120;
+  const MotionClip fast = time_warped(ramp, 1.25), slow = time_warped(ramp, 0.8);
+  ASSERT_EQ(fast.frame_count(), 81);
+  ASSERT_EQ(slow.frame_count(), 126);
+  EXPECT_NEAR(fast.positions(4, 0), 5.0f, 1e-5f);
+  EXPECT_NEAR(slow.positions(5, 0), 4.0f, 1e-5f);
+  EXPECT_NEAR(slow.positions(3, 0), 2.4f, 1e-5f);
+  EXPECT_DOUBLE_EQ(fast.fps, 120);
+  EXPECT_EQ(fast.source, "ramp101.bvh@1.25x");
+
+  DatasetOptions o;
+  o.split = SplitMode::kFile;
+  o.validation_clips = 1;
+  o.augment = false;
+  std::vector<MotionClip> clips;
+  for (int i = 0; i < 5; ++i) clips.push_back(ramp_clip(300 + 50 * i));
+  const Dataset plain = make_dataset(clips, o);
+  o.time_warps = {0.8, 1.25};
+  const Dataset d = make_dataset(clips, o);
+  EXPECT_EQ(d.validation.size(), plain.validation.size());
+  EXPECT_EQ(d.test.size(), plain.test.size());
+  std::set<int> train_clips;
+  for (auto w : plain.train) train_clips.insert(w.clip);
+  // Each training clip comes twice more; its warped windows are counted by hand from its length.
+  ASSERT_EQ(d.clips.size(), clips.size() + 2 * train_clips.size());
+  size_t expected = plain.train.size();
+  for (double speed : {0.8, 1.25})
+    for (int c : train_clips) expected += all_windows({time_warped(clips[c], speed)}, o.frames, o.stride).size();
+  EXPECT_EQ(d.train.size(), expected);
+  EXPECT_EQ(d.augmented.size(), d.train.size());
+  for (auto w : d.validation) EXPECT_LT(w.clip, static_cast<int>(clips.size()));
+  for (auto w : d.test) EXPECT_LT(w.clip, static_cast<int>(clips.size()));
+  EXPECT_NE(fingerprint(d.clips, o), fingerprint(plain.clips, plain.options));
+
+  o.time_warps = {1.0};
+  EXPECT_FALSE(validate(o));
+  o.time_warps = {5.0};
+  EXPECT_FALSE(validate(o));
+}
+
 TEST(Recipe, JsonRoundTripAndErrorsNameTheField) {
   const Recipe r = Recipe::generalizing();
   auto back = recipe_from_json(recipe_json(r), "r");
@@ -210,6 +254,19 @@ TEST(Recipe, JsonRoundTripAndErrorsNameTheField) {
   auto eb = recipe_from_json(bad_bool, "w");
   ASSERT_FALSE(eb);
   EXPECT_NE(eb.message().find("mirror"), std::string::npos);
+  Recipe warped = r;
+  warped.time_warp = {0.8, 1.25};
+  auto wb = recipe_from_json(recipe_json(warped), "r");
+  ASSERT_TRUE(wb) << wb.message();
+  EXPECT_EQ(wb->time_warp, warped.time_warp);
+  EXPECT_FALSE(recipe_json(r).find("time_warp"));  // files without it read as before
+  Json bad_warp = recipe_json(warped);
+  Json one = Json::array();
+  one.push_back(1.0);
+  bad_warp.set("time_warp", one);
+  auto ew = recipe_from_json(bad_warp, "w");
+  ASSERT_FALSE(ew);
+  EXPECT_NE(ew.message().find("time_warp"), std::string::npos);
 }
 
 Model small_model(const Recipe& recipe, int frames = 12) {

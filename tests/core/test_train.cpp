@@ -2,6 +2,7 @@
 // with the last good files kept, and the model file written with every field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "core/artn_plus.hpp"
@@ -9,6 +10,7 @@
 #include "core/train/sequence_set.hpp"
 #include "core/synthetic.hpp"
 #include "core/train/trainer.hpp"
+#include "core/transition.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {
@@ -102,6 +104,29 @@ TEST(Train, ResumeAfterInterruptGivesTheSameWeights) {
   EXPECT_EQ(w_split, w_straight);  // bit for bit
 }
 
+// The same with two OpenMP threads (the ThreadSanitizer run's threaded trainer test): the split
+// of each product over threads is fixed, so two runs with two threads agree bit for bit.
+TEST(Train, TwoThreadResumeGivesTheSameWeights) {
+  Fixture straight = make_fixture("train-straight-2t");
+  straight.options.threads = 2;
+  straight.options.epochs = 2;
+  ASSERT_TRUE(train(straight.data, straight.profile, straight.options, {}, nullptr));
+  Fixture split = make_fixture("train-split-2t");
+  split.options.threads = 2;
+  split.options.epochs = 2;
+  std::atomic<bool> stop{false};
+  TrainCallbacks cb;
+  cb.on_batch = [&](const BatchReport& r) {
+    if (r.epoch == 2 && r.batch == 2) stop = true;
+  };
+  auto first = train(split.data, split.profile, split.options, cb, &stop);
+  ASSERT_TRUE(first) << first.message();
+  ASSERT_EQ(first->outcome, TrainOutcome::kInterrupted);
+  split.options.resume = true;
+  ASSERT_TRUE(train(split.data, split.profile, split.options, {}, nullptr));
+  EXPECT_EQ(weights(split.options.checkpoint), weights(straight.options.checkpoint));
+}
+
 std::vector<std::string> log_lines(const std::filesystem::path& p) {
   std::vector<std::string> lines;
   std::ifstream in(p);
@@ -179,24 +204,104 @@ TEST(Train, InvalidOptionsAreNamed) {
   EXPECT_NE(s.message().find("--optimizer"), std::string::npos);
 }
 
-TEST(ArtnPlus, SelectionStoresIndexInRange) {
+// Algorithm 1's average errors computed independently here: ARTN+ built by hand from ARTN's
+// frames (Algorithm 2: ARTN up to the index, then a straight line to x_f) and Eq. 1 written out,
+// error_a = (1/f) Σ_t ||â_t − a_t||_2, in double.
+std::vector<double> independent_averages(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                                         ErrorSpace space) {
+  const int f = d.options.frames, lo = f / 2;
+  std::vector<double> sum(f - lo + 1, 0.0);
+  TransitionGenerator gen(m);
+  for (const Window& w : windows) {
+    const JointPositions truth = window_positions(d, w);
+    const TransitionKeys keys = keys_of(truth);
+    const JointPositions artn = gen.generate(keys).artn;
+    const FeatureMatrix truth_features = in_space(truth, space, &m.info.normalizer);
+    for (int trans = lo; trans <= f; ++trans) {
+      JointPositions plus = artn;
+      const int n = f - trans;  // interpolated steps after frame `trans`
+      for (int r = trans; r < f; ++r) {
+        const double a = static_cast<double>(r - (trans - 1)) / n;
+        for (Eigen::Index c = 0; c < plus.cols(); ++c)
+          plus(r, c) = static_cast<float>((1.0 - a) * artn(trans - 1, c) + a * keys.last[c]);
+      }
+      const FeatureMatrix p = in_space(plus, space, &m.info.normalizer);
+      double e = 0;
+      for (Eigen::Index t = 0; t < p.rows(); ++t) {
+        double sq = 0;
+        for (Eigen::Index c = 0; c < p.cols(); ++c) {
+          const double diff = static_cast<double>(p(t, c)) - truth_features(t, c);
+          sq += diff * diff;
+        }
+        e += std::sqrt(sq);
+      }
+      sum[trans - lo] += e / f;
+    }
+  }
+  for (double& v : sum) v /= static_cast<double>(windows.size());
+  return sum;
+}
+
+TEST(ArtnPlus, SelectionMatchesAnIndependentEq1AndStoresTheArgMin) {
+  // Batched (B = 32) and single (B = 1) network passes round differently in float.
+  constexpr double kRelTol = 1e-4;
   Fixture fx = make_fixture("train-select");
   fx.options.epochs = 2;
   ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
   auto sel = select_and_store_index(fx.options.out, fx.data, 1, nullptr);
   ASSERT_TRUE(sel) << sel.message();
-  EXPECT_GE(sel->index, 5);
-  EXPECT_LE(sel->index, 10);
-  ASSERT_EQ(sel->average_error.size(), 6u);
-  // The stored index is the arg-min of the averages (line 12 of Algorithm 1).
-  const int best = static_cast<int>(std::min_element(sel->average_error.begin(), sel->average_error.end()) -
-                                    sel->average_error.begin());
-  EXPECT_EQ(sel->index, 5 + best);
   auto m = load_model(fx.options.out);
   ASSERT_TRUE(m);
   EXPECT_EQ(m->info.artn_plus_index, sel->index);
+  const int f = fx.data.options.frames;
+  ASSERT_EQ(sel->average_error.size(), static_cast<size_t>(f - f / 2 + 1));
+  ASSERT_FALSE(fx.data.train.empty());
+  // The paper recipe: the training windows, normalized features.
+  ASSERT_EQ(sel->space, ErrorSpace::kNormalized);
+  const std::vector<double> expected = independent_averages(*m, fx.data, fx.data.train, ErrorSpace::kNormalized);
+  for (size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(sel->average_error[k], expected[k], kRelTol * expected[k]) << "trans = " << f / 2 + k;
+  const int best = static_cast<int>(std::min_element(expected.begin(), expected.end()) - expected.begin());
+  EXPECT_EQ(sel->index, f / 2 + best);  // line 12 of Algorithm 1
+  // Unnormalized features (cm), the generalizing recipe's space.
+  const FrameSelection cm = select_frame_index(*m, fx.data, fx.data.train, ErrorSpace::kFeatures);
+  const std::vector<double> expected_cm = independent_averages(*m, fx.data, fx.data.train, ErrorSpace::kFeatures);
+  for (size_t k = 0; k < expected_cm.size(); ++k)
+    EXPECT_NEAR(cm.average_error[k], expected_cm[k], kRelTol * expected_cm[k]) << "trans = " << f / 2 + k;
 }
 
+// After a resume, samples/s and the ETA count only the work of this run: resumed at the last
+// batch of epoch 1 of 4, the first report ran 1 batch (not the whole epoch) and 3 epochs remain.
+TEST(Train, ResumeRatesCountOnlyTheWorkSinceTheResume) {
+  Fixture fx = make_fixture("train-resume-rate");
+  std::atomic<bool> stop{false};
+  int batches = 0;
+  TrainCallbacks cb;
+  cb.on_batch = [&](const BatchReport& r) {
+    batches = r.batches;
+    if (r.epoch == 1 && r.batch == r.batches - 1) stop = true;
+  };
+  auto first = train(fx.data, fx.profile, fx.options, cb, &stop);
+  ASSERT_TRUE(first) << first.message();
+  ASSERT_EQ(first->outcome, TrainOutcome::kInterrupted);
+  ASSERT_GE(batches, 4);
+  fx.options.resume = true;
+  std::vector<EpochReport> reports;
+  TrainCallbacks cb2;
+  cb2.on_epoch = [&](const EpochReport& r) { reports.push_back(r); };
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, cb2, nullptr));
+  ASSERT_EQ(reports.size(), 4u);  // the rest of epoch 1, then epochs 2-4
+  const EpochReport& r = reports.front();
+  ASSERT_GT(r.elapsed_s, 0.0);
+  // One batch of B samples ran in this report's time (counting the whole epoch's `batches` would
+  // give `batches` × B); the two clocks are read microseconds apart, hence the margins.
+  ASSERT_GE(batches, 4);
+  const double samples = r.samples_per_s * r.elapsed_s;
+  EXPECT_GT(samples, 0.5 * fx.options.batch) << r.samples_per_s << " samples/s over " << r.elapsed_s << " s";
+  EXPECT_LT(samples, 2.0 * fx.options.batch) << r.samples_per_s << " samples/s over " << r.elapsed_s << " s";
+  // 3 epochs of `batches` batches remain at this run's seconds per batch (one so far).
+  EXPECT_NEAR(r.eta_s, r.elapsed_s * 3 * batches, 1e-9 + 1e-6 * r.eta_s);
+}
 
 // The generalizing recipe: stored in the model, epoch 0 = INTER with its validation loss (Eq. 1,
 // cm) computed independently here, and a run that trains keeps the better of the two.

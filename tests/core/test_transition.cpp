@@ -67,6 +67,17 @@ TEST(ModelFile, HalfPrecisionOutputsStayWithinTolerance) {
   const Model m = small_model();
   const auto path = test::scratch_dir("model-fp16") / "m16.safetensors";
   ASSERT_TRUE(save_model(path, m, DType::kF16));
+  // The file really holds fp16 weights (2 bytes each), fp32 only for the normalizer and profile.
+  auto stored = read_safetensors(path);
+  ASSERT_TRUE(stored) << stored.message();
+  size_t half_tensors = 0;
+  for (const auto& [name, tensor] : stored->tensors) {
+    const bool network = name.rfind("norm.", 0) != 0 && name.rfind("profile.", 0) != 0;
+    EXPECT_EQ(dtype_name(tensor.dtype), network ? "F16" : "F32") << name;
+    half_tensors += network && tensor.dtype == DType::kF16;
+  }
+  EXPECT_EQ(half_tensors, m.net.params().tensors().size());
+  EXPECT_EQ(stored->metadata.at("weights_dtype"), "F16");
   auto half = load_model(path);
   ASSERT_TRUE(half) << half.message();
   const Clip clip = synthetic_clip(40);

@@ -85,6 +85,16 @@ void GenerationWorker::run() {
       out.transition = generator->generate(r.keys);
       out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
+    if (r.rig && !r.preview) {
+      out.rig = r.rig;
+      const Retarget* retarget = r.rig->retarget ? &*r.rig->retarget : nullptr;
+      auto own = clip_transition(r.rig->clip, r.rig->positions, retarget, retarget ? exact.get() : nullptr,
+                                 model ? &model->info : nullptr, r.clip_start, r.clip_end);
+      if (own)
+        out.own = std::move(*own);
+      else
+        out.own_error = own.message();
+    }
     {
       std::lock_guard lock(mutex_);
       finished_ = std::move(out);

@@ -8,20 +8,32 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
+#include <utility>
 
+#include "core/clip_transition.hpp"
 #include "core/model_file.hpp"
+#include "core/rig_clip.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {
 
 struct GenerationRequest {
+  GenerationRequest() = default;
+  GenerationRequest(std::uint64_t revision, std::shared_ptr<const Model> model, TransitionKeys keys, bool preview = false)
+      : revision(revision), model(std::move(model)), keys(std::move(keys)), preview(preview) {}
   std::uint64_t revision = 0;
   std::shared_ptr<const Model> model;  // kept alive by the worker while it generates
   TransitionKeys keys;
   // A drag is in progress: ARTN runs with fp16 weights (about 2× faster at B = 1, at most
   // ~0.12 cm from exact on the shipped models, as `inbetween convert` measures); else exact float.
   bool preview = false;
+  // Keys taken unedited from a clip: the same transition on the clip's own skeleton too (every
+  // joint; core/clip_transition.hpp), between file frames clip_start and clip_end. Not while
+  // previewing (a drag edits the keys, so they are no longer the clip's).
+  std::shared_ptr<const RigClip> rig;
+  int clip_start = 0, clip_end = 0;
 };
 
 struct GenerationResult {
@@ -30,6 +42,10 @@ struct GenerationResult {
   Transition transition;
   bool preview = false;    // generated with fp16 weights (see GenerationRequest::preview)
   double generate_ms = 0;  // time inside TransitionGenerator::generate
+  // The request's rig: the transition on the clip's own skeleton, or why it could not be made.
+  std::shared_ptr<const RigClip> rig;
+  std::optional<ClipTransition> own;
+  std::string own_error;
 };
 
 class GenerationWorker {

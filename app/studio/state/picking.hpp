@@ -2,7 +2,7 @@
 // hit by a ray in world space (cm). Pure geometry; the window turns the mouse into the ray.
 // Not for: camera maths (render/camera.hpp).
 #pragma once
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
 #include "app/studio/state/pose_edit.hpp"
 

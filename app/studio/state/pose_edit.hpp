@@ -3,7 +3,7 @@
 // mirroring swaps the profile's r*/l* joints, the rest pose is FK of the rest offsets.
 // Not for: undo (history.hpp) or picking (picking.hpp).
 #pragma once
-#include <Eigen/Core>
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 #include <Eigen/Geometry>
 #include <vector>
 

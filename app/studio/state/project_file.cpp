@@ -1,7 +1,9 @@
 // Project file reading and writing with per-field validation (see project_file.hpp).
 #include "app/studio/state/project_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -93,7 +95,10 @@ class Reader {
 Project project_of(const StudioState& s) {
   Project p;
   p.model = s.model_path();
-  for (const auto& c : s.clips()) p.clips.push_back(c.path);
+  for (const auto& c : s.clips()) {
+    p.clips.push_back(c.path);
+    p.mappings.push_back(c.user_mapping.joints);
+  }
   p.keys = s.keys();
   p.selection = s.selection;
   p.playback = s.playback;
@@ -109,6 +114,18 @@ Json project_to_json(const Project& p) {
   Json clips = Json::array();
   for (const auto& c : p.clips) clips.push_back(c.string());
   j.set("clips", clips);
+  if (std::any_of(p.mappings.begin(), p.mappings.end(), [](const auto& m) { return !m.empty(); })) {
+    Json mappings = Json::array();
+    for (const auto& m : p.mappings) {
+      Json joints = Json::object();
+      for (const auto& [profile_joint, file_joint] : m) {
+        if (file_joint.empty()) joints.set(profile_joint, nullptr);
+        else joints.set(profile_joint, file_joint);
+      }
+      mappings.push_back(joints);
+    }
+    j.set("mappings", mappings);
+  }
   Json keys = Json::object();
   keys.set("frames", p.keys.frames);
   keys.set("first", numbers(p.keys.first));
@@ -167,6 +184,24 @@ Result<Project> project_from_json(const Json& j, const std::string& source) {
       const Json& c = clips->as_array()[i];
       if (!c.is_string()) r.fail("clips[" + std::to_string(i) + "]", "expected a string (a .bvh path)");
       else p.clips.emplace_back(c.as_string());
+    }
+  }
+  p.mappings.assign(p.clips.size(), {});
+  if (const Json* ms = r.member(j, "mappings", Json::Type::kArray, "mappings", false)) {
+    if (ms->as_array().size() != p.clips.size())
+      r.fail("mappings", std::to_string(ms->as_array().size()) + " entries for " + std::to_string(p.clips.size()) + " clips");
+    for (size_t i = 0; i < ms->as_array().size() && i < p.clips.size(); ++i) {
+      const Json& m = ms->as_array()[i];
+      const std::string where = "mappings[" + std::to_string(i) + "]";
+      if (!m.is_object()) {
+        r.fail(where, "expected an object (profile joint → file joint)");
+        continue;
+      }
+      for (const auto& [profile_joint, file_joint] : m.as_object()) {
+        if (file_joint.is_null()) p.mappings[i].emplace_back(profile_joint, "");
+        else if (file_joint.is_string() && !file_joint.as_string().empty()) p.mappings[i].emplace_back(profile_joint, file_joint.as_string());
+        else r.fail(where + "." + profile_joint, "expected a joint name or null (virtual)");
+      }
     }
   }
   if (const Json* k = r.member(j, "keys", Json::Type::kObject, "keys")) {
@@ -240,6 +275,41 @@ Result<Project> read_project(const fs::path& path) {
   return project_from_json(*json, path.string());
 }
 
+Result<fs::path> set_aside_corrupt(const fs::path& path) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  std::error_code ec;
+  for (int n = 0; n < 1000; ++n) {
+    std::string suffix = ".corrupt-";
+    suffix += stamp;
+    if (n > 0) {
+      suffix += '-';
+      suffix += std::to_string(n);
+    }
+    fs::path aside = path;
+    aside += suffix;
+    if (fs::exists(aside, ec)) continue;
+    fs::rename(path, aside, ec);
+    if (ec) return Error{path.string() + ": cannot rename it to " + aside.filename().string() + " (" + ec.message() + ")"};
+    return aside;
+  }
+  return Error{path.string() + ": no free .corrupt-" + stamp + " name"};
+}
+
+Result<Project> read_project_or_set_aside(const fs::path& path, fs::path* out_set_aside) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Error{path.string() + ": no such file"};
+  auto p = read_project(path);
+  if (p) return p;
+  auto aside = set_aside_corrupt(path);
+  if (!aside) return Error{p.message() + "; " + aside.message() + ". Starting fresh."};
+  if (out_set_aside) *out_set_aside = *aside;
+  return Error{p.message() + ". The file was kept as " + aside->string() + "; starting fresh."};
+}
+
 Status apply_project(StudioState& state, const Project& p) {
   if (!p.model.empty() && (state.model() == nullptr || p.model != state.model_path())) {
     if (Status s = state.load_model(p.model); !s) return Error{"model: " + s.message()};
@@ -247,7 +317,10 @@ Status apply_project(StudioState& state, const Project& p) {
   if (!state.model()) return Error{"model: the project names no model"};
   std::vector<int> index_of(p.clips.size(), -1);
   for (size_t i = 0; i < p.clips.size(); ++i) {
-    auto loaded = state.load_clip(p.clips[i]);
+    UserMapping user;
+    user.source = "the project's mappings[" + std::to_string(i) + "]";
+    if (i < p.mappings.size()) user.joints = p.mappings[i];
+    auto loaded = state.load_clip(p.clips[i], &user);
     if (loaded) index_of[i] = *loaded;
     else state.report("clips[" + std::to_string(i) + "]: " + loaded.message());
   }

@@ -19,6 +19,9 @@ inline constexpr int kProjectVersion = 1;
 struct Project {
   std::filesystem::path model;
   std::vector<std::filesystem::path> clips;
+  // Per clip (same order): the joints the user mapped in the mapping panel (profile joint → file
+  // joint, "" = virtual); empty = the automatic mapping. JSON "mappings", absent when all are empty.
+  std::vector<std::vector<std::pair<std::string, std::string>>> mappings;
   KeyState keys;
   Selection selection;
   Playback playback;
@@ -30,8 +33,20 @@ Json project_to_json(const Project& p);
 // `source` names the text in errors.
 Result<Project> project_from_json(const Json& j, const std::string& source);
 
+// Written atomically (core/text_file: temporary, flush, rename); never half-written.
 Status save_project(const std::filesystem::path& path, const Project& p);
 Result<Project> read_project(const std::filesystem::path& path);
+
+// Reading a project the studio will write over later (the autosave): a file that exists but is
+// not a readable project (truncated, corrupted, not JSON, invalid fields) is renamed to
+// `<path>.corrupt-<YYYYmmdd-HHMMSS>` (a number added if taken) so nothing overwrites it, and the
+// error says where it went and that the studio starts fresh. A missing file is an error too,
+// with nothing moved. `out_set_aside` receives the new name when the file was moved.
+Result<Project> read_project_or_set_aside(const std::filesystem::path& path,
+                                          std::filesystem::path* out_set_aside = nullptr);
+
+// Renames `path` to its first free `<path>.corrupt-<YYYYmmdd-HHMMSS>[-N]` name; returns it.
+Result<std::filesystem::path> set_aside_corrupt(const std::filesystem::path& path);
 
 // Loads the model and clips the project names and restores keys, selection, playback and view.
 // Problems with single clips are reported in state.messages and skipped; a model that cannot be

@@ -3,6 +3,7 @@
 #include "app/studio/state/studio_state.hpp"
 
 #include "core/retarget.hpp"
+#include "core/rig_clip.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -93,13 +94,18 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
   std::vector<ClipEntry> kept;
   int old_key_clip = keys_.clip, new_key_clip = -1;
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i) {
-    auto clip = model_view_of_clip(clips_[i].path, profile(), model_->info.fps);
-    if (!clip) {
-      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " + clip.message());
+    RigClipOptions o;
+    o.user = clips_[i].user_mapping.joints.empty() ? nullptr : &clips_[i].user_mapping;
+    auto rig = remap_rig_clip(*clips_[i].rig, profile(), o);
+    if (!rig || !rig->retarget) {
+      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " +
+             (rig ? mapping_error(rig->mapping, profile(), clips_[i].path.string()) : rig.message()));
       continue;
     }
     if (i == old_key_clip) new_key_clip = static_cast<int>(kept.size());
-    kept.push_back({clips_[i].path, std::move(*clip)});
+    MotionClip view = model_view(*rig, model_->info.fps);  // (another profile: rigs it cannot use are dropped)
+    kept.push_back({clips_[i].path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
+                    clips_[i].user_mapping});
   }
   clips_ = std::move(kept);
   history_.clear();
@@ -123,20 +129,101 @@ Status StudioState::load_model(const std::filesystem::path& path) {
   return Status::ok();
 }
 
-Result<int> StudioState::load_clip(const std::filesystem::path& path) {
+Result<int> StudioState::load_clip(const std::filesystem::path& path, const UserMapping* user) {
   if (!model_) return Error{"no model loaded: open a model before loading clips"};
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i)
     if (clips_[i].path == path) return i;
   // Any rig: the model's own as read, another retargeted to the model's skeleton and rate
-  // (core/retarget.hpp model_view_of_clip; the studio shows what the model sees).
-  auto clip = model_view_of_clip(path, profile(), model_->info.fps);
-  if (!clip) return clip.error();
-  if (clip->frame_count() < kMinFrames)
-    return Error{path.string() + ": only " + std::to_string(clip->frame_count()) +
+  // (core/rig_clip.hpp; the panes show the file's own skeleton, the model sees its view).
+  RigClipOptions o;
+  o.user = user && !user->joints.empty() ? user : nullptr;
+  auto rig = read_rig_clip(path, profile(), o);
+  if (!rig) return rig.error();
+  MotionClip view;
+  if (rig->retarget) {
+    view = model_view(*rig, model_->info.fps);
+  } else {
+    // The file's frames, nothing the model could read: INTER and HERMITE on its own skeleton.
+    view.source = path.string();
+    view.fps = rig->clip.fps();
+    view.positions = JointPositions(rig->clip.frame_count(), 0);
+    report(mapping_error(rig->mapping, profile(), path.filename().string()) +
+           ". It loads and plays on its own skeleton with INTER and HERMITE; ARTN and ARTN+ need the mapping "
+           "(Inspector > Mapping, or a mapping file).");
+  }
+  if (view.frame_count() < kMinFrames)
+    return Error{path.string() + ": only " + std::to_string(view.frame_count()) +
                  " frames; a transition needs at least " + std::to_string(kMinFrames)};
-  clips_.push_back({path, std::move(*clip)});
+  clips_.push_back({path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
+                    o.user ? *o.user : UserMapping{}});
   return static_cast<int>(clips_.size()) - 1;
 }
+
+int StudioState::file_frame(int clip, int frame) const {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return frame;
+  return clip_frame_of(*clips_[clip].rig, frame, model_ ? model_->info.fps : 0);
+}
+
+Status StudioState::remap_clip(int clip, UserMapping user) {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return Error{"clip " + std::to_string(clip) + " does not exist"};
+  ClipEntry& e = clips_[clip];
+  RigClipOptions o;
+  o.user = user.joints.empty() ? nullptr : &user;
+  auto rig = remap_rig_clip(*e.rig, profile(), o);
+  if (!rig) return rig.error();
+  const std::string name = e.path.filename().string();
+  // A rig the model can use stays usable (a pick that breaks it is refused); one it cannot use
+  // takes every pick, so it can be fixed joint by joint.
+  if (!rig->retarget && e.model_can_use()) return Error{"the model could not use it any more: " + mapping_error(rig->mapping, profile(), name)};
+  const bool was_usable = e.model_can_use();
+  MotionClip view;
+  if (rig->retarget) {
+    view = model_view(*rig, model_->info.fps);
+  } else {
+    view = e.clip;  // still the file's frames only
+    report(mapping_error(rig->mapping, profile(), name));
+  }
+  // Keys from this clip follow the new mapping at the same moments of the clip (a rig that was
+  // not usable counted the file's frames; the model's view counts its own).
+  const double to_view = was_usable ? 1.0 : view.fps / e.clip.fps;
+  const int start = static_cast<int>(std::lround(keys_.start * to_view));
+  const int end = std::min(view.frame_count() - 1, static_cast<int>(std::lround(keys_.end * to_view)));
+  e.clip = std::move(view);
+  e.rig = std::make_shared<const RigClip>(std::move(*rig));
+  e.user_mapping = std::move(user);
+  ++revision_;
+  if (keys_.clip == clip && !keys_.edited) {
+    if (Status s = set_keys_from_clip(clip, start, end); !s) return s;
+  }
+  return Status::ok();
+}
+
+Status StudioState::set_clip_mapping(int clip, int profile_joint, int file_joint) {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return Error{"clip " + std::to_string(clip) + " does not exist"};
+  const ClipEntry& e = clips_[clip];
+  const JointProfile& p = profile();
+  if (profile_joint < 0 || profile_joint >= p.joint_count())
+    return Error{"profile joint " + std::to_string(profile_joint) + " does not exist"};
+  const auto& joints = e.rig->clip.skeleton.joints;
+  if (file_joint < -1 || file_joint >= static_cast<int>(joints.size()))
+    return Error{"joint " + std::to_string(file_joint) + " is not in " + e.path.filename().string()};
+  if (file_joint < 0 && !may_be_virtual(p, profile_joint))
+    return Error{p.joint_names[profile_joint] + " cannot be virtual: only collars, buttocks and the neck may be"};
+  UserMapping user = e.user_mapping;
+  user.source = "the mapping panel";
+  const std::string& name = p.joint_names[profile_joint];
+  const std::string target = file_joint < 0 ? "" : joints[file_joint].name;
+  auto it = std::find_if(user.joints.begin(), user.joints.end(), [&](const auto& j) { return j.first == name; });
+  if (it != user.joints.end())
+    it->second = target;
+  else
+    user.joints.emplace_back(name, target);
+  if (Status s = remap_clip(clip, std::move(user)); !s)
+    return Error{name + " → " + (target.empty() ? "virtual" : target) + " refused: " + s.message()};
+  return Status::ok();
+}
+
+Status StudioState::reset_clip_mapping(int clip) { return remap_clip(clip, UserMapping{}); }
 
 Status StudioState::check_clip_range(int clip, int start, int end) const {
   if (clip < 0 || clip >= static_cast<int>(clips_.size()))
@@ -168,6 +255,17 @@ Status StudioState::set_keys_from_clip(int clip, int start, int end) {
   if (end < 0) end = start + model_->info.frames - 1;
   if (Status s = check_clip_range(clip, start, end); !s) return s;
   const JointPositions& p = clips_[clip].clip.positions;
+  if (!clips_[clip].model_can_use()) {
+    // Nothing for the model: the keys stand on its rest pose; the panes show the file's frames.
+    const KeyPose rest = rest_pose(profile(), Eigen::Vector3f::Zero());
+    edit("keys from clip", [&](KeyState& k) {
+      k.first = rest, k.last = rest;
+      k.root_velocity.setZero();
+      k.frames = end - start + 1;
+      k.clip = clip, k.start = start, k.end = end, k.edited = false;
+    });
+    return Status::ok();
+  }
   edit("keys from clip", [&](KeyState& k) {
     k.first = p.row(start);
     k.last = p.row(end);
@@ -192,6 +290,8 @@ void StudioState::set_demo_keys() {
 
 Status StudioState::copy_pose_from_clip(KeyId key, int clip, int frame) {
   if (clip < 0 || clip >= static_cast<int>(clips_.size())) return Error{"clip " + std::to_string(clip) + " does not exist"};
+  if (!clips_[clip].model_can_use())
+    return Error{clips_[clip].path.filename().string() + ": the model cannot use this rig, so its poses cannot be copied onto the model's skeleton"};
   const JointPositions& p = clips_[clip].clip.positions;
   if (frame < 0 || frame >= p.rows())
     return Error{"frame " + std::to_string(frame) + " is outside " + clips_[clip].path.filename().string()};
@@ -331,7 +431,7 @@ std::optional<JointPositions> StudioState::ground_truth() const {
   if (!ground_truth_missing_reason().empty()) return std::nullopt;
   if (keys_.clip >= static_cast<int>(clips_.size())) return std::nullopt;
   const JointPositions& p = clips_[keys_.clip].clip.positions;
-  if (keys_.end >= p.rows()) return std::nullopt;
+  if (keys_.end >= p.rows() || p.cols() == 0) return std::nullopt;  // a rig the model cannot use: own skeleton only
   return JointPositions(p.middleRows(keys_.start, keys_.frames));
 }
 

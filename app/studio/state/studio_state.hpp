@@ -16,6 +16,7 @@
 #include "core/dataset.hpp"
 #include "core/metrics.hpp"
 #include "core/model_file.hpp"
+#include "core/rig_clip.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {
@@ -41,7 +42,17 @@ struct KeyState {
 
 struct ClipEntry {
   std::filesystem::path path;
-  MotionClip clip;  // profile joints of the model
+  MotionClip clip;  // what the model sees: profile joints, model cm, Y up, the model's rate
+  // The file's own skeleton (every joint, End Sites included), its FK, mapping onto the profile,
+  // units and retargeting (core/rig_clip.hpp). Shared with the generation worker; never null.
+  std::shared_ptr<const RigClip> rig;
+  // The joints the user picked in the mapping panel (profile joint → file joint, "" = virtual);
+  // saved with the project. Empty: the automatic mapping.
+  UserMapping user_mapping;
+  // The model can use the rig (its mapping is usable). A rig it cannot use (a partial skeleton)
+  // still loads and plays on its own skeleton with INTER and HERMITE; `clip` then has the file's
+  // frames and no columns, and keys taken from it stand on the model's rest pose.
+  bool model_can_use() const { return rig && rig->retarget.has_value(); }
 };
 
 enum class Layout { kPanes = 0, kOverlay = 1 };
@@ -54,6 +65,9 @@ struct ViewSettings {
   float yaw_deg = 30, pitch_deg = 12, distance_cm = 450;
   Eigen::Vector3f target_cm{0, 90, 0};
   bool camera_set = false;  // false = frame the motion automatically
+  // Keys taken unedited from a clip: the panes draw the file's own skeleton (every joint, End
+  // Sites included) instead of the model's 22 profile joints.
+  bool own_skeleton = true;
 };
 
 struct Selection {
@@ -80,10 +94,21 @@ class StudioState {
   const JointProfile& profile() const { return model_->info.profile; }
 
   // ---- clips ----
-  // Reads a BVH and maps it on the model's profile; errors name the file and the joints that do
-  // not fit. Loading the same path twice returns the existing index.
-  Result<int> load_clip(const std::filesystem::path& path);
+  // Reads a BVH and maps it on the model's profile; a rig the model cannot use loads too (see
+  // ClipEntry::model_can_use; state.messages names what is missing). Errors name the file (and
+  // line). Loading the same path twice returns the existing index.
+  // `user` (may be null): the user's mapping picks for this file (a project's).
+  Result<int> load_clip(const std::filesystem::path& path, const UserMapping* user = nullptr);
   const std::vector<ClipEntry>& clips() const { return clips_; }
+  // Maps profile joint `profile_joint` onto file joint `file_joint` of clip `clip` (−1: virtual,
+  // for the joints that may be virtual) and retargets the clip again; keys taken from that clip
+  // are taken again from the same frames. An error (the mapping stays as it was) names the joint
+  // and why the model cannot use the result.
+  Status set_clip_mapping(int clip, int profile_joint, int file_joint);
+  // Back to the automatic mapping for clip `clip`.
+  Status reset_clip_mapping(int clip);
+  // The clip frame (0-based, of the file) of frame `frame` of what the model sees.
+  int file_frame(int clip, int frame) const;
 
   // ---- keys (undoable) ----
   // Keys from clip frames: x_1 = frame `start`, x_f = frame `end` (−1 = start + f − 1 with the
@@ -159,6 +184,7 @@ class StudioState {
   History<KeyState> history_;
   bool drag_open_ = false;
   KeyState drag_before_;
+  Status remap_clip(int clip, UserMapping user);
   std::string drag_label_;
   std::uint64_t revision_ = 1;
   std::uint64_t framing_revision_ = 1;

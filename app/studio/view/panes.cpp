@@ -183,6 +183,7 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     s.overlay.labels.push_back({title, {centre, 10.0f}, slot.colour, 2, render::Anchor::kTopCentre});
     std::string note;
     if (!slot.track) note = in.tracks.empty() || in.stale ? "generating..." : "no ground truth for these keys";
+    else if (slot.track->frames.rows() == 0) note = in.empty_track_note.empty() ? "not available" : in.empty_track_note;
     if (!note.empty()) s.overlay.labels.push_back({note, {centre, 34.0f}, {0.35f, 0.35f, 0.38f, 1}, 2, render::Anchor::kTopCentre});
     // A band of the sky's colour behind the titles: a body zoomed in or standing tall does not
     // run through them.

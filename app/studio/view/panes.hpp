@@ -35,6 +35,7 @@ struct ViewInput {
   Layout layout = Layout::kPanes;
   bool onion_skin = false;
   bool stale = false;             // the keys changed since these tracks were generated
+  std::string empty_track_note;   // shown on a pane whose track has no frames (a method that could not run)
   int selected_joint = -1;        // drawn larger in the edited key's ghost
   KeyId selected_key = KeyId::kLast;
   render::OrbitCamera camera;

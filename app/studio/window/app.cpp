@@ -68,7 +68,8 @@ Status start_session(App& app) {
   if (!app.options.project.empty()) {
     open_path(app, app.options.project);
   } else if (app.options.restore && !app.config_folder.empty() && fs::exists(autosave_file, ec)) {
-    auto p = read_project(autosave_file);
+    // A corrupted autosave is kept aside (renamed) so the next autosave does not overwrite it.
+    auto p = read_project_or_set_aside(autosave_file);
     if (!p) show_error(app, "Could not restore the last session: " + p.message());
     else if (Status s = apply_project(app.state, *p); !s) show_error(app, "Could not restore the last session: " + s.message());
     else app.status = "Restored the last session";
@@ -120,7 +121,14 @@ void update_generation(App& app) {
   // While a drag is open the worker previews with fp16 weights; when it closes, the same keys are
   // generated once more exactly.
   if (s.revision() != app.requested_revision || (app.requested_preview && !s.dragging())) {
-    app.worker.request({s.revision(), s.shared_model(), s.transition_keys(), s.dragging()});
+    GenerationRequest r{s.revision(), s.shared_model(), s.transition_keys(), s.dragging()};
+    // Clip keys: also on the clip's own skeleton (the panes draw every joint of the file).
+    if (s.keys().clip >= 0 && !s.keys().edited && !s.dragging()) {
+      r.rig = s.clips()[s.keys().clip].rig;
+      r.clip_start = s.file_frame(s.keys().clip, s.keys().start);
+      r.clip_end = s.file_frame(s.keys().clip, s.keys().end);
+    }
+    app.worker.request(std::move(r));
     app.requested_revision = s.revision();
     app.requested_preview = s.dragging();
   }
@@ -169,6 +177,18 @@ void save_project_to(App& app, const fs::path& path) {
   app.project_path = path;
   app.recent.add_project(path);
   app.status = "Saved " + path.string();
+}
+
+void export_to(App& app, const fs::path& path) {
+  auto summary = export_transition(app.state, app.export_choice, path);
+  if (!summary) return show_error(app, "Could not export:\n" + summary.message());
+  // The first line says where the file went; a jump at the keys larger than anywhere else in the
+  // clip is a warning worth the status line's colour.
+  const std::string& text = *summary;
+  app.status = text.substr(0, text.find('\n'));
+  app.status_is_warning = text.find("[larger at the keys]") != std::string::npos;
+  if (app.status_is_warning) app.status += " (velocity jumps at the keys: see Export)";
+  app.last_export_summary = text;
 }
 
 void store_camera(App& app) {

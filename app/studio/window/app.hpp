@@ -11,6 +11,7 @@
 
 #include "app/studio/state/config.hpp"
 #include "app/studio/state/error_curves.hpp"
+#include "app/studio/state/export.hpp"
 #include "app/studio/state/generation_worker.hpp"
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/studio_state.hpp"
@@ -19,7 +20,7 @@
 
 namespace inbetween::studio {
 
-enum class BrowseFor { kNone, kClip, kModel, kProjectOpen, kProjectSave };
+enum class BrowseFor { kNone, kClip, kModel, kProjectOpen, kProjectSave, kExport };
 
 // Which files the browser lists besides folders.
 enum class BrowseFilter { kForPurpose = 0, kAllSupported = 1, kEverything = 2 };
@@ -94,6 +95,9 @@ struct App {
   std::string last_screenshot;             // where F12 wrote last
   Settings settings;
   bool show_settings = false;
+  bool show_export = false;     // the Export window (method, spliced or alone, CSV)
+  ExportChoice export_choice;
+  std::string last_export_summary;  // every line export_transition printed, shown in the Export window
   char settings_folder_text[1024] = "";
 
   render::OrbitCamera camera;
@@ -137,6 +141,9 @@ void update_generation(App& app);
 // Opens a file by its kind (.bvh clip, .safetensors model, .json project); errors → popup.
 void open_path(App& app, const std::filesystem::path& path);
 void save_project_to(App& app, const std::filesystem::path& path);
+// Exports the current transition with app.export_choice to `path` (.bvh); the status line says
+// where it went, errors go to the popup.
+void export_to(App& app, const std::filesystem::path& path);
 
 // Writes the autosave when the work changed (at most every second) or when `force`.
 void autosave(App& app, bool force);

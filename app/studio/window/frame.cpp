@@ -2,6 +2,7 @@
 #include "app/studio/window/frame.hpp"
 
 #include "app/studio/state/project_file.hpp"
+#include "app/studio/view/rig_view.hpp"
 #include "core/json.hpp"
 
 namespace inbetween::studio {
@@ -26,6 +27,21 @@ ViewInput view_input(App& app) {
     in.tracks = method_tracks(gt, app.result->transition);
     in.has_ground_truth = gt.has_value();
     in.artn_plus_index = app.result->transition.index;
+    // The same transition on the file's own skeleton, when the keys are still the clip's.
+    // A rig the model cannot use has nothing else to show: its own skeleton, INTER and HERMITE.
+    const ClipTransition* own = current && app.result->own ? &*app.result->own : nullptr;
+    const bool partial = app.result->rig && !app.result->rig->retarget;
+    if (own && app.result->rig && (partial || (s.view.own_skeleton && own->has_model))) {
+      const RigView v = rig_view(*app.result->rig, *own, s.keys().frames);
+      const bool clip_keys = s.ground_truth_missing_reason().empty();
+      in.parents = v.parents;
+      in.first = v.first;
+      in.last = v.last;
+      in.tracks = method_tracks(clip_keys ? std::optional<JointPositions>(v.truth) : std::nullopt, v.transition);
+      in.has_ground_truth = clip_keys;
+      in.selected_joint = rig_joint_of(*app.result->rig, s.selection.joint);
+      if (partial) in.empty_track_note = "needs the model: map the rig (Inspector > Mapping)";
+    }
   }
   in.stale = !current;
   in.frame = std::clamp(s.playback.frame, 0, s.keys().frames - 1);

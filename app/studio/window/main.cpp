@@ -225,6 +225,7 @@ int main(int argc, char** argv) {
     draw_error_panel(*app);
     draw_file_browser(*app);
     draw_settings(*app);
+    draw_export_window(*app);
     draw_messages(*app);
     handle_shortcuts(*app);
     handle_viewport_input(*app);

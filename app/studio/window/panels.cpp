@@ -31,17 +31,6 @@ ImVec4 colour_of(const char* id) {
 
 const ImVec4 kWarning{0.80f, 0.40f, 0.0f, 1.0f};
 
-void text_warning(const std::string& text) {
-  ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
-  ImGui::TextWrapped("%s", text.c_str());
-  ImGui::PopStyleColor();
-}
-
-void set_status(App& app, std::string text, bool warning = false) {
-  app.status = std::move(text);
-  app.status_is_warning = warning;
-}
-
 void undoable_item(StudioState& s, const char* label) {
   if (ImGui::IsItemActivated()) s.begin_drag(label);
   if (ImGui::IsItemDeactivated()) s.end_drag();
@@ -123,10 +112,17 @@ void clips_section(App& app) {
       ImGui::TableNextColumn();
       ImGui::Text("%.0f", c.clip.fps);
       ImGui::TableNextColumn();
-      ImGui::Text("%d", static_cast<int>(c.clip.positions.cols() / 3));
+      // The file's own joints (End Sites included); amber when the model cannot use the rig.
+      if (c.model_can_use()) ImGui::Text("%zu", c.rig->clip.skeleton.joints.size());
+      else ImGui::TextColored(kWarning, "%zu!", c.rig->clip.skeleton.joints.size());
+      if (ImGui::IsItemHovered() && !c.model_can_use())
+        ImGui::SetTooltip("%s", mapping_error(c.rig->mapping, s.profile(), c.path.filename().string()).c_str());
     }
     ImGui::EndTable();
   }
+  if (s.keys().clip >= 0 && !s.clips()[s.keys().clip].model_can_use())
+    text_warning("The model cannot use this rig: INTER and HERMITE only. " +
+                 mapping_error(s.clips()[s.keys().clip].rig->mapping, s.profile(), s.clips()[s.keys().clip].path.filename().string()));
   if (!app.recent.clips.empty() && ImGui::BeginCombo("Recent", "recent clips")) {
     for (const auto& p : app.recent.clips)
       if (ImGui::Selectable(p.string().c_str())) open_path(app, p);
@@ -259,6 +255,10 @@ void rotation_fields(App& app) {
 
 void pose_section(App& app) {
   StudioState& s = app.state;
+  if (s.keys().clip >= 0 && !s.clips()[s.keys().clip].model_can_use()) {
+    ImGui::TextDisabled("Posing works on the model's skeleton, which cannot use this rig: map it (Mapping) or take keys from another clip.");
+    return;
+  }
   Selection& sel = s.selection;
   const JointProfile& p = s.profile();
   int key = static_cast<int>(sel.key);
@@ -370,7 +370,7 @@ bool listed_file(const FileBrowser& b, const fs::path& p) {
   bool kind = true;
   switch (b.filter) {
     case BrowseFilter::kForPurpose:
-      kind = b.purpose == BrowseFor::kClip    ? ext == ".bvh"
+      kind = b.purpose == BrowseFor::kClip || b.purpose == BrowseFor::kExport ? ext == ".bvh"
              : b.purpose == BrowseFor::kModel ? ext == ".safetensors"
                                               : ext == ".json";
       break;
@@ -389,6 +389,17 @@ void go_to_folder(FileBrowser& b, const fs::path& folder) {
 
 }  // namespace
 
+void text_warning(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
+void set_status(App& app, std::string text, bool warning) {
+  app.status = std::move(text);
+  app.status_is_warning = warning;
+}
+
 void note_control(App& app, const std::string& name) {
   if (app.options.report_state.empty()) return;
   const ImVec2 a = ImGui::GetItemRectMin(), z = ImGui::GetItemRectMax();
@@ -401,6 +412,9 @@ void open_browser(App& app, BrowseFor purpose) {
   b.highlighted = -1;
   b.problem.clear();
   b.filter = BrowseFilter::kForPurpose;
+  // The save field holds the export's file name after an export: a project is saved as .json.
+  if (purpose == BrowseFor::kProjectSave && fs::path(b.file_name).extension() != ".json")
+    std::snprintf(b.file_name, sizeof b.file_name, "%s", "project.json");
   ImGui::SetWindowFocus(kBrowser);
 }
 
@@ -422,6 +436,8 @@ bool draw_menu_bar(App& app) {
       else save_project_to(app, app.project_path);
     }
     if (menu_item(app, "File", "Save project as...")) open_browser(app, BrowseFor::kProjectSave);
+    ImGui::Separator();
+    if (menu_item(app, "File", "Export transition...", "Ctrl+E")) app.show_export = true;
     if (begin_menu(app, "Recent", !app.recent.clips.empty() || !app.recent.projects.empty())) {
       for (const auto& p : app.recent.projects)
         if (ImGui::MenuItem(p.string().c_str())) open_path(app, p);
@@ -475,6 +491,11 @@ void draw_inspector(App& app) {
   if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) clips_section(app);
   if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) keys_section(app);
   if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) pose_section(app);
+  if (ImGui::CollapsingHeader("Mapping")) mapping_section(app);
+  note_control(app, "inspector.mapping");
+  ImGui::Separator();
+  if (ImGui::Button("Export transition...")) app.show_export = true;
+  note_control(app, "inspector.export");
   ImGui::Separator();
   if (app.status_is_warning) text_warning(app.status);
   else ImGui::TextWrapped("%s", app.status.c_str());
@@ -624,10 +645,12 @@ void draw_error_panel(App& app) {
 void draw_file_browser(App& app) {
   FileBrowser& b = app.browser;
   if (b.purpose == BrowseFor::kNone) return;
-  const bool saving = b.purpose == BrowseFor::kProjectSave;
+  const bool exporting = b.purpose == BrowseFor::kExport;
+  const bool saving = b.purpose == BrowseFor::kProjectSave || exporting;
   const char* title = b.purpose == BrowseFor::kClip          ? "Load a BVH clip"
                       : b.purpose == BrowseFor::kModel       ? "Open a model (.safetensors)"
                       : b.purpose == BrowseFor::kProjectOpen ? "Open a project (.json)"
+                      : exporting                            ? "Export the transition as (.bvh)"
                                                              : "Save the project as";
   ImGui::SetNextWindowSize({560, 460}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, {0.5f, 0.5f});
@@ -682,7 +705,7 @@ void draw_file_browser(App& app) {
   ImGui::SameLine();
   if (ImGui::Button("Home") && std::getenv("HOME")) go_to_folder(b, std::getenv("HOME"));
   ImGui::SameLine();
-  const char* filters[] = {b.purpose == BrowseFor::kClip    ? ".bvh clips"
+  const char* filters[] = {b.purpose == BrowseFor::kClip || exporting ? ".bvh clips"
                            : b.purpose == BrowseFor::kModel ? ".safetensors models"
                                                             : ".json projects",
                            ".bvh, .safetensors, .json", "all files"};
@@ -754,8 +777,9 @@ void draw_file_browser(App& app) {
     ImGui::SameLine();
     if ((ImGui::Button("Save") || save_enter)) {
       const std::string name = b.file_name;
-      if (name.empty() || name.find('/') != std::string::npos) b.problem = "Type a file name (no folders) for the project.";
-      else chosen = b.folder / (fs::path(name).extension().empty() ? name + ".json" : name);
+      if (name.empty() || name.find('/') != std::string::npos)
+        b.problem = exporting ? "Type a file name (no folders) for the BVH file." : "Type a file name (no folders) for the project.";
+      else chosen = b.folder / (fs::path(name).extension().empty() ? name + (exporting ? ".bvh" : ".json") : name);
     }
     note_control(app, "browser.save");
   } else {
@@ -770,7 +794,8 @@ void draw_file_browser(App& app) {
   ImGui::End();
   if (enter) go_to_folder(b, *enter);
   if (chosen) {
-    if (saving) save_project_to(app, *chosen);
+    if (exporting) export_to(app, *chosen);
+    else if (saving) save_project_to(app, *chosen);
     else open_path(app, *chosen);
     b.purpose = BrowseFor::kNone;
   }
@@ -837,6 +862,7 @@ void handle_shortcuts(App& app) {
       if (k.mods & GLFW_MOD_SHIFT) app.state.redo();
       else app.state.undo();
     }
+    if (k.key == GLFW_KEY_E) app.show_export = true;
     if (k.key == GLFW_KEY_S) {
       if (app.project_path.empty()) open_browser(app, BrowseFor::kProjectSave);
       else save_project_to(app, app.project_path);
