@@ -172,3 +172,44 @@ TEST(StudioRig, ExportWritesTheFilesOwnSkeletonWithTheKeysBitForBit) {
   ASSERT_FALSE(unwritable.is_ok());
   EXPECT_NE(unwritable.message().find("no-such-folder"), std::string::npos);
 }
+
+TEST(StudioRig, EveryZooFileLoadsAndPlaysOnItsOwnSkeleton) {
+  INBETWEEN_REQUIRE_ZOO();
+  StudioState s;
+  ASSERT_TRUE(s.load_model(shipped_model()).is_ok());
+  GenerationWorker worker;
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(test::zoo_dir())) {
+    if (entry.path().extension() != ".bvh") continue;
+    ++files;
+    const std::string name = entry.path().filename().string();
+    auto ci = s.load_clip(entry.path());
+    if (!ci) {
+      // Only a file too short for any transition (a one-frame T-pose) is refused, and says so.
+      auto clip = read_bvh(entry.path());
+      ASSERT_TRUE(clip.is_ok()) << name;
+      EXPECT_LT(clip->frame_count(), 3) << name << ": " << ci.message();
+      EXPECT_NE(ci.message().find("a transition needs at least 3"), std::string::npos) << ci.message();
+      continue;
+    }
+    const ClipEntry& e = s.clips()[*ci];
+    const int n = e.clip.frame_count();
+    ASSERT_TRUE(s.set_keys_from_clip(*ci, 0, std::min(n - 1, s.model()->info.frames - 1)).is_ok()) << name;
+    GenerationRequest r(s.revision(), s.shared_model(), s.transition_keys());
+    r.rig = e.rig;
+    r.clip_start = s.file_frame(*ci, s.keys().start);
+    r.clip_end = s.file_frame(*ci, s.keys().end);
+    if (r.clip_end < r.clip_start + 2) continue;  // fewer than three file frames under the model's span
+    worker.request(r);
+    auto result = worker.wait_for(s.revision(), kWorkerTimeoutMs);
+    ASSERT_TRUE(result.has_value()) << name;
+    ASSERT_TRUE(result->own.has_value()) << name << ": " << result->own_error;
+    EXPECT_EQ(result->own->has_model, e.model_can_use()) << name;
+    const RigView v = rig_view(*e.rig, *result->own, s.keys().frames);
+    EXPECT_EQ(v.parents.size(), e.rig->clip.skeleton.joints.size()) << name;
+    EXPECT_EQ(v.transition.inter.rows(), s.keys().frames) << name;
+    EXPECT_TRUE(v.transition.inter.allFinite() && v.truth.allFinite()) << name;
+    if (e.model_can_use()) EXPECT_TRUE(v.transition.artn_plus.allFinite() && v.transition.artn_plus.rows() == s.keys().frames) << name;
+  }
+  EXPECT_GE(files, 13);
+}
