@@ -33,12 +33,8 @@ void remove_quietly(const fs::path& p) {
   fs::remove(p, ignored);
 }
 
-// Publishes a finished temporary under `path`, or removes it.
-Status publish(const fs::path& tmp, const fs::path& path) {
-  if (Status s = sync_file(tmp); !s) {
-    remove_quietly(tmp);
-    return s;
-  }
+// Renames a flushed temporary to `path`, or removes it.
+Status rename_into_place(const fs::path& tmp, const fs::path& path) {
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
@@ -47,6 +43,15 @@ Status publish(const fs::path& tmp, const fs::path& path) {
                  " into place (" + ec.message() + ")"};
   }
   return Status::ok();
+}
+
+// Publishes a finished temporary under `path` (flushed first), or removes it.
+Status publish(const fs::path& tmp, const fs::path& path) {
+  if (Status s = sync_file(tmp); !s) {
+    remove_quietly(tmp);
+    return s;
+  }
+  return rename_into_place(tmp, path);
 }
 
 }  // namespace
@@ -95,14 +100,7 @@ Status write_file_atomic(const fs::path& path, std::string_view bytes) {
     remove_quietly(tmp);
     return Error{path.string() + ": write failed (" + errno_text(synced != 0 ? sync_errno : errno) + ")"};
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    remove_quietly(tmp);
-    return Error{path.string() + ": cannot rename the finished temporary " + tmp.filename().string() +
-                 " into place (" + ec.message() + ")"};
-  }
-  return Status::ok();
+  return rename_into_place(tmp, path);
 }
 
 Status write_file_atomic(const fs::path& path, std::span<const std::uint8_t> bytes) {
