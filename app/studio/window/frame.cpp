@@ -29,7 +29,11 @@ ViewInput view_input(App& app) {
     in.artn_plus_index = app.result->transition.index;
     // The same transition on the file's own skeleton, when the keys are still the clip's.
     // A rig the model cannot use has nothing else to show: its own skeleton, INTER and HERMITE.
-    const ClipTransition* own = current && app.result->own ? &*app.result->own : nullptr;
+    // While a newer result is being made for keys of the same clip, the last one stays on the
+    // file's skeleton (marked "updating") instead of flashing the model's for a frame or two.
+    const KeyState& k = s.keys();
+    const bool same_clip = k.clip >= 0 && !k.edited && app.result->rig == s.clips()[k.clip].rig;
+    const ClipTransition* own = app.result->own && (current || same_clip) ? &*app.result->own : nullptr;
     const bool partial = app.result->rig && !app.result->rig->retarget;
     if (own && app.result->rig && (partial || (s.view.own_skeleton && own->has_model))) {
       const RigView v = rig_view(*app.result->rig, *own, s.keys().frames);
@@ -40,7 +44,7 @@ ViewInput view_input(App& app) {
       in.tracks = method_tracks(clip_keys ? std::optional<JointPositions>(v.truth) : std::nullopt, v.transition);
       in.has_ground_truth = clip_keys;
       in.selected_joint = rig_joint_of(*app.result->rig, s.selection.joint);
-      if (partial) in.empty_track_note = "needs the model: map the rig (Inspector > Mapping)";
+      if (partial) in.empty_track_note = "needs a mapped rig";
     }
   }
   in.stale = !current;

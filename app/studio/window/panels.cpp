@@ -256,7 +256,9 @@ void rotation_fields(App& app) {
 void pose_section(App& app) {
   StudioState& s = app.state;
   if (s.keys().clip >= 0 && !s.clips()[s.keys().clip].model_can_use()) {
-    ImGui::TextDisabled("Posing works on the model's skeleton, which cannot use this rig: map it (Mapping) or take keys from another clip.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Posing works on the model's skeleton, which cannot use this rig: map it (Mapping) or take keys from another clip.");
+    ImGui::PopStyleColor();
     return;
   }
   Selection& sel = s.selection;
@@ -600,7 +602,10 @@ void draw_error_panel(App& app) {
   const float left = p0.x + 44, right = p1.x - 8, top = p0.y + 8, bottom = p1.y - 18;
   auto x_of = [&](float t) { return left + (right - left) * t / static_cast<float>(std::max(1, frames - 1)); };
   if (!app.curves) {
-    const std::string why = s.ground_truth_missing_reason().empty()
+    const bool partial = s.keys().clip >= 0 && !s.clips()[s.keys().clip].model_can_use();
+    const std::string why = partial ? std::string("No error curves: the model cannot use this rig (see Clips), so there is no "
+                                                  "ground truth in the model's features.")
+                            : s.ground_truth_missing_reason().empty()
                                 ? std::string(app.result ? "Comparing with the ground truth..." : "Generating...")
                                 : s.ground_truth_missing_reason();
     dl->PushClipRect(p0, p1, true);
