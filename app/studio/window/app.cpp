@@ -132,7 +132,12 @@ void update_generation(App& app) {
     app.requested_revision = s.revision();
     app.requested_preview = s.dragging();
   }
-  if (auto r = app.worker.poll()) app.result = std::move(*r);
+  if (auto r = app.worker.poll()) {
+    app.result = std::move(*r);
+    app.own_view.reset();
+    if (app.result->own && app.result->rig)
+      app.own_view = rig_view(*app.result->rig, *app.result->own, static_cast<int>(app.result->transition.inter.rows()));
+  }
   // Error curves follow the shown result (only when it matches the current keys' ground truth).
   if (app.result && (app.curves_revision != app.result->revision || app.curves_space != s.view.error_space)) {
     app.curves.reset();

@@ -16,6 +16,7 @@
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/view/dock_layout.hpp"
+#include "app/studio/view/rig_view.hpp"
 #include "render/camera.hpp"
 
 namespace inbetween::studio {
@@ -66,6 +67,9 @@ struct App {
   StudioState state;
   GenerationWorker worker;
   std::optional<GenerationResult> result;  // newest result shown
+  // `result`'s transition on the file's own skeleton as the panes draw it (made once per result,
+  // not per frame); empty when the result has none.
+  std::optional<RigView> own_view;
   std::uint64_t requested_revision = 0;
   bool requested_preview = false;  // the last request was an fp16 preview (a drag was open)
   std::optional<ErrorCurves> curves;       // of `result` against the ground truth

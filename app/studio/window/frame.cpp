@@ -35,8 +35,8 @@ ViewInput view_input(App& app) {
     const bool same_clip = k.clip >= 0 && !k.edited && app.result->rig == s.clips()[k.clip].rig;
     const ClipTransition* own = app.result->own && (current || same_clip) ? &*app.result->own : nullptr;
     const bool partial = app.result->rig && !app.result->rig->retarget;
-    if (own && app.result->rig && (partial || (s.view.own_skeleton && own->has_model))) {
-      const RigView v = rig_view(*app.result->rig, *own, s.keys().frames);
+    if (own && app.own_view && (partial || (s.view.own_skeleton && own->has_model))) {
+      const RigView& v = *app.own_view;
       const bool clip_keys = s.ground_truth_missing_reason().empty();
       in.parents = v.parents;
       in.first = v.first;
