@@ -8,6 +8,7 @@
 
 #include "app/studio/state/export.hpp"
 #include "app/studio/state/generation_worker.hpp"
+#include "app/studio/state/pose_edit.hpp"
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/view/rig_view.hpp"
@@ -29,13 +30,6 @@ fs::path shipped_model() { return fs::path(INBETWEEN_SOURCE_DIR) / "assets/model
 int profile_joint(const StudioState& s, const char* name) {
   const auto& n = s.profile().joint_names;
   return static_cast<int>(std::find(n.begin(), n.end(), name) - n.begin());
-}
-
-int file_joint(const RigClip& rig, const std::string& name) {
-  const auto& j = rig.clip.skeleton.joints;
-  for (int i = 0; i < static_cast<int>(j.size()); ++i)
-    if (j[i].name == name) return i;
-  return -1;
 }
 
 }  // namespace
@@ -146,7 +140,9 @@ TEST(StudioRig, ExportWritesTheFilesOwnSkeletonWithTheKeysBitForBit) {
   auto source_back = read_bvh(clip);
   ASSERT_TRUE(source_back.is_ok());
   for (int f = 0; f < source.frame_count(); ++f)
-    if (f <= start || f >= end) EXPECT_TRUE(back->channels.row(f) == source_back->channels.row(f)) << "frame " << f;
+    if (f <= start || f >= end) {
+      EXPECT_TRUE(back->channels.row(f) == source_back->channels.row(f)) << "frame " << f;
+    }
   EXPECT_FALSE(back->channels.middleRows(start + 1, end - start - 1).isApprox(source_back->channels.middleRows(start + 1, end - start - 1)));
   auto csv = read_text_file(fs::path(spliced).replace_extension(".csv"));
   ASSERT_TRUE(csv.is_ok()) << csv.message();
@@ -178,21 +174,29 @@ TEST(StudioRig, EveryZooFileLoadsAndPlaysOnItsOwnSkeleton) {
   StudioState s;
   ASSERT_TRUE(s.load_model(shipped_model()).is_ok());
   GenerationWorker worker;
-  int files = 0;
+  int files = 0, poses = 0;
   for (const auto& entry : fs::directory_iterator(test::zoo_dir())) {
     if (entry.path().extension() != ".bvh") continue;
     ++files;
     const std::string name = entry.path().filename().string();
     auto ci = s.load_clip(entry.path());
-    if (!ci) {
-      // Only a file too short for any transition (a one-frame T-pose) is refused, and says so.
-      auto clip = read_bvh(entry.path());
-      ASSERT_TRUE(clip.is_ok()) << name;
-      EXPECT_LT(clip->frame_count(), 3) << name << ": " << ci.message();
-      EXPECT_NE(ci.message().find("a transition needs at least 3"), std::string::npos) << ci.message();
+    ASSERT_TRUE(ci.is_ok()) << name << ": " << ci.message();
+    const ClipEntry& e = s.clips()[*ci];
+    if (e.pose_only()) {
+      // A one-frame T-pose: a pose to copy onto a key, drawn there on the model's skeleton.
+      EXPECT_FALSE(s.set_keys_from_clip(*ci, 0, 0).is_ok()) << name;
+      ASSERT_TRUE(e.model_can_use()) << name;
+      ASSERT_TRUE(s.copy_pose_from_clip(KeyId::kFirst, *ci, 0).is_ok()) << name;
+      const KeyPose& pose = s.keys().first;
+      ASSERT_TRUE(pose.allFinite()) << name;
+      // A T-pose stands: the head above the hip, both hands out at shoulder height, far apart.
+      const auto at = [&](const char* j) { return joint_position(pose, profile_joint(s, j)); };
+      EXPECT_GT(at("head").y() - at("hip").y(), 40.0f) << name;
+      EXPECT_LT(std::abs(at("rHand").y() - at("rShldr").y()), 10.0f) << name;
+      EXPECT_GT((at("rHand") - at("lHand")).norm(), 100.0f) << name;
+      ++poses;
       continue;
     }
-    const ClipEntry& e = s.clips()[*ci];
     const int n = e.clip.frame_count();
     ASSERT_TRUE(s.set_keys_from_clip(*ci, 0, std::min(n - 1, s.model()->info.frames - 1)).is_ok()) << name;
     GenerationRequest r(s.revision(), s.shared_model(), s.transition_keys());
@@ -209,7 +213,10 @@ TEST(StudioRig, EveryZooFileLoadsAndPlaysOnItsOwnSkeleton) {
     EXPECT_EQ(v.parents.size(), e.rig->clip.skeleton.joints.size()) << name;
     EXPECT_EQ(v.transition.inter.rows(), s.keys().frames) << name;
     EXPECT_TRUE(v.transition.inter.allFinite() && v.truth.allFinite()) << name;
-    if (e.model_can_use()) EXPECT_TRUE(v.transition.artn_plus.allFinite() && v.transition.artn_plus.rows() == s.keys().frames) << name;
+    if (e.model_can_use()) {
+      EXPECT_TRUE(v.transition.artn_plus.allFinite() && v.transition.artn_plus.rows() == s.keys().frames) << name;
+    }
   }
   EXPECT_GE(files, 13);
+  EXPECT_GE(poses, 1);  // makehuman_tpose.bvh
 }

@@ -176,6 +176,40 @@ TEST(StudioState, AClipOfAnotherRigIsRetargetedToTheModelsSkeleton) {
   }
 }
 
+// A clip with fewer frames than a transition (a T-pose, a held pose) loads as a pose source:
+// keys cannot come from it (the message says what to do instead), Copy pose puts it on a key;
+// a file with no frames at all is refused by name.
+TEST(StudioState, AOneFrameClipLoadsAsAPoseToCopy) {
+  StudioState s = state_with_clip();
+  Clip c = synthetic_clip(30);
+  const JointPositions all = forward_kinematics(c);
+  c.channels.conservativeResize(1, Eigen::NoChange);
+  const fs::path path = fixture().dir / "one-pose.bvh";
+  ASSERT_TRUE(write_bvh(c, path).is_ok());
+  auto r = s.load_clip(path);
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  const ClipEntry& e = s.clips()[*r];
+  EXPECT_TRUE(e.pose_only());
+  EXPECT_FALSE(s.clips()[0].pose_only());
+  EXPECT_EQ(e.clip.frame_count(), 1);
+  const Status keys = s.set_keys_from_clip(*r, 0, 0);
+  ASSERT_FALSE(keys.is_ok());
+  EXPECT_NE(keys.message().find("one-pose.bvh has 1 frame: a transition needs at least 3"), std::string::npos) << keys.message();
+  EXPECT_NE(keys.message().find("Copy pose"), std::string::npos) << keys.message();
+  ASSERT_TRUE(s.copy_pose_from_clip(KeyId::kLast, *r, 0).is_ok());
+  EXPECT_TRUE(s.keys().last.isApprox(e.clip.positions.row(0)));
+  EXPECT_LT((s.keys().last.segment<3>(0) - all.block<1, 3>(0, 0)).norm(), 1e-3f);  // the file's hip
+  EXPECT_FALSE(s.copy_pose_from_clip(KeyId::kFirst, *r, 1).is_ok());
+
+  c.channels.resize(0, c.channels.cols());
+  const fs::path empty = fixture().dir / "no-frames.bvh";
+  ASSERT_TRUE(write_bvh(c, empty).is_ok());
+  auto none = s.load_clip(empty);
+  ASSERT_FALSE(none.is_ok());
+  EXPECT_NE(none.message().find("no-frames.bvh"), std::string::npos) << none.message();
+  EXPECT_NE(none.message().find("no frames"), std::string::npos) << none.message();
+}
+
 TEST(PoseEdit, RotatingAJointMovesOnlyItsSubtreeAndKeepsBoneLengths) {
   StudioState s = state_with_clip();
   ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());

@@ -11,7 +11,10 @@ Status apply_options(StudioState& state, const StudioOptions& o) {
   for (size_t i = 0; i < o.clips.size(); ++i) {
     auto index = state.load_clip(o.clips[i]);
     if (!index) return Error{"--clip " + o.clips[i] + ": " + index.message()};
-    if (i == 0) {
+    if (i == 0 && state.clips()[*index].pose_only() && !o.start && !o.end) {
+      // A pose, not a motion: loaded for Pose > Copy pose; the keys stay as they are.
+      state.report(pose_only_message(state.clips()[*index]));
+    } else if (i == 0) {
       state.end_follows_model = !o.end.has_value();
       const int start = o.start.value_or(0);
       if (Status s = state.set_keys_from_clip(*index, start, o.end.value_or(-1)); !s)

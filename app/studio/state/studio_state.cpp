@@ -151,12 +151,19 @@ Result<int> StudioState::load_clip(const std::filesystem::path& path, const User
            ". It loads and plays on its own skeleton with INTER and HERMITE; ARTN and ARTN+ need the mapping "
            "(Inspector > Mapping, or a mapping file).");
   }
-  if (view.frame_count() < kMinFrames)
-    return Error{path.string() + ": only " + std::to_string(view.frame_count()) +
-                 " frames; a transition needs at least " + std::to_string(kMinFrames)};
+  if (view.frame_count() < 1) return Error{path.string() + ": the file has no frames (MOTION says 'Frames: 0')"};
   clips_.push_back({path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
                     o.user ? *o.user : UserMapping{}});
   return static_cast<int>(clips_.size()) - 1;
+}
+
+bool ClipEntry::pose_only() const { return clip.frame_count() < kMinFrames; }
+
+std::string pose_only_message(const ClipEntry& c) {
+  const int n = c.clip.frame_count();
+  return c.path.filename().string() + " has " + std::to_string(n) + (n == 1 ? " frame" : " frames") +
+         ": a transition needs at least " + std::to_string(kMinFrames) +
+         ". It is a pose: Inspector > Pose > Copy pose puts it on a key.";
 }
 
 int StudioState::file_frame(int clip, int frame) const {
@@ -228,6 +235,7 @@ Status StudioState::reset_clip_mapping(int clip) { return remap_clip(clip, UserM
 Status StudioState::check_clip_range(int clip, int start, int end) const {
   if (clip < 0 || clip >= static_cast<int>(clips_.size()))
     return Error{"clip " + std::to_string(clip) + " does not exist (" + std::to_string(clips_.size()) + " loaded)"};
+  if (clips_[clip].pose_only()) return Error{pose_only_message(clips_[clip])};
   const int n = clips_[clip].clip.frame_count();
   const std::string name = clips_[clip].path.filename().string();
   if (start < 0 || start + 1 >= n)

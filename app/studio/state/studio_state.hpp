@@ -53,6 +53,9 @@ struct ClipEntry {
   // still loads and plays on its own skeleton with INTER and HERMITE; `clip` then has the file's
   // frames and no columns, and keys taken from it stand on the model's rest pose.
   bool model_can_use() const { return rig && rig->retarget.has_value(); }
+  // Fewer frames than a transition needs (a T-pose, a single held pose): a pose source only.
+  // Keys cannot be taken from it; Pose > Copy pose puts one of its frames on a key.
+  bool pose_only() const;
 };
 
 enum class Layout { kPanes = 0, kOverlay = 1 };
@@ -77,6 +80,9 @@ struct Selection {
 
 inline constexpr int kMinFrames = 3;
 inline constexpr int kMaxFrames = 600;
+
+// Why keys cannot come from a pose-only clip and what to do with it instead.
+std::string pose_only_message(const ClipEntry& c);
 
 class StudioState {
  public:

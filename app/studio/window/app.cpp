@@ -155,7 +155,14 @@ void open_path(App& app, const fs::path& path) {
     auto index = app.state.load_clip(path);
     if (!index) return show_error(app, "Could not load the clip:\n" + index.message());
     app.recent.add_clip(path);
-    const MotionClip& c = app.state.clips()[*index].clip;
+    const ClipEntry& e = app.state.clips()[*index];
+    const MotionClip& c = e.clip;
+    if (e.pose_only()) {
+      // A pose, not a motion: offered in Pose > Copy pose rather than as keys.
+      app.copy_clip = *index, app.copy_frame = 0;
+      app.status = "Loaded " + pose_only_message(e);
+      return;
+    }
     if (app.state.keys().clip < 0 && !app.state.keys().edited)
       (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.model()->info.frames - 1));
     app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";

@@ -99,16 +99,24 @@ void clips_section(App& app) {
       ImGui::TableNextColumn();
       const bool selected = s.keys().clip == i;
       if (ImGui::Selectable(c.path.filename().string().c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
-        const int start = selected ? s.keys().start : 0;
-        if (Status st = s.set_keys_from_clip(i, std::min(start, c.clip.frame_count() - 3),
-                                             std::min(c.clip.frame_count() - 1, start + s.model()->info.frames - 1));
-            !st)
-          app.error_popup = st.message();
+        if (c.pose_only()) {
+          // A pose, not a motion: select it as the pose to copy (Pose section).
+          app.copy_clip = i, app.copy_frame = 0;
+          set_status(app, pose_only_message(c));
+        } else {
+          const int start = selected ? s.keys().start : 0;
+          if (Status st = s.set_keys_from_clip(i, std::min(start, c.clip.frame_count() - kMinFrames),
+                                               std::min(c.clip.frame_count() - 1, start + s.model()->info.frames - 1));
+              !st)
+            app.error_popup = st.message();
+        }
       }
       note_control(app, "clip." + c.path.filename().string());
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.path.string().c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s%s%s", c.path.string().c_str(), c.pose_only() ? "\n" : "", c.pose_only() ? pose_only_message(c).c_str() : "");
       ImGui::TableNextColumn();
-      ImGui::Text("%d", c.clip.frame_count());
+      if (c.pose_only()) ImGui::Text("%d pose", c.clip.frame_count());
+      else ImGui::Text("%d", c.clip.frame_count());
       ImGui::TableNextColumn();
       ImGui::Text("%.0f", c.clip.fps);
       ImGui::TableNextColumn();
@@ -840,6 +848,15 @@ void draw_settings(App& app) {
 }
 
 void draw_messages(App& app) {
+  // What the state reported (clips dropped on a model change, rigs the model cannot use, a pose
+  // loaded from the command line, project entries that could not be loaded) goes to the status
+  // line at the foot of the Inspector, newest last.
+  if (!app.state.messages.empty()) {
+    std::string text;
+    for (const std::string& m : app.state.messages) text += (text.empty() ? "" : "\n") + m;
+    app.state.messages.clear();
+    set_status(app, std::move(text), true);
+  }
   if (!app.error_popup.empty() && !ImGui::IsPopupOpen("Problem")) ImGui::OpenPopup("Problem");
   ImGui::SetNextWindowSize({520, 0}, ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Problem", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
