@@ -214,7 +214,13 @@ Status Parser::open_joint(Skeleton* s, const Token& keyword, int parent, bool en
     if (name.eof() || name.text == "{" || name.text == "}")
       return fail_at(name, "expected a joint name after " + in_quotes(keyword.text) + ", found " +
                                found(name));
-    j.name = std::string(name.text);
+    // The name is the rest of the line (3ds Max Biped writes "JOINT Bip01 L Thigh"), inner
+    // blanks kept, trailing ones dropped; a '{' on the same line ends it.
+    const char* e = p_;
+    while (e < end_ && *e != '\n' && *e != '\r' && *e != '{' && *e != '}') ++e;
+    while (e > p_ && is_blank(e[-1])) --e;
+    p_ = e;
+    j.name = std::string(name.text.data(), static_cast<size_t>(e - name.text.data()));
   }
   if (Status st = expect("{", "after joint " + in_quotes(j.name)); !st) return st;
   if (parent >= 0) open_.back().has_children = true;

@@ -256,7 +256,7 @@ Limbs structural_limbs(const Tree& t, const JointPositions& frame0, int* out_hip
   std::vector<int> legs;
   for (int j = 0; j < t.size() && hip < 0; ++j) {
     const std::vector<int> branches = long_children(j, 3);
-    if (branches.size() < 3) continue;
+    if (branches.size() < 2) continue;
     for (int b : branches) {
       const int c = chest_in(b);
       if (c < 0) continue;
@@ -266,6 +266,9 @@ Limbs structural_limbs(const Tree& t, const JointPositions& frame0, int* out_hip
     if (spine < 0) continue;
     for (int b : branches)
       if (b != spine) legs.push_back(b);
+    // Legs that hang from a pelvis joint beside the spine (DAZ Genesis: hip → pelvis → thighs,
+    // hip → abdomen): the pelvis's long branches are the legs.
+    if (legs.size() == 1 && long_children(legs[0], 3).size() >= 2) legs = long_children(legs[0], 3);
     std::sort(legs.begin(), legs.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
     if (legs.size() >= 2) hip = j;
   }
@@ -428,6 +431,8 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
     const int ft = limbs.foot[s];
     if (ft >= 0 && !t.children(ft).empty()) r.footend[s] = {t.longest_chain(ft).back(), MappedBy::kStructure};
   }
+  // One pelvis joint that holds both thighs is no buttock of either side: both are virtual.
+  if (r.buttock[0].joint >= 0 && r.buttock[0].joint == r.buttock[1].joint) r.buttock[0] = r.buttock[1] = {-1, MappedBy::kVirtual};
   // A buttock, collar or neck of zero length sits on its parent: it says nothing about the
   // body, so it is placed like a missing one.
   const double zero = kZeroBoneFraction * t.rig_size();

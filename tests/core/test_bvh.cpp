@@ -292,6 +292,26 @@ Frame Time: 0.01
   EXPECT_EQ(clip.skeleton.find("prop.sword"), 3);
 }
 
+// 3ds Max Biped writes names with blanks ("Bip01 L Thigh"): the name is the rest of the line,
+// inner blanks kept, trailing ones dropped, up to a '{' on the same line; it writes back as read.
+TEST(Bvh, JointNamesWithBlanksAreTheRestOfTheLine) {
+  const std::string text = "HIERARCHY\nROOT Bip01\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+                           "  JOINT Bip01 L  Thigh \t\r\n  {\n    OFFSET 0 -1 0\n    CHANNELS 1 Zrotation\n"
+                           "    JOINT Bip01 L Calf{\n      OFFSET 0 -1 0\n      CHANNELS 1 Zrotation\n    }\n  }\n}\n"
+                           "MOTION\nFrames: 1\nFrame Time: 0.01\n1 2 3 4 5\n";
+  const Clip clip = parse_ok(text);
+  const auto& j = clip.skeleton.joints;
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0].name, "Bip01");
+  EXPECT_EQ(j[1].name, "Bip01 L  Thigh");
+  EXPECT_EQ(j[2].name, "Bip01 L Calf");
+  EXPECT_EQ(j[2].parent, 1);
+  EXPECT_EQ(clip.channels(0, 4), 5);
+  const Clip back = parse_ok(format_bvh(clip));
+  ASSERT_EQ(back.skeleton.joints.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(back.skeleton.joints[i].name, j[i].name);
+}
+
 TEST(Bvh, LineEndingsLfCrlfCrAndMixed) {
   const Clip reference = parse_ok(kTiny);
   const auto lines = lines_of(kTiny);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
 
 #include "core/bvh.hpp"
@@ -367,6 +368,129 @@ Frame Time: 0.033333
             "skeleton of upper.bvh does not fit profile cmu-aclstm-22: no joint for rButtock, rThigh, rShin, rFoot, "
             "rFoot_end, lButtock, lThigh, lShin, lFoot, lFoot_end");
   EXPECT_EQ(c.skeleton.joints[m.skeleton_joint[index_of(profile, "lHand")]].name, "LeftHand");
+}
+
+// The joints of one naming scheme, for a body of the usual shape (Y up, cm, T-pose).
+struct SchemeNames {
+  const char* scheme;
+  std::string root, pelvis;  // pelvis: "" when the legs hang from the root
+  std::vector<std::string> spine;  // root → chest, the last one holds neck and collars
+  std::string neck, head;
+  std::string collar[2], upper[2], twist[2], fore[2], hand[2];  // [0] right, [1] left; twist may be ""
+  std::string thigh[2], shin[2], foot[2], toe[2];
+};
+
+// A BVH of that body: the hierarchy with End Sites and 2 frames of rest pose.
+std::string scheme_bvh(const SchemeNames& n) {
+  std::string out = "HIERARCHY\n";
+  int channels = 0;
+  struct Node { std::string name; Eigen::Vector3f offset; std::vector<Node> kids; };
+  auto chain = [](std::vector<std::pair<std::string, Eigen::Vector3f>> joints) {
+    Node top{joints.back().first, joints.back().second, {}};
+    for (int i = static_cast<int>(joints.size()) - 2; i >= 0; --i) {
+      if (joints[i].first.empty()) continue;
+      top = Node{joints[i].first, joints[i].second, {top}};
+    }
+    return top;
+  };
+  std::vector<Node> legs, arms;
+  for (int s = 0; s < 2; ++s) {
+    const float x = s == 1 ? 1.0f : -1.0f;  // left is +x when the body faces +z
+    legs.push_back(chain({{n.thigh[s], {x * 9, -6, 0}}, {n.shin[s], {0, -42, 0}}, {n.foot[s], {0, -40, 0}}, {n.toe[s], {0, -6, 12}}}));
+    arms.push_back(chain({{n.collar[s], {x * 3, 12, 0}}, {n.upper[s], {x * 14, 0, 0}}, {n.twist[s], {x * 14, 0, 0}},
+                          {n.fore[s], {x * (n.twist[s].empty() ? 28.0f : 14.0f), 0, 0}}, {n.hand[s], {x * 25, 0, 0}}}));
+  }
+  Node chest{n.spine.back(), {0, 10, 0}, {chain({{n.neck, {0, 14, 0}}, {n.head, {0, 10, 0}}}), arms[0], arms[1]}};
+  Node spine = chest;
+  for (int i = static_cast<int>(n.spine.size()) - 2; i >= 0; --i) spine = Node{n.spine[i], {0, 10, 0}, {spine}};
+  Node root{n.root, {0, 0, 0}, {}};
+  if (n.pelvis.empty()) root.kids = {legs[0], legs[1], spine};
+  else root.kids = {Node{n.pelvis, {0, -2, 0}, legs}, spine};
+  std::function<void(const Node&, int)> write = [&](const Node& j, int depth) {
+    const std::string in(2 * depth, ' ');
+    out += in + (depth == 0 ? "ROOT " : "JOINT ") + j.name + "\n" + in + "{\n";
+    out += in + "  OFFSET " + std::to_string(j.offset.x()) + " " + std::to_string(j.offset.y()) + " " + std::to_string(j.offset.z()) + "\n";
+    out += in + (depth == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n" : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    channels += depth == 0 ? 6 : 3;
+    for (const Node& k : j.kids) write(k, depth + 1);
+    if (j.kids.empty()) out += in + "  End Site\n" + in + "  {\n" + in + "    OFFSET 0 4 0\n" + in + "  }\n";
+    out += in + "}\n";
+  };
+  write(root, 0);
+  out += "MOTION\nFrames: 2\nFrame Time: 0.033333\n";
+  for (int f = 0; f < 2; ++f) {
+    out += std::to_string(f) + " 98 0";
+    for (int c = 3; c < channels; ++c) out += " 0";
+    out += "\n";
+  }
+  return out;
+}
+
+// The naming schemes animators bring that bvh-zoo has no file of (Mixamo, Unreal, 3ds Max Biped,
+// LAFAN1, Blender Rigify's deform and metarig bones, DAZ Genesis) map by name onto the right
+// joints; the DAZ body renamed to nothing still maps by structure although its legs hang from a
+// pelvis below the root, beside the spine.
+TEST(RigMapping, TheUsualNamingSchemesMapByName) {
+  const JointProfile profile = cmu_aclstm_22_names();
+  const std::vector<SchemeNames> schemes = {
+      {"mixamo", "mixamorig:Hips", "", {"mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2"}, "mixamorig:Neck", "mixamorig:Head",
+       {"mixamorig:RightShoulder", "mixamorig:LeftShoulder"}, {"mixamorig:RightArm", "mixamorig:LeftArm"}, {"", ""},
+       {"mixamorig:RightForeArm", "mixamorig:LeftForeArm"}, {"mixamorig:RightHand", "mixamorig:LeftHand"},
+       {"mixamorig:RightUpLeg", "mixamorig:LeftUpLeg"}, {"mixamorig:RightLeg", "mixamorig:LeftLeg"},
+       {"mixamorig:RightFoot", "mixamorig:LeftFoot"}, {"mixamorig:RightToeBase", "mixamorig:LeftToeBase"}},
+      {"unreal", "pelvis", "", {"spine_01", "spine_02", "spine_03"}, "neck_01", "head", {"clavicle_r", "clavicle_l"},
+       {"upperarm_r", "upperarm_l"}, {"upperarm_twist_01_r", "upperarm_twist_01_l"}, {"lowerarm_r", "lowerarm_l"}, {"hand_r", "hand_l"},
+       {"thigh_r", "thigh_l"}, {"calf_r", "calf_l"}, {"foot_r", "foot_l"}, {"ball_r", "ball_l"}},
+      {"biped", "Bip01", "Bip01 Pelvis", {"Bip01 Spine", "Bip01 Spine1", "Bip01 Spine2"}, "Bip01 Neck", "Bip01 Head",
+       {"Bip01 R Clavicle", "Bip01 L Clavicle"}, {"Bip01 R UpperArm", "Bip01 L UpperArm"}, {"", ""},
+       {"Bip01 R Forearm", "Bip01 L Forearm"}, {"Bip01 R Hand", "Bip01 L Hand"}, {"Bip01 R Thigh", "Bip01 L Thigh"},
+       {"Bip01 R Calf", "Bip01 L Calf"}, {"Bip01 R Foot", "Bip01 L Foot"}, {"Bip01 R Toe0", "Bip01 L Toe0"}},
+      {"lafan1", "Hips", "", {"Spine", "Spine1", "Spine2"}, "Neck", "Head", {"RightShoulder", "LeftShoulder"},
+       {"RightArm", "LeftArm"}, {"", ""}, {"RightForeArm", "LeftForeArm"}, {"RightHand", "LeftHand"},
+       {"RightUpLeg", "LeftUpLeg"}, {"RightLeg", "LeftLeg"}, {"RightFoot", "LeftFoot"}, {"RightToe", "LeftToe"}},
+      {"rigify-def", "DEF-spine", "", {"DEF-spine.001", "DEF-spine.002", "DEF-spine.003"}, "DEF-spine.004", "DEF-spine.006",
+       {"DEF-shoulder.R", "DEF-shoulder.L"}, {"DEF-upper_arm.R", "DEF-upper_arm.L"}, {"", ""}, {"DEF-forearm.R", "DEF-forearm.L"},
+       {"DEF-hand.R", "DEF-hand.L"}, {"DEF-thigh.R", "DEF-thigh.L"}, {"DEF-shin.R", "DEF-shin.L"}, {"DEF-foot.R", "DEF-foot.L"},
+       {"DEF-toe.R", "DEF-toe.L"}},
+      {"rigify-metarig", "hips", "", {"spine", "chest", "upper_chest"}, "neck", "head", {"shoulder.R", "shoulder.L"},
+       {"upper_arm.R", "upper_arm.L"}, {"", ""}, {"forearm.R", "forearm.L"}, {"hand.R", "hand.L"}, {"thigh.R", "thigh.L"},
+       {"shin.R", "shin.L"}, {"foot.R", "foot.L"}, {"toe.R", "toe.L"}},
+      {"daz-genesis", "hip", "pelvis", {"abdomenLower", "abdomenUpper", "chestLower", "chestUpper"}, "neckLower", "head",
+       {"rCollar", "lCollar"}, {"rShldrBend", "lShldrBend"}, {"rShldrTwist", "lShldrTwist"}, {"rForearmBend", "lForearmBend"},
+       {"rHand", "lHand"}, {"rThighBend", "lThighBend"}, {"rShin", "lShin"}, {"rFoot", "lFoot"}, {"rToe", "lToe"}},
+  };
+  for (const SchemeNames& n : schemes) {
+    const Clip c = parse(scheme_bvh(n));
+    const RigMapping m = map_rig(c, profile, cmu_aclstm_22_aliases());
+    ASSERT_TRUE(m.usable()) << n.scheme << ": " << mapping_error(m, profile, n.scheme);
+    auto name_of = [&](const char* pj) {
+      const int j = m.skeleton_joint[index_of(profile, pj)];
+      return j < 0 ? std::string("(none)") : c.skeleton.joints[j].name;
+    };
+    const std::pair<const char*, std::string> expect[] = {
+        {"hip", n.root}, {"head", n.head}, {"rShldr", n.upper[0]}, {"lShldr", n.upper[1]}, {"rForeArm", n.fore[0]},
+        {"lForeArm", n.fore[1]}, {"rHand", n.hand[0]}, {"lHand", n.hand[1]}, {"rThigh", n.thigh[0]}, {"lThigh", n.thigh[1]},
+        {"rShin", n.shin[0]}, {"lShin", n.shin[1]}, {"rFoot", n.foot[0]}, {"lFoot", n.foot[1]}, {"chest", n.spine.back()},
+        {"rCollar", n.collar[0]}, {"lCollar", n.collar[1]}};
+    for (const auto& [pj, file] : expect) EXPECT_EQ(name_of(pj), file) << n.scheme << ": " << pj;
+    for (const char* pj : {"rThigh", "lShin", "rForeArm", "lHand"}) EXPECT_NE(m.how[index_of(profile, pj)], MappedBy::kStructure) << n.scheme << ": " << pj;
+    // One joint cannot be both buttocks: a pelvis shared by the legs leaves them virtual.
+    const int rb = m.skeleton_joint[index_of(profile, "rButtock")], lb = m.skeleton_joint[index_of(profile, "lButtock")];
+    EXPECT_TRUE(rb < 0 || rb != lb) << n.scheme << ": both buttocks on " << c.skeleton.joints[rb].name;
+  }
+  // The DAZ body with every joint renamed: found by structure, the same limbs.
+  const SchemeNames& daz = schemes.back();
+  Clip named = parse(scheme_bvh(daz));
+  Clip renamed = named;
+  for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) renamed.skeleton.joints[j].name = "j" + std::to_string(j);
+  const RigMapping by_name = map_rig(named, profile, cmu_aclstm_22_aliases());
+  const RigMapping found = map_rig(renamed, profile, cmu_aclstm_22_aliases());
+  ASSERT_TRUE(found.usable()) << mapping_error(found, profile, "renamed daz");
+  for (const char* pj : {"hip", "rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot", "rHand", "lHand", "chest"}) {
+    const int k = index_of(profile, pj);
+    EXPECT_EQ(found.skeleton_joint[k], by_name.skeleton_joint[k]) << pj;
+    EXPECT_EQ(found.how[k], MappedBy::kStructure) << pj;
+  }
 }
 
 // The model's own rig goes through to_model unchanged (scale 1, Y up, same bone lengths).
