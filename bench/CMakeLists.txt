@@ -1,5 +1,10 @@
 # bench/: speed programs that print ratios against a peer measured in the same run. Not tests.
-file(GLOB CORE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+set(CORE_BENCHES
+  bench_bvh.cpp
+  bench_infer.cpp
+  bench_render.cpp
+  bench_studio.cpp
+  bench_train.cpp)
 foreach(src ${CORE_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -9,5 +14,6 @@ foreach(src ${CORE_BENCHES})
   endif()
   target_compile_definitions(${name} PRIVATE INBETWEEN_TEST_DATA_DIR="${INBETWEEN_DATA_DIR}"
                                              INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  inbetween_target_defaults(${name})
+  inbetween_warnings(${name})
+  inbetween_optimization(${name})
 endforeach()

@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
+#include "bench/cpu_report.hpp"
 
 namespace {
 
@@ -33,6 +34,7 @@ struct Input {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inbetween::bench::print_cpu_report();
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : kDefaultRepeats;
   const char* env = std::getenv("INBETWEEN_DATA");
   const std::filesystem::path data = env ? env : INBETWEEN_TEST_DATA_DIR;

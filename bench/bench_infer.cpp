@@ -20,8 +20,9 @@
 
 #include "bench/torch_peer.hpp"
 #include "core/nn/artn.hpp"
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 #include "core/nn/threads.hpp"
+#include "bench/cpu_report.hpp"
 
 namespace {
 
@@ -45,7 +46,7 @@ const char* name(Source s) {
 
 Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, Source source) {
   const int D = model.shape().feature_dim;
-  Rng rng(frames);
+  Xoshiro256ss rng(frames);
   Matrix<float> first(D, batch), target(D, batch), out(D, static_cast<Eigen::Index>(frames) * batch);
   for (Eigen::Index i = 0; i < first.size(); ++i) first.data()[i] = static_cast<float>(rng.uniform(-1, 1));
   for (Eigen::Index i = 0; i < target.size(); ++i) target.data()[i] = static_cast<float>(rng.uniform(-1, 1));
@@ -72,6 +73,7 @@ double torch_ms(int frames) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inbetween::bench::print_cpu_report();
   int runs = 200;
   bool torch = true;
   for (int i = 1; i < argc; ++i) {

@@ -16,13 +16,18 @@
 #include <string>
 #include <vector>
 
-#include "core/dataset.hpp"
+#include "core/data/dataset.hpp"
 #include "core/inter.hpp"
 #include "render/figures.hpp"
 #include "render/methods.hpp"
 #include "render/offscreen/osmesa_context.hpp"
+#include "bench/cpu_report.hpp"
 
 namespace {
+
+// The figures' order, left to right: ground truth, INTER, ARTN, ARTN+.
+constexpr inbetween::Method kFigureMethods[] = {inbetween::Method::kGroundTruth, inbetween::Method::kInter,
+                                                inbetween::Method::kArtn, inbetween::Method::kArtnPlus};
 
 using namespace inbetween;
 using namespace inbetween::render;
@@ -61,7 +66,7 @@ FigureInput make_input() {
   const JointPositions artn = 0.5f * (gt + inter), artn_plus = 0.25f * gt + 0.75f * inter;
   const JointPositions* motions[] = {&gt, &inter, &artn, &artn_plus};
   for (int m = 0; m < 4; ++m)
-    input.tracks.push_back({std::string(kMethodStyles[m].label), kMethodStyles[m].colour, *motions[m]});
+    input.tracks.push_back({std::string(method_name(kFigureMethods[m])), method_colour(kFigureMethods[m]), *motions[m]});
   return input;
 }
 
@@ -142,6 +147,7 @@ Figure onion_figure(const FigureInput& input, int every, bool four_panes, bool c
 }  // namespace
 
 int main(int argc, char** argv) {
+  inbetween::bench::print_cpu_report();
   // Optional arguments: run only the cases whose name contains the first (the film strip runs
   // with none); write each case's last frame as PNG into the folder named by the second.
   const std::string only = argc > 1 ? argv[1] : "";

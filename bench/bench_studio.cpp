@@ -20,19 +20,14 @@
 #include <thread>
 #include <vector>
 
+#include "bench/cpu_report.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr double kIdleTargetPercent = 5.0;
 constexpr int kWarmupSeconds = 12;  // the first result on llvmpipe, with the other core busy
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
 
 // utime + stime of a process, seconds.
 double cpu_seconds(pid_t pid) {
@@ -110,7 +105,7 @@ int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
   fs::remove_all(home);
   if (!alive || s0 < 0 || s1 < 0) return std::fprintf(stderr, "bench_studio: the studio exited before the idle measurement\n"), 1;
   const double studio_pct = 100 * (s1 - s0) / wall, xvfb_pct = 100 * (x1 - x0) / wall;
-  std::printf("idle (paused, nothing dragged or generating) over %.1f s on %s:\n", wall, cpu_model().c_str());
+  std::printf("idle (paused, nothing dragged or generating) over %.1f s on %s:\n", wall, inbetween::bench::cpu_model_name().c_str());
   std::printf("  studio %.2f %% of a core = %.2fx the %.0f %% target; its Xvfb %.2f %%\n", studio_pct,
               studio_pct / kIdleTargetPercent, kIdleTargetPercent, xvfb_pct);
   return 0;
@@ -119,6 +114,7 @@ int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inbetween::bench::print_cpu_report();
   fs::path studio = fs::absolute(fs::path(argv[0])).parent_path() / ".." / "app" / "studio" / "inbetween-studio";
   bool idle_only = false;
   int idle_seconds = 10;
@@ -131,7 +127,7 @@ int main(int argc, char** argv) {
   }
   if (!fs::exists(studio)) return std::fprintf(stderr, "bench_studio: %s not found (--studio PATH)\n", studio.c_str()), 1;
   const fs::path clip = fs::path(INBETWEEN_TEST_DATA_DIR) / "martial" / "03.bvh";
-  std::printf("bench_studio on %s\n", cpu_model().c_str());
+  std::printf("bench_studio on %s\n", inbetween::bench::cpu_model_name().c_str());
   if (!idle_only) {
     const fs::path home = fs::temp_directory_path() / "bench-studio-home";
     fs::create_directories(home);

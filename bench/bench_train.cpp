@@ -23,8 +23,9 @@
 #include "bench/torch_peer.hpp"
 #include "core/nn/artn.hpp"
 #include "core/nn/optimizer.hpp"
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 #include "core/nn/threads.hpp"
+#include "bench/cpu_report.hpp"
 
 namespace {
 
@@ -110,6 +111,7 @@ double torch_samples_per_s(int frames, int batch, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inbetween::bench::print_cpu_report();
   Options o;
   if (!parse(argc, argv, o)) {
     std::fprintf(stderr, "usage: bench_train [--frames F>=2] [--threads N] [--steps S] [--batch B] [--no-torch]\n");
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   Optimizer<float> adam(OptimizerKind::kAdam, model.params().size(), 5e-4f);
   SequenceBatch<float> batch;
   batch.resize(shape.feature_dim, o.frames, o.batch);
-  Rng rng(2);
+  Xoshiro256ss rng(2);
   // Smooth sequences (sines), so the loss is finite and realistic in scale.
   for (Eigen::Index b = 0; b < o.batch; ++b)
     for (Eigen::Index d = 0; d < shape.feature_dim; ++d) {

@@ -1,5 +1,48 @@
 # inbetween::core — motion data, kinematics, datasets, features, ARTN. Eigen + std only.
-file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Folders: motion/ (skeletons, BVH, FK, rigs), io/ (files), data/ (datasets, features, metrics,
+# evaluation), nn/ (the network), train/ (the trainer); the methods at the top (README.md).
+set(CORE_SOURCES
+    artn_plus.cpp
+    clip_export.cpp
+    clip_transition.cpp
+    data/dataset.cpp
+    data/evaluation.cpp
+    data/features.cpp
+    data/half_precision.cpp
+    data/metrics.cpp
+    data/network_inputs.cpp
+    data/recipe.cpp
+    hermite.cpp
+    inter.cpp
+    method.cpp
+    io/json.cpp
+    io/model_file.cpp
+    io/safetensors.cpp
+    io/text_file.cpp
+    motion/body_frame.cpp
+    motion/bvh.cpp
+    motion/kinematics.cpp
+    motion/motion_clip.cpp
+    motion/profile.cpp
+    motion/retarget.cpp
+    motion/rig_clip.cpp
+    motion/rig_mapping.cpp
+    motion/rig_names.cpp
+    motion/rig_space.cpp
+    motion/synthetic.cpp
+    nn/artn.cpp
+    nn/artn_params.cpp
+    nn/batch.cpp
+    nn/init.cpp
+    nn/optimizer.cpp
+    nn/packed_gemm.cpp
+    nn/param_buffer.cpp
+    nn/threads.cpp
+    nn/weight_operator.cpp
+    train/checkpoint.cpp
+    train/sequence_set.cpp
+    train/trainer.cpp
+    transition.cpp)
 
 # Data assets the library reads at run time, embedded as string constants.
 set(INBETWEEN_ALIASES_JSON ${PROJECT_SOURCE_DIR}/assets/profiles/cmu-aclstm-22.aliases.json)
@@ -16,6 +59,7 @@ add_library(inbetween_core STATIC ${CORE_SOURCES} ${EMBEDDED_ALIASES_CPP})
 add_library(inbetween::core ALIAS inbetween_core)
 target_include_directories(inbetween_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(inbetween_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_features(inbetween_core PUBLIC cxx_std_20)
 target_compile_definitions(inbetween_core PUBLIC INBETWEEN_VERSION="${PROJECT_VERSION}")
 # ABI: what Eigen decides from the compiler's ISA flags and what crosses the library boundary
 # (its heap allocator and the alignment of fixed-size members) is pinned to one setting for the
@@ -24,4 +68,5 @@ target_compile_definitions(inbetween_core PUBLIC INBETWEEN_VERSION="${PROJECT_VE
 # want a given alignment whatever Eigen's settings allocate their own (core/nn/packed_gemm.hpp).
 target_compile_definitions(inbetween_core PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=0 EIGEN_MAX_ALIGN_BYTES=64
                                                  EIGEN_MAX_STATIC_ALIGN_BYTES=16)
-inbetween_target_defaults(inbetween_core)
+inbetween_warnings(inbetween_core)
+inbetween_optimization(inbetween_core)

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/dataset.hpp"
-#include "core/metrics.hpp"
-#include "core/model_file.hpp"
+#include "core/data/dataset.hpp"
+#include "core/data/metrics.hpp"
+#include "core/io/model_file.hpp"
 
 namespace inbetween {
 

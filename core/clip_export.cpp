@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/bvh.hpp"
-#include "core/text_file.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/io/text_file.hpp"
 
 namespace inbetween {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "core/clip_transition.hpp"
-#include "core/evaluation.hpp"
-#include "core/rig_clip.hpp"
+#include "core/data/evaluation.hpp"
+#include "core/motion/rig_clip.hpp"
 
 namespace inbetween {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematics.hpp"
-#include "core/retarget.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/motion/retarget.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween {

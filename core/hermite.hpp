@@ -3,7 +3,7 @@
 // Not for: INTER (core/inter.hpp), ARTN or ARTN+ (core/nn, core/transition.hpp).
 #pragma once
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween {

@@ -4,7 +4,7 @@
 
 #include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 
 namespace inbetween {
 

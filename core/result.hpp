@@ -16,8 +16,9 @@ struct Error {
   std::string message;
 };
 
-// Success or an Error.
-class Status {
+// Success or an Error. [[nodiscard]]: a call whose Status is dropped is a compile warning;
+// dropping one on purpose is written (void)call.
+class [[nodiscard]] Status {
  public:
   Status() = default;
   Status(Error e) : error_(std::move(e)) {}  // NOLINT: implicit by design
@@ -35,7 +36,7 @@ class Status {
 
 // A value of type T or an Error (a small std::expected).
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : v_(std::move(value)) {}  // NOLINT: implicit by design
   Result(Error e) : v_(std::move(e)) {}      // NOLINT: implicit by design

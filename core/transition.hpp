@@ -7,10 +7,10 @@
 #include <functional>
 #include <vector>
 
-#include "core/dataset.hpp"
-#include "core/kinematics.hpp"
-#include "core/model_file.hpp"
-#include "core/network_inputs.hpp"
+#include "core/data/dataset.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/data/network_inputs.hpp"
 
 namespace inbetween {
 
@@ -42,7 +42,7 @@ JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<
 // and f. At batches below nn::ArtnWorkspace::kPackedMinBatch (B = 1: `generate`, the studio) the
 // per-step weights stream from a snapshot taken here: the same float values (kFloat), or fp16
 // copies (kHalf: about 2× faster, the studio's drag preview; drift measured by
-// measure_snapshot_drift in core/half_precision.hpp). Larger batches always run exact float.
+// measure_snapshot_drift in core/data/half_precision.hpp). Larger batches always run exact float.
 class TransitionGenerator {
  public:
   explicit TransitionGenerator(const Model& model,

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 #include "core/result.hpp"
 #include "render/onion_skin.hpp"
 #include "render/renderer.hpp"

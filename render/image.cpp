@@ -1,7 +1,7 @@
 // Framebuffer read-back and PNG files (see image.hpp). stb is compiled here with static
 // linkage, so it never clashes with another copy in the same executable.
 #include "render/image.hpp"
-#include "core/text_file.hpp"
+#include "core/io/text_file.hpp"
 
 #include <cerrno>
 #include <cstring>

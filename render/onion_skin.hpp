@@ -5,7 +5,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 #include "render/scene.hpp"
 
 namespace inbetween::render {

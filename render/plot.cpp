@@ -9,7 +9,6 @@ namespace inbetween::render {
 
 namespace {
 
-constexpr float kLeftPx = 58, kRightPx = 12, kTopPx = 40, kBottomPx = 34;
 const glm::vec4 kAxis{0.15f, 0.15f, 0.15f, 1}, kGrid{0.85f, 0.85f, 0.85f, 1}, kText{0.1f, 0.1f, 0.1f, 1};
 
 std::string number(float v) {
@@ -27,8 +26,8 @@ struct Frame {
   float py(float v, float hi) const { return y1 - std::clamp(v / hi, 0.0f, 1.02f) * (y1 - y0); }
 };
 
-Frame frame_of(const PlotRect& a) {
-  return {a.x + kLeftPx, a.y + kTopPx, a.x + a.width - kRightPx, a.y + a.height - kBottomPx};
+Frame frame_of(const PlotRect& a, const PlotMargins& m) {
+  return {a.x + m.left, a.y + m.top, a.x + a.width - m.right, a.y + a.height - m.bottom};
 }
 
 void axes(const Frame& f, float y_max, float step, const std::string& title, const std::string& y_label,
@@ -89,7 +88,7 @@ BoxStats box_stats(std::vector<float> v) {
 }
 
 void add_line_plot(const LinePlot& p, const PlotRect& a, Overlay& out) {
-  const Frame f = frame_of(a);
+  const Frame f = frame_of(a, p.margins);
   size_t n = 0;
   float top = p.y_max;
   for (const auto& s : p.series) {
@@ -128,6 +127,7 @@ void add_line_plot(const LinePlot& p, const PlotRect& a, Overlay& out) {
   // Legend, top right inside the plot.
   float ly = f.y0 + 4;
   for (const auto& s : p.series) {
+    if (!p.legend) break;
     out.rects.push_back({{f.x1 - 92, ly + 2}, {f.x1 - 78, ly + 6}, s.colour});
     out.labels.push_back({s.label, {f.x1 - 72, ly}, kText, 1, Anchor::kTopLeft});
     ly += 12;
@@ -137,13 +137,13 @@ void add_line_plot(const LinePlot& p, const PlotRect& a, Overlay& out) {
 float line_plot_x_at(const LinePlot& p, const PlotRect& a, float px) {
   size_t n = 2;
   for (const auto& s : p.series) n = std::max(n, s.values.size());
-  const Frame f = frame_of(a);
+  const Frame f = frame_of(a, p.margins);
   const float t = 1 + (px - f.x0) / (f.x1 - f.x0) * static_cast<float>(n - 1);
   return std::clamp(t, 1.0f, static_cast<float>(n));
 }
 
 void add_box_plot(const BoxPlot& p, const PlotRect& a, Overlay& out) {
-  const Frame f = frame_of(a);
+  const Frame f = frame_of(a, p.margins);
   float top = 0;
   for (const auto& g : p.groups)
     for (float v : g.values) top = std::max(top, v);

@@ -1,6 +1,8 @@
 // 2D plots as render Overlays (lines, rectangles, labels in pixels): per-frame error curves with a
-// dashed index line and a cursor, and box plots. Shared by `inbetween eval` figures and the
-// studio's error panel. Plain geometry, no GL. Not for: 3D scenes.
+// dashed index line and a cursor, and box plots. One plot model, two thin backends: `inbetween
+// eval` figures draw the Overlay offscreen (renderer.hpp), the studio's error panel with ImGui's
+// draw list (app/studio/window/plot_drawlist.hpp), and scrubs through line_plot_x_at. Plain
+// geometry, no GL. Not for: 3D scenes.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -23,8 +25,16 @@ struct Series {
   bool underlay = false;  // drawn before the others (wide and pale: stays visible when equal)
 };
 
+// Room around the plot's interior for ticks and labels, pixels. The default leaves room for the
+// 5×7 font at scale 1–2 (figures); a compact panel takes less.
+struct PlotMargins {
+  float left = 58, right = 12, top = 40, bottom = 34;
+};
+
 struct LinePlot {
   std::string title, x_label, y_label;
+  PlotMargins margins;
+  bool legend = true;     // method names and colours, top right inside the plot
   std::vector<Series> series;
   int dashed_x = 0;       // > 0: dashed vertical line at this x (the ARTN+ index)
   float cursor_x = 0;     // > 0: solid vertical cursor at this x
@@ -39,6 +49,7 @@ struct BoxGroup {
 
 struct BoxPlot {
   std::string title, y_label;
+  PlotMargins margins;
   std::vector<BoxGroup> groups;
 };
 

@@ -7,8 +7,9 @@
 //      opaque poses as ray-cast impostors (capsule.*), then the 2D overlay.
 // Edges are anti-aliased analytically, so no MSAA (3-4x the cost in llvmpipe) is needed. Every
 // pane keeps its backdrop (sky and floor grid) in an image while the camera stands still, and a
-// pane with Scene::cache_static keeps all but its live poses in another (PaneCache).
-#include "render/renderer.hpp"
+// pane with Scene::cache_static keeps all but its live poses in another (pane_cache.cpp); which
+// passes each pane draws and which images it uses is planned without GL (frame_plan.hpp).
+#include "render/renderer_impl.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,129 +28,6 @@
 
 namespace inbetween::render {
 
-namespace {
-
-constexpr float kShadowFalloffCm = 200.0f;  // parts this high above the floor cast no shadow
-constexpr float kShadowWidenCm = 5.0f;      // shadow footprint beyond the drawn radius
-constexpr int kMaxPendingPanes = 256;       // draw() flushes the frame so far beyond this
-
-// A pane-sized image of one pane: its backdrop (sky and floor) or its static layer (backdrop,
-// shadows and Scene::skeletons).
-struct PaneCache {
-  Viewport viewport;      // where the pane is in the frame (identifies it: panes do not overlap)
-  std::uint64_t key = 0;  // backdrop_key / static_content_key of the image held
-  bool valid = false;
-  std::uint64_t last_key = 0;  // the key of the previous frame, held or not
-  long last_frame = -1;   // frame serial that last used it (unused ones are freed by end_frame)
-  GLuint fbo = 0, colour = 0;  // colour only: depth is rebuilt from the static opaque poses
-};
-
-// One drawing pass over a pane: which skeletons, where their instances are in the frame's
-// instance buffer, and what it draws besides them.
-struct PanePass {
-  bool background = true;   // sky and floor (not over a cached image)
-  bool depth_only = false;  // a cache hit: only the static opaque poses' depth
-  int first = 0;            // first instance in frame_instances
-  InstanceCounts counts;
-  int shadow_slot = -1;     // square of the shadow atlas, -1 = no shadow
-  glm::mat4 shadow_map{1};  // world xz -> clip xy of the slot
-  int shadow_px = 0;        // side of the used square of the slot
-  glm::vec4 shadow_rect{0};  // xz of the map's corner (cm), 1 / its side (cm), 0, 0
-  bool layered = false;     // ghosts go through the ghost layer (else straight into the pane)
-  int layer_width = 0, layer_height = 0;  // the pane's part of the layer (at its lower-left
-                                          // corner's place in the frame, scaled)
-  std::vector<PixelRect> cover;           // where its ghosts (and shadow) can be, in layer pixels
-  // Its floor shadow goes into the layer too, under the ghosts: only when the pass draws its own
-  // backdrop, so that nothing but sky and floor lies under the shadow.
-  bool shadow_in_layer() const { return layered && background && shadow_slot >= 0; }
-};
-
-// What a pane does with one of its images this frame (use_image): copy from it (hit), or draw
-// its content and copy that into it (store), or neither (index -1: drawn, nothing kept).
-struct ImageUse {
-  int index = -1;         // into the list (backdrops or caches)
-  bool hit = false;
-  bool store = false;
-  std::uint64_t key = 0;  // of the content this frame
-};
-
-// One call of draw() or draw_overlay(), executed by end_frame.
-struct PendingItem {
-  int scene = -1;  // index into pending_scenes; -1 = a frame overlay
-  int overlay = -1;  // index into pending_overlays
-  ImageUse backdrop;  // sky and floor (none with MSAA)
-  ImageUse cache;     // Scene::cache_static's layer; index -1 = drawn in full
-  std::vector<PanePass> passes;  // 1 (in full) or 2 (static layer or its depth, then live)
-};
-
-}  // namespace
-
-struct Renderer::Impl {
-  RendererOptions options;
-  ShaderProgram capsule, ghost, ghost_layer, shadow, sky, floor, floor_shadow, overlay;
-  GLuint instance_vbo = 0, capsule_vao = 0, empty_vao = 0, overlay_vao = 0, overlay_vbo = 0, font_texture = 0;
-  // Multisampled frame (only when options.msaa_samples > 1), resolved by end_frame.
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
-  int samples = 0;
-  int frame_width = 0, frame_height = 0;
-  GLuint target = 0;       // where this frame ends up
-  GLuint draw_target = 0;  // what panes draw into: msaa_fbo or target
-  // Shadow atlas: shadow_grid x shadow_grid squares of shadow_capacity texels, one per pass.
-  GLuint shadow_fbo = 0, shadow_texture = 0;
-  int shadow_capacity = 0, shadow_grid = 0;
-  // Ghost layer: premultiplied RGBA8 of at least the frame's size; a pane's ghosts go to its own
-  // rectangle of the frame, shrunk towards its lower-left corner by Scene::ghost_resolution.
-  GLuint layer_fbo = 0, layer_texture = 0, layer_vao = 0, layer_vbo = 0;
-  int layer_capacity_w = 0, layer_capacity_h = 0;
-  FrameStats stats;
-  std::vector<PaneCache> caches, backdrops;
-  long frame_serial = 0;
-  Viewport pane;  // the pane being drawn (origin top-left)
-  // The frame being recorded, and reused scratch so a warm frame allocates little.
-  std::vector<Scene> pending_scenes;
-  std::vector<Overlay> pending_overlays;
-  std::vector<PendingItem> pending;
-  std::vector<float> frame_instances, overlay_vertices;
-  int next_shadow_slot = 0;
-  InstanceScratch scratch;
-
-  ~Impl();
-  Status init();
-  void set_viewport(const Viewport& vp) const;
-  glm::vec4 viewport_gl(const Viewport& vp) const;
-  void bind_instances(int first) const;
-  void draw_quads(int first, int count);
-  // end_frame's steps.
-  void flush();
-  void plan(PendingItem& item);
-  PanePass make_pass(const Scene& scene, SkeletonParts parts, int& next_slot);
-  void plan_shadow(const Scene& scene, PanePass& pass, int& next_slot);
-  bool make_colour_target(GLuint fbo, GLuint texture, GLint internal_format, GLenum format, int width, int height,
-                          GLint filter);
-  void copy_pane(const PaneCache& image, bool into_image);
-  bool ensure_shadow_atlas(int slots);
-  bool ensure_layer(int width, int height);
-  void begin_offscreen(GLuint fbo);
-  void draw_shadow_maps(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
-  void draw_ghost_layers(const std::vector<PanePass*>& passes, const std::vector<const Scene*>& scenes);
-  void draw_item(PendingItem& item);
-  void draw_pass(const Scene& scene, const PanePass& pass, PendingItem& item);
-  void draw_backdrop(const Scene& scene, PendingItem& item);
-  void draw_sky(const Scene& scene);
-  void draw_floor(const Scene& scene, const glm::mat4& view_projection);
-  void draw_floor_shadow(const Scene& scene, const glm::mat4& view_projection, const PanePass& pass, bool into_layer);
-  void composite_ghost_layer(const PanePass& pass);
-  void draw_skeletons(const Scene& scene, const PanePass& pass);
-  void draw_ghosts(const glm::mat4& view_projection, float pixel_scale, const glm::vec4& viewport_gl, int first,
-                   int count);
-  ImageUse use_image(std::vector<PaneCache>& list, const Viewport& vp, std::uint64_t key);
-  int find_pane(std::vector<PaneCache>& list, const Viewport& vp);
-  bool make_image(PaneCache& c);
-  void store_image(PaneCache& c, std::uint64_t key);
-  void free_cache(PaneCache& cache);
-  void draw_overlay(const Overlay& overlay, const Viewport& vp);
-};
-
 Renderer::Impl::~Impl() {
   const GLuint buffers[] = {instance_vbo, overlay_vbo, layer_vbo};
   glDeleteBuffers(3, buffers);
@@ -163,12 +41,6 @@ Renderer::Impl::~Impl() {
   glDeleteFramebuffers(3, framebuffers);
   for (PaneCache& c : caches) free_cache(c);
   for (PaneCache& c : backdrops) free_cache(c);
-}
-
-void Renderer::Impl::free_cache(PaneCache& c) {
-  glDeleteFramebuffers(1, &c.fbo);
-  glDeleteTextures(1, &c.colour);
-  c = {};
 }
 
 Status Renderer::Impl::init() {
@@ -238,6 +110,7 @@ Status Renderer::Impl::init() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
 
   shadow_capacity = std::max(32, options.shadow_map_px);
+  frame_plan.shadow_capacity = shadow_capacity;
   glGenTextures(1, &shadow_texture);
   glGenFramebuffers(1, &shadow_fbo);
   if (!ensure_shadow_atlas(1)) return Error{"shadow map framebuffer incomplete"};
@@ -273,23 +146,6 @@ bool Renderer::Impl::make_colour_target(GLuint fbo, GLuint texture, GLint intern
 
 // Copies the pane's rectangle of draw_target into `image` (into_image) or back. Leaves
 // draw_target bound with the pane's viewport and scissor.
-void Renderer::Impl::copy_pane(const PaneCache& image, bool into_image) {
-  const Viewport& vp = image.viewport;
-  const int gl_y = frame_height - vp.y - vp.height;
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, into_image ? draw_target : image.fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into_image ? image.fbo : draw_target);
-  if (into_image)
-    glBlitFramebuffer(vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, 0, 0, vp.width, vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  else
-    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, gl_y, vp.x + vp.width, gl_y + vp.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_target);
-  glEnable(GL_SCISSOR_TEST);
-  set_viewport(vp);
-}
-
 // Grows the shadow atlas to hold `slots` squares; false if the framebuffer cannot be made.
 bool Renderer::Impl::ensure_shadow_atlas(int slots) {
   GLint max_size = 0;
@@ -347,134 +203,13 @@ void Renderer::Impl::draw_quads(int first, int count) {
 
 // ---- Step 0: what each recorded pane draws -------------------------------------------------
 
-// The instances of `parts` of the scene appended to the frame's buffer, with a shadow slot when
-// its opaque poses cast a shadow.
-PanePass Renderer::Impl::make_pass(const Scene& scene, SkeletonParts parts, int& next_slot) {
-  PanePass pass;
-  pass.background = parts != SkeletonParts::kLive;
-  pass.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
-  pass.counts = append_pane_instances(scene, parts, frame_instances, scratch);
-  if (scene.ground.visible) plan_shadow(scene, pass, next_slot);
-  pass.layered = pass.counts.ghosts > std::max(0, scene.ghost_layer_min_bones) && scene.ghost_resolution < 1.0f;
-  if (pass.layered) {
-    const float scale = std::clamp(scene.ghost_resolution, 0.1f, 1.0f);
-    pass.layer_width = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.width))));
-    pass.layer_height = std::max(1, static_cast<int>(std::lround(scale * static_cast<float>(scene.viewport.height))));
-    const int first_ghost = pass.first + pass.counts.opaque;
-    pass.counts.ghosts = merge_coincident_ghosts(
-        frame_instances.data() + static_cast<std::ptrdiff_t>(first_ghost) * kFloatsPerInstance, pass.counts.ghosts,
-        kFloatsPerInstance, scratch.ghost_bone_ids.data(), scratch.bone_id_count,
-        scene.camera.projection(scene.viewport.aspect()) * scene.camera.view(), pass.layer_width, pass.layer_height,
-        scene.ghost_merge_px);
-    frame_instances.resize(static_cast<std::size_t>(first_ghost + pass.counts.ghosts) * kFloatsPerInstance);
-  }
-  return pass;
-}
-
-// The square of the floor the opaque poses' shadows fall in, and its map into a slot. Ghosts
-// cast none: 60 translucent footprints per skeleton only blurred the floor into one dark blob,
-// and cost a third of a frame in llvmpipe.
-void Renderer::Impl::plan_shadow(const Scene& scene, PanePass& pass, int& next_slot) {
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  for (int i = 0; i < pass.counts.opaque; ++i) {
-    const float* inst = &frame_instances[static_cast<std::size_t>(pass.first + i) * kFloatsPerInstance];
-    if (inst[13] <= 0) continue;
-    lo = glm::min(lo, glm::vec2(std::min(inst[0], inst[4]), std::min(inst[2], inst[6])));
-    hi = glm::max(hi, glm::vec2(std::max(inst[0], inst[4]), std::max(inst[2], inst[6])));
-  }
-  if (lo.x > hi.x) return;  // nothing casts a shadow
-  const float blur_cm = std::max(0.5f, scene.ground.shadow_blur_cm);
-  const float margin = kShadowWidenCm + 2.0f * blur_cm + 10.0f;
-  const float side = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin;
-  // Texels of about blur_cm / 2: the footprints are soft already, bilinear filtering does the rest.
-  pass.shadow_px = std::clamp(static_cast<int>(std::ceil(side / (0.5f * blur_cm))), 32, shadow_capacity);
-  const glm::vec2 corner = 0.5f * (lo + hi) - glm::vec2(0.5f * side);
-  pass.shadow_rect = glm::vec4(corner, 1.0f / side, 0.0f);
-  // world x -> clip x, world z -> clip y (= texture v); height ignored.
-  glm::mat4 map(0.0f);
-  map[0][0] = 2.0f / side;
-  map[2][1] = 2.0f / side;
-  map[3] = glm::vec4(-2.0f * corner.x / side - 1.0f, -2.0f * corner.y / side - 1.0f, 0.0f, 1.0f);
-  pass.shadow_map = map;
-  pass.shadow_slot = next_slot++;
-}
-
-// Decides the passes of one recorded pane: in full, or (Scene::cache_static) its static layer
-// on a cache miss, or only the static opaque poses' depth on a hit, then its live poses.
+// Decides the passes of one recorded pane (frame_plan.hpp) and which of its images it uses.
 void Renderer::Impl::plan(PendingItem& item) {
   if (item.scene < 0) return;
   const Scene& scene = pending_scenes[static_cast<std::size_t>(item.scene)];
-  int& next_slot = next_shadow_slot;  // slots are numbered in the order the passes are planned
   if (samples == 0) item.backdrop = use_image(backdrops, scene.viewport, backdrop_key(scene));
   if (scene.cache_static && samples == 0) item.cache = use_image(caches, scene.viewport, static_content_key(scene));
-  if (item.cache.index < 0) {
-    item.passes.push_back(make_pass(scene, SkeletonParts::kAll, next_slot));
-    return;
-  }
-  if (item.cache.hit) {
-    PanePass depth;
-    depth.background = false;
-    depth.depth_only = true;
-    depth.first = static_cast<int>(frame_instances.size() / kFloatsPerInstance);
-    depth.counts = append_pane_instances(scene, SkeletonParts::kStatic, frame_instances, scratch);
-    depth.counts.ghosts = 0;  // their instances stay in the buffer, unused
-    item.passes.push_back(depth);
-  } else {
-    item.passes.push_back(make_pass(scene, SkeletonParts::kStatic, next_slot));
-  }
-  item.passes.push_back(make_pass(scene, SkeletonParts::kLive, next_slot));
-}
-
-// The pane's entry in `list` (backdrops or caches) for content `key`: a hit when its image holds
-// that content; a store (the image made now) when the content is the same as last frame's, so
-// it stood still and is likely to be reused; else neither, so content that changes every frame
-// (an orbiting camera, a one-frame figure) pays no copies and no image.
-ImageUse Renderer::Impl::use_image(std::vector<PaneCache>& list, const Viewport& vp, std::uint64_t key) {
-  const int i = find_pane(list, vp);
-  PaneCache& c = list[static_cast<std::size_t>(i)];
-  c.last_frame = frame_serial;
-  ImageUse use;
-  use.key = key;
-  use.hit = c.valid && c.key == key;
-  use.store = !use.hit && c.last_key == key;
-  c.last_key = key;
-  if ((use.hit || use.store) && make_image(c)) {
-    use.index = i;
-  } else {  // no image: draw as usual
-    use.hit = use.store = false;
-  }
-  return use;
-}
-
-// Copies what was just drawn into the pane's image, which now holds content `key`.
-void Renderer::Impl::store_image(PaneCache& c, std::uint64_t key) {
-  copy_pane(c, true);
-  c.key = key;
-  c.valid = true;
-}
-
-// The entry of the pane at `vp` in `list` (added, without an image, if new).
-int Renderer::Impl::find_pane(std::vector<PaneCache>& list, const Viewport& vp) {
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const Viewport& c = list[i].viewport;
-    if (c.x == vp.x && c.y == vp.y && c.width == vp.width && c.height == vp.height) return static_cast<int>(i);
-  }
-  PaneCache entry;
-  entry.viewport = vp;
-  list.push_back(entry);
-  return static_cast<int>(list.size()) - 1;
-}
-
-// Gives `c` its pane-sized image if it has none; false (and `c` emptied, so end_frame drops
-// it) if the framebuffer cannot be made.
-bool Renderer::Impl::make_image(PaneCache& c) {
-  if (c.fbo) return true;
-  glGenFramebuffers(1, &c.fbo);
-  glGenTextures(1, &c.colour);
-  if (make_colour_target(c.fbo, c.colour, GL_RGBA8, GL_RGBA, c.viewport.width, c.viewport.height, GL_NEAREST))
-    return true;
-  free_cache(c);
-  return false;
+  plan_passes(scene, item.cache, frame_plan, item.passes);
 }
 
 // ---- Steps 1 and 2: the offscreen passes of every pane -------------------------------------
@@ -761,13 +496,13 @@ void Renderer::Impl::draw_item(PendingItem& item) {
 // Draws everything recorded since begin_frame (or the last flush) into draw_target.
 void Renderer::Impl::flush() {
   if (pending.empty()) return;
-  frame_instances.clear();
-  next_shadow_slot = 0;
+  frame_plan.instances.clear();
+  frame_plan.next_shadow_slot = 0;
   for (PendingItem& item : pending) plan(item);
-  const auto total = static_cast<GLsizeiptr>(frame_instances.size() * sizeof(float));
+  const auto total = static_cast<GLsizeiptr>(frame_plan.instances.size() * sizeof(float));
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
   glBufferData(GL_ARRAY_BUFFER, total, nullptr, GL_STREAM_DRAW);  // orphan the previous frame's data
-  glBufferSubData(GL_ARRAY_BUFFER, 0, total, frame_instances.data());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, total, frame_plan.instances.data());
 
   std::vector<PanePass*> shadow_passes, layer_passes;
   std::vector<const Scene*> shadow_scenes, layer_scenes;
@@ -801,7 +536,7 @@ void Renderer::Impl::flush() {
         square = {{x, h, z}, {x + side, h, z}, {x, h, z + side}, {x + side, h, z + side}};
       }
       pass.cover = ghost_cover(
-          frame_instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) * kFloatsPerInstance,
+          frame_plan.instances.data() + static_cast<std::ptrdiff_t>(pass.first + pass.counts.opaque) * kFloatsPerInstance,
           pass.counts.ghosts, kFloatsPerInstance, view_projection, pass.layer_width, pass.layer_height, focal_px, square);
     }
   }
@@ -922,14 +657,14 @@ void Renderer::end_frame() {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, r.target);
   // Panes not drawn this frame (a changed layout) free their images.
-  const auto unused = [&r](const PaneCache& c) { return c.last_frame != r.frame_serial; };
+  const auto unused = [&r](const PaneCache& c) { return c.state.last_frame != r.frame_serial; };
   for (std::vector<PaneCache>* list : {&r.caches, &r.backdrops}) {
     for (PaneCache& c : *list)
       if (unused(c)) r.free_cache(c);
     std::erase_if(*list, unused);
   }
   r.stats.cached_panes =
-      static_cast<int>(std::count_if(r.caches.begin(), r.caches.end(), [](const PaneCache& c) { return c.valid; }));
+      static_cast<int>(std::count_if(r.caches.begin(), r.caches.end(), [](const PaneCache& c) { return c.state.valid; }));
 }
 
 const FrameStats& Renderer::stats() const { return impl_->stats; }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 #include "render/camera.hpp"
 
 namespace inbetween::render {
@@ -32,7 +32,7 @@ struct TextLabel {
   std::string text;  // printable ASCII; other bytes draw as '?'
   glm::vec2 position_px{0, 0};
   glm::vec4 colour{0.1f, 0.1f, 0.1f, 1.0f};
-  int scale = 2;  // integer magnification of the 5x7 font (glyph cell 6x9 px at scale 1)
+  int scale = 2;  // integer magnification of the 5x7 font (cell 6x10 px at scale 1, render/font.hpp)
   Anchor anchor = Anchor::kTopLeft;
 };
 struct Rect2D {

@@ -1,4 +1,4 @@
-# One GoogleTest executable per tests/<layer>/test_*.cpp, registered with gtest_discover_tests.
+# One GoogleTest executable per tests/<layer>/test_*.cpp (listed below; a new file is added here), registered with gtest_discover_tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,17 +12,53 @@ function(inbetween_add_test source)
     INBETWEEN_TEST_DATA_DIR="${INBETWEEN_DATA_DIR}"
     INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     INBETWEEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  inbetween_target_defaults(${name})
+  inbetween_warnings(${name})
+  inbetween_optimization(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+set(CORE_TESTS
+  core/test_bvh.cpp
+  core/test_dataset.cpp
+  core/test_export.cpp
+  core/test_features.cpp
+  core/test_fuzz_regressions.cpp
+  core/test_hermite.cpp
+  core/test_json.cpp
+  core/test_kinematics.cpp
+  core/test_metrics.cpp
+  core/test_nn_artn.cpp
+  core/test_nn_gradcheck.cpp
+  core/test_nn_kernels.cpp
+  core/test_nn_layers.cpp
+  core/test_nn_optimizer.cpp
+  core/test_nn_overfit.cpp
+  core/test_nn_params.cpp
+  core/test_profile.cpp
+  core/test_random.cpp
+  core/test_recipe.cpp
+  core/test_rig.cpp
+  core/test_safetensors.cpp
+  core/test_text_file.cpp
+  core/test_train.cpp
+  core/test_train_kill.cpp
+  core/test_transition.cpp)
 foreach(src ${CORE_TESTS})
   inbetween_add_test(${src} inbetween::core)
 endforeach()
 
 if(TARGET inbetween::render_offscreen)
-  file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
+  set(RENDER_TESTS
+    render/test_frame_plan.cpp
+    render/test_ghost_cover.cpp
+    render/test_ghost_merge.cpp
+    render/test_pane_instances.cpp
+    render/test_plot.cpp
+    render/test_render_cache.cpp
+    render/test_render_golden.cpp
+    render/test_render_pixels.cpp
+    render/test_render_shader_errors.cpp
+    render/test_render_units.cpp)
   foreach(src ${RENDER_TESTS})
     inbetween_add_test(${src} inbetween::render inbetween::render_offscreen inbetween::core)
   endforeach()

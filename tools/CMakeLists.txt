@@ -3,7 +3,8 @@
 add_executable(artn_parity_dump artn_parity_dump.cpp)
 target_link_libraries(artn_parity_dump PRIVATE inbetween::core)
 target_compile_features(artn_parity_dump PRIVATE cxx_std_20)
-inbetween_target_defaults(artn_parity_dump)
+inbetween_warnings(artn_parity_dump)
+inbetween_optimization(artn_parity_dump)
 
 # Added from here (not from tests/) because the test needs the artn_parity_dump target.
 if(INBETWEEN_BUILD_TESTS)

@@ -18,9 +18,9 @@
 
 #include "core/nn/artn.hpp"
 #include "core/nn/batch.hpp"
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 #include "core/result.hpp"
-#include "core/safetensors.hpp"
+#include "core/io/safetensors.hpp"
 
 namespace inbetween {
 namespace {
@@ -116,7 +116,7 @@ Status run(const Options& o) {
   nn::Artn<Scalar> model(shape);
   model.init(o.seed);
   nn::ParamBuffer<Scalar>& params = model.params();
-  nn::Rng rng(o.seed ^ 0x5DEECE66Dull);
+  Xoshiro256ss rng(o.seed ^ 0x5DEECE66Dull);
   for (const nn::TensorInfo& t : params.tensors()) {
     if (t.shape.size() != 1) continue;
     Scalar* bias = params.data() + t.offset;

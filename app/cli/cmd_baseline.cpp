@@ -9,8 +9,8 @@
 #include "app/cli/common.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
-#include "core/json.hpp"
-#include "core/metrics.hpp"
+#include "core/io/json.hpp"
+#include "core/data/metrics.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::cli {

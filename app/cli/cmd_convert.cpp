@@ -7,7 +7,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
-#include "core/half_precision.hpp"
+#include "core/data/half_precision.hpp"
 
 namespace inbetween::cli {
 

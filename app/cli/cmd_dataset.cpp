@@ -3,7 +3,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 

@@ -7,8 +7,8 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "core/inter.hpp"
-#include "core/metrics.hpp"
-#include "core/synthetic.hpp"
+#include "core/data/metrics.hpp"
+#include "core/motion/synthetic.hpp"
 
 namespace inbetween::cli {
 

@@ -8,8 +8,8 @@
 #include "app/cli/common.hpp"
 #include "app/cli/eval_report.hpp"
 #include "app/cli/paper_numbers.hpp"
-#include "core/evaluation.hpp"
-#include "core/json.hpp"
+#include "core/data/evaluation.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 

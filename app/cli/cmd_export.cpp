@@ -1,13 +1,13 @@
 // `inbetween export --clip F.bvh --start N [--end E | --frames F] --out out.bvh [--splice]`: a
 // transition as BVH motion on the clip's own skeleton (rotations fitted to the generated
-// positions, core/retarget.hpp), alone or spliced into the whole clip, with a CSV of positions.
+// positions, core/motion/retarget.hpp), alone or spliced into the whole clip, with a CSV of positions.
 #include <cstdio>
 #include <optional>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/rig_input.hpp"
-#include "core/bvh.hpp"
+#include "core/motion/bvh.hpp"
 #include "core/clip_export.hpp"
 #include "core/clip_transition.hpp"
 
@@ -52,9 +52,8 @@ int cmd_export(const Argv& argv) {
   if (!a.get("--clip")) return fail("export", "--clip is required (a .bvh file)");
   if (!a.get("--out")) return fail("export", "--out OUT.bvh is required");
   if (a.has("--end") && a.has("--frames")) return fail("export", "give --end or --frames, not both");
-  const std::string method = a.get_or("--method", "artnplus");
-  if (method != "inter" && method != "hermite" && method != "artn" && method != "artnplus")
-    return fail("export", "flag --method: '" + method + "' is not one of inter, hermite, artn, artnplus");
+  auto method = method_flag(a, "--method", Method::kArtnPlus);
+  if (!method) return fail("export", method.message());
   auto model = load_model(a.get_or("--model", shipped_model_path("martial", 30).string()));
   if (!model) return fail("export", model.message());
   auto rig = read_rig_input(*a.get("--clip"), model->info.profile, a);
@@ -69,8 +68,7 @@ int cmd_export(const Argv& argv) {
                                          std::to_string(clip.frame_count() - 1) + " are left)");
   auto end = a.get_int("--end", *start + *frames - 1, *start + 2, clip.frame_count() - 1);
   if (!end) return fail("export", end.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames)");
-  const Method m = method == "inter" ? Method::kInter : method == "hermite" ? Method::kHermite
-                   : method == "artn"  ? Method::kArtn  : Method::kArtnPlus;
+  const Method m = *method;
   const bool learned = m == Method::kArtn || m == Method::kArtnPlus;
   if (learned && !rig->retarget)
     return fail("export", mapping_error(rig->mapping, model->info.profile, clip.source) +

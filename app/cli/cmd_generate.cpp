@@ -40,7 +40,7 @@ const char* kHelp =
     "  --skeleton S       profile (the model's 22 joints; default for the model's own rig) or clip\n";
 
 // The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
-int generate_on_clip(const RigInput& rig, const Model& model, const std::string& method, const Args& a) {
+int generate_on_clip(const RigInput& rig, const Model& model, Method method, const Args& a) {
   const Clip& clip = rig.clip;
   const int span = model_span_frames(clip.fps(), model.info);
   auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - 3));
@@ -48,7 +48,7 @@ int generate_on_clip(const RigInput& rig, const Model& model, const std::string&
   auto end = a.get_int("--end", *start + span, *start + 2, clip.frame_count() - 1);
   if (!end) return fail("generate", end.message() + " (the clip has " + std::to_string(clip.frame_count()) +
                                         " frames; the model's duration is " + std::to_string(span) + " of them)");
-  const bool learned = method == "artn" || method == "artnplus";
+  const bool learned = method == Method::kArtn || method == Method::kArtnPlus;
   if (learned && !rig.mapping.usable())
     return fail("generate", mapping_error(rig.mapping, model.info.profile, clip.source) +
                                 " (--method inter or hermite still work on this skeleton; or give --mapping)");
@@ -65,16 +65,19 @@ int generate_on_clip(const RigInput& rig, const Model& model, const std::string&
   auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr, &model.info,
                            static_cast<int>(*start), static_cast<int>(*end), static_cast<int>(*index));
   if (!t) return fail("generate", t.message());
-  const JointPositions& out = method == "inter" ? t->inter : method == "hermite" ? t->hermite : method == "artn" ? t->artn : t->artn_plus;
+  const JointPositions& out = method == Method::kInter     ? t->inter
+                              : method == Method::kHermite ? t->hermite
+                              : method == Method::kArtn    ? t->artn
+                                                           : t->artn_plus;
   const std::string csv = joint_positions_csv(clip.skeleton, out, t->start);
   if (!a.get("--out")) {
     std::fputs(csv.c_str(), stdout);
     return 0;
   }
   if (Status s = write_text_file_atomic(*a.get("--out"), csv); !s) return fail("generate", s.message());
-  std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method.c_str(),
+  std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method_key(method),
                  clip.skeleton.joints.size(), t->start, t->end,
-                 learned ? (", fit " + std::to_string(method == "artn" ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
+                 learned ? (", fit " + std::to_string(method == Method::kArtn ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
   return 0;
 }
 
@@ -102,9 +105,9 @@ int cmd_generate(const Argv& argv) {
   if (!frames) return fail("generate", frames.message());
   const std::string model_path = a.get_or("--model", shipped_model_path(style, static_cast<int>(*frames)).string());
   if (!a.get("--clip")) return fail("generate", "--clip is required");
-  const std::string method = a.get_or("--method", "artnplus");
-  if (method != "inter" && method != "hermite" && method != "artn" && method != "artnplus")
-    return fail("generate", "flag --method: '" + method + "' is not one of inter, hermite, artn, artnplus");
+  auto method_or = method_flag(a, "--method", Method::kArtnPlus);
+  if (!method_or) return fail("generate", method_or.message());
+  const Method method = *method_or;
   auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
   auto rig = read_rig_input(*a.get("--clip"), model->info.profile, a);
@@ -130,10 +133,10 @@ int cmd_generate(const Argv& argv) {
   const TransitionKeys keys = keys_of(window);
   TransitionGenerator gen(*model);
   const Transition t = gen.generate(keys, static_cast<int>(*index));
-  const JointPositions hermite = method == "hermite" ? interpolate_hermite(keys) : JointPositions();
-  const JointPositions& out = method == "inter"     ? t.inter
-                              : method == "hermite" ? hermite
-                              : method == "artn"    ? t.artn
+  const JointPositions hermite = method == Method::kHermite ? interpolate_hermite(keys) : JointPositions();
+  const JointPositions& out = method == Method::kInter     ? t.inter
+                              : method == Method::kHermite ? hermite
+                              : method == Method::kArtn    ? t.artn
                                                     : t.artn_plus;
 
   std::string csv = "frame";
@@ -154,7 +157,7 @@ int cmd_generate(const Argv& argv) {
   }
   const std::string path = *a.get("--out");
   if (Status st = write_text_file_atomic(path, csv); !st) return fail("generate", st.message());
-  std::fprintf(stderr, "wrote %s: %s, %d frames (ARTN+ index %d)\n", path.c_str(), method.c_str(), f, t.index);
+  std::fprintf(stderr, "wrote %s: %s, %d frames (ARTN+ index %d)\n", path.c_str(), method_key(method), f, t.index);
   return 0;
 }
 

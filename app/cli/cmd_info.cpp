@@ -8,7 +8,7 @@
 #include "app/cli/common.hpp"
 #include "app/cli/rig_input.hpp"
 #include "core/clip_export.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 

@@ -16,7 +16,7 @@
 #include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
-#include "core/text_file.hpp"
+#include "core/io/text_file.hpp"
 #include "core/transition.hpp"
 #include "render/figures.hpp"
 #include "render/methods.hpp"
@@ -52,9 +52,9 @@ const char* kHelp =
     "  --mode mp4       the same frames as an H.264 MP4 through the ffmpeg program\n"
     "Methods (colours of the paper's figures): gt = ground truth (grey), inter = INTER (red),\n"
     "hermite = HERMITE (amber; cubic Hermite from x_1, g_2 and x_f, see core/hermite.hpp);\n"
-    "with --model also artn = ARTN (green) and artn+ = ARTN+ (blue), generated from the clip's\n"
-    "keys (F = the model's f). Default methods: gt,inter, or gt,inter,artn,artn+ with --model\n"
-    "(name hermite in --methods to add it).\n"
+    "with --model also artn = ARTN (green) and artnplus = ARTN+ (blue; also spelt artn+),\n"
+    "generated from the clip's keys (F = the model's f). Default methods: gt,inter, or\n"
+    "gt,inter,artn,artnplus with --model (name hermite in --methods to add it).\n"
     "--width/--height set the whole image (default from the layout); --yaw/--pitch the camera\n"
     "(default: a three-quarter view of the body's front); --fps the MP4 rate (default: clip's).\n"
     "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n"
@@ -66,29 +66,44 @@ struct MethodInputs {
   const Transition* generated;        // INTER/ARTN/ARTN+ from the model, or nullptr
 };
 
-// The methods as data: id (render/methods.hpp style), whether it needs --model, its frames.
+// The methods as data: which one (names in core/method.hpp, colours in render/methods.hpp),
+// whether it needs --model, its frames.
 struct MethodSource {
-  std::string_view id;
+  Method method;
   bool needs_model;
   std::function<JointPositions(const MethodInputs&)> frames;
 };
 
 const MethodSource kMethodSources[] = {
-    {"gt", false, [](const MethodInputs& in) { return in.window; }},
-    {"inter", false,
+    {Method::kGroundTruth, false, [](const MethodInputs& in) { return in.window; }},
+    {Method::kInter, false,
      [](const MethodInputs& in) {
        return interpolate_linear(in.window.row(0), in.window.row(in.window.rows() - 1),
                                  static_cast<int>(in.window.rows()));
      }},
-    {"hermite", false, [](const MethodInputs& in) { return interpolate_hermite(keys_of(in.window)); }},
-    {"artn", true, [](const MethodInputs& in) { return in.generated->artn; }},
-    {"artn+", true, [](const MethodInputs& in) { return in.generated->artn_plus; }},
+    {Method::kHermite, false, [](const MethodInputs& in) { return interpolate_hermite(keys_of(in.window)); }},
+    {Method::kArtn, true, [](const MethodInputs& in) { return in.generated->artn; }},
+    {Method::kArtnPlus, true, [](const MethodInputs& in) { return in.generated->artn_plus; }},
 };
 
-const MethodSource* find_source(std::string_view id) {
+const MethodSource& source_of(Method method) {
   for (const auto& m : kMethodSources)
-    if (m.id == id) return &m;
-  return nullptr;
+    if (m.method == method) return m;
+  return kMethodSources[0];  // unreachable: every Method has a row
+}
+
+// --methods: a comma-separated list of method keys (or their aliases).
+Result<std::vector<Method>> method_list(const std::string& text) {
+  std::vector<Method> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) continue;
+    const std::optional<Method> m = parse_method(item);
+    if (!m) return Error{"flag --methods: unknown method '" + item + "' (" + method_choices() + ")"};
+    out.push_back(*m);
+  }
+  if (out.empty()) return Error{"flag --methods: no method named"};
+  return out;
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -140,23 +155,18 @@ struct DrawnClip {
 };
 
 Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bool own_skeleton,
-                                     const std::vector<std::string>& ids, const Args& a) {
+                                     const std::vector<Method>& ids, const Args& a) {
   const Clip& clip = rig.clip;
   bool needs_model = false;
-  for (const std::string& id : ids) {
-    const MethodSource* source = find_source(id);
-    if (!source || !render::find_method_style(id))
-      return Error{"flag --methods: unknown method '" + id + "' (gt, inter, hermite, artn, artn+)"};
-    needs_model = needs_model || source->needs_model;
-  }
-  if (needs_model && !model) return Error{"flag --methods: artn and artn+ need --model M.safetensors"};
+  for (Method id : ids) needs_model = needs_model || source_of(id).needs_model;
+  if (needs_model && !model) return Error{"flag --methods: artn and artnplus need --model M.safetensors"};
   if (!own_skeleton && !model) return Error{"flag --skeleton profile: a foreign rig is retargeted to a model's profile; give --model"};
   if ((needs_model || !own_skeleton) && !rig.mapping.usable())
     return Error{mapping_error(rig.mapping, model->info.profile, clip.source) +
                  " (INTER and HERMITE still draw on the clip's skeleton: --methods gt,inter,hermite; or give --mapping)"};
   const int span = model ? model_span_frames(clip.fps(), model->info) + 1 : 30;
   // Ground truth alone draws any clip, even a single pose (a T-pose file); a transition needs 3 frames.
-  const bool truth_only = ids.size() == 1 && ids[0] == "gt";
+  const bool truth_only = ids.size() == 1 && ids[0] == Method::kGroundTruth;
   auto n = a.get_int("--frames", std::min(span, truth_only ? clip.frame_count() : span), truth_only ? 1 : 3, 100000);
   if (!n) return n.error();
   if (clip.frame_count() < *n)
@@ -197,11 +207,13 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     out.input.keys.resize(2, truth.cols());
     out.input.keys.row(0) = truth.row(0);
     out.input.keys.row(1) = truth.row(truth.rows() - 1);
-    for (const std::string& id : ids) {
-      const render::MethodStyle* style = render::find_method_style(id);
-      const JointPositions& p = id == "gt" ? t->truth : id == "inter" ? t->inter : id == "hermite" ? t->hermite
-                              : id == "artn" ? t->artn : t->artn_plus;
-      out.input.tracks.push_back({std::string(style->label), style->colour, draw(p)});
+    for (Method id : ids) {
+      const JointPositions& p = id == Method::kGroundTruth ? t->truth
+                              : id == Method::kInter       ? t->inter
+                              : id == Method::kHermite     ? t->hermite
+                              : id == Method::kArtn        ? t->artn
+                                                           : t->artn_plus;
+      out.input.tracks.push_back({method_name(id), render::method_colour(id), draw(p)});
     }
     // Facing from the mapped thighs, as facing_yaw_deg does with the buttocks.
     out.frames = static_cast<int>(*n);
@@ -235,10 +247,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   out.input.keys.row(1) = window.row(f - 1);
   out.input.yaw_deg = facing_yaw_deg(model->info.profile, window);
   const MethodInputs method_inputs{window, &generated};
-  for (const std::string& id : ids) {
-    const render::MethodStyle* style = render::find_method_style(id);
-    out.input.tracks.push_back({std::string(style->label), style->colour, find_source(id)->frames(method_inputs)});
-  }
+  for (Method id : ids) out.input.tracks.push_back({method_name(id), render::method_colour(id), source_of(id).frames(method_inputs)});
   out.frames = f;
   out.fps = clip.fps() * (f - 1) / std::max(1, last - first);
   return out;
@@ -359,8 +368,9 @@ int cmd_render(const Argv& argv) {
   if (!every) return fail("render", every.message());
   auto columns = a.get_int("--columns", 10, 1, 1000);
   if (!columns) return fail("render", columns.message());
-  std::vector<std::string> ids = split_list(a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter"));
-  if (ids.empty()) return fail("render", "flag --methods: no method named");
+  auto ids_or = method_list(a.get_or("--methods", model ? "gt,inter,artn,artnplus" : "gt,inter"));
+  if (!ids_or) return fail("render", ids_or.message());
+  const std::vector<Method>& ids = *ids_or;
 
   FigureInput input;
   int frames = 0;
@@ -402,13 +412,10 @@ int cmd_render(const Argv& argv) {
   input.first_frame = static_cast<int>(*start);
   input.yaw_deg = facing_yaw_deg(profile, window);
   const MethodInputs method_inputs{window, generated ? &*generated : nullptr};
-  for (const std::string& id : ids) {
-    const MethodSource* source = find_source(id);
-    const render::MethodStyle* style = render::find_method_style(id);
-    if (!source || !style)
-      return fail("render", "flag --methods: unknown method '" + id + "' (gt, inter, hermite, artn, artn+)");
-    if (source->needs_model && !model) return fail("render", "flag --methods: " + id + " needs --model M.safetensors");
-    input.tracks.push_back({std::string(style->label), style->colour, source->frames(method_inputs)});
+  for (Method id : ids) {
+    const MethodSource& source = source_of(id);
+    if (source.needs_model && !model) return fail("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");
+    input.tracks.push_back({method_name(id), render::method_colour(id), source.frames(method_inputs)});
   }
   }
   input.pitch_deg = static_cast<float>(*pitch);

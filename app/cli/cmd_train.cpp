@@ -13,8 +13,8 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "core/artn_plus.hpp"
-#include "core/body_frame.hpp"
-#include "core/json.hpp"
+#include "core/motion/body_frame.hpp"
+#include "core/io/json.hpp"
 #include "core/train/trainer.hpp"
 
 namespace inbetween::cli {

@@ -3,7 +3,7 @@
 
 #include <cstdlib>
 
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 
@@ -81,5 +81,14 @@ int fail(const char* command, const std::string& message) {
 }
 
 const char* split_name(SplitMode s) { return s == SplitMode::kWindow ? "window" : "file"; }
+
+Result<Method> method_flag(const Args& a, const char* flag, Method fallback) {
+  const std::optional<std::string> text = a.get(flag);
+  if (!text) return fallback;
+  const std::optional<Method> m = parse_method(*text);
+  if (!m || *m == Method::kGroundTruth)
+    return Error{std::string("flag ") + flag + ": '" + *text + "' is not one of " + method_choices(false)};
+  return *m;
+}
 
 }  // namespace inbetween::cli

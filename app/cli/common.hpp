@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "app/cli/args.hpp"
-#include "core/dataset.hpp"
-#include "core/model_file.hpp"
+#include "core/data/dataset.hpp"
+#include "core/io/model_file.hpp"
+#include "core/method.hpp"
 
 namespace inbetween::cli {
 
@@ -40,6 +41,10 @@ Result<std::vector<std::filesystem::path>> input_paths(const Args& a);
 
 // "inbetween <command>: <message>" on stderr; returns the exit code 1.
 int fail(const char* command, const std::string& message);
+
+// A transition method named by `flag` (core/method.hpp keys or aliases, case-insensitive),
+// `fallback` when absent; ground truth is refused ("flag --method: 'gt' is not one of ...").
+Result<Method> method_flag(const Args& a, const char* flag, Method fallback);
 
 const char* split_name(SplitMode s);
 

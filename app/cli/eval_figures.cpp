@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "app/cli/eval_figures.hpp"
-#include "core/rng.hpp"
+#include "core/random.hpp"
 #include "render/figures.hpp"
 #include "render/methods.hpp"
 #include "render/offscreen/osmesa_context.hpp"
@@ -15,18 +15,7 @@ namespace inbetween::cli {
 
 namespace {
 
-// The render/methods.hpp style id of a method.
-const char* method_style_id(Method m) {
-  switch (m) {
-    case Method::kInter: return "inter";
-    case Method::kHermite: return "hermite";
-    case Method::kArtn: return "artn";
-    case Method::kArtnPlus: return "artn+";
-  }
-  return "?";
-}
-
-glm::vec4 method_colour(int k) { return render::find_method_style(method_style_id(kMethods[k]))->colour; }
+glm::vec4 method_colour(int k) { return render::method_colour(kMethods[k]); }
 
 Status draw_png(render::OffscreenContext& ctx, render::Renderer& r, const render::Figure& fig,
                 const std::filesystem::path& path) {
@@ -69,7 +58,7 @@ Status write_eval_figures(const std::filesystem::path& dir, const Model& m, cons
   render::Figure curves;
   curves.width = 960;
   curves.height = 640;
-  Rng rng(2024);
+  SplitMix64 rng(2024);
   std::vector<size_t> picks;
   for (int n = 0; n < 4 && !ev.animations.empty(); ++n) picks.push_back(rng.below(ev.animations.size()));
   for (size_t p = 0; p < picks.size(); ++p) {

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "core/evaluation.hpp"
+#include "core/data/evaluation.hpp"
 #include "core/result.hpp"
 
 namespace inbetween::cli {

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "app/cli/eval_figures.hpp"
-#include "core/text_file.hpp"
+#include "core/io/text_file.hpp"
 
 namespace inbetween::cli {
 
@@ -108,10 +108,11 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
   if (paper) {
     Json p = Json::object();
     // The paper has no HERMITE: null keeps every method key present.
-    p.set("table2", Json(Json::Object{{"inter", paper->inter}, {"hermite", nullptr}, {"artn", paper->artn},
-                                      {"artnplus", paper->artn_plus}}));
-    p.set("table3", Json(Json::Object{{"inter", paper->tail_inter}, {"hermite", nullptr}, {"artn", paper->tail_artn},
-                                      {"artnplus", paper->tail_artn_plus}}));
+    p.set("table2", Json(Json::Object{{method_key(Method::kInter), paper->inter}, {method_key(Method::kHermite), nullptr},
+                                      {method_key(Method::kArtn), paper->artn}, {method_key(Method::kArtnPlus), paper->artn_plus}}));
+    p.set("table3", Json(Json::Object{{method_key(Method::kInter), paper->tail_inter}, {method_key(Method::kHermite), nullptr},
+                                      {method_key(Method::kArtn), paper->tail_artn},
+                                      {method_key(Method::kArtnPlus), paper->tail_artn_plus}}));
     p.set("index", paper->index);
     j.set("paper", p);
   } else {

@@ -1,14 +1,14 @@
 // Formatting an Evaluation (INTER, HERMITE, ARTN, ARTN+): Markdown tables beside the paper's
 // numbers, JSON, CSV files and (with render/) the figures. Not for: computing errors
-// (core/evaluation.hpp).
+// (core/data/evaluation.hpp).
 #pragma once
 
 #include <filesystem>
 #include <string>
 
 #include "app/cli/paper_numbers.hpp"
-#include "core/evaluation.hpp"
-#include "core/json.hpp"
+#include "core/data/evaluation.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 

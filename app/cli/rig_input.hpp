@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "app/cli/args.hpp"
-#include "core/dataset.hpp"
-#include "core/kinematics.hpp"
-#include "core/retarget.hpp"
-#include "core/rig_clip.hpp"
-#include "core/rig_mapping.hpp"
-#include "core/rig_space.hpp"
-#include "core/text_file.hpp"
+#include "core/data/dataset.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/motion/retarget.hpp"
+#include "core/motion/rig_clip.hpp"
+#include "core/motion/rig_mapping.hpp"
+#include "core/motion/rig_space.hpp"
+#include "core/io/text_file.hpp"
 
 namespace inbetween::cli {
 

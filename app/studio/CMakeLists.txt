@@ -6,19 +6,34 @@
 #   inbetween-studio-offscreen — the same panes into a PNG through OSMesa (the no-display fallback)
 find_package(Threads REQUIRED)
 
-file(GLOB STUDIO_STATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp)
+set(STUDIO_STATE_SOURCES
+    state/config.cpp
+    state/error_curves.cpp
+    state/export.cpp
+    state/generation_worker.cpp
+    state/options.cpp
+    state/picking.cpp
+    state/pose_edit.cpp
+    state/project_file.cpp
+    state/session.cpp
+    state/studio_state.cpp)
 add_library(inbetween_studio_state STATIC ${STUDIO_STATE_SOURCES})
 add_library(inbetween::studio_state ALIAS inbetween_studio_state)
 target_include_directories(inbetween_studio_state PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(inbetween_studio_state PUBLIC inbetween::core Threads::Threads)
 target_compile_features(inbetween_studio_state PUBLIC cxx_std_20)
-inbetween_target_defaults(inbetween_studio_state)
+inbetween_warnings(inbetween_studio_state)
+inbetween_optimization(inbetween_studio_state)
 
-file(GLOB STUDIO_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+set(STUDIO_VIEW_SOURCES
+    view/dock_layout.cpp
+    view/panes.cpp
+    view/rig_view.cpp)
 add_library(inbetween_studio_view STATIC ${STUDIO_VIEW_SOURCES})
 add_library(inbetween::studio_view ALIAS inbetween_studio_view)
 target_link_libraries(inbetween_studio_view PUBLIC inbetween::studio_state inbetween::render)
-inbetween_target_defaults(inbetween_studio_view)
+inbetween_warnings(inbetween_studio_view)
+inbetween_optimization(inbetween_studio_view)
 
 set(STUDIO_DEFAULT_MODEL "${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors")
 
@@ -38,7 +53,8 @@ if(TARGET inbetween::render_offscreen)
   target_link_libraries(inbetween-studio-offscreen PRIVATE inbetween::studio_view inbetween::render_offscreen)
   target_compile_definitions(inbetween-studio-offscreen PRIVATE
     INBETWEEN_STUDIO_DEFAULT_MODEL="${STUDIO_DEFAULT_MODEL}")
-  inbetween_target_defaults(inbetween-studio-offscreen)
+  inbetween_warnings(inbetween-studio-offscreen)
+  inbetween_optimization(inbetween-studio-offscreen)
 endif()
 
 find_package(glfw3 3.3 CONFIG QUIET)
@@ -61,14 +77,26 @@ target_include_directories(inbetween_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUD
 target_link_libraries(inbetween_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw OpenGL::GL ${CMAKE_DL_LIBS})
 target_compile_options(inbetween_imgui_backends PRIVATE -w)
 
-file(GLOB STUDIO_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*.cpp)
+set(STUDIO_WINDOW_SOURCES
+    window/app.cpp
+    window/bench_harness.cpp
+    window/error_panel.cpp
+    window/file_browser.cpp
+    window/frame.cpp
+    window/main.cpp
+    window/panel_parts.cpp
+    window/panels.cpp
+    window/plot_drawlist.cpp
+    window/rig_panels.cpp
+    window/viewport.cpp)
 add_executable(inbetween-studio ${STUDIO_WINDOW_SOURCES})
 target_link_libraries(inbetween-studio PRIVATE inbetween::studio_view inbetween_imgui_backends)
 target_compile_definitions(inbetween-studio PRIVATE
   INBETWEEN_STUDIO_DEFAULT_MODEL="${STUDIO_DEFAULT_MODEL}"
   INBETWEEN_STUDIO_MODELS_DIR="${PROJECT_SOURCE_DIR}/assets/models"
   INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}")
-inbetween_target_defaults(inbetween-studio)
+inbetween_warnings(inbetween-studio)
+inbetween_optimization(inbetween-studio)
 if(TARGET inbetween-studio-offscreen)
   add_dependencies(inbetween-studio inbetween-studio-offscreen)
 endif()

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 
 namespace inbetween::nn {
 
@@ -55,7 +55,7 @@ Status SequenceBatch<Scalar>::validate(int feature_dim) const {
 }
 
 void draw_teacher_mask(uint64_t seed, double p_truth, MaskMatrix& mask) {
-  Rng rng(seed);
+  Xoshiro256ss rng(seed);
   mask.setZero();
   for (Index b = 0; b < mask.cols(); ++b)
     for (Index t = 1; t + 1 < mask.rows(); ++t) mask(t, b) = rng.bernoulli(p_truth) ? 1 : 0;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 
 namespace inbetween::nn {
 
@@ -26,7 +26,7 @@ Rule rule_for(const ArtnTensorIds& id, size_t i) {
 template <class Scalar>
 void init_artn_parameters(const ArtnShape& shape, const ArtnTensorIds& ids,
                           ParamBuffer<Scalar>& params, uint64_t seed) {
-  Rng rng(seed);
+  Xoshiro256ss rng(seed);
   params.values().setZero();
   const double lstm_bound = 1.0 / std::sqrt(static_cast<double>(shape.hidden));
   const auto& tensors = params.tensors();

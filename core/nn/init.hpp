@@ -1,5 +1,5 @@
 // Seeded initialisation of the ARTN parameters (docs/artn.md "Initialisation"), bit-identical on
-// every platform (own RNG, see rng.hpp). Not the PyTorch reference's init: parity tests copy
+// every platform (core/random.hpp). Not the PyTorch reference's init: parity tests copy
 // weights by name instead.
 #pragma once
 

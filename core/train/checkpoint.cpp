@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/model_file.hpp"
+#include "core/io/model_file.hpp"
 #include "core/nn/optimizer.hpp"
 
 namespace inbetween {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/dataset.hpp"
-#include "core/features.hpp"
-#include "core/network_inputs.hpp"
+#include "core/data/dataset.hpp"
+#include "core/data/features.hpp"
+#include "core/data/network_inputs.hpp"
 #include "core/nn/batch.hpp"
 
 namespace inbetween {

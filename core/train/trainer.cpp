@@ -9,10 +9,10 @@
 #include <numeric>
 #include <optional>
 
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 #include "core/nn/optimizer.hpp"
 #include "core/nn/threads.hpp"
-#include "core/rng.hpp"
+#include "core/random.hpp"
 #include "core/train/checkpoint.hpp"
 #include "core/train/sequence_set.hpp"
 
@@ -28,7 +28,7 @@ double seconds_since(Clock::time_point t0) {
 
 // Seeds of the epoch's shuffle and of one minibatch's teacher mask.
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  Rng r(seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full));
+  SplitMix64 r(seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full));
   r.next();
   return r.next();
 }
@@ -36,7 +36,7 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
 std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch) {
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(epoch), 0xE90C));
+  SplitMix64 rng(mix_seed(seed, static_cast<std::uint64_t>(epoch), 0xE90C));
   for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
   return order;
 }

@@ -10,9 +10,9 @@
 #include <functional>
 #include <string>
 
-#include "core/dataset.hpp"
-#include "core/model_file.hpp"
-#include "core/recipe.hpp"
+#include "core/data/dataset.hpp"
+#include "core/io/model_file.hpp"
+#include "core/data/recipe.hpp"
 #include "core/result.hpp"
 
 namespace inbetween {

@@ -6,11 +6,11 @@
 // result; 77: the data is missing (skipped outside CI); a crash ("double free or corruption",
 // "free(): invalid pointer") is the ABI mismatch this program exists to catch.
 // The core's headers come first, as for any user: they configure Eigen (core/eigen.hpp).
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
-#include "core/model_file.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/io/model_file.hpp"
 #include "core/nn/packed_gemm.hpp"
-#include "core/profile.hpp"
+#include "core/motion/profile.hpp"
 #include "core/transition.hpp"
 
 #include <Eigen/Core>

@@ -3,6 +3,6 @@
 // library's allocator. tests/abi checks that core/eigen.hpp stops the build with its #error.
 #include <Eigen/Core>
 
-#include "core/skeleton.hpp"
+#include "core/motion/skeleton.hpp"
 
 int main() { return 0; }

@@ -14,9 +14,10 @@ endif()
 if(TARGET inbetween-studio)
   find_program(XVFB_RUN xvfb-run)
   add_executable(studio_screenshot_check ${CMAKE_CURRENT_SOURCE_DIR}/studio_screenshot_check.cpp)
-  target_link_libraries(studio_screenshot_check PRIVATE inbetween::core)
+  target_link_libraries(studio_screenshot_check PRIVATE inbetween::core glm::glm)
   target_include_directories(studio_screenshot_check PRIVATE ${PROJECT_SOURCE_DIR} /usr/include/stb)
-  inbetween_target_defaults(studio_screenshot_check)
+  inbetween_warnings(studio_screenshot_check)
+  inbetween_optimization(studio_screenshot_check)
   if(XVFB_RUN)
     add_test(NAME studio_smoke_xvfb
              COMMAND ${CMAKE_COMMAND}

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/json.hpp"
+#include "core/io/json.hpp"
+#include "render/methods.hpp"
 
 namespace {
 
@@ -31,14 +32,20 @@ struct Rgb {
   int r, g, b;
 };
 
-// The method colours of render/methods.hpp in 0..255.
-const Rgb kGrey{128, 128, 133}, kRed{219, 43, 38}, kAmber{237, 158, 20}, kGreen{41, 168, 56}, kBlue{38, 97, 224};
+// The panes in order and the colour each is drawn in (render/methods.hpp), in 0..255.
+constexpr inbetween::Method kPaneMethods[] = {inbetween::Method::kGroundTruth, inbetween::Method::kInter,
+                                              inbetween::Method::kHermite, inbetween::Method::kArtn,
+                                              inbetween::Method::kArtnPlus};
+Rgb rgb_of(inbetween::Method m) {
+  const glm::vec4 c = inbetween::render::method_colour(m);
+  return {int(std::lround(c.r * 255)), int(std::lround(c.g * 255)), int(std::lround(c.b * 255))};
+}
 
 bool hue_matches(const unsigned char* p, Rgb c) {
   // Shading scales the colour: compare the direction of (r, g, b), and saturated ones by channel.
   const int r = p[0], g = p[1], b = p[2];
   // The grey skeleton is slightly blue (b > r); the floor's grey lines are slightly yellow (b < r).
-  if (c.r == kGrey.r) return std::abs(r - g) < 6 && b - r >= 3 && b - r < 16 && r > 50 && r < 175;
+  if (c.r == rgb_of(inbetween::Method::kGroundTruth).r) return std::abs(r - g) < 6 && b - r >= 3 && b - r < 16 && r > 50 && r < 175;
   const float n1 = std::sqrt(float(r * r + g * g + b * b)), n2 = std::sqrt(float(c.r * c.r + c.g * c.g + c.b * c.b));
   if (n1 < 40) return false;
   const float cosine = (r * c.r + g * c.g + b * c.b) / (n1 * n2);
@@ -76,9 +83,10 @@ int main(int argc, char** argv) {
   const auto& panes = layout->find("panes")->as_array();
   constexpr size_t kPanes = 5;
   if (panes.size() != kPanes) std::printf("FAIL: %zu panes, expected %zu\n", panes.size(), kPanes), ok = false;
-  const Rgb colours[kPanes] = {kGrey, kRed, kAmber, kGreen, kBlue};
+  Rgb colours[kPanes];
+  const char* titles[kPanes];
+  for (size_t i = 0; i < kPanes; ++i) colours[i] = rgb_of(kPaneMethods[i]), titles[i] = inbetween::method_name(kPaneMethods[i]);
   const char* names[kPanes] = {"ground truth (grey)", "INTER (red)", "HERMITE (amber)", "ARTN (green)", "ARTN+ (blue)"};
-  const char* titles[kPanes] = {"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"};
   // The layout: titles in order (ARTN+'s carries its index), 3 panes on top and 2 below, disjoint.
   for (size_t i = 0; i < panes.size() && i < kPanes; ++i) {
     const std::string title = panes[i].find("title")->as_string();

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "app/studio/state/project_file.hpp"
-#include "core/kinematics.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/motion/synthetic.hpp"
 #include "tests/test_support.hpp"
 
 namespace inbetween::studio {

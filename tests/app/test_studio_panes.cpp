@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/studio/view/panes.hpp"
-#include "core/profile.hpp"
+#include "core/motion/profile.hpp"
 #include "render/methods.hpp"
 
 namespace inbetween::studio {
@@ -114,7 +114,7 @@ TEST(StudioPanes, MethodTracksAddHermiteBetweenInterAndArtn) {
       EXPECT_EQ(tracks[i].frames(0, 0), with_gt ? static_cast<float>(i) : static_cast<float>(i + 1)) << expected[i];
     }
     const auto& hermite = tracks[with_gt ? 2 : 1];
-    EXPECT_EQ(hermite.colour, render::find_method_style("hermite")->colour);
+    EXPECT_EQ(hermite.colour, render::method_colour(Method::kHermite));
   }
 }
 

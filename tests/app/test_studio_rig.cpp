@@ -12,9 +12,9 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/view/rig_view.hpp"
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
-#include "core/text_file.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/io/text_file.hpp"
 #include "tests/test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -18,11 +18,11 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/state/export.hpp"
-#include "core/bvh.hpp"
-#include "core/dataset.hpp"
-#include "core/kinematics.hpp"
-#include "core/profile.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/data/dataset.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/synthetic.hpp"
 
 namespace fs = std::filesystem;
 using namespace inbetween;
@@ -308,8 +308,8 @@ TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   TransitionGenerator generator(*s.model());
   const Transition t = generator.generate(s.transition_keys());
   const JointPositions truth = *s.ground_truth();
-  EXPECT_EQ((std::vector<std::string>(kCurveMethodIds.begin(), kCurveMethodIds.end())),
-            (std::vector<std::string>{"inter", "hermite", "artn", "artn+"}));
+  EXPECT_EQ((std::vector<Method>(kCurveMethodIds.begin(), kCurveMethodIds.end())),
+            (std::vector<Method>{Method::kInter, Method::kHermite, Method::kArtn, Method::kArtnPlus}));
   for (ErrorSpace space : {ErrorSpace::kFeatures, ErrorSpace::kGlobal, ErrorSpace::kNormalized}) {
     SCOPED_TRACE(space_name(space));
     const ErrorCurves c = error_curves(t, truth, space, s.model()->info.normalizer);
@@ -318,9 +318,9 @@ TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
     const JointPositions* methods[] = {&t.inter, &t.hermite, &t.artn, &t.artn_plus};
     for (int m = 0; m < kCurveMethods; ++m) {
       const FeatureMatrix p = in_space(*methods[m], space, &s.model()->info.normalizer);
-      ASSERT_EQ(c.per_frame[m].size(), 30) << kCurveMethodIds[m];
-      EXPECT_TRUE(c.per_frame[m].isApprox(frame_errors(p, gt))) << kCurveMethodIds[m];
-      EXPECT_FLOAT_EQ(c.eq1[m], eq1_error(p, gt)) << kCurveMethodIds[m];
+      ASSERT_EQ(c.per_frame[m].size(), 30) << method_key(kCurveMethodIds[m]);
+      EXPECT_TRUE(c.per_frame[m].isApprox(frame_errors(p, gt))) << method_key(kCurveMethodIds[m]);
+      EXPECT_FLOAT_EQ(c.eq1[m], eq1_error(p, gt)) << method_key(kCurveMethodIds[m]);
     }
     // HERMITE is not INTER (it starts with the root's velocity g_2).
     EXPECT_GT((c.per_frame[1] - c.per_frame[0]).cwiseAbs().maxCoeff(), kPositionToleranceCm);
@@ -342,7 +342,7 @@ TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   EXPECT_NEAR(e.per_frame[1][10], kOffCm, kPositionToleranceCm);
   EXPECT_NEAR(e.eq1[1], kOffCm / 30, kPositionToleranceCm);
   EXPECT_NEAR(e.max_error, kOffCm, kPositionToleranceCm);
-  for (int m : {0, 2, 3}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << kCurveMethodIds[m];
+  for (int m : {0, 2, 3}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << method_key(kCurveMethodIds[m]);
 }
 
 TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {

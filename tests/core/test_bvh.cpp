@@ -1,4 +1,4 @@
-// Tests of the BVH reader and writer (core/bvh.hpp): accepted variants, malformed input with
+// Tests of the BVH reader and writer (core/motion/bvh.hpp): accepted variants, malformed input with
 // the exact line each error names, round trips, and the real CMU acLSTM files.
 // Fixtures are small synthetic strings written here; real data is only read from data_dir().
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bvh.hpp"
+#include "core/motion/bvh.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

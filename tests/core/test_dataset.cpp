@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/dataset.hpp"
+#include "core/data/dataset.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

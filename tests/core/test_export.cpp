@@ -4,8 +4,8 @@
 
 #include "core/clip_export.hpp"
 #include "core/clip_transition.hpp"
-#include "core/model_file.hpp"
-#include "core/rig_clip.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/rig_clip.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

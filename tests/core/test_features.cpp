@@ -2,10 +2,10 @@
 // conditioning target, and z-score normalisation.
 #include <gtest/gtest.h>
 
-#include "core/dataset.hpp"
-#include "core/features.hpp"
-#include "core/profile.hpp"
-#include "core/synthetic.hpp"
+#include "core/data/dataset.hpp"
+#include "core/data/features.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/synthetic.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/bvh.hpp"
+#include "core/motion/bvh.hpp"
 
 namespace inbetween {
 namespace {

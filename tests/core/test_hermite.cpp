@@ -2,7 +2,7 @@
 // midpoint computed by hand, the start velocity g_2; and its place among the evaluated methods.
 #include <gtest/gtest.h>
 
-#include "core/evaluation.hpp"
+#include "core/data/evaluation.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
 

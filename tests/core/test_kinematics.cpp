@@ -1,4 +1,4 @@
-// Tests of forward kinematics (core/kinematics.hpp): exact positions on tiny hand-built
+// Tests of forward kinematics (core/motion/kinematics.hpp): exact positions on tiny hand-built
 // skeletons (every rotation order, worked out by hand below) and bone lengths on real data.
 // Skeletons here are built in code, not parsed, so a parser bug cannot hide a kinematics bug.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/inter.hpp"
-#include "core/metrics.hpp"
+#include "core/data/metrics.hpp"
 
 namespace inbetween {
 namespace {

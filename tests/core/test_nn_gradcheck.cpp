@@ -11,7 +11,7 @@
 #include "core/nn/artn.hpp"
 #include "core/nn/linear.hpp"
 #include "core/nn/lstm.hpp"
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 
 namespace inbetween::nn {
 namespace {
@@ -30,14 +30,14 @@ double rel_error(double analytic, double numeric) {
   return std::abs(analytic - numeric) / (std::abs(analytic) + std::abs(numeric) + kGradAbsFloor);
 }
 
-Mat random_matrix(Rng& rng, Index rows, Index cols, double scale = 1.0) {
+Mat random_matrix(Xoshiro256ss& rng, Index rows, Index cols, double scale = 1.0) {
   Mat m(rows, cols);
   for (Index i = 0; i < m.size(); ++i) m.data()[i] = rng.uniform(-scale, scale);
   return m;
 }
 
 // Random values kept at least `gap` away from 0, so leaky ReLU's kink is never crossed by ±h.
-Mat away_from_zero(Rng& rng, Index rows, Index cols, double gap = 0.05) {
+Mat away_from_zero(Xoshiro256ss& rng, Index rows, Index cols, double gap = 0.05) {
   Mat m = random_matrix(rng, rows, cols);
   for (Index i = 0; i < m.size(); ++i) {
     double& v = m.data()[i];
@@ -73,7 +73,7 @@ void expect_gradient(const std::string& what, double* value, const double* analy
 }
 
 TEST(NnGradcheck, Linear) {
-  Rng rng(1);
+  Xoshiro256ss rng(1);
   const Index in = 5, out = 4, N = 3;
   RowMat W = random_matrix(rng, out, in);
   Vec b = random_matrix(rng, out, 1);
@@ -101,7 +101,7 @@ TEST(NnGradcheck, Linear) {
 void check_activation(const std::string& name,
                       void (*forward)(MatView<double>, ConstMatView<double>),
                       void (*backward)(MatView<double>, ConstMatView<double>, ConstMatView<double>)) {
-  Rng rng(2);
+  Xoshiro256ss rng(2);
   Mat x = away_from_zero(rng, 6, 4);
   const Mat probe = random_matrix(rng, 6, 4);
   auto loss = [&] {
@@ -126,7 +126,7 @@ TEST(NnGradcheck, Tanh) {
 }
 
 TEST(NnGradcheck, BiasLeakyRelu) {
-  Rng rng(3);
+  Xoshiro256ss rng(3);
   Mat x = away_from_zero(rng, 5, 3, 0.3);
   Vec b = random_matrix(rng, 5, 1, 0.1);
   const Mat probe = random_matrix(rng, 5, 3);
@@ -146,7 +146,7 @@ TEST(NnGradcheck, BiasLeakyRelu) {
 // An LSTM over T steps: g_t = W_ih x_t + W_hh h_{t−1} + b, the cell pieces of lstm.hpp,
 // L = Σ_t probe_h_t ⊙ h_t + probe_c ⊙ c_T. Checks the weights, inputs and initial state.
 TEST(NnGradcheck, LstmCellThroughTime) {
-  Rng rng(4);
+  Xoshiro256ss rng(4);
   const Index H = 3, I = 4, B = 2, T = 4;
   Mat W_ih = random_matrix(rng, 4 * H, I), W_hh = random_matrix(rng, 4 * H, H);
   Vec b = random_matrix(rng, 4 * H, 1);
@@ -201,7 +201,7 @@ constexpr int kSmallFrames = 5;
 constexpr int kSmallBatch = 3;
 
 SequenceBatch<double> small_batch(uint64_t seed) {
-  Rng rng(seed);
+  Xoshiro256ss rng(seed);
   SequenceBatch<double> batch;
   batch.resize(kSmallShape.feature_dim, kSmallFrames, kSmallBatch);
   batch.truth = random_matrix(rng, batch.truth.rows(), batch.truth.cols());
@@ -210,7 +210,7 @@ SequenceBatch<double> small_batch(uint64_t seed) {
 }
 
 void randomize(Artn<double>& model, uint64_t seed) {
-  Rng rng(seed);
+  Xoshiro256ss rng(seed);
   Vector<double>& v = model.params().values();
   for (const TensorInfo& t : model.params().tensors())
     for (size_t k = 0; k < t.numel; ++k) v[static_cast<Index>(t.offset + k)] = rng.uniform(-0.5, 0.5);
@@ -229,7 +229,7 @@ void check_whole_network(const MaskMatrix& mask, const LossSetup& setup = {}) {
   SequenceBatch<double> batch = small_batch(12);
   batch.teacher_mask = mask;
   batch.loss = setup.kind;
-  Rng rng(13);
+  Xoshiro256ss rng(13);
   if (setup.weighted) batch.loss_weight = (random_matrix(rng, kSmallShape.feature_dim, 1).array() + 1.5).matrix();
   if (setup.residual) {
     batch.residual = true;
@@ -292,7 +292,7 @@ TEST(NnLoss, EachKindFollowsItsFormula) {
   Artn<double> model(kSmallShape);
   randomize(model, 41);
   SequenceBatch<double> batch = small_batch(42);
-  Rng rng(43);
+  Xoshiro256ss rng(43);
   const Index D = kSmallShape.feature_dim, B = kSmallBatch, f = kSmallFrames;
   const Vector<double> w = (random_matrix(rng, D, 1).array() + 1.5).matrix();
   Mat out(D, f * B);
@@ -322,7 +322,7 @@ TEST(NnLoss, ResidualWithZeroDecoderOutputsTheBase) {
   model.params().matrix(model.ids().d1_2_w).setZero();
   model.params().vector(model.ids().d1_2_b).setZero();
   SequenceBatch<double> batch = small_batch(52);
-  Rng rng(53);
+  Xoshiro256ss rng(53);
   const Index D = kSmallShape.feature_dim, B = kSmallBatch, f = kSmallFrames;
   batch.residual = true;
   batch.base = random_matrix(rng, D, f * B);

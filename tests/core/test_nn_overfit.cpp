@@ -8,7 +8,7 @@
 
 #include "core/nn/artn.hpp"
 #include "core/nn/optimizer.hpp"
-#include "core/nn/rng.hpp"
+#include "core/random.hpp"
 #include "core/nn/threads.hpp"
 
 namespace inbetween::nn {
@@ -22,7 +22,7 @@ constexpr double kBaselineFraction = 0.1;   // final loss / zero-motion loss
 // Sequence b, feature d: a·sin(ω t + φ) + a2·sin(2ω t + φ2), slow enough to be smooth over 30
 // frames (ω ≤ 0.25 rad/frame), amplitudes near 1 like normalized features.
 SequenceBatch<float> smooth_sequences(int feature_dim, uint64_t seed) {
-  Rng rng(seed);
+  Xoshiro256ss rng(seed);
   SequenceBatch<float> batch;
   batch.resize(feature_dim, kFrames, kSequences);
   for (int b = 0; b < kSequences; ++b)

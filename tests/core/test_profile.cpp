@@ -1,9 +1,9 @@
 // Joint profiles: the 22-joint CMU profile, profiles from joint names, mapping errors.
 #include <gtest/gtest.h>
 
-#include "core/bvh.hpp"
-#include "core/profile.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/synthetic.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

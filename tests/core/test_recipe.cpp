@@ -6,13 +6,13 @@
 #include <cmath>
 #include <set>
 
-#include "core/body_frame.hpp"
-#include "core/dataset.hpp"
-#include "core/features.hpp"
+#include "core/motion/body_frame.hpp"
+#include "core/data/dataset.hpp"
+#include "core/data/features.hpp"
 #include "core/inter.hpp"
-#include "core/model_file.hpp"
-#include "core/safetensors.hpp"
-#include "core/synthetic.hpp"
+#include "core/io/model_file.hpp"
+#include "core/io/safetensors.hpp"
+#include "core/motion/synthetic.hpp"
 #include "core/transition.hpp"
 #include "test_support.hpp"
 

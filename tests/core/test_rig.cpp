@@ -8,16 +8,16 @@
 #include <functional>
 #include <map>
 
-#include "core/bvh.hpp"
+#include "core/motion/bvh.hpp"
 #include "core/clip_transition.hpp"
-#include "core/dataset.hpp"
-#include "core/kinematics.hpp"
-#include "core/model_file.hpp"
-#include "core/profile.hpp"
-#include "core/retarget.hpp"
-#include "core/rig_mapping.hpp"
-#include "core/rig_names.hpp"
-#include "core/rig_space.hpp"
+#include "core/data/dataset.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/retarget.hpp"
+#include "core/motion/rig_mapping.hpp"
+#include "core/motion/rig_names.hpp"
+#include "core/motion/rig_space.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/half.hpp"
-#include "core/safetensors.hpp"
+#include "core/io/half.hpp"
+#include "core/io/safetensors.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

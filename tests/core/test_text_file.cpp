@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/bvh.hpp"
-#include "core/synthetic.hpp"
-#include "core/text_file.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/synthetic.hpp"
+#include "core/io/text_file.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

@@ -8,7 +8,7 @@
 #include "core/artn_plus.hpp"
 #include "core/inter.hpp"
 #include "core/train/sequence_set.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/synthetic.hpp"
 #include "core/train/trainer.hpp"
 #include "core/transition.hpp"
 #include "test_support.hpp"

@@ -15,9 +15,9 @@
 #include <unistd.h>
 #include <vector>
 
-#include "core/bvh.hpp"
-#include "core/model_file.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/synthetic.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {

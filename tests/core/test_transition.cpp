@@ -2,8 +2,8 @@
 // that drives the generator (a freshly initialised network: shapes and plumbing, not quality).
 #include <gtest/gtest.h>
 
-#include "core/model_file.hpp"
-#include "core/synthetic.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/synthetic.hpp"
 #include "core/transition.hpp"
 #include "test_support.hpp"
 

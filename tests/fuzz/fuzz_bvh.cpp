@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
 
 namespace {
 // Forward kinematics cost is frames × joints; bounded so one input stays well under a second.

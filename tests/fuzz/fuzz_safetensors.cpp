@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <span>
 
-#include "core/model_file.hpp"
-#include "core/safetensors.hpp"
+#include "core/io/model_file.hpp"
+#include "core/io/safetensors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto dict = inbetween::decode_safetensors(std::span<const std::uint8_t>(data, size), "fuzz.safetensors");

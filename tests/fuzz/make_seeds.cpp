@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "app/studio/state/project_file.hpp"
-#include "core/bvh.hpp"
-#include "core/kinematics.hpp"
-#include "core/model_file.hpp"
-#include "core/profile.hpp"
-#include "core/rig_names.hpp"
-#include "core/safetensors.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/rig_names.hpp"
+#include "core/io/safetensors.hpp"
+#include "core/motion/synthetic.hpp"
 
 namespace fs = std::filesystem;
 using namespace inbetween;

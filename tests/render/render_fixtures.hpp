@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematics.hpp"
+#include "core/motion/kinematics.hpp"
 #include "render/image.hpp"
 #include "render/offscreen/osmesa_context.hpp"
 #include "render/renderer.hpp"

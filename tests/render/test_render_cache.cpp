@@ -12,6 +12,9 @@
 namespace inbetween::render {
 namespace {
 
+// The figures' order, left to right: ground truth, INTER, ARTN, ARTN+.
+constexpr Method kFigureMethods[] = {Method::kGroundTruth, Method::kInter, Method::kArtn, Method::kArtnPlus};
+
 constexpr int kWidth = 320, kHeight = 240;
 constexpr int kSameThreshold = 2;      // 0..255: a cached pixel may differ this much (8-bit copy)
 constexpr double kSameTolerance = 0.0;  // fraction of pixels allowed beyond it: none
@@ -35,7 +38,7 @@ std::vector<Scene> onion_panes(bool cache, float yaw_deg = 50) {
     s.camera.distance_cm = 450;
     OnionSkinStyle style;
     style.every = 3;
-    s.skeletons.push_back(onion_skin(walk(24), test::figure_parents(), kMethodStyles[p].colour, style));
+    s.skeletons.push_back(onion_skin(walk(24), test::figure_parents(), method_colour(kFigureMethods[p]), style));
     s.cache_static = cache;
   }
   return panes;

@@ -18,6 +18,9 @@
 namespace inbetween::render {
 namespace {
 
+// The figures' order, left to right: ground truth, INTER, ARTN, ARTN+.
+constexpr Method kFigureMethods[] = {Method::kGroundTruth, Method::kInter, Method::kArtn, Method::kArtnPlus};
+
 constexpr int kChannelThreshold = 8;      // 0..255: smaller differences are rendering noise
 constexpr double kGoldenTolerance = 0.002;  // at most 0.2 % of the pixels may differ by more
 
@@ -62,7 +65,7 @@ Scene methods_scene(float shift_cm, float ghost_resolution = 1.0f) {
   const glm::vec3 f = s.camera.forward();
   const glm::vec3 right = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
   for (int m = 0; m < 4; ++m) {
-    SkeletonDraw d = onion_skin(walk(20, offsets[m]), test::figure_parents(), kMethodStyles[m].colour, style);
+    SkeletonDraw d = onion_skin(walk(20, offsets[m]), test::figure_parents(), method_colour(kFigureMethods[m]), style);
     for (Eigen::Index r = 0; r < d.poses.rows(); ++r)
       for (int j = 0; j < 22; ++j)
         for (int c = 0; c < 3; ++c) d.poses(r, 3 * j + c) += shift_cm * right[c];
@@ -96,8 +99,8 @@ TEST(RenderGolden, MethodsWithOnionSkins) {
   expect_matches_golden(rig.render({methods_scene(0)}), "methods_onion");
 }
 
-// The ghost layer at half resolution (the default of interactive panes): ghosts under the
-// opaque poses, upsampled; a misplaced or missing layer changes far more than the tolerance.
+// The ghost layer at half resolution (interactive panes default to 0.3, Scene::ghost_resolution;
+// 0.5 keeps the golden image readable): ghosts under the opaque poses, upsampled; a misplaced or missing layer changes far more than the tolerance.
 TEST(RenderGolden, GhostLayerAtHalfResolution) {
   auto rig = test::OffscreenRig::make(320, 240);
   ASSERT_TRUE(rig.ok());
@@ -129,8 +132,8 @@ TEST(RenderGolden, SideBySidePanel) {
   const JointPositions gt = walk(24, 0);
   JointPositions inter(24, 66);
   for (int t = 0; t < 24; ++t) inter.row(t) = gt.row(0) + (gt.row(23) - gt.row(0)) * (static_cast<float>(t) / 23.0f);
-  input.tracks.push_back({"Ground truth", kMethodStyles[0].colour, gt});
-  input.tracks.push_back({"INTER", kMethodStyles[1].colour, inter});
+  input.tracks.push_back({"Ground truth", method_colour(kFigureMethods[0]), gt});
+  input.tracks.push_back({"INTER", method_colour(kFigureMethods[1]), inter});
   PanelOptions options;
   options.pane_width = 160;
   options.pane_height = 180;

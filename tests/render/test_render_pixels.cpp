@@ -9,7 +9,10 @@
 namespace inbetween::render {
 namespace {
 
-constexpr float kJointTolerancePx = 2.0f;  // the bound on projected joint positions
+// The figures' order, left to right: ground truth, INTER, ARTN, ARTN+.
+constexpr Method kFigureMethods[] = {Method::kGroundTruth, Method::kInter, Method::kArtn, Method::kArtnPlus};
+
+constexpr float kJointTolerancePx = 2.0f;  // projected joints within 2 px of where the camera puts them
 constexpr int kInkThreshold = 40;          // max channel difference that counts as "drawn"
 constexpr int kWidth = 320, kHeight = 240;
 
@@ -102,7 +105,7 @@ TEST(RenderPixels, EachMethodsColourAppearsWhereItsSkeletonIs) {
     SkeletonDraw d;
     d.poses = test::figure_pose(offsets[m]);
     d.parents = test::figure_parents();
-    d.colour = kMethodStyles[m].colour;
+    d.colour = method_colour(kFigureMethods[m]);
     s.skeletons.push_back(d);
   }
   const Image image = rig.render({s});
@@ -113,7 +116,7 @@ TEST(RenderPixels, EachMethodsColourAppearsWhereItsSkeletonIs) {
       const glm::vec3 px = project_to_pixels(s.camera, s.viewport, {p(0, 3 * j), p(0, 3 * j + 1), p(0, 3 * j + 2)});
       matches += classify(image.pixel(static_cast<int>(px.x), static_cast<int>(px.y))) == m ? 1 : 0;
     }
-    EXPECT_EQ(matches, 22) << kMethodStyles[m].label << ": joints drawn in its colour";
+    EXPECT_EQ(matches, 22) << method_name(kFigureMethods[m]) << ": joints drawn in its colour";
   }
   // Between INTER and ARTN at chest height there is neither red, green nor blue.
   const glm::vec3 gap = project_to_pixels(s.camera, s.viewport, {0, 130, 0});

@@ -14,10 +14,10 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/view/dock_layout.hpp"
-#include "core/bvh.hpp"
-#include "core/dataset.hpp"
-#include "core/profile.hpp"
-#include "core/synthetic.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/data/dataset.hpp"
+#include "core/motion/profile.hpp"
+#include "core/motion/synthetic.hpp"
 
 namespace fs = std::filesystem;
 using namespace inbetween;

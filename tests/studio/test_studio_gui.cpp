@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "app/studio/state/project_file.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 #include "test_support.hpp"
 #include "xdnd_drop.hpp"
 

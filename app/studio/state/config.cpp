@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "app/studio/state/project_file.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::studio {
 

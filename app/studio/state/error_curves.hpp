@@ -1,18 +1,20 @@
 // What the error panel shows: per-frame errors of INTER, HERMITE, ARTN and ARTN+ against the
-// ground truth and each method's Eq. 1 total, in one named space (core/metrics.hpp). Not for: plotting.
+// ground truth and each method's Eq. 1 total, in one named space (core/data/metrics.hpp). Not for: plotting.
 #pragma once
 #include <array>
 #include <string>
 
-#include "core/metrics.hpp"
-#include "core/model_file.hpp"
+#include "core/data/metrics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/method.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {
 
-// The methods with a curve, in curve order, as ids of render/methods.hpp (for names and colours).
+// The methods with a curve, in curve order (names in core/method.hpp, colours in render/methods.hpp).
 inline constexpr int kCurveMethods = 4;
-inline constexpr std::array<const char*, kCurveMethods> kCurveMethodIds = {"inter", "hermite", "artn", "artn+"};
+inline constexpr std::array<Method, kCurveMethods> kCurveMethodIds = {Method::kInter, Method::kHermite, Method::kArtn,
+                                                                      Method::kArtnPlus};
 inline constexpr int kArtnPlusCurve = 3;  // ARTN+ equals ARTN up to its index: the panel draws it apart
 
 struct ErrorCurves {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/studio/state/studio_state.hpp"
-#include "core/evaluation.hpp"
+#include "core/data/evaluation.hpp"
 
 namespace inbetween::studio {
 

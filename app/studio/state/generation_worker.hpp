@@ -13,8 +13,8 @@
 #include <utility>
 
 #include "core/clip_transition.hpp"
-#include "core/model_file.hpp"
-#include "core/rig_clip.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/rig_clip.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {

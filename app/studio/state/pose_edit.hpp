@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "core/profile.hpp"
+#include "core/motion/profile.hpp"
 
 namespace inbetween::studio {
 

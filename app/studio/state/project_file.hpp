@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/studio/state/studio_state.hpp"
-#include "core/json.hpp"
-#include "core/text_file.hpp"  // read_text_file, write_text_file_atomic for the studio files
+#include "core/io/json.hpp"
+#include "core/io/text_file.hpp"  // read_text_file, write_text_file_atomic for the studio files
 
 namespace inbetween::studio {
 

@@ -2,8 +2,8 @@
 // studio_state.hpp).
 #include "app/studio/state/studio_state.hpp"
 
-#include "core/retarget.hpp"
-#include "core/rig_clip.hpp"
+#include "core/motion/retarget.hpp"
+#include "core/motion/rig_clip.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -134,7 +134,7 @@ Result<int> StudioState::load_clip(const std::filesystem::path& path, const User
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i)
     if (clips_[i].path == path) return i;
   // Any rig: the model's own as read, another retargeted to the model's skeleton and rate
-  // (core/rig_clip.hpp; the panes show the file's own skeleton, the model sees its view).
+  // (core/motion/rig_clip.hpp; the panes show the file's own skeleton, the model sees its view).
   RigClipOptions o;
   o.user = user && !user->joints.empty() ? user : nullptr;
   auto rig = read_rig_clip(path, profile(), o);

@@ -13,10 +13,10 @@
 #include "app/studio/state/history.hpp"
 #include "app/studio/state/playback.hpp"
 #include "app/studio/state/pose_edit.hpp"
-#include "core/dataset.hpp"
-#include "core/metrics.hpp"
-#include "core/model_file.hpp"
-#include "core/rig_clip.hpp"
+#include "core/data/dataset.hpp"
+#include "core/data/metrics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/motion/rig_clip.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {
@@ -44,7 +44,7 @@ struct ClipEntry {
   std::filesystem::path path;
   MotionClip clip;  // what the model sees: profile joints, model cm, Y up, the model's rate
   // The file's own skeleton (every joint, End Sites included), its FK, mapping onto the profile,
-  // units and retargeting (core/rig_clip.hpp). Shared with the generation worker; never null.
+  // units and retargeting (core/motion/rig_clip.hpp). Shared with the generation worker; never null.
   std::shared_ptr<const RigClip> rig;
   // The joints the user picked in the mapping panel (profile joint → file joint, "" = virtual);
   // saved with the project. Empty: the automatic mapping.

@@ -28,15 +28,16 @@ render::SkeletonDraw single_pose(const Eigen::RowVectorXf& pose, const std::vect
 
 glm::vec4 with_alpha(glm::vec4 c, float a) { return {c.r, c.g, c.b, a}; }
 
-const render::MethodStyle& style(const char* id) { return *render::find_method_style(id); }
-
-// The methods in pane order (ids of render/methods.hpp) and where a Transition keeps each.
+// The methods in pane order (names in core/method.hpp, colours in render/methods.hpp) and
+// where a Transition keeps each.
 struct PaneMethod {
-  const char* id;
+  Method method;
   JointPositions Transition::*frames;
 };
-constexpr PaneMethod kPaneMethods[] = {
-    {"inter", &Transition::inter}, {"hermite", &Transition::hermite}, {"artn", &Transition::artn}, {"artn+", &Transition::artn_plus}};
+constexpr PaneMethod kPaneMethods[] = {{Method::kInter, &Transition::inter},
+                                       {Method::kHermite, &Transition::hermite},
+                                       {Method::kArtn, &Transition::artn},
+                                       {Method::kArtnPlus, &Transition::artn_plus}};
 constexpr int kMethodCount = static_cast<int>(std::size(kPaneMethods));
 
 // One pane: its title and colour, and the track it plays (nullptr: not generated yet, or no
@@ -50,13 +51,13 @@ struct PaneSlot {
 std::vector<PaneSlot> pane_slots(const ViewInput& in) {
   std::vector<PaneSlot> slots;
   const bool ground_truth_pane = in.has_ground_truth || in.ground_truth_note.empty();
-  if (ground_truth_pane && !in.has_ground_truth) slots.push_back({"Ground truth", style("gt").colour, nullptr});
+  if (ground_truth_pane && !in.has_ground_truth) slots.push_back({method_name(Method::kGroundTruth), render::method_colour(Method::kGroundTruth), nullptr});
   for (const auto& t : in.tracks) slots.push_back({t.label, t.colour, &t});
   // Before the first result: the methods' titles over their keys.
   const int methods_given = static_cast<int>(in.tracks.size()) - (in.has_ground_truth ? 1 : 0);
   for (int m = std::max(0, methods_given); m < kMethodCount; ++m) {
-    const render::MethodStyle& s = style(kPaneMethods[m].id);
-    slots.push_back({std::string(s.label), s.colour, nullptr});
+    const Method method = kPaneMethods[m].method;
+    slots.push_back({method_name(method), render::method_colour(method), nullptr});
   }
   return slots;
 }
@@ -65,8 +66,8 @@ std::vector<PaneSlot> pane_slots(const ViewInput& in) {
 
 std::vector<PaneTrack> method_tracks(const std::optional<JointPositions>& gt, const Transition& t) {
   std::vector<PaneTrack> out;
-  if (gt) out.push_back({std::string(style("gt").label), style("gt").colour, *gt});
-  for (const PaneMethod& m : kPaneMethods) out.push_back({std::string(style(m.id).label), style(m.id).colour, t.*m.frames});
+  if (gt) out.push_back({method_name(Method::kGroundTruth), render::method_colour(Method::kGroundTruth), *gt});
+  for (const PaneMethod& m : kPaneMethods) out.push_back({method_name(m.method), render::method_colour(m.method), t.*m.frames});
   return out;
 }
 
@@ -177,7 +178,7 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     add_keys(s, slot.colour, kKeyGhostOpacity);
     if (slot.track) add_track(s, *slot.track, in.frame);
     std::string title = slot.title;
-    if (slot.track && slot.title == style("artn+").label && in.artn_plus_index > 0)
+    if (slot.track && slot.title == method_name(Method::kArtnPlus) && in.artn_plus_index > 0)
       title += "  (index " + std::to_string(in.artn_plus_index) + ")";
     const float centre = static_cast<float>(s.viewport.width) / 2;
     s.overlay.labels.push_back({title, {centre, 10.0f}, slot.colour, 2, render::Anchor::kTopCentre});

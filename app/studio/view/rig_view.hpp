@@ -8,7 +8,7 @@
 
 #include "app/studio/state/pose_edit.hpp"
 #include "core/clip_transition.hpp"
-#include "core/rig_clip.hpp"
+#include "core/motion/rig_clip.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween::studio {

@@ -3,7 +3,7 @@
 
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/view/rig_view.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::studio {
 

@@ -7,7 +7,7 @@
 
 #include "app/studio/view/panes.hpp"
 #include "app/studio/window/app.hpp"
-#include "core/json.hpp"
+#include "core/io/json.hpp"
 
 namespace inbetween::studio {
 

@@ -16,6 +16,7 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/view/panes.hpp"
 #include "app/studio/window/app.hpp"
+#include "app/studio/window/bench_harness.hpp"
 #include "app/studio/window/frame.hpp"
 #include "app/studio/window/panels.hpp"
 #include "app/studio/window/viewport.hpp"
@@ -90,17 +91,6 @@ int offscreen_fallback(int argc, char** argv, const StudioOptions& o) {
   if (pid < 0 || waitpid(pid, &status, 0) < 0) return 1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
-
-struct Bench {
-  int frame = 0;
-  double frame_ms_sum = 0;
-  int frames_measured = 0;
-  int edits = 0;
-  double edit_started = -1;
-  std::uint64_t edit_revision = 0;
-  double latency_sum = 0, latency_max = 0, generate_sum = 0;
-  static constexpr int kWarmup = 30, kFrames = 240, kEdits = 20;
-};
 
 }  // namespace
 
@@ -179,7 +169,7 @@ int main(int argc, char** argv) {
   // ---- loop ----
   int frame_number = 0, exit_code = 0;
   bool running = true;
-  Bench bench;
+  BenchHarness bench;
   auto last = std::chrono::steady_clock::now();
   const auto started = last;
   bool busy = true;  // the last frame left something to do (see the end of the loop)
@@ -305,34 +295,8 @@ int main(int argc, char** argv) {
     }
 
     if (options.bench) {
-      // Frame time over kFrames frames, then edit → updated panes latency over kEdits edits.
-      ++bench.frame;
-      if (bench.frame > Bench::kWarmup && bench.frames_measured < Bench::kFrames) {
-        bench.frame_ms_sum += dt * 1e3, ++bench.frames_measured;
-      } else if (bench.frames_measured >= Bench::kFrames) {
-        const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-        if (bench.edit_started >= 0 && app->result && app->result->revision >= bench.edit_revision && !view.stale) {
-          const double lat = t - bench.edit_started;
-          bench.latency_sum += lat, bench.latency_max = std::max(bench.latency_max, lat);
-          bench.generate_sum += app->result->generate_ms;
-          bench.edit_started = -1;
-          ++bench.edits;
-        }
-        if (bench.edits >= Bench::kEdits) {
-          std::printf("{\"width\": %d, \"height\": %d, \"panes\": %d, \"frame_ms_mean\": %.3f, \"fps\": %.1f, "
-                      "\"edit_to_panes_ms_mean\": %.2f, \"edit_to_panes_ms_max\": %.2f, \"generate_ms_mean\": %.2f}\n",
-                      fb_w, fb_h, pane_count(view), bench.frame_ms_sum / bench.frames_measured,
-                      1e3 * bench.frames_measured / bench.frame_ms_sum, bench.latency_sum / bench.edits, bench.latency_max,
-                      bench.generate_sum / bench.edits);
-          running = false;
-        } else if (bench.edit_started < 0) {
-          // A pose edit as the gizmo makes it: rotate the right shoulder's subtree by 3 degrees.
-          const int j = std::min(5, app->state.profile().joint_count() - 1);
-          app->state.rotate_joint(KeyId::kLast, j, Eigen::Quaternionf(Eigen::AngleAxisf(0.05f, Eigen::Vector3f::UnitZ())));
-          bench.edit_revision = app->state.revision();
-          bench.edit_started = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-        }
-      }
+      const double now_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+      running = bench.after_frame(*app, dt, now_ms, view.stale, fb_w, fb_h, pane_count(view));
     } else if (options.exit_after_frames > 0 && options.screenshot.empty() && frame_number >= options.exit_after_frames) {
       running = false;
     } else if (!options.screenshot.empty() && frame_number > options.exit_after_frames + 3000) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/studio/window/panels.hpp"
-#include "core/rig_mapping.hpp"
+#include "core/motion/rig_mapping.hpp"
 
 namespace inbetween::studio {
 

@@ -1,0 +1,58 @@
+// Evaluation of INTER, HERMITE, ARTN and ARTN+ on a set of windows (paper §6): per-animation Eq. 1
+// errors over whole transitions (Table 2) and from the ARTN+ index to f (Table 3), in every named
+// space, and per-frame error curves (Figures 5, 6). Not for: printing or plotting (app/cli/).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/data/dataset.hpp"
+#include "core/data/metrics.hpp"
+#include "core/io/model_file.hpp"
+#include "core/method.hpp"
+
+namespace inbetween {
+
+// The methods evaluated (core/method.hpp, ground truth aside); arrays below are indexed by
+// position in kMethods.
+inline constexpr int kMethodCount = 4;
+inline constexpr int kSpaceCount = 3;
+// Table column order: the classical baselines, then the network.
+inline constexpr std::array<Method, kMethodCount> kMethods = {Method::kInter, Method::kHermite, Method::kArtn,
+                                                              Method::kArtnPlus};
+inline constexpr std::array<ErrorSpace, kSpaceCount> kSpaces = {ErrorSpace::kFeatures, ErrorSpace::kGlobal,
+                                                                ErrorSpace::kNormalized};
+
+// Position of m in kMethods: the method index k of the arrays below.
+constexpr int method_index(Method m) {
+  for (int k = 0; k < kMethodCount; ++k)
+    if (kMethods[k] == m) return k;
+  return -1;
+}
+
+// One test animation: errors[space][method] over the whole transition and over index … f.
+struct AnimationErrors {
+  Window window;
+  std::string source;  // clip file
+  double whole[kSpaceCount][kMethodCount] = {};
+  double tail[kSpaceCount][kMethodCount] = {};
+  double mpjpe_cm[kMethodCount] = {};
+  // Per-frame error e_t (the paper's Figures 5–6), [space][method](f).
+  std::array<std::array<Eigen::VectorXf, kMethodCount>, kSpaceCount> curve;
+};
+
+struct Evaluation {
+  int frames = 0;
+  int index = 0;  // ARTN+ index used (1-based)
+  std::vector<AnimationErrors> animations;
+  // Averages over animations: [space][method].
+  double whole[kSpaceCount][kMethodCount] = {};
+  double tail[kSpaceCount][kMethodCount] = {};
+  double mpjpe_cm[kMethodCount] = {};
+};
+
+// Runs the four methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them.
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows);
+
+}  // namespace inbetween

@@ -1,0 +1,63 @@
+// The model file: one safetensors file per trained model, readable by PyTorch and other tools
+// without our code. Holds the ARTN weights by their docs/artn.md names, μ and σ, the joint
+// profile (names, parents, rest offsets), f, fps, the ARTN+ index, training configuration and
+// recipe, epochs, data fingerprint and code version. Not for: checkpoints' optimizer state
+// (core/train/checkpoint.hpp adds that on top).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "core/data/features.hpp"
+#include "core/nn/artn.hpp"
+#include "core/motion/profile.hpp"
+#include "core/data/recipe.hpp"
+#include "core/result.hpp"
+#include "core/io/safetensors.hpp"
+
+namespace inbetween {
+
+inline constexpr const char* kModelFormat = "inbetween-artn/1";
+
+// The version of the library that runs (INBETWEEN_VERSION when it was built), so a program that
+// includes this header needs none of the library's compile definitions.
+const char* library_version();
+
+struct ModelInfo {
+  std::string style;             // "martial", "indian", or what the trainer was told
+  int frames = 30;               // f the model was trained for
+  double fps = 120.0;            // frame rate of the training windows
+  int artn_plus_index = 0;       // Algorithm 1's index, 1-based frame in [f/2, f]; 0 = not selected
+  int epochs = 0;                // epochs trained so far
+  int best_epoch = 0;            // epoch whose weights these are (best validation loss)
+  double val_loss = 0;           // validation loss (normalized MSE) of these weights
+  std::string optimizer;         // "adam" or "sgd"
+  std::string training_command;  // the exact command line
+  std::string training_config;   // JSON of every training option
+  Recipe recipe;                 // how inputs are prepared and outputs read (metadata "recipe";
+                                 // files without it are the paper's recipe)
+  std::uint64_t data_fingerprint = 0;
+  std::string code_version = library_version();
+  JointProfile profile;
+  Normalizer normalizer;
+};
+
+struct Model {
+  ModelInfo info;
+  nn::Artn<float> net;  // shape and weights
+};
+
+// Checks the pieces agree (D = 3J, μ/σ sizes, index range, parents) before saving or after loading.
+Status validate(const ModelInfo& info, const nn::ArtnShape& shape, const std::string& source);
+
+// Everything of the model as a TensorDict (weights as `weights_dtype`: F32 or F16).
+Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype = DType::kF32);
+Result<Model> model_from_tensors(const TensorDict& d, const std::string& source);
+
+// Atomic write (temporary file, then rename); reading validates every tensor and field and names
+// the file and the field in errors.
+Status save_model(const std::filesystem::path& path, const Model& m, DType weights_dtype = DType::kF32);
+Result<Model> load_model(const std::filesystem::path& path);
+
+}  // namespace inbetween

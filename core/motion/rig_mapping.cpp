@@ -1,0 +1,562 @@
+// Rig mapping (see rig_mapping.hpp): the aliases file, the name and structural rules, the
+// structural fallback and the user's mapping file.
+#include "core/motion/rig_mapping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/json.hpp"
+#include "core/motion/kinematics.hpp"
+#include "core/motion/rig_names.hpp"
+
+namespace inbetween {
+
+extern const char* const kCmuAclstm22AliasesJson;  // generated from assets/profiles/
+
+const std::vector<std::string>* JointAliases::find(std::string_view base) const {
+  for (const auto& [b, list] : by_base)
+    if (b == base) return &list;
+  return nullptr;
+}
+
+Result<JointAliases> parse_joint_aliases(std::string_view json_text, const std::string& source) {
+  auto doc = parse_json(json_text);
+  if (!doc) return Error{source + ": " + doc.message()};
+  const Json* profile = doc->find("profile");
+  if (!profile || !profile->is_string()) return Error{source + ": field \"profile\" must be a string"};
+  const Json* aliases = doc->find("aliases");
+  if (!aliases || !aliases->is_object()) return Error{source + ": field \"aliases\" must be an object"};
+  JointAliases out;
+  out.profile = profile->as_string();
+  for (const auto& [base, list] : aliases->as_object()) {
+    if (!list.is_array()) return Error{source + ": aliases." + base + " must be an array of strings"};
+    std::vector<std::string> names;
+    for (const Json& a : list.as_array()) {
+      if (!a.is_string() || a.as_string().empty() ||
+          !std::all_of(a.as_string().begin(), a.as_string().end(), [](char c) { return c >= 'a' && c <= 'z'; }))
+        return Error{source + ": aliases." + base + ": every alias must be lower-case letters a-z"};
+      names.push_back(a.as_string());
+    }
+    out.by_base.emplace_back(base, std::move(names));
+  }
+  return out;
+}
+
+const JointAliases& cmu_aclstm_22_aliases() {
+  static const JointAliases aliases = [] {
+    auto a = parse_joint_aliases(kCmuAclstm22AliasesJson, "assets/profiles/cmu-aclstm-22.aliases.json");
+    assert(a && "the embedded aliases file is checked by the tests");
+    return a ? *a : JointAliases{};
+  }();
+  return aliases;
+}
+
+const char* mapped_by_name(MappedBy m) {
+  switch (m) {
+    case MappedBy::kName: return "name";
+    case MappedBy::kAlias: return "alias";
+    case MappedBy::kStructure: return "structure";
+    case MappedBy::kUser: return "user";
+    case MappedBy::kVirtual: return "virtual";
+    case MappedBy::kMissing: break;
+  }
+  return "missing";
+}
+
+Result<UserMapping> parse_user_mapping(std::string_view json_text, const std::string& source) {
+  auto doc = parse_json(json_text);
+  if (!doc) return Error{source + ": " + doc.message()};
+  if (!doc->is_object()) return Error{source + ": a mapping file is a JSON object {\"joints\": {...}}"};
+  const Json* joints = doc->find("joints");
+  if (!joints || !joints->is_object())
+    return Error{source + ": field \"joints\" must be an object {\"<profile joint>\": \"<file joint>\" or null}"};
+  UserMapping m;
+  m.source = source;
+  for (const auto& [k, v] : joints->as_object()) {
+    if (v.is_null())
+      m.joints.emplace_back(k, "");
+    else if (v.is_string() && !v.as_string().empty())
+      m.joints.emplace_back(k, v.as_string());
+    else
+      return Error{source + ": joints." + k + " must be a joint name of the file or null"};
+  }
+  return m;
+}
+
+Result<UserMapping> read_user_mapping(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path.string() + ": cannot open"};
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{path.string() + ": cannot read"};
+  return parse_user_mapping(text.str(), path.string());
+}
+
+bool RigMapping::by_name() const {
+  return !how.empty() && std::all_of(how.begin(), how.end(), [](MappedBy m) { return m == MappedBy::kName; });
+}
+
+int RigMapping::count(MappedBy m) const { return static_cast<int>(std::count(how.begin(), how.end(), m)); }
+
+bool may_be_virtual(const JointProfile& profile, int k) {
+  if (k <= 0 || k >= profile.joint_count()) return false;
+  const std::string base = joint_words(profile.joint_names[k]).base;
+  return base == "collar" || base == "buttock" || base == "neck";
+}
+
+namespace {
+
+constexpr double kZeroBoneFraction = 1e-3;  // a bone shorter than this × the rig's size is a point
+
+// The hierarchy with the queries the rules need.
+class Tree {
+ public:
+  explicit Tree(const Skeleton& s) : s_(s), children_(s.joints.size()), depth_(s.joints.size(), 0) {
+    for (size_t j = 0; j < s.joints.size(); ++j) {
+      words_.push_back(joint_words(s.joints[j].name));
+      const int p = s.joints[j].parent;
+      if (p >= 0) {
+        children_[p].push_back(static_cast<int>(j));
+        depth_[j] = depth_[p] + 1;
+      }
+    }
+    for (const auto& j : s.joints) size_ += j.offset_cm.norm();
+  }
+  int size() const { return static_cast<int>(s_.joints.size()); }
+  bool end_site(int j) const { return s_.joints[j].end_site; }
+  const JointWords& words(int j) const { return words_[j]; }
+  int depth(int j) const { return depth_[j]; }
+  int parent(int j) const { return s_.joints[j].parent; }
+  const std::vector<int>& children(int j) const { return children_[j]; }
+  double bone(int j) const { return s_.joints[j].offset_cm.norm(); }
+  double rig_size() const { return size_; }  // sum of all bone lengths (file units)
+  // j strictly below `ancestor`.
+  bool below(int j, int ancestor) const {
+    if (j < 0 || ancestor < 0) return false;
+    for (int a = parent(j); a >= 0; a = parent(a))
+      if (a == ancestor) return true;
+    return false;
+  }
+  int lca(int a, int b) const {
+    if (a < 0 || b < 0) return -1;
+    while (a != b) {
+      if (depth_[a] >= depth_[b]) a = parent(a);
+      else b = parent(b);
+      if (a < 0 || b < 0) return -1;
+    }
+    return a;
+  }
+  // The child of `ancestor` on the path down to `j` (j itself when it is a child).
+  int child_toward(int ancestor, int j) const {
+    if (!below(j, ancestor)) return -1;
+    while (parent(j) != ancestor) j = parent(j);
+    return j;
+  }
+  // Length of the longest chain below j (sum of bone lengths, file units).
+  double reach(int j) const {
+    double best = 0;
+    for (int c : children_[j]) best = std::max(best, bone(c) + reach(c));
+    return best;
+  }
+  // Joints with channels in the longest-path subtree of j (j included).
+  int chain_joints(int j) const {
+    int best = 0;
+    for (int c : children_[j])
+      if (!end_site(c)) best = std::max(best, chain_joints(c));
+    return 1 + best;
+  }
+  // The path from j down the child of longest reach at each step, to a leaf.
+  std::vector<int> longest_chain(int j) const {
+    std::vector<int> chain = {j};
+    while (!children_[j].empty()) {
+      int next = children_[j][0];
+      for (int c : children_[j])
+        if (bone(c) + reach(c) > bone(next) + reach(next)) next = c;
+      chain.push_back(next);
+      j = next;
+    }
+    return chain;
+  }
+
+ private:
+  const Skeleton& s_;
+  std::vector<std::vector<int>> children_;
+  std::vector<int> depth_;
+  std::vector<JointWords> words_;
+  double size_ = 0;
+};
+
+// The first alias (in order) any joint of `side` carries, among joints that pass `ok`; of several
+// such joints, the one nearest the root. -1 when none.
+template <class Ok>
+int find_alias(const Tree& t, Side side, const std::vector<std::string>* aliases, Ok ok) {
+  if (!aliases) return -1;
+  for (const std::string& alias : *aliases) {
+    int best = -1;
+    for (int j = 0; j < t.size(); ++j) {
+      if (t.end_site(j) || t.words(j).side != side || t.words(j).base != alias || !ok(j)) continue;
+      if (best < 0 || t.depth(j) < t.depth(best)) best = j;
+    }
+    if (best >= 0) return best;
+  }
+  return -1;
+}
+
+// Role results per side: index 0 = right, 1 = left (the profile's r/l prefixes).
+struct Limbs {
+  int thigh[2] = {-1, -1}, shin[2] = {-1, -1}, foot[2] = {-1, -1};
+  int shldr[2] = {-1, -1}, forearm[2] = {-1, -1}, hand[2] = {-1, -1};
+  bool complete() const {
+    for (int s = 0; s < 2; ++s)
+      if (thigh[s] < 0 || shin[s] < 0 || foot[s] < 0 || forearm[s] < 0 || hand[s] < 0) return false;
+    return true;
+  }
+};
+
+// Two consecutive bones of the chain with the largest summed length: returns i so that chain[i]
+// → chain[i+1] → chain[i+2] are upper limb, lower limb and the end joint (hip–knee–ankle,
+// shoulder–elbow–wrist); -1 when the chain is too short.
+int longest_two_bones(const Tree& t, const std::vector<int>& chain) {
+  int best = -1;
+  double best_len = -1;
+  for (size_t i = 0; i + 2 < chain.size(); ++i) {
+    if (t.end_site(chain[i + 2])) continue;
+    const double len = t.bone(chain[i + 1]) + t.bone(chain[i + 2]);
+    if (len > best_len) best_len = len, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// The structural fallback: the hip is the joint nearest the root where three long chains branch
+// (two legs, one spine); the chest is where the spine splits into two long chains (arms) and
+// another (neck); in each limb the two longest consecutive bones are upper and lower limb. Left
+// and right come from frame 0's pose: up = chest − hip, forward = where the toes point, left =
+// up × forward (right-handed axes).
+Limbs structural_limbs(const Tree& t, const JointPositions& frame0, int* out_hip, int* out_chest) {
+  Limbs limbs;
+  auto long_children = [&](int j, int min_joints) {
+    std::vector<int> out;
+    for (int c : t.children(j))
+      if (!t.end_site(c) && t.chain_joints(c) >= min_joints) out.push_back(c);
+    return out;
+  };
+  auto chest_in = [&](int top) {
+    // Breadth first from `top`: the first joint with ≥ 2 arm-long branches and one more branch.
+    std::vector<int> queue = {top};
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int j = queue[q];
+      if (long_children(j, 3).size() >= 2 && long_children(j, 1).size() >= 3) return j;
+      for (int c : t.children(j)) queue.push_back(c);
+    }
+    return -1;
+  };
+  int hip = -1, chest = -1, spine = -1;
+  std::vector<int> legs;
+  for (int j = 0; j < t.size() && hip < 0; ++j) {
+    const std::vector<int> branches = long_children(j, 3);
+    if (branches.size() < 2) continue;
+    for (int b : branches) {
+      const int c = chest_in(b);
+      if (c < 0) continue;
+      spine = b, chest = c;
+      break;
+    }
+    if (spine < 0) continue;
+    for (int b : branches)
+      if (b != spine) legs.push_back(b);
+    // Legs that hang from a pelvis joint beside the spine (DAZ Genesis: hip → pelvis → thighs,
+    // hip → abdomen): the pelvis's long branches are the legs.
+    if (legs.size() == 1 && long_children(legs[0], 3).size() >= 2) legs = long_children(legs[0], 3);
+    std::sort(legs.begin(), legs.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
+    if (legs.size() >= 2) hip = j;
+  }
+  if (hip < 0) return limbs;
+  *out_hip = hip;
+  *out_chest = chest;
+  std::vector<int> arms = long_children(chest, 3);
+  std::sort(arms.begin(), arms.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
+  auto at = [&](int j) { return Eigen::Vector3f(frame0.block<1, 3>(0, 3 * j).transpose()); };
+  const Eigen::Vector3f up = (at(chest) - at(hip)).normalized();
+  struct Found { int top, mid, end; };
+  auto limb = [&](int branch) -> Found {
+    const std::vector<int> chain = t.longest_chain(branch);
+    const int i = longest_two_bones(t, chain);
+    if (i < 0) return {-1, -1, -1};
+    return {chain[i], chain[i + 1], chain[i + 2]};
+  };
+  const Found leg0 = limb(legs[0]), leg1 = limb(legs[1]);
+  if (leg0.top < 0 || leg1.top < 0 || arms.size() < 2) return limbs;
+  Eigen::Vector3f forward = Eigen::Vector3f::Zero();
+  for (const Found& l : {leg0, leg1}) {
+    const std::vector<int> toe = t.longest_chain(l.end);
+    forward += at(toe.back()) - at(l.end);
+  }
+  forward -= forward.dot(up) * up;
+  const Eigen::Vector3f left = up.cross(forward);
+  if (forward.norm() < 1e-6f || !left.allFinite()) return limbs;
+  const bool leg0_left = (at(leg0.top) - at(hip)).dot(left) > (at(leg1.top) - at(hip)).dot(left);
+  const Found& lleg = leg0_left ? leg0 : leg1;
+  const Found& rleg = leg0_left ? leg1 : leg0;
+  limbs.thigh[0] = rleg.top, limbs.shin[0] = rleg.mid, limbs.foot[0] = rleg.end;
+  limbs.thigh[1] = lleg.top, limbs.shin[1] = lleg.mid, limbs.foot[1] = lleg.end;
+  const Found arm0 = limb(arms[0]), arm1 = limb(arms[1]);
+  if (arm0.top < 0 || arm1.top < 0) return limbs;
+  const bool arm0_left = (at(arm0.top) - at(chest)).dot(left) > (at(arm1.top) - at(chest)).dot(left);
+  const Found& larm = arm0_left ? arm0 : arm1;
+  const Found& rarm = arm0_left ? arm1 : arm0;
+  limbs.shldr[0] = rarm.top, limbs.forearm[0] = rarm.mid, limbs.hand[0] = rarm.end;
+  limbs.shldr[1] = larm.top, limbs.forearm[1] = larm.mid, limbs.hand[1] = larm.end;
+  return limbs;
+}
+
+// Found joints per profile base word and side ("shldr" right, ...), with how each was found.
+struct Found {
+  int joint = -1;
+  MappedBy how = MappedBy::kMissing;
+};
+struct Roles {
+  Found hip, chest, neck, head;
+  Found collar[2], shldr[2], forearm[2], hand[2], buttock[2], thigh[2], shin[2], foot[2], footend[2];
+  const Found* role(const JointWords& w) const {
+    const int s = w.side == Side::kLeft ? 1 : 0;
+    if (w.side == Side::kNone) {
+      if (w.base == "hip") return &hip;
+      if (w.base == "chest") return &chest;
+      if (w.base == "neck") return &neck;
+      if (w.base == "head") return &head;
+      return nullptr;
+    }
+    if (w.base == "collar") return &collar[s];
+    if (w.base == "shldr") return &shldr[s];
+    if (w.base == "forearm") return &forearm[s];
+    if (w.base == "hand") return &hand[s];
+    if (w.base == "buttock") return &buttock[s];
+    if (w.base == "thigh") return &thigh[s];
+    if (w.base == "shin") return &shin[s];
+    if (w.base == "foot") return &foot[s];
+    if (w.base == "footend") return &footend[s];
+    return nullptr;
+  }
+};
+
+Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
+  Roles r;
+  auto A = [&](const char* base) { return aliases.find(base); };
+  auto any = [](int) { return true; };
+  auto tag = [&](int j, const char* base, MappedBy otherwise) {
+    if (j < 0) return Found{};
+    const auto* list = A(base);
+    const bool alias = list && std::find(list->begin(), list->end(), t.words(j).base) != list->end();
+    return Found{j, alias ? MappedBy::kAlias : otherwise};
+  };
+  const Side sides[2] = {Side::kRight, Side::kLeft};
+  Limbs limbs;
+  for (int s = 0; s < 2; ++s) {
+    limbs.forearm[s] = find_alias(t, sides[s], A("forearm"), any);
+    const int fa = limbs.forearm[s];
+    limbs.hand[s] = find_alias(t, sides[s], A("hand"), [&](int j) { return t.below(j, fa); });
+    limbs.thigh[s] = find_alias(t, sides[s], A("thigh"), any);
+    const int th = limbs.thigh[s];
+    limbs.shin[s] = find_alias(t, sides[s], A("shin"), [&](int j) { return t.below(j, th); });
+    const int sh = limbs.shin[s];
+    limbs.foot[s] = find_alias(t, sides[s], A("foot"), [&](int j) { return t.below(j, sh); });
+  }
+  MappedBy limb_how = MappedBy::kAlias;
+  int struct_hip = -1, struct_chest = -1;
+  if (!limbs.complete() && clip.frame_count() > 0) {
+    JointPositions frame0(1, 3 * t.size());
+    forward_kinematics_frame(clip.skeleton, clip.channels.row(0).data(), frame0.data());
+    Limbs s = structural_limbs(t, frame0, &struct_hip, &struct_chest);
+    if (s.complete()) limbs = s, limb_how = MappedBy::kStructure;
+  }
+  for (int s = 0; s < 2; ++s) {
+    r.forearm[s] = {limbs.forearm[s], limbs.forearm[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.hand[s] = {limbs.hand[s], limbs.hand[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.thigh[s] = {limbs.thigh[s], limbs.thigh[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.shin[s] = {limbs.shin[s], limbs.shin[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.foot[s] = {limbs.foot[s], limbs.foot[s] < 0 ? MappedBy::kMissing : limb_how};
+  }
+  // Chest: where the two arms meet.
+  const int chest = t.lca(limbs.forearm[0], limbs.forearm[1]);
+  r.chest = tag(chest, "chest", MappedBy::kStructure);
+  // Head: by name below the chest, else the deepest joint of the chest's branch that holds no arm.
+  int head = find_alias(t, Side::kNone, A("head"), [&](int j) { return t.below(j, chest); });
+  MappedBy head_how = MappedBy::kAlias;
+  if (head < 0 && chest >= 0) {
+    int branch = -1;  // the chest's longest branch that holds no arm
+    for (int c : t.children(chest)) {
+      const bool arm = c == limbs.forearm[0] || c == limbs.forearm[1] || t.below(limbs.forearm[0], c) ||
+                       t.below(limbs.forearm[1], c);
+      if (!t.end_site(c) && !arm && (branch < 0 || t.reach(c) > t.reach(branch))) branch = c;
+    }
+    if (branch >= 0) {
+      std::vector<int> chain = t.longest_chain(branch);
+      while (t.end_site(chain.back())) chain.pop_back();
+      head = chain.back();
+    }
+    head_how = MappedBy::kStructure;
+  }
+  if (head >= 0) r.head = {head, head_how};
+  const int neck = t.child_toward(chest, head);
+  if (neck >= 0 && neck != head) r.neck = tag(neck, "neck", MappedBy::kStructure);
+  else if (neck == head && head >= 0) r.neck = {-1, MappedBy::kVirtual};
+  // Upper arm between chest and forearm (by alias, else the forearm's parent); collar above it.
+  for (int s = 0; s < 2; ++s) {
+    const int fa = limbs.forearm[s];
+    int sh = limbs.shldr[s];
+    MappedBy sh_how = limb_how;
+    if (limb_how == MappedBy::kAlias || sh < 0) {
+      sh = find_alias(t, sides[s], A("shldr"), [&](int j) { return t.below(j, chest) && t.below(fa, j); });
+      sh_how = MappedBy::kAlias;
+      if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
+    }
+    if (sh >= 0) r.shldr[s] = {sh, sh_how};
+    const int collar = t.child_toward(chest, sh);
+    if (collar >= 0 && collar != sh) r.collar[s] = tag(collar, "collar", MappedBy::kStructure);
+    else if (sh >= 0) r.collar[s] = {-1, MappedBy::kVirtual};
+  }
+  // Hip: where the legs and the spine meet. Buttocks between it and the thighs; toe tips at the
+  // end of the longest chain below each foot.
+  int hip = t.lca(t.lca(limbs.thigh[0], limbs.thigh[1]), chest);
+  if (hip < 0)  // no legs (an upper-body rig): the hip by name, above the chest
+    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest >= 0 && t.below(chest, j); });
+  r.hip = tag(hip, "hip", MappedBy::kStructure);
+  for (int s = 0; s < 2; ++s) {
+    const int th = limbs.thigh[s];
+    const int b = t.child_toward(hip, th);
+    if (b >= 0 && b != th) r.buttock[s] = tag(b, "buttock", MappedBy::kStructure);
+    else if (th >= 0) r.buttock[s] = {-1, MappedBy::kVirtual};
+    const int ft = limbs.foot[s];
+    if (ft >= 0 && !t.children(ft).empty()) r.footend[s] = {t.longest_chain(ft).back(), MappedBy::kStructure};
+  }
+  // One pelvis joint that holds both thighs is no buttock of either side: both are virtual.
+  if (r.buttock[0].joint >= 0 && r.buttock[0].joint == r.buttock[1].joint) r.buttock[0] = r.buttock[1] = {-1, MappedBy::kVirtual};
+  // A buttock, collar or neck of zero length sits on its parent: it says nothing about the
+  // body, so it is placed like a missing one.
+  const double zero = kZeroBoneFraction * t.rig_size();
+  for (Found* f : {&r.neck, &r.collar[0], &r.collar[1], &r.buttock[0], &r.buttock[1]})
+    if (f->joint >= 0 && t.bone(f->joint) <= zero) *f = {-1, MappedBy::kVirtual};
+  return r;
+}
+
+// Nearest profile ancestor of k that is mapped to a file joint.
+int mapped_ancestor(const JointProfile& p, const RigMapping& m, int k) {
+  for (int a = p.parents[k]; a >= 0; a = p.parents[a])
+    if (m.skeleton_joint[a] >= 0) return a;
+  return -1;
+}
+
+}  // namespace
+
+RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAliases& aliases, const UserMapping* user) {
+  const Skeleton& s = clip.skeleton;
+  const int J = profile.joint_count();
+  RigMapping m;
+  m.skeleton_joint.assign(J, -1);
+  m.how.assign(J, MappedBy::kMissing);
+  // The model's own rig: every joint under its own name.
+  bool all_named = true;
+  for (int k = 0; k < J; ++k) {
+    const int j = s.find(profile.joint_names[k]);
+    if (j < 0) all_named = false;
+    m.skeleton_joint[k] = j;
+  }
+  if (all_named) {
+    std::fill(m.how.begin(), m.how.end(), MappedBy::kName);
+  } else {
+    const Tree t(s);
+    const Roles roles = find_roles(t, clip, aliases);
+    for (int k = 0; k < J; ++k) {
+      const Found* f = roles.role(joint_words(profile.joint_names[k]));
+      // A profile joint no rule knows (another profile) is found by its own name only.
+      const int j = f ? f->joint : s.find(profile.joint_names[k]);
+      m.skeleton_joint[k] = j;
+      m.how[k] = f ? f->how : (j >= 0 ? MappedBy::kName : MappedBy::kMissing);
+      if (m.how[k] == MappedBy::kAlias && s.joints[j].name == profile.joint_names[k]) m.how[k] = MappedBy::kName;
+    }
+  }
+  if (user) {
+    for (const auto& [pj, fj] : user->joints) {
+      const auto it = std::find(profile.joint_names.begin(), profile.joint_names.end(), pj);
+      if (it == profile.joint_names.end()) {
+        m.problems.push_back(user->source + ": " + pj + " is not a joint of profile " + profile.name);
+        continue;
+      }
+      const int k = static_cast<int>(it - profile.joint_names.begin());
+      if (fj.empty()) {
+        if (!may_be_virtual(profile, k)) {
+          m.problems.push_back(user->source + ": " + pj + " cannot be null (only collars, buttocks and neck can)");
+          continue;
+        }
+        m.skeleton_joint[k] = -1;
+        m.how[k] = MappedBy::kVirtual;
+        continue;
+      }
+      const int j = s.find(fj);
+      if (j < 0) {
+        m.problems.push_back(user->source + ": " + pj + " → " + fj + ": no joint " + fj + " in " + clip.source);
+        continue;
+      }
+      m.skeleton_joint[k] = j;
+      m.how[k] = MappedBy::kUser;
+    }
+  }
+  // What keeps the model from using it.
+  std::string missing;
+  for (int k = 0; k < J; ++k) {
+    if (m.how[k] == MappedBy::kVirtual && !may_be_virtual(profile, k)) m.how[k] = MappedBy::kMissing;
+    if (m.how[k] == MappedBy::kMissing) missing += (missing.empty() ? "" : ", ") + profile.joint_names[k];
+  }
+  if (!missing.empty()) m.problems.push_back("no joint for " + missing);
+  for (int k = 0; k < J; ++k) {
+    const int j = m.skeleton_joint[k];
+    if (j < 0) continue;
+    for (int other = 0; other < k; ++other)
+      if (m.skeleton_joint[other] == j)
+        m.problems.push_back(profile.joint_names[k] + " and " + profile.joint_names[other] + " are both " + s.joints[j].name);
+    const int a = mapped_ancestor(profile, m, k);
+    if (k > 0 && a < 0) {
+      m.problems.push_back(profile.joint_names[k] + " (" + s.joints[j].name + ") has no mapped joint above it");
+      continue;
+    }
+    if (a < 0) continue;
+    const int ja = m.skeleton_joint[a];
+    bool below = false;
+    for (int up = s.joints[j].parent; up >= 0 && !below; up = s.joints[up].parent) below = up == ja;
+    if (!below)
+      m.problems.push_back(profile.joint_names[k] + " (" + s.joints[j].name + ") is not below " + profile.joint_names[a] +
+                           " (" + s.joints[ja].name + ")");
+  }
+  for (int k = 0; k < J; ++k)
+    if (m.how[k] == MappedBy::kVirtual) {
+      bool child_mapped = false;
+      for (int c = 0; c < J; ++c)
+        if (profile.parents[c] == k && m.skeleton_joint[c] >= 0) child_mapped = true;
+      if (mapped_ancestor(profile, m, k) < 0 || !child_mapped)
+        m.problems.push_back(profile.joint_names[k] + " cannot be placed: the joints around it are not mapped");
+    }
+  return m;
+}
+
+std::string mapping_error(const RigMapping& m, const JointProfile& profile, const std::string& source) {
+  std::string out = "skeleton of " + source + " does not fit profile " + profile.name + ": ";
+  for (size_t i = 0; i < m.problems.size(); ++i) out += (i ? "; " : "") + m.problems[i];
+  return out;
+}
+
+std::string format_user_mapping(const RigMapping& m, const Skeleton& s, const JointProfile& profile) {
+  Json joints = Json::object();
+  for (int k = 0; k < profile.joint_count(); ++k) {
+    if (m.how[k] == MappedBy::kMissing) continue;
+    const int j = m.skeleton_joint[k];
+    joints.set(profile.joint_names[k], j >= 0 ? Json(s.joints[j].name) : Json());
+  }
+  Json doc = Json::object();
+  doc.set("profile", profile.name);
+  doc.set("joints", std::move(joints));
+  return write_json_pretty(doc) + "\n";
+}
+
+}  // namespace inbetween
