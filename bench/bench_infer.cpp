@@ -27,6 +27,7 @@
 namespace {
 
 using namespace inbetween::nn;
+using inbetween::Xoshiro256ss;
 using Clock = std::chrono::steady_clock;
 
 struct Timing {

@@ -30,6 +30,7 @@
 namespace {
 
 using namespace inbetween::nn;
+using inbetween::Xoshiro256ss;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) {

@@ -108,7 +108,7 @@ void add_line_plot(const LinePlot& p, const PlotRect& a, Overlay& out) {
   out.labels.push_back({p.x_label, {(f.x0 + f.x1) / 2, f.y1 + 18}, kText, 1, Anchor::kTopCentre});
   if (p.dashed_x > 0) {
     const float x = f.px(static_cast<float>(p.dashed_x), lo, hi);
-    for (float y = f.y0; y < f.y1; y += 10) out.lines.push_back({{{x, y}, {x, std::min(y + 6, f.y1)}}, kAxis, 1.5f});
+    for (float y = f.y0; y < f.y1; y += 10) out.lines.push_back({{{x, y}, {x, std::min(y + 6, f.y1)}}, p.dashed_colour, 1.5f});
   }
   for (bool underlay : {true, false})
     for (const auto& s : p.series) {

@@ -37,6 +37,7 @@ struct LinePlot {
   bool legend = true;     // method names and colours, top right inside the plot
   std::vector<Series> series;
   int dashed_x = 0;       // > 0: dashed vertical line at this x (the ARTN+ index)
+  glm::vec4 dashed_colour{0.15f, 0.15f, 0.15f, 1};  // the axes' colour unless set
   float cursor_x = 0;     // > 0: solid vertical cursor at this x
   float y_max = 0;        // 0 = automatic
 };

@@ -26,7 +26,8 @@ std::string paper_cell(const PaperRow& paper, Method m, bool tail) {
     case Method::kInter: return fmt(tail ? paper.tail_inter : paper.inter);
     case Method::kArtn: return fmt(tail ? paper.tail_artn : paper.artn);
     case Method::kArtnPlus: return fmt(tail ? paper.tail_artn_plus : paper.artn_plus);
-    case Method::kHermite: break;
+    case Method::kHermite:
+    case Method::kGroundTruth: break;
   }
   return "-";
 }

@@ -76,6 +76,12 @@ target_include_directories(inbetween_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUD
                                                            ${IMGUI_INCLUDE_DIR}/backends ${IMGUI_BACKENDS_DIR})
 target_link_libraries(inbetween_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw OpenGL::GL ${CMAKE_DL_LIBS})
 target_compile_options(inbetween_imgui_backends PRIVATE -w)
+# Debian's imgui_impl_opengl3_loader.h (gl3w) fills its 53-entry proc array from a longer name
+# list, inside a union big enough for both: UBSan's bounds check reports it. It is the package's
+# code, not ours: the ASan build checks these two files for addresses only.
+if(INBETWEEN_SANITIZE STREQUAL "address")
+  target_compile_options(inbetween_imgui_backends PRIVATE -fno-sanitize=undefined)
+endif()
 
 set(STUDIO_WINDOW_SOURCES
     window/app.cpp

@@ -474,8 +474,10 @@ Status check_writable(const Clip& clip, const std::string& where) {
   for (size_t i = 0; i < joints.size(); ++i) {
     const Joint& j = joints[i];
     const std::string joint = "joint " + std::to_string(i) + " " + in_quotes(j.name);
-    if (j.name.empty() || std::any_of(j.name.begin(), j.name.end(),
-                                      [](char c) { return is_space(c) || c == '{' || c == '}'; }))
+    // A name is the rest of its line (read_bvh): blanks inside are kept, but not at its ends, and
+    // no line break or brace.
+    if (j.name.empty() || is_space(j.name.front()) || is_space(j.name.back()) ||
+        std::any_of(j.name.begin(), j.name.end(), [](char c) { return is_line_end(c) || c == '{' || c == '}'; }))
       return Error{where + ": " + joint + " has a name BVH cannot hold"};
     if (j.parent < -1 || j.parent >= static_cast<int>(i))
       return Error{where + ": " + joint + " has parent " + std::to_string(j.parent) +

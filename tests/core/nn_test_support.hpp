@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <initializer_list>
+
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -66,6 +69,14 @@ SequenceBatch<Scalar> random_batch(const ArtnShape& s, int f, int B, uint64_t se
   for (Index i = 0; i < batch.target.size(); ++i) batch.target.data()[i] = Scalar(rng.uniform(-1, 1));
   draw_teacher_mask(seed + 1, 0.3, batch.teacher_mask);
   return batch;
+}
+
+// Sets the parameter tensor `name` of a double network to `values` (row-major, its numel).
+inline void set(Artn<double>& m, const char* name, std::initializer_list<double> values) {
+  const TensorInfo* t = m.params().find(name);
+  ASSERT_NE(t, nullptr) << name;
+  ASSERT_EQ(t->numel, values.size()) << name;
+  std::copy(values.begin(), values.end(), m.params().data() + t->offset);
 }
 
 }  // namespace inbetween::nn::test

@@ -310,6 +310,16 @@ TEST(Bvh, JointNamesWithBlanksAreTheRestOfTheLine) {
   const Clip back = parse_ok(format_bvh(clip));
   ASSERT_EQ(back.skeleton.joints.size(), 3u);
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(back.skeleton.joints[i].name, j[i].name);
+  const auto path = test::scratch_dir("bvh_blank_names") / "biped.bvh";
+  EXPECT_TRUE(write_bvh(clip, path).is_ok());
+  // What the reader could not give back is refused by the writer, naming the joint.
+  for (const char* bad : {" Bip01 L Calf", "Bip01 L Calf ", "Bip01\nL Calf", "Bip01 {L} Calf"}) {
+    Clip odd = clip;
+    odd.skeleton.joints[2].name = bad;
+    const Status st = write_bvh(odd, path);
+    ASSERT_FALSE(st.is_ok()) << bad;
+    EXPECT_NE(st.message().find("has a name BVH cannot hold"), std::string::npos) << st.message();
+  }
 }
 
 TEST(Bvh, LineEndingsLfCrlfCrAndMixed) {
@@ -686,7 +696,7 @@ TEST(Bvh, WriteIsAtomicAndRoundTrips) {
   ASSERT_FALSE(non_finite.is_ok());
   EXPECT_NE(non_finite.message().find("non-finite"), std::string::npos);
   bad = clip;
-  bad.skeleton.joints[1].name = "has space";
+  bad.skeleton.joints[1].name = "line\nbreak";  // (inner blanks are fine: JointNamesWithBlanks...)
   EXPECT_FALSE(write_bvh(bad, path).is_ok());
   bad = clip;
   bad.skeleton.joints[3].first_channel = 1000;  // "leaf", 2 channels

@@ -34,12 +34,6 @@ using namespace inbetween::nn::test;
 
 // ---- The ARTN wiring on a one-unit network (D = H = E = dec1 = dec2 = 1), f = 3, B = 1 ----
 // Expected values come from an independent Python transcription of docs/artn.md "Forward".
-void set(Artn<double>& m, const char* name, std::initializer_list<double> values) {
-  const TensorInfo* t = m.params().find(name);
-  ASSERT_NE(t, nullptr) << name;
-  ASSERT_EQ(t->numel, values.size()) << name;
-  std::copy(values.begin(), values.end(), m.params().data() + t->offset);
-}
 
 Artn<double> one_unit_network() {
   Artn<double> m(ArtnShape{1, 1, 1, 1, 1});

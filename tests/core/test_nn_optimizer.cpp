@@ -75,7 +75,7 @@ TEST(NnOptimizer, ClipGradNorm) {
   ParamBuffer<double> p;
   p.add("w", {2});
   p.finalize();
-  p.grads() << 3.0, 4.0;
+  p.grads().head(2) << 3.0, 4.0;  // the tensor is padded to the buffer's alignment
   EXPECT_NEAR(clip_grad_norm(p, 1.0), 5.0, kExactTol);
   EXPECT_NEAR(p.grads()(0), 0.6, kExactTol);
   EXPECT_NEAR(p.grads()(1), 0.8, kExactTol);

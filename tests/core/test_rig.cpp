@@ -250,7 +250,11 @@ TEST(RigMapping, StructuralFallbackFindsTheLimbsOfARenamedRig) {
     ASSERT_TRUE(clip) << clip.message();
     const RigMapping named = map_rig(*clip, profile, cmu_aclstm_22_aliases());
     Clip renamed = *clip;
-    for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) renamed.skeleton.joints[j].name = "j" + std::to_string(j);
+    for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) {
+    char name[24];  // (not "j" + std::to_string(j): GCC 12 reports a false -Wrestrict there)
+    std::snprintf(name, sizeof name, "j%zu", j);
+    renamed.skeleton.joints[j].name = name;
+  }
     const RigMapping found = map_rig(renamed, profile, cmu_aclstm_22_aliases());
     for (const char* pj : {"hip", "chest", "rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot", "rForeArm", "rHand",
                            "lForeArm", "lHand"}) {
@@ -482,7 +486,11 @@ TEST(RigMapping, TheUsualNamingSchemesMapByName) {
   const SchemeNames& daz = schemes.back();
   Clip named = parse(scheme_bvh(daz));
   Clip renamed = named;
-  for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) renamed.skeleton.joints[j].name = "j" + std::to_string(j);
+  for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) {
+    char name[24];  // (not "j" + std::to_string(j): GCC 12 reports a false -Wrestrict there)
+    std::snprintf(name, sizeof name, "j%zu", j);
+    renamed.skeleton.joints[j].name = name;
+  }
   const RigMapping by_name = map_rig(named, profile, cmu_aclstm_22_aliases());
   const RigMapping found = map_rig(renamed, profile, cmu_aclstm_22_aliases());
   ASSERT_TRUE(found.usable()) << mapping_error(found, profile, "renamed daz");
@@ -645,7 +653,9 @@ TEST(ClipTransition, SplicedExportReadsBackWithTheClipUnchangedOutsideTheTransit
     // flipped the chest (PyMO's collars are parallel) made it 7.8 in/frame against 0.62.
     const JointPositions played = forward_kinematics(*back);
     const double elsewhere = max_velocity_change(played, start, end);
-    if (std::string(file) == "pymo_walk_120fps.bvh") EXPECT_LE(velocity_change(played, start), elsewhere) << file;
+    if (std::string(file) == "pymo_walk_120fps.bvh") {
+      EXPECT_LE(velocity_change(played, start), elsewhere) << file;
+    }
     std::printf("%s: velocity change at the keys %.4f, %.4f; elsewhere up to %.4f (file units/frame)\n", file,
                 velocity_change(played, start), velocity_change(played, end), elsewhere);
   }

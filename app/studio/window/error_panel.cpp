@@ -63,7 +63,7 @@ void draw_error_panel(App& app) {
   // The plot model of the eval figures (render/plot.hpp), with a compact frame and no legend
   // (the column on the left names the methods), drawn by ImGui's draw list.
   render::LinePlot plot;
-  plot.margins = {44, 8, 8, 30};
+  plot.margins = {44, 8, 8, 34};
   plot.legend = false;
   plot.x_label = "frame, " + std::string(space_name(s.view.error_space));
   plot.cursor_x = static_cast<float>(s.playback.frame + 1);
@@ -81,6 +81,7 @@ void draw_error_panel(App& app) {
   } else {
     const ErrorCurves& c = *app.curves;
     plot.dashed_x = c.index;
+    plot.dashed_colour = render::method_colour(Method::kArtnPlus);  // the index belongs to ARTN+
     plot.y_max = c.max_error > 0 ? c.max_error * 1.1f : 1.0f;
     for (int m = 0; m < kCurveMethods; ++m) {
       render::Series series{method_name(kCurveMethodIds[m]),

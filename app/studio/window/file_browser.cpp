@@ -1,6 +1,7 @@
 // The studio's file browser: one window for opening clips, models and projects, saving projects
 // and choosing export files; folders, a name filter, the kind of file shown, typed paths, and a
 // problem line for anything that cannot be opened (see panels.hpp).
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
