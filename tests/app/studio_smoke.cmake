@@ -10,6 +10,12 @@ if(NOT EXISTS ${CLIP})
   message(STATUS "SKIPPED: data clip ${CLIP} missing")
   return()
 endif()
+# Under the asan preset: the window system's GL driver (Mesa's DRI driver, dlopen'ed by GLX and
+# closed at exit) leaves allocations that LeakSanitizer cannot attribute to any module; the
+# studio is still checked for every memory error, its leaks by the unit tests of its state.
+if(DEFINED ENV{ASAN_OPTIONS})
+  set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
+endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/home ${WORK}/config)
 set(ENV{HOME} ${WORK}/home)
