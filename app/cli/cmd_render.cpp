@@ -501,9 +501,10 @@ int cmd_render(const Argv& argv) {
   auto image = painter->paint(figure);
   if (!image) return fail("render", image.message());
   if (Status s = render::write_png(*image, out); !s) return fail("render", s.message());
+  std::string keys;
+  for (Method id : ids) keys += (keys.empty() ? "" : ",") + std::string(method_key(id));
   std::printf("wrote %s: %s, %dx%d, frames %d..%d of %s, methods %s\n", out.c_str(), mode.c_str(), image->width,
-              image->height, input.first_frame, input.first_frame + frames - 1, source_name.c_str(),
-              a.get_or("--methods", model ? "gt,inter,artn,artn+" : "gt,inter").c_str());
+              image->height, input.first_frame, input.first_frame + frames - 1, source_name.c_str(), keys.c_str());
   return 0;
 }
 
