@@ -32,7 +32,7 @@ const char* kHelp =
 // The help with the shipped end option named (it is a constant of core/hermite.hpp).
 std::string help_text() {
   return std::string(kHelp) + "Shipped HERMITE end tangent (kHermiteEnd, used by eval, generate, render): " +
-         hermite_end_key(kHermiteEnd) + ".\n";
+         hermite_end_key(kHermiteEnd) + ".";
 }
 
 constexpr int kSpaceTotal = 3;
@@ -47,18 +47,17 @@ struct ErrorSums {
 }  // namespace
 
 int cmd_baseline(const Argv& argv) {
-  auto parsed = Args::parse(argv, kDatasetFlags, {"--json", "--help"});
-  if (!parsed) return fail("baseline", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(help_text().c_str(), stdout);
-    return 0;
-  }
-  if (a.has("--split") || a.has("--seed")) return fail("baseline", "--split and --seed do not apply: every window is used");
-  auto options = dataset_options(a);
-  if (!options) return fail("baseline", options.message());
-  auto paths = input_paths(a);
-  if (!paths) return fail("baseline", paths.message());
+  FlagSet set("inbetween baseline", help_text());
+  const DatasetFlags dataset(set, DatasetOptions{}, /*seed_and_split=*/false);
+  bool json = false;
+  std::vector<std::string> inputs;
+  set.toggle("--json", json, "print one JSON object");
+  set.positionals("DIR_OR_BVH", inputs, "folders of .bvh clips or .bvh files");
+  if (auto exit = parse_flags(set, argv, "baseline")) return *exit;
+  auto options = dataset.over(DatasetOptions{});
+  if (!options) return usage_error("baseline", options.message());
+  auto paths = input_paths(inputs);
+  if (!paths) return usage_error("baseline", paths.message());
   auto clips = load_clips(*paths, cmu_aclstm_22_names());
   if (!clips) return fail("baseline", clips.message());
   if (options->fps > 0)
@@ -84,7 +83,7 @@ int cmd_baseline(const Argv& argv) {
     for (int e = 0; e < kEndCount; ++e) add(hermite_sum[e], interpolate_hermite(keys, kHermiteEnds[e]), truth);
   }
   const double n = static_cast<double>(windows.size());
-  if (a.has("--json")) {
+  if (json) {
     auto eq1_of = [&](const ErrorSums& sum) {
       Json eq1 = Json::object();
       for (int s = 0; s < kSpaceTotal; ++s) eq1.set(space_key(spaces[s]), sum.eq1[s] / n);

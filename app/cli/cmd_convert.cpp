@@ -21,7 +21,7 @@ const char* kHelp =
     "the model's style folder under the data directory) and prints the largest and mean absolute\n"
     "difference of the generated frames in normalized features (and the largest in cm). Above\n"
     "1e-3 normalized it writes nothing and exits 1, unless --force. It also prints the same\n"
-    "measurement for the fp16 inference snapshot (live regeneration in the studio).\n";
+    "measurement for the fp16 inference snapshot (live regeneration in the studio).";
 
 void print_drift(const char* what, const HalfDrift& d) {
   std::printf("  %-26s max |d| %.2e normalized (mean %.2e), max %.4f cm over %zu windows: %s 1e-3\n", what,
@@ -32,42 +32,43 @@ void print_drift(const char* what, const HalfDrift& d) {
 }  // namespace
 
 int cmd_convert(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--model", "--out", "--dtype", "--stride"}, {"--help", "--force"});
-  if (!parsed) return fail("convert", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (!a.get("--model")) return fail("convert", "--model is required");
-  if (!a.get("--out")) return fail("convert", "--out is required");
-  const std::string dtype = a.get_or("--dtype", "f16");
-  if (dtype != "f16" && dtype != "f32") return fail("convert", "flag --dtype: '" + dtype + "' is not one of f16, f32");
-  auto stride = a.get_int("--stride", 15, 1, 100000);
-  if (!stride) return fail("convert", stride.message());
-  auto model = load_model(*a.get("--model"));
+  FlagSet set("inbetween convert", kHelp);
+  std::string model_path, out_path, dtype = "f16";
+  int stride = 15;
+  bool force = false;
+  std::vector<std::string> inputs;
+  set.text("--model", model_path, "M.safetensors", "the model to rewrite");
+  set.text("--out", out_path, "OUT.safetensors", "where to write it");
+  set.choice("--dtype", dtype, {"f16", "f32"}, "how the weights are stored");
+  set.whole("--stride", stride, 1, 100000, "frames between the windows of the drift measurement");
+  set.toggle("--force", force, "write f16 even when the drift is outside the tolerance");
+  set.positionals("DIR_OR_BVH", inputs, "clips of the drift measurement (default: the model's style folder)");
+  if (auto exit = parse_flags(set, argv, "convert")) return *exit;
+  if (model_path.empty()) return usage_error("convert", "--model is required");
+  if (out_path.empty()) return usage_error("convert", "--out is required");
+  auto model = load_model(model_path);
   if (!model) return fail("convert", model.message());
-  const std::filesystem::path out = *a.get("--out");
+  const std::filesystem::path out = out_path;
 
   if (dtype == "f16") {
-    std::vector<std::filesystem::path> paths(a.positionals().begin(), a.positionals().end());
+    std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
     if (paths.empty()) paths.push_back(default_data_dir() / model->info.style);
     auto clips = load_clips(paths, model->info.profile);
     if (!clips) return fail("convert", clips.message());
     DatasetOptions o;
     o.frames = model->info.frames;
-    o.stride = static_cast<int>(*stride);
+    o.stride = stride;
     o.fps = model->info.fps;  // windows at the model's frame rate, as training saw them
     const Dataset d = make_dataset(std::move(*clips), o);
     const std::vector<Window> windows = all_windows(d.clips, o.frames, o.stride);
     if (windows.empty()) return fail("convert", "the clips have no window of f = " + std::to_string(o.frames) + " frames");
-    std::printf("convert %s: fp16 against fp32 ARTN, every window (stride %ld) of %zu clips\n",
-                a.get("--model")->c_str(), *stride, d.clips.size());
+    std::printf("convert %s: fp16 against fp32 ARTN, every window (stride %d) of %zu clips\n", model_path.c_str(),
+                stride, d.clips.size());
     const HalfDrift file = measure_drift(*model, with_half_weights(*model), d, windows);
     print_drift("fp16 weights (file):", file);
     print_drift("fp16 inference snapshot:", measure_snapshot_drift(*model, d, windows));
     std::fflush(stdout);
-    if (!file.within_tolerance() && !a.has("--force"))
+    if (!file.within_tolerance() && !force)
       return fail("convert", "fp16 weights move the outputs by more than 1e-3 normalized; nothing written (--force writes anyway)");
   }
   if (auto s = save_model(out, *model, dtype == "f16" ? DType::kF16 : DType::kF32); !s) return fail("convert", s.message());

@@ -17,22 +17,22 @@ const char* kHelp =
     "is shared) and augments the training windows ×4 by quarter turns about the vertical axis.\n"
     "Prints the counts of the paper's Table 1. --fps resamples (default: native rate).\n"
     "--json prints one object: {command, inputs, clips, frames_total, fps, frames, stride, split,\n"
-    "seed, windows, train, augmented, test}.\n";
+    "seed, windows, train, augmented, test}.";
 
 }  // namespace
 
 int cmd_dataset(const Argv& argv) {
-  auto parsed = Args::parse(argv, kDatasetFlags, {"--json", "--help"});
-  if (!parsed) return fail("dataset", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  auto options = dataset_options(a);
-  if (!options) return fail("dataset", options.message());
-  auto paths = input_paths(a);
-  if (!paths) return fail("dataset", paths.message());
+  FlagSet set("inbetween dataset", kHelp);
+  const DatasetFlags dataset(set, DatasetOptions{});
+  bool json = false;
+  std::vector<std::string> inputs;
+  set.toggle("--json", json, "print one JSON object");
+  set.positionals("DIR_OR_BVH", inputs, "folders of .bvh clips or .bvh files");
+  if (auto exit = parse_flags(set, argv, "dataset")) return *exit;
+  auto options = dataset.over(DatasetOptions{});
+  if (!options) return usage_error("dataset", options.message());
+  auto paths = input_paths(inputs);
+  if (!paths) return usage_error("dataset", paths.message());
   auto clips = load_clips(*paths, cmu_aclstm_22_names());
   if (!clips) return fail("dataset", clips.message());
   long frames_total = 0;
@@ -42,7 +42,7 @@ int cmd_dataset(const Argv& argv) {
   long resampled_frames = 0;
   for (const auto& c : d.clips) resampled_frames += c.frame_count();
 
-  if (a.has("--json")) {
+  if (json) {
     Json inputs = Json::array();
     for (const auto& p : *paths) inputs.push_back(p.string());
     Json j = Json::object();

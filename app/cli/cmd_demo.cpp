@@ -34,22 +34,22 @@ void report(const std::string& label, const std::vector<MotionClip>& clips, int 
 }  // namespace
 
 int cmd_demo(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--data"}, {"--help", "--synthetic"});
-  if (!parsed) return fail("demo", parsed.message());
-  if (parsed->has("--help")) {
-    std::puts("usage: inbetween demo [--data DIR] [--synthetic]\n\n"
+  FlagSet set("inbetween demo",
+              "usage: inbetween demo [--data DIR] [--synthetic]\n\n"
               "Table-1 counts and INTER's Eq. 1 error on the test split (unnormalized features, cm)\n"
-              "for martial arts and Indian dance at f = 30 and 60, read from DIR (default: the\n"
-              "configured ../shared/data/cmu-aclstm). Falls back to a built-in synthetic clip when\n"
-              "the data is absent, or always with --synthetic.");
-    return 0;
-  }
-  const std::filesystem::path dir = parsed->get_or("--data", default_data_dir().string());
+              "for martial arts and Indian dance at f = 30 and 60, read from DIR. Falls back to a\n"
+              "built-in synthetic clip when the data is absent, or always with --synthetic.");
+  std::string data = default_data_dir().string();
+  bool synthetic = false;
+  set.text("--data", data, "DIR", "the folder holding martial/ and indian/");
+  set.toggle("--synthetic", synthetic, "use the built-in synthetic clip even when the data is there");
+  if (auto exit = parse_flags(set, argv, "demo")) return *exit;
+  const std::filesystem::path dir = data;
   const JointProfile profile = cmu_aclstm_22_names();
   std::printf("Inbetween demo: paper Table 1 counts and INTER error (Eq. 1, unnormalized features, cm)\n\n");
   std::printf("| %-22s | f   | train  | augm.  | test  | INTER Eq1 | MPJPE cm  |\n", "clips");
   std::printf("|------------------------|-----|--------|--------|-------|-----------|-----------|\n");
-  const bool real = !parsed->has("--synthetic") && std::filesystem::is_directory(dir / "martial");
+  const bool real = !synthetic && std::filesystem::is_directory(dir / "martial");
   if (real) {
     for (const char* style : {"martial", "indian"}) {
       auto clips = load_clips({dir / style}, profile);

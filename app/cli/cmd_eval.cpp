@@ -29,60 +29,61 @@ const char* kHelp =
     "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
     "when built with render/, the figures boxplot.png and curves.png.\n"
     "--json prints {command, model, style, frames, index, split, animations,\n"
-    "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.\n";
+    "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.";
 
 }  // namespace
 
 int cmd_eval(const Argv& argv) {
-  auto parsed = Args::parse(argv, {"--model", "--split", "--seed", "--stride", "--report", "--validation-clips", "--on",
-                                   "--test-clip", "--validation-clip"},
-                            {"--all", "--json", "--help"});
-  if (!parsed) return fail("eval", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (!a.get("--model")) return fail("eval", "--model is required");
-  auto model = load_model(*a.get("--model"));
+  FlagSet set("inbetween eval", kHelp);
+  std::string model_path, on = "test", report;
+  bool all = false, json = false;
+  std::vector<std::string> inputs;
+  set.text("--model", model_path, "M.safetensors", "the model to evaluate");
+  const DatasetFlags dataset(set, DatasetOptions{});
+  set.choice("--on", on, {"test", "validation"}, "which held-out clip of the model's split");
+  set.toggle("--all", all, "every window of the given clips instead of the model's split");
+  set.text("--report", report, "OUTDIR", "write tables.md, the CSVs and the figures there");
+  set.toggle("--json", json, "print one JSON object");
+  set.positionals("DIR_OR_BVH", inputs, "the clips (folders or .bvh files)");
+  if (auto exit = parse_flags(set, argv, "eval")) return *exit;
+  if (model_path.empty()) return usage_error("eval", "--model is required");
+  auto model = load_model(model_path);
   if (!model) return fail("eval", model.message());
-  auto paths = input_paths(a);
-  if (!paths) return fail("eval", paths.message());
+  auto paths = input_paths(inputs);
+  if (!paths) return usage_error("eval", paths.message());
 
   // The model's own dataset options, then overrides.
-  auto options = model_dataset_options(model->info, a);
-  if (!options) return fail("eval", options.message());
+  auto options = dataset.of_model(model->info);
+  if (!options) return usage_error("eval", options.message());
   const DatasetOptions o = *options;
 
   auto clips = load_clips(*paths, model->info.profile);
   if (!clips) return fail("eval", clips.message());
   if (auto s = check_named_clips(*clips, o); !s) return fail("eval", s.message());
   const Dataset d = make_dataset(std::move(*clips), o);
-  const std::string on = a.get_or("--on", "test");
-  if (on != "test" && on != "validation") return fail("eval", "flag --on: '" + on + "' is not one of test, validation");
   if (on == "validation" && d.validation.empty())
     return fail("eval", "--on validation: the model's split has no validation clip (trained with --validation-clips 0)");
   const std::vector<Window> windows =
-      a.has("--all") ? all_windows(d.clips, o.frames, o.stride) : on == "test" ? d.test : d.validation;
+      all ? all_windows(d.clips, o.frames, o.stride) : on == "test" ? d.test : d.validation;
   if (windows.empty()) return fail("eval", "no " + on + " windows of " + std::to_string(o.frames) + " frames in these clips");
   const Evaluation ev = evaluate(*model, d, windows);
-  std::string split = a.has("--all") ? "all" : split_name(o.split);
-  if (!a.has("--all") && o.split == SplitMode::kFile) {
+  std::string split = all ? "all" : split_name(o.split);
+  if (!all && o.split == SplitMode::kFile) {
     split += ", " + on + " clip";
     for (const auto& n : clip_names(d, windows)) split += " " + n;
   }
   const PaperRow* paper = paper_row(model->info.style, model->info.frames);
 
-  if (a.get("--report")) {
-    auto s = write_eval_report(*a.get("--report"), *model, ev, split, paper);
+  if (!report.empty()) {
+    auto s = write_eval_report(report, *model, ev, split, paper);
     if (!s) return fail("eval", s.message());
   }
-  if (a.has("--json")) {
-    std::printf("%s\n", write_json(eval_json(*a.get("--model"), *model, ev, split, paper)).c_str());
+  if (json) {
+    std::printf("%s\n", write_json(eval_json(model_path, *model, ev, split, paper)).c_str());
     return 0;
   }
   std::fputs(eval_markdown(*model, ev, split, paper).c_str(), stdout);
-  if (a.get("--report")) std::printf("\nreport written to %s\n", a.get("--report")->c_str());
+  if (!report.empty()) std::printf("\nreport written to %s\n", report.c_str());
   return 0;
 }
 

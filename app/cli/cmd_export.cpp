@@ -33,42 +33,46 @@ const char* kHelp =
     "(every joint, the file's units and axes), numbered as in the written file. Files are written atomically (name.tmp, rename).\n"
     "It prints how far the exported motion's mapped joints are from the generated directions laid\n"
     "out with the clip's bone lengths, and how far the generated positions were from a rigid\n"
-    "skeleton (mean bone-length deviation), both in cm.\n";
+    "skeleton (mean bone-length deviation), both in cm.";
 
 }  // namespace
 
 int cmd_export(const Argv& argv) {
-  std::set<std::string> flags = {"--clip", "--start", "--end", "--frames", "--method", "--model", "--out", "--csv"};
-  flags.insert(kRigFlags.begin(), kRigFlags.end());
-  auto parsed = Args::parse(argv, flags, {"--help", "--splice", "--match-velocity"});
-  if (!parsed) return fail("export", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    std::fputs(kRigFlagsHelp, stdout);
-    return 0;
-  }
-  if (!a.positionals().empty()) return fail("export", "unexpected argument '" + a.positionals().front() + "' (see --help)");
-  if (!a.get("--clip")) return fail("export", "--clip is required (a .bvh file)");
-  if (!a.get("--out")) return fail("export", "--out OUT.bvh is required");
-  if (a.has("--end") && a.has("--frames")) return fail("export", "give --end or --frames, not both");
-  auto method = method_flag(a, "--method", Method::kArtnPlus);
-  if (!method) return fail("export", method.message());
-  auto model = load_model(a.get_or("--model", shipped_model_path("martial", 30).string()));
+  FlagSet set("inbetween export", kHelp);
+  std::string clip_path, out, csv, model_path = shipped_model_path("martial", 30).string(), method_text = "artnplus";
+  int start = 0, end = 0, frames = 0;
+  bool splice = false, match_velocity = false;
+  set.text("--clip", clip_path, "FILE.bvh", "the clip whose frames are the keys (required)");
+  set.whole("--start", start, 0, 1 << 30, "clip frame of the start key x_1 (0-based)");
+  set.whole("--end", end, 0, 1 << 30, "clip frame of the end key x_f")->default_str("start + the model's duration");
+  set.whole("--frames", frames, 3, 1 << 30, "or the transition's length in clip frames, E − N + 1");
+  set.text("--out", out, "OUT.bvh", "the BVH file to write (required)");
+  method_flag(set, "--method", method_text, "the method whose frames are exported");
+  set.text("--model", model_path, "M.safetensors", "the model of ARTN and ARTN+")->default_str("the shipped martial-30");
+  set.toggle("--splice", splice, "write the whole clip with the transition in place");
+  set.toggle("--match-velocity", match_velocity, "with --splice: continuous velocity at both keys");
+  set.text("--csv", csv, "OUT.csv", "also write FK of the transition's frames");
+  const RigFlags rig_flags(set);
+  if (auto exit = parse_flags(set, argv, "export")) return *exit;
+  if (clip_path.empty()) return usage_error("export", "--clip is required (a .bvh file)");
+  if (out.empty()) return usage_error("export", "--out OUT.bvh is required");
+  if (set.given("--end") && set.given("--frames")) return usage_error("export", "give --end or --frames, not both");
+  auto model = load_model(model_path);
   if (!model) return fail("export", model.message());
-  auto rig = read_rig_input(*a.get("--clip"), model->info.profile, a);
+  auto rig = read_rig_input(clip_path, model->info.profile, rig_flags);
   if (!rig) return fail("export", rig.message());
   const Clip& clip = rig->clip;
-  if (clip.frame_count() < 3) return fail("export", clip.source + " has " + std::to_string(clip.frame_count()) + " frames; a transition needs 3");
-  auto start = a.get_int("--start", 0, 0, clip.frame_count() - 3);
-  if (!start) return fail("export", start.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames)");
-  const int span = model_span_frames(clip.fps(), model->info);
-  auto frames = a.get_int("--frames", span + 1, 3, clip.frame_count() - *start);
-  if (!frames) return fail("export", frames.message() + " (frames " + std::to_string(*start) + " … " +
-                                         std::to_string(clip.frame_count() - 1) + " are left)");
-  auto end = a.get_int("--end", *start + *frames - 1, *start + 2, clip.frame_count() - 1);
-  if (!end) return fail("export", end.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames)");
-  const Method m = *method;
+  const int n = clip.frame_count();
+  if (n < 3) return fail("export", clip.source + " has " + std::to_string(n) + " frames; a transition needs 3");
+  if (Status s = check_range("--start", start, 0, n - 3); !s)
+    return usage_error("export", s.message() + " (the clip has " + std::to_string(n) + " frames)");
+  if (!set.given("--frames")) frames = model_span_frames(clip.fps(), model->info) + 1;
+  if (Status s = check_range("--frames", frames, 3, n - start); !s)
+    return usage_error("export", s.message() + " (frames " + std::to_string(start) + " … " + std::to_string(n - 1) + " are left)");
+  if (!set.given("--end")) end = start + frames - 1;
+  if (Status s = check_range("--end", end, start + 2, n - 1); !s)
+    return usage_error("export", s.message() + " (the clip has " + std::to_string(n) + " frames)");
+  const Method m = method_named(method_text);
   const bool learned = m == Method::kArtn || m == Method::kArtnPlus;
   if (learned && !rig->retarget)
     return fail("export", mapping_error(rig->mapping, model->info.profile, clip.source) +
@@ -76,15 +80,15 @@ int cmd_export(const Argv& argv) {
   std::optional<TransitionGenerator> gen;
   if (learned) gen.emplace(*model);
   auto t = clip_transition(clip, rig->positions, rig->retarget ? &*rig->retarget : nullptr, gen ? &*gen : nullptr,
-                           &model->info, static_cast<int>(*start), static_cast<int>(*end));
+                           &model->info, start, end);
   if (!t) return fail("export", t.message());
   ExportOptions options;
-  options.splice = a.has("--splice");
-  options.match_velocity = a.has("--match-velocity");
+  options.splice = splice;
+  options.match_velocity = match_velocity;
   auto e = export_clip(*rig, *t, m, options);
   if (!e) return fail("export", e.message());
-  if (Status s = write_clip_export(*e, *a.get("--out"), a.get_or("--csv", "")); !s) return fail("export", s.message());
-  std::fputs(export_summary(*e, *a.get("--out")).c_str(), stdout);
+  if (Status s = write_clip_export(*e, out, csv); !s) return fail("export", s.message());
+  std::fputs(export_summary(*e, out).c_str(), stdout);
   return 0;
 }
 

@@ -35,19 +35,30 @@ const char* kHelp =
     "clip's frames, e.g. N + 7 for f = 30 on a 30 fps clip), INTER and HERMITE on every joint,\n"
     "ARTN and ARTN+ retargeted to the model's profile and fitted back as rotations of the clip's\n"
     "joints (docs/retargeting.md); the CSV then has every joint of the clip (End Sites included)\n"
-    "in the file's own units and axes, one row per clip frame N … E, numbered as in the clip.\n"
-    "  --end E            last key frame (0-based), E ≥ N + 2\n"
-    "  --skeleton S       profile (the model's 22 joints; default for the model's own rig) or clip\n";
+    "in the file's own units and axes, one row per clip frame N … E, numbered as in the clip.";
+
+// The command's flags, declared once in cmd_generate().
+struct GenerateFlags {
+  std::string model, style = "martial", clip, method = "artnplus", out, skeleton;
+  int frames = 30, start = 0, end = 0, index = 0;
+};
+
+// --index given: within [2, f]; absent (0): the model's index.
+Status check_index(const FlagSet& set, int index, int f) {
+  return set.given("--index") ? check_range("--index", index, 2, f) : Status::ok();
+}
 
 // The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
-int generate_on_clip(const RigInput& rig, const Model& model, Method method, const Args& a) {
+int generate_on_clip(const RigInput& rig, const Model& model, Method method, const FlagSet& set, const GenerateFlags& g) {
   const Clip& clip = rig.clip;
   const int span = model_span_frames(clip.fps(), model.info);
-  auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - 3));
-  if (!start) return fail("generate", start.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames)");
-  auto end = a.get_int("--end", *start + span, *start + 2, clip.frame_count() - 1);
-  if (!end) return fail("generate", end.message() + " (the clip has " + std::to_string(clip.frame_count()) +
-                                        " frames; the model's duration is " + std::to_string(span) + " of them)");
+  const int n = clip.frame_count();
+  if (Status s = check_range("--start", g.start, 0, std::max(0, n - 3)); !s)
+    return usage_error("generate", s.message() + " (the clip has " + std::to_string(n) + " frames)");
+  const int end = set.given("--end") ? g.end : g.start + span;
+  if (Status s = check_range("--end", end, g.start + 2, n - 1); !s)
+    return usage_error("generate", s.message() + " (the clip has " + std::to_string(n) + " frames; the model's duration is " +
+                                       std::to_string(span) + " of them)");
   const bool learned = method == Method::kArtn || method == Method::kArtnPlus;
   if (learned && !rig.mapping.usable())
     return fail("generate", mapping_error(rig.mapping, model.info.profile, clip.source) +
@@ -60,22 +71,21 @@ int generate_on_clip(const RigInput& rig, const Model& model, Method method, con
     retarget = std::move(*r);
     gen.emplace(model);
   }
-  auto index = a.get_int("--index", 0, 2, model.info.frames);
-  if (!index) return fail("generate", index.message());
+  if (Status s = check_index(set, g.index, model.info.frames); !s) return usage_error("generate", s.message());
   auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr, &model.info,
-                           static_cast<int>(*start), static_cast<int>(*end), static_cast<int>(*index));
+                           g.start, end, g.index);
   if (!t) return fail("generate", t.message());
   const JointPositions& out = method == Method::kInter     ? t->inter
                               : method == Method::kHermite ? t->hermite
                               : method == Method::kArtn    ? t->artn
                                                            : t->artn_plus;
   const std::string csv = joint_positions_csv(clip.skeleton, out, t->start);
-  if (!a.get("--out")) {
+  if (g.out.empty()) {
     std::fputs(csv.c_str(), stdout);
     return 0;
   }
-  if (Status s = write_text_file_atomic(*a.get("--out"), csv); !s) return fail("generate", s.message());
-  std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", a.get("--out")->c_str(), method_key(method),
+  if (Status s = write_text_file_atomic(g.out, csv); !s) return fail("generate", s.message());
+  std::fprintf(stderr, "wrote %s: %s on the clip's %zu joints, frames %d..%d%s\n", g.out.c_str(), method_key(method),
                  clip.skeleton.joints.size(), t->start, t->end,
                  learned ? (", fit " + std::to_string(method == Method::kArtn ? t->artn_fit_cm : t->artn_plus_fit_cm) + " cm").c_str() : "");
   return 0;
@@ -84,55 +94,50 @@ int generate_on_clip(const RigInput& rig, const Model& model, Method method, con
 }  // namespace
 
 int cmd_generate(const Argv& argv) {
-  auto parsed =
-      Args::parse(argv,
-                  {"--model", "--style", "--frames", "--clip", "--start", "--method", "--out", "--index", "--end",
-                   "--skeleton", "--mapping", "--units", "--up"},
-                  {"--help"});
-  if (!parsed) return fail("generate", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    std::fputs(kRigFlagsHelp, stdout);
-    return 0;
-  }
-  if (a.get("--model") && (a.has("--style") || a.has("--frames")))
-    return fail("generate", "give either --model or --style/--frames (the model fixes both)");
-  const std::string style = a.get_or("--style", "martial");
-  if (style != "martial" && style != "indian")
-    return fail("generate", "flag --style: '" + style + "' is not one of martial, indian");
-  auto frames = a.get_int("--frames", 30, 3, 100000);
-  if (!frames) return fail("generate", frames.message());
-  const std::string model_path = a.get_or("--model", shipped_model_path(style, static_cast<int>(*frames)).string());
-  if (!a.get("--clip")) return fail("generate", "--clip is required");
-  auto method_or = method_flag(a, "--method", Method::kArtnPlus);
-  if (!method_or) return fail("generate", method_or.message());
-  const Method method = *method_or;
+  FlagSet set("inbetween generate", kHelp);
+  GenerateFlags g;
+  set.text("--model", g.model, "M.safetensors", "the model of ARTN and ARTN+")->default_str("the shipped <style>-<f>");
+  set.choice("--style", g.style, {"martial", "indian"}, "without --model: the shipped model's style");
+  set.whole("--frames", g.frames, 3, 100000, "without --model: the shipped model's f");
+  set.text("--clip", g.clip, "FILE.bvh", "the clip whose frames are the keys (required)");
+  set.whole("--start", g.start, 0, 1 << 30, "clip frame of x_1 (0-based)");
+  set.whole("--end", g.end, 0, 1 << 30, "clip frame of the last key, E ≥ N + 2 (on the clip's skeleton)")
+      ->default_str("N + the model's duration");
+  method_flag(set, "--method", g.method, "the method whose frames are written");
+  set.text("--out", g.out, "OUT.csv", "where to write the CSV")->default_str("stdout");
+  set.whole("--index", g.index, 0, 1 << 30, "ARTN+ index, 1-based in [2, f]")->default_str("the model's");
+  set.choice("--skeleton", g.skeleton, {"profile", "clip"},
+             "profile: the model's 22 joints; clip: the clip's own skeleton")
+      ->default_str("profile for the model's own rig, else clip");
+  const RigFlags rig_flags(set);
+  if (auto exit = parse_flags(set, argv, "generate")) return *exit;
+  if (set.given("--model") && (set.given("--style") || set.given("--frames")))
+    return usage_error("generate", "give either --model or --style/--frames (the model fixes both)");
+  const std::string model_path = set.given("--model") ? g.model : shipped_model_path(g.style, g.frames).string();
+  if (g.clip.empty()) return usage_error("generate", "--clip is required");
+  const Method method = method_named(g.method);
   auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
-  auto rig = read_rig_input(*a.get("--clip"), model->info.profile, a);
+  auto rig = read_rig_input(g.clip, model->info.profile, rig_flags);
   if (!rig) return fail("generate", rig.message());
-  const std::string skeleton = a.get_or("--skeleton", rig->mapping.by_name() ? "profile" : "clip");
-  if (skeleton != "profile" && skeleton != "clip")
-    return fail("generate", "flag --skeleton: '" + skeleton + "' is not one of profile, clip");
-  if (skeleton == "clip" || a.has("--end")) return generate_on_clip(*rig, *model, method, a);
+  const std::string skeleton = set.given("--skeleton") ? g.skeleton : rig->mapping.by_name() ? "profile" : "clip";
+  if (skeleton == "clip" || set.given("--end")) return generate_on_clip(*rig, *model, method, set, g);
   if (!rig->mapping.by_name())
-    return fail("generate", "flag --skeleton profile: " + *a.get("--clip") +
-                                " is another rig; its transition comes on its own skeleton (--skeleton clip)");
+    return usage_error("generate", "flag --skeleton profile: " + g.clip +
+                                       " is another rig; its transition comes on its own skeleton (--skeleton clip)");
   const MotionClip clip = profile_clip(*rig);
   const int f = model->info.frames;
-  auto start = a.get_int("--start", 0, 0, std::max(0, clip.frame_count() - f));
-  if (!start) return fail("generate", start.message() + " (the clip has " + std::to_string(clip.frame_count()) +
-                                          " frames and f = " + std::to_string(f) + ")");
+  if (Status s = check_range("--start", g.start, 0, std::max(0, clip.frame_count() - f)); !s)
+    return usage_error("generate", s.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames and f = " +
+                                       std::to_string(f) + ")");
   if (clip.frame_count() < f)
-    return fail("generate", *a.get("--clip") + " has " + std::to_string(clip.frame_count()) + " frames, fewer than f = " +
+    return fail("generate", g.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than f = " +
                                 std::to_string(f));
-  auto index = a.get_int("--index", 0, 2, f);
-  if (!index) return fail("generate", index.message());
-  const JointPositions window = clip.positions.middleRows(*start, f);
+  if (Status s = check_index(set, g.index, f); !s) return usage_error("generate", s.message());
+  const JointPositions window = clip.positions.middleRows(g.start, f);
   const TransitionKeys keys = keys_of(window);
   TransitionGenerator gen(*model);
-  const Transition t = gen.generate(keys, static_cast<int>(*index));
+  const Transition t = gen.generate(keys, g.index);
   const JointPositions hermite = method == Method::kHermite ? interpolate_hermite(keys) : JointPositions();
   const JointPositions& out = method == Method::kInter     ? t.inter
                               : method == Method::kHermite ? hermite
@@ -151,11 +156,11 @@ int cmd_generate(const Argv& argv) {
     }
     csv += "\n";
   }
-  if (!a.get("--out")) {
+  if (g.out.empty()) {
     std::fputs(csv.c_str(), stdout);
     return 0;
   }
-  const std::string path = *a.get("--out");
+  const std::string& path = g.out;
   if (Status st = write_text_file_atomic(path, csv); !st) return fail("generate", st.message());
   std::fprintf(stderr, "wrote %s: %s, %d frames (ARTN+ index %d)\n", path.c_str(), method_key(method), f, t.index);
   return 0;

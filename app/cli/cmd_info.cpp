@@ -25,8 +25,7 @@ const char* kHelp =
     "--json prints one JSON array (one object per file) instead of text.\n"
     "--positions OUT.csv (one file only) writes forward kinematics of every joint, End Sites\n"
     "included, for every frame, in the file's own units and axes: a header\n"
-    "`frame,<joint>_x,<joint>_y,<joint>_z,...` then one row per frame (0-based).\n"
-    "--model takes the profile from a model file (default: cmu-aclstm-22, the shipped models').\n";
+    "`frame,<joint>_x,<joint>_y,<joint>_z,...` then one row per frame (0-based).";
 
 std::string rotation_order(const Joint& j) {
   std::string order;
@@ -156,39 +155,40 @@ void print_text(const Json& j) {
 }  // namespace
 
 int cmd_info(const Argv& argv) {
-  std::set<std::string> flags = {"--positions", "--model"};
-  flags.insert(kRigFlags.begin(), kRigFlags.end());
-  auto parsed = Args::parse(argv, flags, {"--help", "--json"});
-  if (!parsed) return fail("info", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (a.positionals().empty()) return fail("info", "no input: give one or more .bvh files");
-  if (a.has("--positions") && a.positionals().size() != 1)
-    return fail("info", "flag --positions: give exactly one .bvh file (got " + std::to_string(a.positionals().size()) + ")");
+  FlagSet set("inbetween info", kHelp);
+  std::string positions, model_path;
+  bool json = false;
+  std::vector<std::string> inputs;
+  set.toggle("--json", json, "print a JSON array, one object per file");
+  set.text("--positions", positions, "OUT.csv", "write FK of every joint for every frame (one input file)");
+  set.text("--model", model_path, "M.safetensors", "map onto this model's profile (default: cmu-aclstm-22)");
+  const RigFlags rig_flags(set);
+  set.positionals("BVH", inputs, ".bvh files");
+  if (auto exit = parse_flags(set, argv, "info")) return *exit;
+  if (inputs.empty()) return usage_error("info", "no input: give one or more .bvh files");
+  if (!positions.empty() && inputs.size() != 1)
+    return usage_error("info", "flag --positions: give exactly one .bvh file (got " + std::to_string(inputs.size()) + ")");
   JointProfile profile = cmu_aclstm_22_names();
-  if (auto mp = a.get("--model")) {
-    auto model = load_model(*mp);
+  if (!model_path.empty()) {
+    auto model = load_model(model_path);
     if (!model) return fail("info", model.message());
     profile = model->info.profile;
   }
   Json all = Json::array();
-  for (const std::string& path : a.positionals()) {
-    auto in = read_rig_input(path, profile, a);
+  for (const std::string& path : inputs) {
+    auto in = read_rig_input(path, profile, rig_flags);
     if (!in) return fail("info", in.message());
     const Json j = describe(path, *in, profile);
-    if (a.has("--json")) all.push_back(j);
+    if (json) all.push_back(j);
     else print_text(j);
-    if (auto out = a.get("--positions")) {
-      if (auto s = write_text_file_atomic(*out, joint_positions_csv(in->clip.skeleton, in->positions, 0)); !s)
+    if (!positions.empty()) {
+      if (auto s = write_text_file_atomic(positions, joint_positions_csv(in->clip.skeleton, in->positions, 0)); !s)
         return fail("info", s.message());
-      std::fprintf(stderr, "wrote %s: %d frames × %zu joints\n", out->c_str(), in->clip.frame_count(),
+      std::fprintf(stderr, "wrote %s: %d frames × %zu joints\n", positions.c_str(), in->clip.frame_count(),
                    in->clip.skeleton.joints.size());
     }
   }
-  if (a.has("--json")) std::printf("%s\n", write_json(all).c_str());
+  if (json) std::printf("%s\n", write_json(all).c_str());
   return 0;
 }
 

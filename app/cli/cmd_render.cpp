@@ -34,7 +34,7 @@ const char* kHelp =
     "usage: inbetween render --clip FILE.bvh [--start N] [--frames F] [--mode MODE] [--out PATH]\n"
     "                        [--methods gt,inter,...] [--model M.safetensors] [--at N,N,...]\n"
     "                        [--every K] [--width W] [--height H] [--columns C] [--yaw DEG]\n"
-    "                        [--pitch DEG] [--fps FPS] [--no-onion]\n\n"
+    "                        [--pitch DEG] [--fps FPS] [--no-onion]\n"
     "                        [--skeleton profile|clip] [--mapping M.json] [--units U] [--up A]\n\n"
     "Draws the transition of clip frames N .. N+F-1 (0-based; x_1 = frame N, x_f = frame N+F-1)\n"
     "offscreen (OSMesa). Any BVH rig: the model's own (acLSTM) rig is drawn with the 22-joint\n"
@@ -54,11 +54,16 @@ const char* kHelp =
     "hermite = HERMITE (amber; cubic Hermite from x_1, g_2 and x_f, see core/hermite.hpp);\n"
     "with --model also artn = ARTN (green) and artnplus = ARTN+ (blue; also spelt artn+),\n"
     "generated from the clip's keys (F = the model's f). Default methods: gt,inter, or\n"
-    "gt,inter,artn,artnplus with --model (name hermite in --methods to add it).\n"
-    "--width/--height set the whole image (default from the layout); --yaw/--pitch the camera\n"
-    "(default: a three-quarter view of the body's front); --fps the MP4 rate (default: clip's).\n"
-    "Default --out: render-<mode>.png, render-frames/ or render.mp4.\n"
-    "Rig flags (other exporters' files):\n";
+    "gt,inter,artn,artnplus with --model (name hermite in --methods to add it).";
+
+// The command's flags, declared once in cmd_render(); 0 = not given where the default depends
+// on the clip or the layout.
+struct RenderFlags {
+  std::string clip, mode = "panel", out, methods, model, at, skeleton;
+  int start = 0, frames = 0, every = 5, width = 0, height = 0, columns = 10;
+  double yaw = 0, pitch = 12, fps = 0;
+  bool no_onion = false;
+};
 
 // What every method column is made from.
 struct MethodInputs {
@@ -115,10 +120,10 @@ std::vector<std::string> split_list(const std::string& text) {
 }
 
 // --at: clip frame numbers inside [start, start + frames - 1], as transition indices.
-Result<std::vector<int>> parse_at(const Args& a, int start, int frames, int fallback) {
-  if (!a.get("--at")) return std::vector<int>{fallback};
+Result<std::vector<int>> parse_at(const std::string& at, int start, int frames, int fallback) {
+  if (at.empty()) return std::vector<int>{fallback};
   std::vector<int> out;
-  for (const std::string& item : split_list(*a.get("--at"))) {
+  for (const std::string& item : split_list(at)) {
     char* end = nullptr;
     const long n = std::strtol(item.c_str(), &end, 10);
     if (*end != '\0') return Error{"flag --at: '" + item + "' is not a frame number"};
@@ -155,7 +160,7 @@ struct DrawnClip {
 };
 
 Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bool own_skeleton,
-                                     const std::vector<Method>& ids, const Args& a) {
+                                     const std::vector<Method>& ids, const FlagSet& set, const RenderFlags& r) {
   const Clip& clip = rig.clip;
   bool needs_model = false;
   for (Method id : ids) needs_model = needs_model || source_of(id).needs_model;
@@ -167,14 +172,14 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   const int span = model ? model_span_frames(clip.fps(), model->info) + 1 : 30;
   // Ground truth alone draws any clip, even a single pose (a T-pose file); a transition needs 3 frames.
   const bool truth_only = ids.size() == 1 && ids[0] == Method::kGroundTruth;
-  auto n = a.get_int("--frames", std::min(span, truth_only ? clip.frame_count() : span), truth_only ? 1 : 3, 100000);
-  if (!n) return n.error();
-  if (clip.frame_count() < *n)
-    return Error{clip.source + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " + std::to_string(*n)};
-  auto start = a.get_int("--start", 0, 0, clip.frame_count() - *n);
-  if (!start) return Error{start.message() + " (" + clip.source + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
-                           std::to_string(*n) + ")"};
-  const int first = static_cast<int>(*start), last = first + static_cast<int>(*n) - 1;
+  const int n = set.given("--frames") ? r.frames : std::min(span, truth_only ? clip.frame_count() : span);
+  if (Status s = check_range("--frames", n, truth_only ? 1 : 3, 100000); !s) return Error{s.message()};
+  if (clip.frame_count() < n)
+    return Error{clip.source + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " + std::to_string(n)};
+  if (Status s = check_range("--start", r.start, 0, clip.frame_count() - n); !s)
+    return Error{s.message() + " (" + clip.source + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
+                 std::to_string(n) + ")"};
+  const int first = r.start, last = first + n - 1;
   std::optional<Retarget> retarget;
   if (model && rig.mapping.usable()) {
     auto r = make_retarget(clip, model->info.profile, rig.mapping, rig.space);
@@ -216,7 +221,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
       out.input.tracks.push_back({method_name(id), render::method_colour(id), draw(p)});
     }
     // Facing from the mapped thighs, as facing_yaw_deg does with the buttocks.
-    out.frames = static_cast<int>(*n);
+    out.frames = n;
     out.fps = clip.fps();
     const auto& names = cmu_aclstm_22_names().joint_names;
     const int lt = static_cast<int>(std::find(names.begin(), names.end(), "lThigh") - names.begin());
@@ -328,48 +333,53 @@ int write_mp4(OffscreenPainter& painter, const FigureInput& input, int frames, i
 }  // namespace
 
 int cmd_render(const Argv& argv) {
-  auto parsed = Args::parse(argv,
-                            {"--clip", "--start", "--frames", "--mode", "--out", "--methods", "--model", "--at",
-                             "--every", "--width", "--height", "--columns", "--yaw", "--pitch", "--fps", "--skeleton",
-                             "--mapping", "--units", "--up"},
-                            {"--help", "--no-onion"});
-  if (!parsed) return fail("render", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    std::fputs(kRigFlagsHelp, stdout);
-    return 0;
-  }
-  if (!a.positionals().empty()) return fail("render", "unexpected argument '" + a.positionals().front() + "' (see --help)");
-  if (!a.get("--clip")) return fail("render", "--clip is required (a .bvh file; see --help)");
-  const std::string mode = a.get_or("--mode", "panel");
-  if (mode != "panel" && mode != "pose" && mode != "strip" && mode != "sequence" && mode != "mp4")
-    return fail("render", "flag --mode: '" + mode + "' is not one of panel, pose, strip, sequence, mp4");
+  FlagSet set("inbetween render", kHelp);
+  RenderFlags r;
+  set.text("--clip", r.clip, "FILE.bvh", "the clip whose frames are drawn (required)");
+  set.whole("--start", r.start, 0, 1 << 30, "clip frame of x_1 (0-based)");
+  set.whole("--frames", r.frames, 1, 100000, "frames drawn, x_1 … x_F")->default_str("the model's f, or 30");
+  set.choice("--mode", r.mode, {"panel", "pose", "strip", "sequence", "mp4"}, "what is written (see above)");
+  set.text("--out", r.out, "PATH", "the file or folder written")->default_str("render-<mode>.png, render-frames/, render.mp4");
+  set.checked(
+      "--methods", r.methods, "gt,inter,...",
+      [](const std::string& t) {
+        auto m = method_list(t);
+        return m ? std::string() : m.message().substr(m.message().find(": ") + 2);
+      },
+      "the methods drawn, one column each")
+      ->default_str("gt,inter; with --model gt,inter,artn,artnplus");
+  set.text("--model", r.model, "M.safetensors", "the model of ARTN and ARTN+ (fixes the profile, f and rate)");
+  set.text("--at", r.at, "N,N,...", "clip frames of the pose rows (panel) or the pose (pose)")
+      ->default_str("the middle frame; pose: N");
+  set.whole("--every", r.every, 1, 100000, "onion-skin and strip step K, in frames");
+  set.whole("--width", r.width, 16, 16384, "the whole image's width in px")->default_str("from the layout");
+  set.whole("--height", r.height, 16, 16384, "the whole image's height in px")->default_str("from the layout");
+  set.whole("--columns", r.columns, 1, 1000, "strip: tiles per row at most");
+  set.real("--yaw", r.yaw, -3600, 3600, "camera yaw in degrees")->default_str("a three-quarter view of the body's front");
+  set.real("--pitch", r.pitch, -89, 89, "camera pitch in degrees");
+  set.real("--fps", r.fps, 1, 1000, "the MP4's frame rate")->default_str("the clip's");
+  set.toggle("--no-onion", r.no_onion, "panel: no onion-skin row");
+  set.choice("--skeleton", r.skeleton, {"profile", "clip"}, "profile: the model's joints; clip: the clip's own skeleton")
+      ->default_str("profile for the model's own rig, else clip");
+  const RigFlags rig_flags(set);
+  if (auto exit = parse_flags(set, argv, "render")) return *exit;
+  if (r.clip.empty()) return usage_error("render", "--clip is required (a .bvh file; see --help)");
+  const std::string& mode = r.mode;
 
   // The model (optional) fixes the profile, f and the frame rate.
   std::optional<Model> model;
-  if (auto path = a.get("--model")) {
-    auto loaded = load_model(*path);
+  if (!r.model.empty()) {
+    auto loaded = load_model(r.model);
     if (!loaded) return fail("render", loaded.message());
     model.emplace(std::move(*loaded));
   }
   const JointProfile profile = model ? model->info.profile : cmu_aclstm_22_names();
-  auto rig = read_rig_input(*a.get("--clip"), profile, a);
+  auto rig = read_rig_input(r.clip, profile, rig_flags);
   if (!rig) return fail("render", rig.message());
   const bool native = rig->mapping.by_name();
-  const std::string skeleton = a.get_or("--skeleton", native ? "profile" : "clip");
-  if (skeleton != "profile" && skeleton != "clip")
-    return fail("render", "flag --skeleton: '" + skeleton + "' is not one of profile, clip");
-  auto pitch = a.get_real("--pitch", 12.0, -89.0, 89.0);
-  if (!pitch) return fail("render", pitch.message());
-  auto yaw = a.get_real("--yaw", 0.0, -3600.0, 3600.0);
-  if (!yaw) return fail("render", yaw.message());
-  auto every = a.get_int("--every", 5, 1, 100000);
-  if (!every) return fail("render", every.message());
-  auto columns = a.get_int("--columns", 10, 1, 1000);
-  if (!columns) return fail("render", columns.message());
-  auto ids_or = method_list(a.get_or("--methods", model ? "gt,inter,artn,artnplus" : "gt,inter"));
-  if (!ids_or) return fail("render", ids_or.message());
+  const std::string skeleton = set.given("--skeleton") ? r.skeleton : native ? "profile" : "clip";
+  auto ids_or = method_list(set.given("--methods") ? r.methods : model ? "gt,inter,artn,artnplus" : "gt,inter");
+  if (!ids_or) return usage_error("render", ids_or.message());
   const std::vector<Method>& ids = *ids_or;
 
   FigureInput input;
@@ -378,7 +388,7 @@ int cmd_render(const Argv& argv) {
   std::string source_name = rig->clip.source;
   if (skeleton == "clip" || !native) {
     // The clip's own skeleton (every joint), or the profile retargeted from a foreign rig.
-    auto drawn = clip_render_tracks(*rig, model ? &*model : nullptr, skeleton == "clip", ids, a);
+    auto drawn = clip_render_tracks(*rig, model ? &*model : nullptr, skeleton == "clip", ids, set, r);
     if (!drawn) return fail("render", drawn.message());
     frames = drawn->frames;
     clip_fps = drawn->fps;
@@ -387,21 +397,20 @@ int cmd_render(const Argv& argv) {
   MotionClip clip = profile_clip(*rig);
   if (model && std::abs(clip.fps - model->info.fps) > 1e-6) clip = resample(clip, model->info.fps);
 
-  auto frames_flag = a.get_int("--frames", model ? model->info.frames : 30, 2, 100000);
-  if (!frames_flag) return fail("render", frames_flag.message());
-  frames = static_cast<int>(*frames_flag);
+  frames = set.given("--frames") ? r.frames : model ? model->info.frames : 30;
+  if (Status s = check_range("--frames", frames, 2, 100000); !s) return usage_error("render", s.message());
   if (model && frames != model->info.frames)
-    return fail("render", "flag --frames: " + std::to_string(frames) + " differs from the model's f = " +
-                              std::to_string(model->info.frames));
+    return usage_error("render", "flag --frames: " + std::to_string(frames) + " differs from the model's f = " +
+                                     std::to_string(model->info.frames));
   if (clip.frame_count() < frames)
-    return fail("render", *a.get("--clip") + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
+    return fail("render", r.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
                               std::to_string(frames));
-  auto start = a.get_int("--start", 0, 0, clip.frame_count() - frames);
-  if (!start) return fail("render", start.message() + " (" + *a.get("--clip") + " has " +
-                                        std::to_string(clip.frame_count()) + " frames, --frames " + std::to_string(frames) + ")");
+  if (Status s = check_range("--start", r.start, 0, clip.frame_count() - frames); !s)
+    return usage_error("render", s.message() + " (" + r.clip + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
+                                     std::to_string(frames) + ")");
   clip_fps = clip.fps;
 
-  const JointPositions window = clip.positions.middleRows(*start, frames);
+  const JointPositions window = clip.positions.middleRows(r.start, frames);
   std::optional<Transition> generated;
   if (model) generated = TransitionGenerator(*model).generate(keys_of(window));
 
@@ -409,69 +418,66 @@ int cmd_render(const Argv& argv) {
   input.keys.resize(2, window.cols());  // x_1 and x_f, highlighted in every column
   input.keys.row(0) = window.row(0);
   input.keys.row(1) = window.row(frames - 1);
-  input.first_frame = static_cast<int>(*start);
+  input.first_frame = r.start;
   input.yaw_deg = facing_yaw_deg(profile, window);
   const MethodInputs method_inputs{window, generated ? &*generated : nullptr};
   for (Method id : ids) {
     const MethodSource& source = source_of(id);
-    if (source.needs_model && !model) return fail("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");
+    if (source.needs_model && !model) return usage_error("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");
     input.tracks.push_back({method_name(id), render::method_colour(id), source.frames(method_inputs)});
   }
   }
-  input.pitch_deg = static_cast<float>(*pitch);
-  if (a.get("--yaw")) input.yaw_deg = static_cast<float>(*yaw);
-  auto fps = a.get_real("--fps", clip_fps, 1.0, 1000.0);
-  if (!fps) return fail("render", fps.message());
+  input.pitch_deg = static_cast<float>(r.pitch);
+  if (set.given("--yaw")) input.yaw_deg = static_cast<float>(r.yaw);
+  const double fps = set.given("--fps") ? r.fps : clip_fps;
 
-  auto at = parse_at(a, input.first_frame, frames, mode == "pose" ? 0 : frames / 2);
-  if (!at) return fail("render", at.message());
-  auto width = a.get_int("--width", 0, 16, 16384);
-  if (!width) return fail("render", width.message());
-  auto height = a.get_int("--height", 0, 16, 16384);
-  if (!height) return fail("render", height.message());
+  auto at = parse_at(r.at, input.first_frame, frames, mode == "pose" ? 0 : frames / 2);
+  if (!at) return usage_error("render", at.message());
+  const int* width = set.given("--width") ? &r.width : nullptr;
+  const int* height = set.given("--height") ? &r.height : nullptr;
   const int cols = static_cast<int>(input.tracks.size());
   const std::string default_out = mode == "sequence" ? "render-frames" : mode == "mp4" ? "render.mp4" : "render-" + mode + ".png";
-  const std::string out = a.get_or("--out", default_out);
+  const std::string out = set.given("--out") ? r.out : default_out;
 
   render::OnionSkinStyle onion;
-  onion.every = static_cast<int>(*every);
+  onion.every = r.every;
   Figure figure;
   if (mode == "pose") {
-    figure = render::pose_figure(input, at->front(), *width ? static_cast<int>(*width) : 720,
-                                 *height ? static_cast<int>(*height) : 720);
+    figure = render::pose_figure(input, at->front(), width ? *width : 720,
+                                 height ? *height : 720);
   } else if (mode == "strip") {
     const std::vector<int> tiles = render::onion_skin_frames(frames, onion);
     const int n = static_cast<int>(tiles.size());
-    const int blocks = (n + static_cast<int>(*columns) - 1) / static_cast<int>(*columns);
+    const int blocks = (n + r.columns - 1) / r.columns;
     const int c = (n + blocks - 1) / blocks;  // as strip_figure balances the rows
-    const int tile_w = *width ? static_cast<int>(*width) / c : 180;
-    const int tile_h = *height ? static_cast<int>(*height) / (blocks * cols) : 240;
+    const int tile_w = width ? *width / c : 180;
+    const int tile_h = height ? *height / (blocks * cols) : 240;
     if (tile_w < 16 || tile_h < 16) return fail("render", "--width/--height leave tiles smaller than 16 px");
     figure = render::strip_figure(input, tiles, c, tile_w, tile_h);
   } else if (mode == "panel") {
     render::PanelOptions options;
     options.onion = onion;
-    options.onion_row = !a.has("--no-onion");
+    options.onion_row = !r.no_onion;
     const int rows = static_cast<int>(at->size()) + (options.onion_row ? 1 : 0);
-    if (*width) options.pane_width = (static_cast<int>(*width) - (cols - 1) * render::kFigureGapPx) / cols;
-    if (*height)
+    if (width) options.pane_width = (*width - (cols - 1) * render::kFigureGapPx) / cols;
+    if (height)
       options.pane_height =
-          (static_cast<int>(*height) - render::kFigureHeaderPx - (rows - 1) * render::kFigureGapPx) / rows;
+          (*height - render::kFigureHeaderPx - (rows - 1) * render::kFigureGapPx) / rows;
     if (options.pane_width < 16 || options.pane_height < 16)
       return fail("render", "--width/--height leave panes smaller than 16 px");
     figure = render::panel_figure(input, *at, options);
   } else {  // sequence, mp4: one row of panes per frame; only the size is needed here
     const render::PanelOptions defaults;
-    figure.width = *width ? static_cast<int>(*width) : cols * defaults.pane_width + (cols - 1) * render::kFigureGapPx;
-    figure.height = *height ? static_cast<int>(*height) : render::kFigureHeaderPx + defaults.pane_height;
+    figure.width = width ? *width : cols * defaults.pane_width + (cols - 1) * render::kFigureGapPx;
+    figure.height = height ? *height : render::kFigureHeaderPx + defaults.pane_height;
     const int pane_w = (figure.width - (cols - 1) * render::kFigureGapPx) / cols;
     const int pane_h = figure.height - render::kFigureHeaderPx;
     if (pane_w < 16 || pane_h < 16) return fail("render", "--width/--height leave panes smaller than 16 px");
     figure.panes.push_back({});
     figure.panes.back().viewport = {0, render::kFigureHeaderPx, pane_w, pane_h};
   }
-  if (*width) figure.width = std::max(figure.width, static_cast<int>(*width));
-  if (*height) figure.height = std::max(figure.height, static_cast<int>(*height));
+  if (width) figure.width = std::max(figure.width, *width);
+  if (height) figure.height = std::max(figure.height, *height);
   if (mode == "mp4") {  // yuv420p needs even sides
     figure.width += figure.width % 2;
     figure.height += figure.height % 2;
@@ -483,7 +489,7 @@ int cmd_render(const Argv& argv) {
                        static_cast<float>(figure.panes.front().viewport.height);
   if (mode == "sequence" || mode == "mp4") {
     const render::OrbitCamera camera = render::frame_tracks(input, aspect);
-    if (mode == "mp4") return write_mp4(*painter, input, frames, figure.width, figure.height, camera, *fps, out);
+    if (mode == "mp4") return write_mp4(*painter, input, frames, figure.width, figure.height, camera, fps, out);
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out)) return fail("render", out + ": cannot create the folder (" + ec.message() + ")");

@@ -22,44 +22,34 @@ namespace inbetween::cli {
 namespace {
 
 const char* kHelp =
-    "usage: inbetween train DIR_OR_BVH... --out MODEL.safetensors [options]\n\n"
+    "usage: inbetween train DIR_OR_BVH... --out MODEL.safetensors [flags]\n\n"
     "Trains ARTN (paper §3, §5) on windows of F frames: minibatches of 32, lr 0.0005, scheduled\n"
     "sampling p = 0.2. By default with the generalizing recipe (README \"Generalization\"): a file\n"
     "split with one validation clip (--split file --validation-clips 1), width 128, residual on\n"
     "INTER, the Eq. 1 loss, canonical facing, mirrored training windows, weight decay 0.5, early\n"
     "stop after 20 epochs without a better validation loss. --paper gives the paper's protocol\n"
-    "instead: window split 90/10, ×4 rotations, width 512, normalized MSE, nothing else.\n"
-    "Writes the model with the best validation loss to --out after every improving epoch, a CSV\n"
-    "log (--log, default OUT.csv) and a checkpoint (--checkpoint, default OUT.ckpt) every\n"
-    "--checkpoint-every epochs and on Ctrl-C. --resume continues exactly where it stopped.\n"
-    "When training ends, Algorithm 1 chooses the ARTN+ index on the training windows.\n\n"
-    "  --frames F            transition length f (default 30)\n"
-    "  --stride N, --fps N, --split window|file, --seed S   dataset options as in `dataset`\n"
-    "  --epochs N            (default 400, the paper's)\n"
-    "  --batch N             (default 32)\n"
-    "  --lr X                (default 0.0005)\n"
-    "  --optimizer adam|sgd  (default adam)\n"
-    "  --momentum X          SGD momentum (default 0)\n"
-    "  --clip X              gradient-norm clip, 0 = off (default 5)\n"
-    "  --teacher-p X         scheduled-sampling probability of the ground truth (default 0.2)\n"
-    "  --patience N          stop after N epochs without a better validation loss (default 0 = off)\n"
-    "  --threads N           (default 1)\n"
-    "  --checkpoint-every N  (default 1)\n"
-    "  --style NAME          stored in the model (default: the first input folder's name)\n"
-    "  --hidden N            LSTM/encoder width (default 128; --paper: 512, the paper's)\n"
-    "  --paper               the paper's protocol and recipe (each flag below still overrides)\n"
-    "  --residual on|off     predict a residual on INTER's frames (default on)\n"
-    "  --loss normalized|features|eq1   loss space (default eq1: Eq. 1 in cm)\n"
-    "  --facing canonical|given         turn each transition to face +Z (default canonical)\n"
-    "  --mirror on|off       also train on left/right mirrored windows (default on)\n"
-    "  --rotations 1|4       ×4 quarter-turn copies of training windows (default 1; --paper 4)\n"
-    "  --time-warp S,S...    also train on every training clip played S× as fast (e.g. 0.8,1.25;\n"
-    "                        each in [0.25, 4]; default off)\n"
-    "  --weight-decay X      AdamW decoupled weight decay (default 0.5; --paper 0)\n"
-    "  --validation-clips N  file split: clips held out for validation (default 1; --paper 0)\n"
-    "  --test-clip NAME, --validation-clip NAME   file split: name the held-out clips (e.g. 08.bvh)\n"
-    "  --init-from M         start from model M's weights and normalization (same --hidden and recipe)\n"
-    "  --no-select           skip Algorithm 1\n";
+    "instead: window split 90/10, ×4 rotations, width 512, normalized MSE, nothing else; each\n"
+    "flag given still overrides it. Writes the model with the best validation loss to --out after\n"
+    "every improving epoch, a CSV log and a checkpoint every --checkpoint-every epochs and on\n"
+    "Ctrl-C. --resume continues exactly where it stopped. When training ends, Algorithm 1 chooses\n"
+    "the ARTN+ index on the training windows.";
+
+// "0.8,1.25" → {0.8, 1.25}; errors name the bad item.
+Result<std::vector<double>> time_warps(const std::string& list) {
+  std::vector<double> speeds;
+  size_t from = 0;
+  while (from <= list.size()) {
+    const size_t comma = std::min(list.find(',', from), list.size());
+    const std::string item = list.substr(from, comma - from);
+    char* end = nullptr;
+    const double speed = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !valid_time_warp(speed))
+      return Error{"'" + item + "' is not a speed factor in [0.25, 4] other than 1"};
+    speeds.push_back(speed);
+    from = comma + 1;
+  }
+  return speeds;
+}
 
 std::atomic<bool> g_stop{false};
 
@@ -78,111 +68,90 @@ std::string duration(double s) {
 }  // namespace
 
 int cmd_train(const Argv& argv) {
-  std::set<std::string> flags = kDatasetFlags;
-  for (const char* f : {"--out", "--epochs", "--batch", "--lr", "--optimizer", "--momentum", "--clip", "--teacher-p",
-                        "--patience", "--threads", "--checkpoint-every", "--checkpoint", "--log", "--style", "--hidden",
-                        "--residual", "--loss", "--facing", "--mirror", "--rotations", "--weight-decay", "--time-warp",
-                        "--init-from"})
-    flags.insert(f);
-  auto parsed = Args::parse(argv, flags, {"--resume", "--no-select", "--help", "--paper"});
-  if (!parsed) return fail("train", parsed.message());
-  const Args& a = *parsed;
-  if (a.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const bool paper = a.has("--paper");
-  Recipe recipe = paper ? Recipe::paper() : Recipe::generalizing();
-  DatasetOptions dataset_base;
-  if (!paper) {
-    dataset_base.split = SplitMode::kFile;
-    dataset_base.validation_clips = 1;
-  }
-  auto dopt = dataset_options(a, dataset_base);
-  if (!dopt) return fail("train", dopt.message());
-  auto on_off = [&](const char* flag, bool& field) -> Status {
-    if (!a.get(flag)) return Status::ok();
-    const std::string v = *a.get(flag);
-    if (v != "on" && v != "off") return Error{std::string("flag ") + flag + ": '" + v + "' is not one of on, off"};
-    field = v == "on";
-    return Status::ok();
-  };
-  for (const Status& s : {on_off("--residual", recipe.residual), on_off("--mirror", recipe.mirror)})
-    if (!s) return fail("train", s.message());
-  if (a.get("--loss")) {
-    auto loss = parse_loss_space(*a.get("--loss"));
-    if (!loss) return fail("train", "flag --loss: " + loss.message());
-    recipe.loss = *loss;
-  }
-  if (a.get("--facing")) {
-    const std::string v = *a.get("--facing");
-    if (v != "canonical" && v != "given") return fail("train", "flag --facing: '" + v + "' is not one of canonical, given");
-    recipe.canonical_facing = v == "canonical";
-  }
-  auto weight_decay = a.get_real("--weight-decay", recipe.weight_decay, 0, 1000);
-  if (!weight_decay) return fail("train", weight_decay.message());
-  recipe.weight_decay = *weight_decay;
-  if (a.get("--time-warp")) {
-    // Comma-separated speed factors, e.g. 0.8,1.25.
-    const std::string list = *a.get("--time-warp");
-    size_t from = 0;
-    while (from <= list.size()) {
-      const size_t comma = std::min(list.find(',', from), list.size());
-      const std::string item = list.substr(from, comma - from);
-      char* end = nullptr;
-      const double speed = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size() || !valid_time_warp(speed))
-        return fail("train", "flag --time-warp: '" + item + "' is not a speed factor in [0.25, 4] other than 1");
-      recipe.time_warp.push_back(speed);
-      from = comma + 1;
-    }
-  }
-  dopt->time_warps = recipe.time_warp;
-  auto rotations = a.get_int("--rotations", paper ? 4 : 1, 1, 4);
-  if (!rotations) return fail("train", rotations.message());
-  if (*rotations != 1 && *rotations != 4) return fail("train", "flag --rotations: must be 1 or 4");
-  dopt->augment = *rotations == 4;
-  auto paths = input_paths(a);
-  if (!paths) return fail("train", paths.message());
+  FlagSet set("inbetween train", kHelp);
+  const Recipe general = Recipe::generalizing(), paper_recipe = Recipe::paper();
+  DatasetOptions dataset_default;  // the generalizing recipe's three-part file split
+  dataset_default.split = SplitMode::kFile;
+  dataset_default.validation_clips = 1;
+  const DatasetFlags dataset(set, dataset_default);
   TrainOptions o;
-  auto epochs = a.get_int("--epochs", o.epochs, 1, 1000000);
-  auto batch = a.get_int("--batch", o.batch, 1, 4096);
-  auto lr = a.get_real("--lr", o.learning_rate, 1e-12, 10);
-  auto momentum = a.get_real("--momentum", o.momentum, 0, 0.999999);
-  auto clip = a.get_real("--clip", o.clip_norm, 0, 1e9);
-  auto tp = a.get_real("--teacher-p", o.teacher_probability, 0, 1);
-  auto patience = a.get_int("--patience", paper ? o.patience : 20, 0, 1000000);
-  auto threads = a.get_int("--threads", o.threads, 1, 256);
-  auto every = a.get_int("--checkpoint-every", o.checkpoint_every, 1, 1000000);
-  auto hidden = a.get_int("--hidden", paper ? 512 : 128, 1, 8192);
-  for (const Status& s : {epochs.status(), batch.status(), lr.status(), momentum.status(), clip.status(), tp.status(),
-                          patience.status(), threads.status(), every.status(), hidden.status()})
-    if (!s) return fail("train", s.message());
-  if (!a.get("--out")) return fail("train", "--out MODEL.safetensors is required");
-  o.epochs = static_cast<int>(*epochs);
-  o.batch = static_cast<int>(*batch);
-  o.learning_rate = *lr;
-  o.optimizer = a.get_or("--optimizer", "adam");
-  o.momentum = *momentum;
-  o.clip_norm = *clip;
-  o.teacher_probability = *tp;
-  o.patience = static_cast<int>(*patience);
-  o.threads = static_cast<int>(*threads);
-  o.checkpoint_every = static_cast<int>(*every);
+  std::string out, checkpoint, log, style, init_from, loss = loss_space_name(general.loss), facing = "canonical",
+                                                     time_warp;
+  int hidden = 128, patience = 20;
+  std::string rotations = "1";
+  bool residual = general.residual, mirror = general.mirror, paper = false, no_select = false;
+  double weight_decay = general.weight_decay;
+  std::vector<std::string> inputs;
+  set.text("--out", out, "MODEL.safetensors", "where the best model is written (required)");
+  set.whole("--epochs", o.epochs, 1, 1000000, "epochs at most (the paper's 400)");
+  set.whole("--batch", o.batch, 1, 4096, "minibatch size");
+  set.real("--lr", o.learning_rate, 1e-12, 10, "learning rate");
+  set.choice("--optimizer", o.optimizer, {"adam", "sgd"}, "Adam(W), or plain SGD");
+  set.real("--momentum", o.momentum, 0, 0.999999, "SGD momentum");
+  set.real("--clip", o.clip_norm, 0, 1e9, "gradient-norm clip, 0 = off");
+  set.real("--teacher-p", o.teacher_probability, 0, 1, "scheduled-sampling probability of the ground truth");
+  set.whole("--patience", patience, 0, 1000000, "stop after N epochs without a better validation loss, 0 = off")
+      ->default_str("20; --paper: 0");
+  set.whole("--threads", o.threads, 1, 256, "threads");
+  set.whole("--checkpoint-every", o.checkpoint_every, 1, 1000000, "epochs between checkpoints");
+  set.text("--checkpoint", checkpoint, "FILE", "the checkpoint")->default_str("OUT.ckpt");
+  set.text("--log", log, "FILE", "the CSV log, one row per epoch")->default_str("OUT.csv");
+  set.toggle("--resume", o.resume, "continue from the checkpoint exactly where it stopped");
+  set.text("--style", style, "NAME", "stored in the model")->default_str("the first input folder's name");
+  set.whole("--hidden", hidden, 1, 8192, "LSTM and encoder width")->default_str("128; --paper: 512, the paper's");
+  set.toggle("--paper", paper, "the paper's protocol and recipe (each flag given still overrides it)");
+  set.on_off("--residual", residual, "predict a residual on INTER's frames")->default_str("on; --paper: off");
+  set.checked(
+      "--loss", loss, "normalized|features|eq1",
+      [](const std::string& t) { auto l = parse_loss_space(t); return l ? std::string() : l.message(); },
+      "loss space: normalized MSE, MSE weighted to cm, or Eq. 1 in cm")
+      ->default_str("eq1; --paper: normalized");
+  set.choice("--facing", facing, {"canonical", "given"}, "turn each transition to face +Z")
+      ->default_str("canonical; --paper: given");
+  set.on_off("--mirror", mirror, "also train on left/right mirrored windows")->default_str("on; --paper: off");
+  set.choice("--rotations", rotations, {"1", "4"}, "×4 quarter-turn copies of training windows")
+      ->default_str("1; --paper: 4");
+  set.checked("--time-warp", time_warp, "S,S...",
+              [](const std::string& t) { auto w = time_warps(t); return w ? std::string() : w.message(); },
+              "also train on every training clip played S× as fast (e.g. 0.8,1.25; each in [0.25, 4])")
+      ->default_str("off");
+  set.real("--weight-decay", weight_decay, 0, 1000, "AdamW decoupled weight decay")->default_str("0.5; --paper: 0");
+  set.text("--init-from", init_from, "M.safetensors", "start from this model's weights and normalization (same --hidden and recipe)");
+  set.toggle("--no-select", no_select, "skip Algorithm 1");
+  set.positionals("DIR_OR_BVH", inputs, "training, validation and test clips (folders or .bvh files)");
+  if (auto exit = parse_flags(set, argv, "train")) return *exit;
+
+  // --paper changes the defaults of the flags not given.
+  Recipe recipe = paper ? paper_recipe : general;
+  if (set.given("--residual")) recipe.residual = residual;
+  if (set.given("--mirror")) recipe.mirror = mirror;
+  if (set.given("--loss")) recipe.loss = *parse_loss_space(loss);
+  if (set.given("--facing")) recipe.canonical_facing = facing == "canonical";
+  if (set.given("--weight-decay")) recipe.weight_decay = weight_decay;
+  if (set.given("--time-warp")) recipe.time_warp = *time_warps(time_warp);
+  auto dopt = dataset.over(paper ? DatasetOptions{} : dataset_default);
+  if (!dopt) return usage_error("train", dopt.message());
+  dopt->time_warps = recipe.time_warp;
+  dopt->augment = set.given("--rotations") ? rotations == "4" : paper;
+  auto paths = input_paths(inputs);
+  if (!paths) return usage_error("train", paths.message());
+  if (out.empty()) return usage_error("train", "--out MODEL.safetensors is required");
+  if (!set.given("--patience") && paper) patience = 0;
+  if (!set.given("--hidden") && paper) hidden = 512;
+  o.patience = patience;
   o.seed = dopt->seed;
-  o.out = *a.get("--out");
-  o.checkpoint = a.get_or("--checkpoint", o.out.string() + ".ckpt");
-  o.log_csv = a.get_or("--log", o.out.string() + ".csv");
-  o.resume = a.has("--resume");
-  o.shape.hidden = o.shape.encoder = static_cast<int>(*hidden);
-  o.style = a.get_or("--style", std::filesystem::path(paths->front()).filename().string());
+  o.out = out;
+  o.checkpoint = set.given("--checkpoint") ? checkpoint : o.out.string() + ".ckpt";
+  o.log_csv = set.given("--log") ? log : o.out.string() + ".csv";
+  o.shape.hidden = o.shape.encoder = hidden;
+  o.style = set.given("--style") ? style : std::filesystem::path(paths->front()).filename().string();
   o.recipe = recipe;
-  o.init_from = a.get_or("--init-from", "");
+  o.init_from = init_from;
   for (size_t i = 0; i < argv.size(); ++i) o.command_line += (i ? " " : "inbetween train ") + argv[i];
   if (argv.empty()) o.command_line = "inbetween train";
   if (auto s = validate(o); !s) return fail("train", s.message());
   if (o.resume && !std::filesystem::exists(o.checkpoint))
-    return fail("train", "--resume: no checkpoint at " + o.checkpoint.string());
+    return usage_error("train", "--resume: no checkpoint at " + o.checkpoint.string());
 
   auto clips = load_clips(*paths, cmu_aclstm_22_names());
   if (!clips) return fail("train", clips.message());
@@ -234,7 +203,7 @@ int cmd_train(const Argv& argv) {
   std::printf("best validation loss %.6f (%s) at epoch %d; model: %s\n", summary->best_val_loss,
               recipe.loss == LossSpace::kEq1 ? "Eq. 1, cm" : recipe.loss == LossSpace::kFeatures ? "weighted MSE" : "normalized MSE",
               summary->best_epoch, o.out.string().c_str());
-  if (a.has("--no-select")) return 0;
+  if (no_select) return 0;
   auto selected = select_and_store_index(o.out, d, o.threads, [](const std::string& m) { std::printf("%s\n", m.c_str()); });
   if (!selected) return fail("train", selected.message());
   return 0;

@@ -1,5 +1,6 @@
 // The `inbetween` subcommands. Each takes the arguments after its name, prints results on
-// stdout and errors on stderr, and returns the process exit code (0 = success).
+// stdout and errors on stderr, and returns the process exit code (0 = success, 1 = a file or
+// data error, 2 = a wrong or missing flag).
 #pragma once
 
 #include <string>
@@ -17,8 +18,8 @@ int cmd_train(const Argv& args);     // ARTN training (cmd_train.cpp)
 int cmd_select(const Argv& args);    // ARTN+ Algorithm 1 (cmd_select.cpp)
 int cmd_generate(const Argv& args);  // one transition to CSV (cmd_generate.cpp)
 int cmd_eval(const Argv& args);      // Tables 2, 3 and figures (cmd_eval.cpp)
-int cmd_convert(const Argv& args);
+int cmd_convert(const Argv& args);   // fp16/fp32 model files with a drift check (cmd_convert.cpp)
 int cmd_export(const Argv& args);    // a transition as BVH on the clip's skeleton (cmd_export.cpp)
-int cmd_info(const Argv& args);      // what a BVH file holds and how it maps (cmd_info.cpp)   // fp16/fp32 model files with a drift check (cmd_convert.cpp)
+int cmd_info(const Argv& args);      // what a BVH file holds and how it maps (cmd_info.cpp)
 
 }  // namespace inbetween::cli

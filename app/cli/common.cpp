@@ -18,38 +18,71 @@ std::filesystem::path shipped_model_path(const std::string& style, int frames) {
   return dir / (style + "-" + std::to_string(frames) + ".safetensors");
 }
 
-Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base) {
-  DatasetOptions o = base;
-  auto frames = a.get_int("--frames", base.frames, 3, 100000);
-  if (!frames) return frames.error();
-  auto stride = a.get_int("--stride", base.stride, 1, 100000);
-  if (!stride) return stride.error();
-  auto fps = a.get_real("--fps", base.fps, 0, 10000);
-  if (!fps) return fps.error();
-  auto seed = a.get_int("--seed", static_cast<long>(base.seed), 0, 1L << 62);
-  if (!seed) return seed.error();
-  auto validation_clips = a.get_int("--validation-clips", base.validation_clips, 0, 1000);
-  if (!validation_clips) return validation_clips.error();
-  const std::string split = a.get_or("--split", base.split == SplitMode::kFile ? "file" : "window");
-  if (split == "window")
-    o.split = SplitMode::kWindow;
-  else if (split == "file")
-    o.split = SplitMode::kFile;
-  else
-    return Error{"flag --split: '" + split + "' is not one of window, file"};
-  o.frames = static_cast<int>(*frames);
-  o.stride = static_cast<int>(*stride);
-  o.fps = *fps;
-  o.seed = static_cast<std::uint64_t>(*seed);
-  o.validation_clips = static_cast<int>(*validation_clips);
-  o.test_clip = a.get_or("--test-clip", base.test_clip);
-  o.validation_clip = a.get_or("--validation-clip", base.validation_clip);
+std::optional<int> parse_flags(FlagSet& set, const Argv& argv, const char* command) {
+  auto parsed = set.parse(argv);
+  if (!parsed) return usage_error(command, parsed.message());
+  if (*parsed == flags::Parsed::kHelp) {
+    std::fputs(set.help().c_str(), stdout);
+    return 0;
+  }
+  return std::nullopt;
+}
+
+int fail(const char* command, const std::string& message) {
+  std::fprintf(stderr, "inbetween %s: %s\n", command, message.c_str());
+  return 1;
+}
+
+int usage_error(const char* command, const std::string& message) {
+  std::fprintf(stderr, "inbetween %s: %s\n", command, message.c_str());
+  return 2;
+}
+
+Status check_range(const char* flag, long value, long min, long max) {
+  if (value >= min && value <= max) return Status::ok();
+  return Error{std::string("flag ") + flag + ": " + std::to_string(value) + " is out of range [" + std::to_string(min) +
+               ", " + std::to_string(max) + "]"};
+}
+
+DatasetFlags::DatasetFlags(FlagSet& set, const DatasetOptions& d, bool seed_and_split)
+    : set_(set),
+      seed_and_split_(seed_and_split),
+      frames_(d.frames),
+      stride_(d.stride),
+      validation_clips_(d.validation_clips),
+      fps_(d.fps),
+      seed_(static_cast<long>(d.seed)),
+      split_(d.split == SplitMode::kFile ? "file" : "window"),
+      test_clip_(d.test_clip),
+      validation_clip_(d.validation_clip) {
+  set.whole("--frames", frames_, 3, 100000, "transition length f, frames x_1 … x_f");
+  set.whole("--stride", stride_, 1, 100000, "frames between the starts of two windows (the paper's Δ)");
+  set.real("--fps", fps_, 0, 10000, "resample every clip to this rate (0 = each clip's own)");
+  set.whole("--seed", seed_, 0, 1L << 62, "seed of the split (and of training)");
+  set.choice("--split", split_, {"window", "file"},
+             "window: the paper's 90/10 split of windows; file: whole clips held out, no frame shared");
+  set.whole("--validation-clips", validation_clips_, 0, 1000, "file split: clips held out for validation");
+  set.text("--test-clip", test_clip_, "NAME", "file split: the test clip by name (e.g. 08.bvh)");
+  set.text("--validation-clip", validation_clip_, "NAME", "file split: the validation clip by name");
+}
+
+Result<DatasetOptions> DatasetFlags::over(DatasetOptions o) const {
+  if (!seed_and_split_ && (given("--split") || given("--seed")))
+    return Error{"--split and --seed do not apply: every window is used"};
+  if (given("--frames")) o.frames = frames_;
+  if (given("--stride")) o.stride = stride_;
+  if (given("--fps")) o.fps = fps_;
+  if (given("--seed")) o.seed = static_cast<std::uint64_t>(seed_);
+  if (given("--split")) o.split = split_ == "file" ? SplitMode::kFile : SplitMode::kWindow;
+  if (given("--validation-clips")) o.validation_clips = validation_clips_;
+  if (given("--test-clip")) o.test_clip = test_clip_;
+  if (given("--validation-clip")) o.validation_clip = validation_clip_;
   if (auto s = validate(o); !s) return Error{s.message()};
   return o;
 }
 
-Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a) {
-  if (a.has("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
+Result<DatasetOptions> DatasetFlags::of_model(const ModelInfo& info) const {
+  if (given("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
   DatasetOptions base;
   base.frames = info.frames;
   if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
@@ -60,35 +93,37 @@ Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& 
     const bool file_split = split && split->is_string() && split->as_string() == "file";
     if (const Json* v = cfg->find("stride"); v && v->is_number() && !file_split) base.stride = static_cast<int>(v->as_number());
     if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
-    if (const Json* v = cfg->find("split"); v && v->is_string()) base.split = v->as_string() == "file" ? SplitMode::kFile : SplitMode::kWindow;
+    if (file_split) base.split = SplitMode::kFile;
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();
     if (const Json* v = cfg->find("validation_clips"); v && v->is_number())
       base.validation_clips = static_cast<int>(v->as_number());
     if (const Json* v = cfg->find("test_clip"); v && v->is_string()) base.test_clip = v->as_string();
     if (const Json* v = cfg->find("validation_clip"); v && v->is_string()) base.validation_clip = v->as_string();
   }
-  return dataset_options(a, base);
+  return over(base);
 }
 
-Result<std::vector<std::filesystem::path>> input_paths(const Args& a) {
-  if (a.positionals().empty()) return Error{"no input: give one or more folders or .bvh files"};
-  return std::vector<std::filesystem::path>(a.positionals().begin(), a.positionals().end());
+CLI::Option* method_flag(FlagSet& set, const char* flag, std::string& text, const std::string& help) {
+  return set.checked(
+      flag, text, "inter|hermite|artn|artnplus",
+      [](const std::string& t) {
+        const std::optional<Method> m = parse_method(t);
+        return m && *m != Method::kGroundTruth ? std::string() : "'" + t + "' is not one of " + method_choices(false);
+      },
+      help);
 }
 
-int fail(const char* command, const std::string& message) {
-  std::fprintf(stderr, "inbetween %s: %s\n", command, message.c_str());
-  return 1;
+Method method_named(const std::string& text) {
+  const std::optional<Method> m = parse_method(text);
+  assert(m && "method_named() on a text method_flag() did not check");
+  return *m;
+}
+
+Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::string>& inputs) {
+  if (inputs.empty()) return Error{"no input: give one or more folders or .bvh files"};
+  return std::vector<std::filesystem::path>(inputs.begin(), inputs.end());
 }
 
 const char* split_name(SplitMode s) { return s == SplitMode::kWindow ? "window" : "file"; }
-
-Result<Method> method_flag(const Args& a, const char* flag, Method fallback) {
-  const std::optional<std::string> text = a.get(flag);
-  if (!text) return fallback;
-  const std::optional<Method> m = parse_method(*text);
-  if (!m || *m == Method::kGroundTruth)
-    return Error{std::string("flag ") + flag + ": '" + *text + "' is not one of " + method_choices(false)};
-  return *m;
-}
 
 }  // namespace inbetween::cli

@@ -1,18 +1,23 @@
-// Helpers shared by the `inbetween` subcommands: the default data folder, the dataset flags
-// (--frames --stride --fps --split --seed) and error printing. Not for: any one command.
+// Helpers shared by the `inbetween` subcommands: flag parsing with the CLI's exit codes, the
+// dataset flags (--frames --stride --fps --split --seed and the held-out clips), the method flag,
+// the default data and model folders, error printing. Not for: any one command.
 #pragma once
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "app/cli/args.hpp"
+#include "app/cli/commands.hpp"
+#include "app/flags/flag_set.hpp"
 #include "core/data/dataset.hpp"
 #include "core/io/model_file.hpp"
 #include "core/method.hpp"
 
 namespace inbetween::cli {
+
+using flags::FlagSet;
 
 // $INBETWEEN_DATA, else the folder configured at build time (../shared/data/cmu-aclstm).
 std::filesystem::path default_data_dir();
@@ -21,30 +26,51 @@ std::filesystem::path default_data_dir();
 // overrides the folder).
 std::filesystem::path shipped_model_path(const std::string& style, int frames);
 
-// Flags every dataset-reading command accepts.
-inline const std::set<std::string> kDatasetFlags = {"--frames", "--stride", "--fps", "--split", "--seed",
-                                                    "--validation-clips", "--test-clip", "--validation-clip"};
+// Parses a command's flags. nullopt: go on. Otherwise the exit code: 0 after printing --help on
+// stdout, 2 after printing "inbetween <command>: <error naming the flag>" on stderr.
+std::optional<int> parse_flags(FlagSet& set, const Argv& argv, const char* command);
 
-// Reads the dataset flags into options, each absent flag keeping `base`'s value; errors name the
-// flag.
-Result<DatasetOptions> dataset_options(const Args& a, const DatasetOptions& base = {});
-
-// The dataset options a model was trained with (f, stride, fps, split and its seed, named and
-// validation clips, from its training config; a file-split model's stride is the default 15,
-// since its held-out clips do not depend on it), then any of --stride, --fps, --split, --seed
-// given; --frames is refused (f is the model's). So `eval` and `select` see the model's own
-// test, validation and training clips.
-Result<DatasetOptions> model_dataset_options(const ModelInfo& info, const Args& a);
-
-// Positionals as paths; errors if none.
-Result<std::vector<std::filesystem::path>> input_paths(const Args& a);
-
-// "inbetween <command>: <message>" on stderr; returns the exit code 1.
+// "inbetween <command>: <message>" on stderr; returns 1 (a file or data error).
 int fail(const char* command, const std::string& message);
+// The same for a wrong or missing flag; returns 2, as a parse error does.
+int usage_error(const char* command, const std::string& message);
 
-// A transition method named by `flag` (core/method.hpp keys or aliases, case-insensitive),
-// `fallback` when absent; ground truth is refused ("flag --method: 'gt' is not one of ...").
-Result<Method> method_flag(const Args& a, const char* flag, Method fallback);
+// "flag --start: 800 is out of range [0, 700]" unless min <= value <= max; for ranges known only
+// once the input is read (a clip's frame count).
+Status check_range(const char* flag, long value, long min, long max);
+
+// The flags every dataset-reading command accepts, declared once; each keeps the value of
+// `defaults` unless given.
+class DatasetFlags {
+ public:
+  // `seed_and_split` = false for commands that use every window (baseline): giving --split or
+  // --seed is refused with the reason. Commands whose f comes from a model use of_model().
+  DatasetFlags(FlagSet& set, const DatasetOptions& defaults, bool seed_and_split = true);
+  // `base` with every given flag on top; errors name the flag.
+  Result<DatasetOptions> over(DatasetOptions base) const;
+  // The dataset options a model was trained with (f, stride, fps, split and its seed, named and
+  // validation clips, from its training config; a file-split model's stride is the default 15,
+  // since its held-out clips do not depend on it), then any flag given; --frames is refused (f is
+  // the model's). So `eval` and `select` see the model's own test, validation and training clips.
+  Result<DatasetOptions> of_model(const ModelInfo& info) const;
+  bool given(const char* flag) const { return set_.given(flag); }
+
+ private:
+  FlagSet& set_;
+  bool seed_and_split_;
+  int frames_, stride_, validation_clips_;
+  double fps_;
+  long seed_;
+  std::string split_, test_clip_, validation_clip_;
+};
+
+// Declares a transition-method flag (core/method.hpp keys or aliases, case-insensitive; ground
+// truth refused). `text` holds the default key before parse; method_named(text) after it.
+CLI::Option* method_flag(FlagSet& set, const char* flag, std::string& text, const std::string& help);
+Method method_named(const std::string& text);
+
+// The positionals as paths; errors if none.
+Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::string>& inputs);
 
 const char* split_name(SplitMode s);
 

@@ -2,22 +2,33 @@
 #include "app/cli/rig_input.hpp"
 
 #include <cassert>
+#include <optional>
 
 namespace inbetween::cli {
 
-Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const Args& a) {
+RigFlags::RigFlags(FlagSet& set) {
+  set.text("--mapping", mapping, "M.json",
+           "profile joint → file joint, for what the automatic mapping gets wrong "
+           "({\"profile\": \"cmu-aclstm-22\", \"joints\": {\"rShldr\": \"R_UpperArm\", ...}})");
+  set.checked(
+      "--units", units, "U", [](const std::string& t) { auto u = length_unit_named(t); return u ? std::string() : u.message(); },
+      "the file's length unit: mm, cm, in, cmu-asf, dm, m (default: guessed)");
+  set.checked(
+      "--up", up, "A", [](const std::string& t) { auto x = up_axis_named(t); return x ? std::string() : x.message(); },
+      "the file's up axis: Y, -Y, Z, -Z (default: guessed)");
+}
+
+Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const RigFlags& flags) {
   std::optional<UserMapping> user;
-  if (auto m = a.get("--mapping")) {
-    auto u = read_user_mapping(*m);
+  if (!flags.mapping.empty()) {
+    auto u = read_user_mapping(flags.mapping);
     if (!u) return Error{"flag --mapping: " + u.message()};
     user = std::move(*u);
   }
   RigClipOptions o;
   o.user = user ? &*user : nullptr;
-  o.units = a.get_or("--units", "");
-  o.up = a.get_or("--up", "");
-  if (auto u = length_unit_named(o.units); !o.units.empty() && !u) return Error{"flag --units: " + u.message()};
-  if (auto x = up_axis_named(o.up); !o.up.empty() && !x) return Error{"flag --up: " + x.message()};
+  o.units = flags.units;
+  o.up = flags.up;
   return read_rig_clip(path, profile, o);
 }
 

@@ -3,12 +3,9 @@
 // Shared by `info`, `generate`, `render` and `export`. Not for: the model's own datasets.
 #pragma once
 
-#include <optional>
-#include <set>
 #include <string>
-#include <vector>
 
-#include "app/cli/args.hpp"
+#include "app/cli/common.hpp"
 #include "core/data/dataset.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/motion/retarget.hpp"
@@ -19,12 +16,11 @@
 
 namespace inbetween::cli {
 
-inline const std::set<std::string> kRigFlags = {"--mapping", "--units", "--up"};
-inline constexpr const char* kRigFlagsHelp =
-    "  --mapping M.json   profile joint → file joint, for what the automatic mapping gets wrong\n"
-    "                     ({\"profile\": \"cmu-aclstm-22\", \"joints\": {\"rShldr\": \"R_UpperArm\", ...}})\n"
-    "  --units U          the file's length unit: mm, cm, in, cmu-asf, dm, m (default: guessed)\n"
-    "  --up A             the file's up axis: Y, -Y, Z, -Z (default: guessed)\n";
+// --mapping, --units and --up, declared once for the commands that read any rig.
+struct RigFlags {
+  explicit RigFlags(FlagSet& set);
+  std::string mapping, units, up;  // "" = automatic / guessed
+};
 
 // The clip, FK, mapping, units and up axis, and the retargeting when the mapping is usable.
 using RigInput = RigClip;
@@ -33,7 +29,7 @@ using RigInput = RigClip;
 // already computed, so the file is not read twice.
 MotionClip profile_clip(const RigInput& in);
 
-// Reads `path` and maps it onto `profile` with the rig flags of `a`; errors name the file or flag.
-Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const Args& a);
+// Reads `path` and maps it onto `profile` with the rig flags; errors name the file or flag.
+Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const RigFlags& flags);
 
 }  // namespace inbetween::cli

@@ -20,7 +20,7 @@ set(STUDIO_STATE_SOURCES
 add_library(inbetween_studio_state STATIC ${STUDIO_STATE_SOURCES})
 add_library(inbetween::studio_state ALIAS inbetween_studio_state)
 target_include_directories(inbetween_studio_state PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(inbetween_studio_state PUBLIC inbetween::core Threads::Threads)
+target_link_libraries(inbetween_studio_state PUBLIC inbetween::core inbetween::flags Threads::Threads)
 target_compile_features(inbetween_studio_state PUBLIC cxx_std_20)
 inbetween_warnings(inbetween_studio_state)
 inbetween_optimization(inbetween_studio_state)

@@ -1,5 +1,8 @@
-# tests/app: the studio's state and commands without a window (unit tests), and the smoke test
+# tests/app: the flag parser shared by the CLI and the studio; the studio's state and commands without a window (unit tests), and the smoke test
 # that runs the real inbetween-studio under Xvfb and checks its screenshot.
+if(TARGET inbetween::flags)
+  inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_flag_set.cpp inbetween::flags)
+endif()
 if(NOT TARGET inbetween::studio_state)
   return()
 endif()

@@ -460,7 +460,15 @@ TEST(Options, FlagsParseAndErrorsNameTheFlag) {
   EXPECT_FALSE(o->restore);
   auto bad = parse_studio_options({"--start", "x"});
   ASSERT_FALSE(bad.is_ok());
-  EXPECT_NE(bad.message().find("--start"), std::string::npos);
+  EXPECT_EQ(bad.message(), "flag --start: 'x' is not a whole number");
+  auto two = parse_studio_options({"--clip", "a.bvh", "--clip", "b.bvh", "--layout", "overlay", "--width", "800"});
+  ASSERT_TRUE(two.is_ok()) << two.message();
+  EXPECT_EQ(two->clips, (std::vector<std::string>{"a.bvh", "b.bvh"}));
+  EXPECT_EQ(two->layout, "overlay");
+  EXPECT_EQ(two->width, 800);
+  EXPECT_FALSE(two->start.has_value());
+  EXPECT_FALSE(parse_studio_options({"--layout", "grid"}).is_ok());
+  EXPECT_FALSE(parse_studio_options({"--width", "100"}).is_ok());  // below 320 px
   EXPECT_FALSE(parse_studio_options({"--start", "3"}).is_ok());  // needs --clip
   EXPECT_FALSE(parse_studio_options({"--bogus"}).is_ok());
 }

@@ -26,11 +26,19 @@ inbetween_cli_test(help 0 "commands:" --help)
 inbetween_cli_test(no_command 2 "usage:")
 inbetween_cli_test(unknown_command 2 "unknown command 'frobnicate'" frobnicate)
 inbetween_cli_test(dataset_help 0 "Table 1" dataset --help)
-inbetween_cli_test(bad_frames_value nonzero "--frames: 'abc' is not a whole number" dataset --frames abc x)
-inbetween_cli_test(frames_out_of_range nonzero "--frames: 2 is out of range" dataset --frames 2 x)
-inbetween_cli_test(unknown_flag nonzero "unknown flag --bogus" baseline --bogus x)
-inbetween_cli_test(missing_value nonzero "flag --split needs a value" dataset x --split)
-inbetween_cli_test(bad_split nonzero "--split: 'half' is not one of window, file" dataset --split half x)
+# A wrong flag exits 2 (a usage error) naming the flag; a file or data error exits 1.
+inbetween_cli_test(bad_frames_value 2 "--frames: 'abc' is not a whole number" dataset --frames abc x)
+inbetween_cli_test(frames_out_of_range 2 "--frames: 2 is out of range \\[3, 100000\\]" dataset --frames 2 x)
+inbetween_cli_test(unknown_flag 2 "unknown flag --bogus" baseline --bogus x)
+inbetween_cli_test(missing_value 2 "flag --split needs a value" dataset x --split)
+inbetween_cli_test(bad_split 2 "--split: 'half' is not one of window, file" dataset --split half x)
+inbetween_cli_test(switch_with_value 2 "flag --json takes no value" dataset --json=yes x)
+inbetween_cli_test(stray_argument 2 "unexpected argument 'stray'" export stray --clip c.bvh --out o.bvh)
+inbetween_cli_test(baseline_refuses_split 2 "--split and --seed do not apply" baseline --split file x)
+inbetween_cli_test(train_help 0 "--hidden N +LSTM and encoder width \\(default 128; --paper: 512"
+                   train --help)
+inbetween_cli_test(render_start_beyond_clip 2 "flag --start: 99999 is out of range \\[0, "
+                   render --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 99999 --out ${scratch}/never.png)
 inbetween_cli_test(missing_input nonzero "no such file or folder" dataset /nonexistent/folder)
 inbetween_cli_test(no_input nonzero "no input" baseline)
 inbetween_cli_test(broken_bvh_names_line nonzero "broken.bvh:11" dataset broken.bvh)
@@ -74,7 +82,7 @@ inbetween_cli_test(train_bad_facing nonzero "flag --facing: 'north' is not one o
                    train x --out ${scratch}/never.safetensors --facing north)
 inbetween_cli_test(train_bad_residual nonzero "flag --residual: 'yes' is not one of on, off"
                    train x --out ${scratch}/never.safetensors --residual yes)
-inbetween_cli_test(train_bad_rotations nonzero "flag --rotations: must be 1 or 4"
+inbetween_cli_test(train_bad_rotations 2 "flag --rotations: '2' is not one of 1, 4"
                    train x --out ${scratch}/never.safetensors --rotations 2)
 inbetween_cli_test(train_unknown_test_clip nonzero "clip 99.bvh is not among the inputs"
                    train ${INBETWEEN_DATA_DIR}/martial --out ${scratch}/never.safetensors --test-clip 99.bvh)

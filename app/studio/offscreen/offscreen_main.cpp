@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   auto parsed = parse_studio_options(std::vector<std::string>(argv + 1, argv + argc));
   if (!parsed) return fail(parsed.message());
   StudioOptions o = *parsed;
-  if (o.help) return std::fputs(kStudioHelp, stdout), 0;
+  if (o.help) return std::fputs(studio_help().c_str(), stdout), 0;
   if (o.screenshot.empty()) o.screenshot = default_picture_path("inbetween-studio.png").string();
 
   StudioState state;

@@ -1,11 +1,13 @@
-// Command-line flags of inbetween-studio (see options.hpp).
+// Command-line flags of inbetween-studio (see options.hpp), each declared once (app/flags).
 #include "app/studio/state/options.hpp"
 
-#include <cstdlib>
+#include "app/flags/flag_set.hpp"
 
 namespace inbetween::studio {
 
-const char* const kStudioHelp =
+namespace {
+
+const char* kAbout =
     "usage: inbetween-studio [--model M.safetensors] [--clip FILE.bvh]... [--start N] [--end N]\n"
     "                        [--project P.json] [--no-restore] [--layout panes|overlay]\n"
     "                        [--width W] [--height H]\n"
@@ -15,79 +17,51 @@ const char* const kStudioHelp =
     "INTER / HERMITE / ARTN / ARTN+ generated live, panes sharing one camera (ground truth and the\n"
     "four methods) and per-frame error curves.\n"
     "With no flags it restores the last session (autosave) or opens the demo keys on the bundled model.\n"
-    "  --model M            model file (default: assets/models/martial-30.safetensors)\n"
-    "  --clip FILE          BVH clip to load (repeatable); the first one gives the keys\n"
-    "  --start N, --end N   clip frames of the start and end keys (0-based; default end = N + f - 1)\n"
-    "  --project P          open this project file\n"
-    "  --no-restore         start fresh, ignoring the autosave\n"
-    "  --screenshot OUT     write the window to OUT (PNG) after --exit-after-frames frames\n"
-    "  --exit-after-frames N  quit after N frames (smoke tests)\n"
-    "  --edit-joint J:A:D   rotate joint J of the end key about axis A (x, y or z) by D degrees\n"
-    "  --bench              measure frame time and edit-to-panes latency, print JSON, quit\n"
-    "  --report-state OUT   keep OUT.json up to date with the document and where each control is\n"
-    "                       on screen (scripted GUI tests)\n"
     "Without a display the studio says so and writes the side-by-side PNG offscreen instead.\n"
-    "Config (imgui.ini, recent files, autosave) lives in $XDG_CONFIG_HOME/inbetween or ~/.config/inbetween.\n";
+    "Config (imgui.ini, recent files, autosave) lives in $XDG_CONFIG_HOME/inbetween or ~/.config/inbetween.";
 
-namespace {
+// The flags bound to `o`; --start, --end and --no-restore land in the extra fields first.
+struct StudioFlags {
+  StudioOptions o;
+  int start = 0, end = 0;
+  bool no_restore = false;
+  std::string edit_joint;
+  flags::FlagSet set{"inbetween-studio", kAbout};
 
-Result<int> to_int(const std::string& flag, const std::string& text, int lo, int hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') return Error{"flag " + flag + ": '" + text + "' is not a whole number"};
-  if (v < lo || v > hi) return Error{"flag " + flag + ": " + text + " is outside " + std::to_string(lo) + ".." + std::to_string(hi)};
-  return static_cast<int>(v);
-}
+  StudioFlags() {
+    set.text("--model", o.model, "M", "model file")->default_str("assets/models/martial-30.safetensors");
+    set.repeated("--clip", o.clips, "FILE", "BVH clip to load (repeatable); the first one gives the keys");
+    set.whole("--start", start, 0, 1 << 30, "clip frame of the start key (0-based)")->default_str("0");
+    set.whole("--end", end, 0, 1 << 30, "clip frame of the end key")->default_str("start + f - 1");
+    set.text("--project", o.project, "P", "open this project file");
+    set.toggle("--no-restore", no_restore, "start fresh, ignoring the autosave");
+    set.choice("--layout", o.layout, {"panes", "overlay"}, "one pane per method, or all in one");
+    set.whole("--width", o.width, 320, 8192, "window width in px");
+    set.whole("--height", o.height, 320, 8192, "window height in px");
+    set.text("--screenshot", o.screenshot, "OUT", "write the window to OUT (PNG) after --exit-after-frames frames");
+    set.whole("--exit-after-frames", o.exit_after_frames, 1, 1 << 30, "quit after N frames (smoke tests)")
+        ->default_str("10 with --screenshot, else never");
+    set.text("--edit-joint", edit_joint, "J:A:D", "rotate joint J of the end key about axis A (x, y or z) by D degrees");
+    set.toggle("--bench", o.bench, "measure frame time and edit-to-panes latency, print JSON, quit");
+    set.text("--report-state", o.report_state, "OUT",
+             "keep OUT.json up to date with the document and where each control is on screen (scripted GUI tests)");
+  }
+};
 
 }  // namespace
 
+std::string studio_help() { return StudioFlags().set.help(); }
+
 Result<StudioOptions> parse_studio_options(const std::vector<std::string>& args) {
-  StudioOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> Result<std::string> {
-      if (i + 1 >= args.size()) return Error{"flag " + a + " needs a value"};
-      return args[++i];
-    };
-    auto number = [&](int lo, int hi) -> Result<int> {
-      auto v = value();
-      if (!v) return v.error();
-      return to_int(a, *v, lo, hi);
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--model" || a == "--project" || a == "--screenshot" || a == "--clip" || a == "--layout" ||
-               a == "--edit-joint" || a == "--report-state") {
-      auto v = value();
-      if (!v) return v.error();
-      if (a == "--model") o.model = *v;
-      else if (a == "--project") o.project = *v;
-      else if (a == "--screenshot") o.screenshot = *v;
-      else if (a == "--clip") o.clips.push_back(*v);
-      else if (a == "--edit-joint") o.edit_joint = *v;
-      else if (a == "--report-state") o.report_state = *v;
-      else if (*v == "panes" || *v == "overlay") o.layout = *v;
-      else return Error{"flag --layout: '" + *v + "' is not panes or overlay"};
-    } else if (a == "--start" || a == "--end") {
-      auto v = number(0, 1 << 30);
-      if (!v) return v.error();
-      (a == "--start" ? o.start : o.end) = *v;
-    } else if (a == "--exit-after-frames") {
-      auto v = number(1, 1 << 30);
-      if (!v) return v.error();
-      o.exit_after_frames = *v;
-    } else if (a == "--width" || a == "--height") {
-      auto v = number(320, 8192);
-      if (!v) return v.error();
-      (a == "--width" ? o.width : o.height) = *v;
-    } else if (a == "--no-restore") {
-      o.restore = false;
-    } else if (a == "--bench") {
-      o.bench = true;
-    } else {
-      return Error{"unknown argument '" + a + "' (see --help)"};
-    }
-  }
+  StudioFlags flags;
+  auto parsed = flags.set.parse(args);
+  if (!parsed) return parsed.error();
+  StudioOptions& o = flags.o;
+  o.help = *parsed == flags::Parsed::kHelp;
+  if (flags.set.given("--start")) o.start = flags.start;
+  if (flags.set.given("--end")) o.end = flags.end;
+  if (flags.set.given("--edit-joint")) o.edit_joint = flags.edit_joint;
+  o.restore = !flags.no_restore;
   if ((o.start || o.end) && o.clips.empty()) return Error{"flag --start/--end: needs --clip"};
   if (!o.screenshot.empty() && o.exit_after_frames == 0) o.exit_after_frames = 10;
   if (!o.model.empty() || !o.clips.empty() || !o.project.empty()) o.restore = false;

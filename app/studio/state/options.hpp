@@ -28,7 +28,8 @@ struct StudioOptions {
   bool help = false;
 };
 
-extern const char* const kStudioHelp;
+// The --help text, generated from the flags.
+std::string studio_help();
 
 // Errors name the flag.
 Result<StudioOptions> parse_studio_options(const std::vector<std::string>& args);

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (parsed->help) {
-    std::fputs(kStudioHelp, stdout);
+    std::fputs(studio_help().c_str(), stdout);
     return 0;
   }
   const StudioOptions options = *parsed;
