@@ -19,6 +19,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(InbetweenWarnings)
 include(InbetweenOptimization)
+include(InbetweenPrecompiled)
 include(InbetweenSanitizers)
 if(INBETWEEN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "INBETWEEN_FUZZ needs clang (libFuzzer): configure with the `fuzz` preset "

@@ -31,6 +31,7 @@ target_compile_definitions(inbetween PRIVATE INBETWEEN_DEFAULT_DATA_DIR="${INBET
                                              INBETWEEN_MODELS_DIR="${PROJECT_SOURCE_DIR}/assets/models")
 inbetween_warnings(inbetween)
 inbetween_optimization(inbetween)
+inbetween_precompiled_headers(inbetween)
 
 if(TARGET inbetween::render)
   add_subdirectory(studio)

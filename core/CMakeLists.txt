@@ -70,3 +70,4 @@ target_compile_definitions(inbetween_core PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=0 
                                                  EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 inbetween_warnings(inbetween_core)
 inbetween_optimization(inbetween_core)
+inbetween_precompiled_headers(inbetween_core)

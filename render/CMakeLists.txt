@@ -54,6 +54,7 @@ target_link_libraries(inbetween_render PUBLIC inbetween::core glm::glm)
 target_compile_features(inbetween_render PUBLIC cxx_std_20)
 inbetween_warnings(inbetween_render)
 inbetween_optimization(inbetween_render)
+inbetween_precompiled_headers(inbetween_render)
 
 find_library(OSMESA_LIBRARY NAMES OSMesa)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)

@@ -2,18 +2,38 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The settings every test translation unit is compiled with. They are also those of
+# inbetween_test_pch below, whose precompiled header every test reuses: REUSE_FROM needs the
+# same flags and definitions, so a test may add definitions (the render tests' GL ones,
+# test_studio_gui's) but never change or drop one of these.
+function(inbetween_test_settings target)
+  target_link_libraries(${target} PRIVATE inbetween::core GTest::gtest)
+  target_compile_definitions(${target} PRIVATE
+    INBETWEEN_TEST_DATA_DIR="${INBETWEEN_DATA_DIR}"
+    INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    INBETWEEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  inbetween_warnings(${target})
+  inbetween_optimization(${target})
+endfunction()
+
+# Each test executable is a single translation unit, and GoogleTest, Eigen and the standard
+# library are most of what it parses (about 4 of a test's CPU seconds in every build). They are
+# precompiled once, here, and reused by every test. Eigen comes in through core/eigen.hpp, so
+# the precompiled Eigen is configured by the core's ABI rule (README "ABI"), as in every test.
+add_library(inbetween_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/precompiled.cpp)
+inbetween_test_settings(inbetween_test_pch)
+target_precompile_headers(inbetween_test_pch PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/eigen.hpp <gtest/gtest.h>
+  <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional> <optional> <string> <vector>)
+
 # inbetween_add_test(<source> <libs...>): the only way a test executable is added.
 function(inbetween_add_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    INBETWEEN_TEST_DATA_DIR="${INBETWEEN_DATA_DIR}"
-    INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    INBETWEEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  inbetween_warnings(${name})
-  inbetween_optimization(${name})
+  inbetween_test_settings(${name})
+  target_precompile_headers(${name} REUSE_FROM inbetween_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 

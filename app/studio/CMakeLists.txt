@@ -24,6 +24,7 @@ target_link_libraries(inbetween_studio_state PUBLIC inbetween::core Threads::Thr
 target_compile_features(inbetween_studio_state PUBLIC cxx_std_20)
 inbetween_warnings(inbetween_studio_state)
 inbetween_optimization(inbetween_studio_state)
+inbetween_precompiled_headers(inbetween_studio_state)
 
 set(STUDIO_VIEW_SOURCES
     view/dock_layout.cpp
@@ -103,6 +104,7 @@ target_compile_definitions(inbetween-studio PRIVATE
   INBETWEEN_DEFAULT_DATA_DIR="${INBETWEEN_DATA_DIR}")
 inbetween_warnings(inbetween-studio)
 inbetween_optimization(inbetween-studio)
+inbetween_precompiled_headers(inbetween-studio)
 if(TARGET inbetween-studio-offscreen)
   add_dependencies(inbetween-studio inbetween-studio-offscreen)
 endif()
