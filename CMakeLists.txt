@@ -6,7 +6,7 @@ project(inbetween VERSION 0.1.0 LANGUAGES C CXX)
 option(INBETWEEN_NATIVE "Compile with -march=native (fast on this machine, not portable)" ON)
 option(INBETWEEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(INBETWEEN_BUILD_BENCH "Build the bench/ programs" ON)
-option(INBETWEEN_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
+option(INBETWEEN_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang, ASan + UBSan; the asan preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,7 +22,7 @@ include(InbetweenOptimization)
 include(InbetweenPrecompiled)
 include(InbetweenSanitizers)
 if(INBETWEEN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "INBETWEEN_FUZZ needs clang (libFuzzer): configure with the `fuzz` preset "
+  message(FATAL_ERROR "INBETWEEN_FUZZ needs clang (libFuzzer): configure with the `asan` preset "
                       "or -DCMAKE_CXX_COMPILER=clang++ (Debian package clang)")
 endif()
 

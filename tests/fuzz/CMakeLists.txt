@@ -1,7 +1,8 @@
-# libFuzzer harnesses (the `fuzz` preset: clang, -fsanitize=fuzzer,address,undefined) for the
-# BVH reader, the safetensors container and model reader, the JSON reader and the studio's
-# project file, and make_seeds, which writes their seed corpora at run time from ../shared/data
-# and the fixtures the tests build. tests/fuzz/run_fuzzers runs them.
+# libFuzzer harnesses for the BVH reader, the safetensors container and model reader, the JSON
+# reader and the studio's project file, built in the `asan` tree beside the test suite (clang,
+# ASan + UBSan, every file compiled with -fsanitize=fuzzer-no-link: cmake/InbetweenSanitizers.cmake;
+# only these link libFuzzer), and make_seeds, which writes their seed corpora at run time from
+# ../shared/data and the fixtures the tests build. tests/fuzz/run_fuzzers runs them.
 add_executable(make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
 target_link_libraries(make_seeds PRIVATE inbetween::studio_state)
 target_compile_definitions(make_seeds PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
