@@ -404,8 +404,11 @@ void mark_additive_position_channels(Clip& clip, const std::string& source, std:
       if (j.channels[c] != Channel::Xposition && j.channels[c] != Channel::Yposition && j.channels[c] != Channel::Zposition)
         continue;
       has_position = true;
+      // A clip without frames has nothing to look at; Eigen's col() of a matrix without rows
+      // would add the column's offset to a null data pointer (UBSan under clang).
+      if (clip.channels.rows() == 0) continue;
       const auto column = clip.channels.col(j.first_channel + static_cast<Eigen::Index>(c));
-      all_zero = column.size() == 0 || column.cwiseAbs().maxCoeff() <= kZeroFraction * offset;
+      all_zero = column.cwiseAbs().maxCoeff() <= kZeroFraction * offset;
     }
     if (has_position && all_zero) {
       j.position_channels_add = true;
