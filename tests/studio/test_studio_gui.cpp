@@ -534,7 +534,10 @@ TEST_F(StudioGui, FirstMinute) {
     // ---- 2 + 3. switch models with the Model drop-down: f = 30 → 60 → 30 ----
     type_into("keys.start", "1200");
     settled("keys at 1200", [](const Json& j) { return num(member(j, "keys"), "start") == 1200; });
-    for (const auto& [file, f] : {std::pair{"martial-60.safetensors", 60}, {"martial-30.safetensors", 30}}) {
+    for (const auto& model : {std::pair{"martial-60.safetensors", 60}, {"martial-30.safetensors", 30}}) {
+      // Named copies, not a structured binding: clang 14 (the asan build) cannot capture one.
+      const std::string file = model.first;
+      const int f = model.second;
       click("inspector.model");
       wait_for("the Model drop-down opens", [](const Json& j) { return str(j, "open_menu") == "model"; }, 10);
       click(std::string("model.") + file);
