@@ -56,6 +56,9 @@ JointPositions to_model(const Retarget& r, const JointPositions& clip_positions)
   const int J = p.joint_count();
   const Eigen::MatrixX3f rest = rest_positions(p);
   JointPositions out(clip_positions.rows(), 3 * J);
+  // No frames, nothing to move (and Eigen's middleCols() of a matrix without rows would offset a
+  // null data pointer, which clang's UBSan reports).
+  if (clip_positions.rows() == 0) return out;
   if (r.own_rig) {
     for (int k = 0; k < J; ++k) out.middleCols(3 * k, 3) = clip_positions.middleCols(3 * r.mapping.skeleton_joint[k], 3);
     return out;
