@@ -43,6 +43,7 @@ target_compile_definitions(inbetween PRIVATE INBETWEEN_DEFAULT_DATA_DIR="${INBET
 inbetween_warnings(inbetween)
 inbetween_optimization(inbetween)
 inbetween_precompiled_headers(inbetween)
+target_precompile_headers(inbetween PRIVATE <CLI/CLI.hpp>)  # every command declares its flags
 
 if(TARGET inbetween::render)
   add_subdirectory(studio)
