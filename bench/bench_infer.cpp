@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
     else
       std::printf(" peer: PyTorch unavailable (needs /usr/bin/python3 with torch: apt-get install python3-torch)\n");
   }
+  double exact_ms[2] = {0, 0};  // 1 thread, parameters in place: the 2-thread line's reference
   for (Source source : {Source::kParameters, Source::kFloatSnapshot, Source::kHalfSnapshot}) {
     std::printf(" %s:\n", name(source));
     const double bytes_per_weight = source == Source::kHalfSnapshot ? 2.0 : 4.0;
@@ -122,7 +123,25 @@ int main(int argc, char** argv) {
                   step_macs * bytes_per_weight * steps / (t.median_ms * 1e-3) / 1e9, c.target_ms,
                   t.median_ms / c.target_ms, t.median_ms <= c.target_ms ? "met" : "NOT met");
       if (peer_ms[ci] > 0) std::printf("        PyTorch / this: %.1fx\n", peer_ms[ci] / t.median_ms);
+      if (source == Source::kParameters) exact_ms[ci] = t.median_ms;
     }
+  }
+  // Both cores: WeightOperator::apply splits each product's output rows between the threads, so
+  // each streams its share of the weights (the studio's worker keeps one thread: the other core
+  // rasterizes).
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (cores > 1) {
+    set_threads(cores);
+    std::printf(" parameters in place (exact), %d threads (output rows split between them):\n", cores);
+    for (int ci = 0; ci < 2; ++ci) {
+      const auto& c = cases[ci];
+      const Timing t = time_generate(model, c.frames, 1, runs, Source::kParameters);
+      std::printf("  f=%d: median %.2f ms (p10 %.2f, p90 %.2f); target %.1f ms -> median/target %.2f (%s); "
+                  "1 thread / %d threads: %.2fx\n",
+                  c.frames, t.median_ms, t.p10_ms, t.p90_ms, c.target_ms, t.median_ms / c.target_ms,
+                  t.median_ms <= c.target_ms ? "met" : "NOT met", cores, exact_ms[ci] / t.median_ms);
+    }
+    set_threads(1);
   }
   const Timing b32 = time_generate(model, 30, 32, std::max(5, runs / 10), Source::kParameters);
   std::printf("  (batch inference, f=30, B=32: median %.2f ms = %.0f transitions/s)\n", b32.median_ms,

@@ -35,8 +35,6 @@ int cmd_dataset(const Argv& argv) {
   if (!paths) return usage_error("dataset", paths.message());
   auto clips = load_clips(*paths, cmu_aclstm_22_names());
   if (!clips) return fail("dataset", clips.message());
-  long frames_total = 0;
-  for (const auto& c : *clips) frames_total += c.frame_count();
   const Dataset d = make_dataset(std::move(*clips), *options);
   const double fps = d.clips.empty() ? 0 : d.clips.front().fps;
   long resampled_frames = 0;

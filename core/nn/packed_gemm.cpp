@@ -282,32 +282,32 @@ void vector_panel_group(const char* panel, Index step, Index depth, const float*
 }
 
 template <bool kHalf, int NC>
-void vector_panels_columns(const VectorPanels& a, const float* x, Index ldx, float* c, Index ldc,
-                           bool accumulate) {
+void vector_panels_columns(const VectorPanels& a, Index panel0, Index panel1, const float* x, Index ldx,
+                           float* c, Index ldc, bool accumulate) {
   const Index step = kHalf ? a.depth * 16 * 2 : a.depth * 16 * 4;  // bytes per panel
   const char* base = kHalf ? reinterpret_cast<const char*>(a.f16.data())
                            : reinterpret_cast<const char*>(a.f32.data());
-  Index p = 0;
+  Index p = panel0;
   if constexpr (NC == 1) {
     constexpr int kGroup = 4;  // panels in flight; 2 and 4 measured alike, both above 1
-    for (; p + kGroup <= a.panels(); p += kGroup)
+    for (; p + kGroup <= panel1; p += kGroup)
       vector_panel_group<kHalf, kGroup>(base + p * step, step, a.depth, x, c + p * 16, a.rows - p * 16, accumulate);
   }
-  for (; p < a.panels(); ++p)
+  for (; p < panel1; ++p)
     vector_panel<kHalf, NC>(base + p * step, a.depth, x, ldx, c + p * 16, ldc,
                             std::min<Index>(16, a.rows - p * 16), accumulate);
 }
 
 template <bool kHalf>
-void vector_panels_any(const VectorPanels& a, const float* x, Index ldx, Index n, float* c,
+void vector_panels_any(const VectorPanels& a, Index p0, Index p1, const float* x, Index ldx, Index n, float* c,
                        Index ldc, bool accumulate) {
   Index j = 0;
   for (; j + 4 <= n; j += 4)
-    vector_panels_columns<kHalf, 4>(a, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
+    vector_panels_columns<kHalf, 4>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
   switch (n - j) {
-    case 3: vector_panels_columns<kHalf, 3>(a, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 2: vector_panels_columns<kHalf, 2>(a, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 1: vector_panels_columns<kHalf, 1>(a, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
+    case 3: vector_panels_columns<kHalf, 3>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
+    case 2: vector_panels_columns<kHalf, 2>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
+    case 1: vector_panels_columns<kHalf, 1>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
     default: break;
   }
 }
@@ -574,14 +574,20 @@ void pack_vector_panels(VectorPanels& a, Index k0, const float* src, Index n_row
 
 void gemv(const VectorPanels& a, const float* x, Index ldx, Index n, float* c, Index ldc,
           bool accumulate) {
+  gemv_panels(a, 0, a.panels(), x, ldx, n, c, ldc, accumulate);
+}
+
+void gemv_panels(const VectorPanels& a, Index panel0, Index panel1, const float* x, Index ldx, Index n,
+                 float* c, Index ldc, bool accumulate) {
+  assert(0 <= panel0 && panel0 <= panel1 && panel1 <= a.panels());
 #if defined(__AVX512F__)
   if (a.half)
-    vector_panels_any<true>(a, x, ldx, n, c, ldc, accumulate);
+    vector_panels_any<true>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
   else
-    vector_panels_any<false>(a, x, ldx, n, c, ldc, accumulate);
+    vector_panels_any<false>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
 #else
   for (Index j = 0; j < n; ++j)
-    for (Index m = 0; m < a.rows; ++m) {
+    for (Index m = panel0 * VectorPanels::kRows; m < std::min(a.rows, panel1 * VectorPanels::kRows); ++m) {
       float s = 0.0f;
       for (Index k = 0; k < a.depth; ++k)
         s += a.f32[((m / 16) * a.depth + k) * 16 + m % 16] * x[j * ldx + k];

@@ -123,5 +123,9 @@ void pack_vector_panels(VectorPanels& a, Index k0, const float* src, Index n_row
 // columns of X. Single-threaded.
 void gemv(const VectorPanels& a, const float* x, Index ldx, Index n, float* c, Index ldc,
           bool accumulate);
+// The same for the rows of panels [panel0, panel1) only (rows 16·panel0 … 16·panel1 − 1 of C;
+// c still points at row 0), so threads can each stream their own share of A.
+void gemv_panels(const VectorPanels& a, Index panel0, Index panel1, const float* x, Index ldx,
+                 Index n, float* c, Index ldc, bool accumulate);
 
 }  // namespace inbetween::nn::packed

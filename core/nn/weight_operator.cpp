@@ -4,6 +4,9 @@
 
 #include "core/nn/packed_isa.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cassert>
 #include <type_traits>
 
@@ -74,35 +77,64 @@ void WeightOperator<Scalar>::prepare(MatmulBackend backend, bool transposed, boo
 }
 
 template <class Scalar>
+int WeightOperator<Scalar>::row_threads(Index columns) const {
+  if (columns >= kRowSplitMaxColumns || backend_ == MatmulBackend::kPacked || omp_in_parallel()) return 1;
+  return static_cast<int>(std::clamp<Index>(rows_ / kMinRowsPerThread, 1, omp_get_max_threads()));
+}
+
+template <class Scalar>
 void WeightOperator<Scalar>::apply(MatView<Scalar> out, ConstMatView<Scalar> in,
                                    bool accumulate) const {
   assert(out.rows() == rows_ && in.rows() == depth_ && out.cols() == in.cols());
+  const int n = row_threads(in.cols());
+  if (n == 1) {
+    apply_rows(out, in, accumulate, 0, rows_);
+    return;
+  }
+  // Whole 16-row panels per thread (the snapshot's layout), the last thread takes the rest.
+  const Index panels = (rows_ + packed::VectorPanels::kRows - 1) / packed::VectorPanels::kRows;
+#pragma omp parallel num_threads(n)
+  {
+    const int t = omp_get_thread_num(), used = omp_get_num_threads();
+    const Index r0 = std::min(rows_, panels * t / used * packed::VectorPanels::kRows);
+    const Index r1 = t + 1 == used ? rows_ : std::min(rows_, panels * (t + 1) / used * packed::VectorPanels::kRows);
+    if (r1 > r0) apply_rows(out, in, accumulate, r0, r1);
+  }
+}
+
+template <class Scalar>
+void WeightOperator<Scalar>::apply_rows(MatView<Scalar> out, ConstMatView<Scalar> in, bool accumulate,
+                                        Index r0, Index r1) const {
+  const Index nr = r1 - r0;
   if constexpr (kPackedScalar<Scalar>) {
     if (backend_ == MatmulBackend::kPacked) {
+      assert(r0 == 0 && r1 == rows_);
       packed::gemm(panels_, in.data(), in.outerStride(), in.cols(), out.data(), out.outerStride(),
                    accumulate);
       return;
     }
     if (use_snapshot_) {
-      packed::gemv(snapshot_, in.data(), in.outerStride(), in.cols(), out.data(), out.outerStride(),
-                   accumulate);
+      constexpr Index kR = packed::VectorPanels::kRows;
+      packed::gemv_panels(snapshot_, r0 / kR, (r1 + kR - 1) / kR, in.data(), in.outerStride(), in.cols(), out.data(),
+                          out.outerStride(), accumulate);
       return;
     }
     if (backend_ == MatmulBackend::kRowMajor) {
       packed::RowMajorPart parts[kMaxParts];
       for (int p = 0; p < n_parts_; ++p)
-        parts[p] = {parts_[p].data, parts_[p].cols, parts_[p].ld, part_row0_[p]};
-      packed::gemm_rowmajor(parts, n_parts_, rows_, in.data(), in.outerStride(), in.cols(),
-                            out.data(), out.outerStride(), accumulate);
+        parts[p] = {parts_[p].data + r0 * parts_[p].ld, parts_[p].cols, parts_[p].ld, part_row0_[p]};
+      packed::gemm_rowmajor(parts, n_parts_, nr, in.data(), in.outerStride(), in.cols(), out.data() + r0,
+                            out.outerStride(), accumulate);
       return;
     }
   }
+  auto rows = out.middleRows(r0, nr);
   for (int p = 0; p < n_parts_; ++p) {
     const auto x = in.middleRows(part_row0_[p], parts_[p].cols);
     if (p == 0 && !accumulate)
-      out.noalias() = part_view(p) * x;
+      rows.noalias() = part_view(p).middleRows(r0, nr) * x;
     else
-      out.noalias() += part_view(p) * x;
+      rows.noalias() += part_view(p).middleRows(r0, nr) * x;
   }
 }
 

@@ -43,13 +43,22 @@ class WeightOperator {
   // Bytes of the packed copies (0 unless kPacked).
   size_t packed_bytes() const;
 
-  // out (rows, N) = W · in (depth, N), or += if accumulate.
+  // out (rows, N) = W · in (depth, N), or += if accumulate. At a few columns (inference, N <
+  // kRowSplitMaxColumns) outside a parallel region, the output rows are split between the OpenMP
+  // threads (threads(), at least kMinRowsPerThread rows each), so each core streams its share of
+  // W: at B = 1 the step is bound by how fast the weights stream, not by arithmetic.
   void apply(MatView<Scalar> out, ConstMatView<Scalar> in, bool accumulate) const;
+  static constexpr Index kRowSplitMaxColumns = 8;
+  static constexpr Index kMinRowsPerThread = 256;
+  // The thread count apply() uses for `columns` columns.
+  int row_threads(Index columns) const;
   // out (depth, N) = Wᵀ · in (rows, N), or += if accumulate.
   void apply_transposed(MatView<Scalar> out, ConstMatView<Scalar> in, bool accumulate) const;
 
  private:
   ConstRowMajorView<Scalar> part_view(int p) const;
+  // Rows [r0, r1) of out = W · in (r0, r1 multiples of 16 unless r1 = rows).
+  void apply_rows(MatView<Scalar> out, ConstMatView<Scalar> in, bool accumulate, Index r0, Index r1) const;
 
   Part parts_[kMaxParts];
   Index part_row0_[kMaxParts] = {};  // first column of part p inside W

@@ -132,6 +132,65 @@ TEST(NnKernels, WeightOperatorBackendsAgree) {
   }
 }
 
+// gemv on a range of panels writes exactly those rows: each thread of a row split streams its
+// own panels.
+TEST(NnKernels, VectorPanelRangeWritesOnlyItsRows) {
+  Xoshiro256ss rng(8);
+  const Index M = 100, K = 21;  // 7 panels, the last one partial
+  for (bool half : {false, true}) {
+    const Matrix<float> A = random_float(rng, M, K), X = random_float(rng, K, 1);
+    packed::VectorPanels panels;
+    panels.resize(M, K, half);
+    packed::pack_vector_panels(panels, 0, A.data(), M, K, 1, M);
+    const Matrix<float> expected = naive_product(A, X);
+    const float tol = panels.half ? 2e-3f : kKernelTol;
+    const Index ranges[][2] = {{0, 2}, {2, 7}, {3, 4}, {6, 7}};
+    for (const auto& r : ranges) {
+      Matrix<float> C = Matrix<float>::Constant(M, 1, 7.0f);
+      packed::gemv_panels(panels, r[0], r[1], X.data(), K, 1, C.data(), M, false);
+      const Index m0 = r[0] * 16, m1 = std::min(M, r[1] * 16);
+      EXPECT_LE(scaled_error(C.middleRows(m0, m1 - m0), expected.middleRows(m0, m1 - m0)), tol)
+          << "panels " << r[0] << ".." << r[1] << " half " << half;
+      for (Index m = 0; m < M; ++m)
+        if (m < m0 || m >= m1) {
+          ASSERT_EQ(C(m), 7.0f) << "row " << m << " outside panels " << r[0] << ".." << r[1];
+        }
+    }
+  }
+}
+
+// Inference on two cores: at a few columns the output rows are split between the threads, with
+// every backend (and the inference snapshots) giving what one thread gives. The sizes are the
+// paper network's LSTM gates (4H = 2048 rows), so the split is really taken (row_threads).
+TEST(NnKernels, RowSplitBetweenThreadsMatchesOneThread) {
+  Xoshiro256ss rng(9);
+  const Index rows = 2048 + 16 * 3 + 5, c0 = 300, c1 = 512;  // rows cut a panel in the last share
+  const RowMatF A = random_float(rng, rows, c0), Bm = random_float(rng, rows, c1);
+  using Part = WeightOperator<float>::Part;
+  const int saved_threads = threads();
+  for (MatmulBackend backend : {MatmulBackend::kEigen, MatmulBackend::kRowMajor})
+    for (int snapshot : {0, 1, 2})  // none, float, fp16
+      for (Index N : {1, 3}) {
+        if (snapshot && backend != MatmulBackend::kRowMajor) continue;
+        const Matrix<float> X = random_float(rng, c0 + c1, N);
+        Matrix<float> y[2];
+        for (int n : {1, 2}) {
+          set_threads(n);
+          WeightOperator<float> op;
+          op.set(rows, {Part{A.data(), c0, c0}, Part{Bm.data(), c1, c1}});
+          if (snapshot) op.snapshot(snapshot == 2);
+          op.prepare(backend, false, snapshot != 0);
+          EXPECT_EQ(op.row_threads(N), n) << "the split is not taken";
+          y[n - 1] = Matrix<float>::Constant(rows, N, 3.0f);
+          op.apply(view(y[n - 1]), view(X), true);
+        }
+        set_threads(saved_threads);
+        EXPECT_LE(scaled_error(y[1], y[0]), kKernelTol)
+            << "backend " << static_cast<int>(backend) << " snapshot " << snapshot << " N " << N;
+      }
+  set_threads(saved_threads);
+}
+
 TEST(NnKernels, OuterProductAccumulatorAgrees) {
   Xoshiro256ss rng(8);
   const Index out = 35, in = 19, N = 29, ld = 24;  // dW is a (35, 19) block of a (35, 24) matrix

@@ -46,7 +46,21 @@ namespace {
 
 constexpr int kScreenWidth = 1600, kScreenHeight = 900;
 constexpr int kWindowWidth = 1280, kWindowHeight = 720;
-constexpr double kStepTimeoutS = 30;       // llvmpipe on a busy core: generation and a frame can take a while
+// The studio under a sanitizer runs several times slower (ASan, UBSan, coverage counters).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kSanitizerSlowdown = 4;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr double kSanitizerSlowdown = 4;
+#else
+constexpr double kSanitizerSlowdown = 1;
+#endif
+#else
+constexpr double kSanitizerSlowdown = 1;
+#endif
+// llvmpipe on a busy core: generation and a frame can take a while. An upper bound only: a
+// passing step waits as long as the studio takes.
+constexpr double kStepTimeoutS = 30 * kSanitizerSlowdown;
 constexpr double kKeyHoldS = 0.12;         // ImGui 1.86 samples keys once a frame: hold them
 constexpr float kBodyMarginPx = 2;         // a body counts as inside a pane up to this overhang
 constexpr int kMinBodyPixels = 300;        // a body in a ~420x280 pane covers thousands of pixels
