@@ -89,30 +89,25 @@ FlagSet::FlagSet(std::string program, std::string about) : app_(std::make_unique
   app_->allow_extras();  // reported by parse() in our words
 }
 
-CLI::Option* FlagSet::value_option(const std::string&, CLI::Option* o, const std::string& value_name) {
-  o->type_name(value_name);
-  return o;
-}
-
 CLI::Option* FlagSet::whole(const std::string& flag, int& value, long min, long max, const std::string& help) {
   max = std::min<long>(max, INT_MAX);
   min = std::max<long>(min, INT_MIN);
-  return value_option(flag, app_->add_option(flag, value, help)->check(whole_check(min, max))->capture_default_str(), "N");
+  return app_->add_option(flag, value, help)->check(whole_check(min, max))->capture_default_str()->type_name("N");
 }
 
 CLI::Option* FlagSet::whole(const std::string& flag, long& value, long min, long max, const std::string& help) {
-  return value_option(flag, app_->add_option(flag, value, help)->check(whole_check(min, max))->capture_default_str(), "N");
+  return app_->add_option(flag, value, help)->check(whole_check(min, max))->capture_default_str()->type_name("N");
 }
 
 CLI::Option* FlagSet::real(const std::string& flag, double& value, double min, double max, const std::string& help) {
-  return value_option(flag, app_->add_option(flag, value, help)->check(real_check(min, max))->capture_default_str(), "X");
+  return app_->add_option(flag, value, help)->check(real_check(min, max))->capture_default_str()->type_name("X");
 }
 
 CLI::Option* FlagSet::text(const std::string& flag, std::string& value, const std::string& value_name,
                            const std::string& help) {
   CLI::Option* o = app_->add_option(flag, value, help);
   if (!value.empty()) o->capture_default_str();
-  return value_option(flag, o, value_name);
+  return o->type_name(value_name);
 }
 
 CLI::Option* FlagSet::checked(const std::string& flag, std::string& value, const std::string& value_name,
@@ -127,7 +122,7 @@ CLI::Option* FlagSet::repeated(const std::string& flag, std::vector<std::string>
   CLI::Option* o = app_->add_option(flag, values, help)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   o->expected(1);  // one value per occurrence: --clip A --clip B
   o->allow_extra_args(false);
-  return value_option(flag, o, value_name);
+  return o->type_name(value_name);
 }
 
 CLI::Option* FlagSet::choice(const std::string& flag, std::string& value, const std::vector<std::string>& choices,
@@ -149,7 +144,7 @@ CLI::Option* FlagSet::on_off(const std::string& flag, bool& value, const std::st
   o->check(CLI::Validator(
       [](std::string& t) { return t == "on" || t == "off" ? std::string() : "'" + t + "' is not one of on, off"; }, ""));
   o->default_str(text_of(value));
-  return value_option(flag, o, "on|off");
+  return o->type_name("on|off");
 }
 
 CLI::Option* FlagSet::toggle(const std::string& flag, bool& value, const std::string& help) {

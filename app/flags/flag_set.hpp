@@ -59,7 +59,6 @@ class FlagSet {
   std::string help() const;
 
  private:
-  CLI::Option* value_option(const std::string& flag, CLI::Option* o, const std::string& value_name);
   std::unique_ptr<CLI::App> app_;
 };
 
