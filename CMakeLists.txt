@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(inbetween VERSION 0.1.0 LANGUAGES C CXX)
 
-option(INBETWEEN_NATIVE "Compile with -march=native (fast on this machine, not portable)" ON)
+option(INBETWEEN_NATIVE "Compile with -march=native (this CPU only; core/nn's kernels are dispatched at run time either way)" OFF)
 option(INBETWEEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(INBETWEEN_BUILD_BENCH "Build the bench/ programs" ON)
 option(INBETWEEN_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang, ASan + UBSan; the asan preset)" OFF)

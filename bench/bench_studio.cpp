@@ -105,7 +105,7 @@ int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
   fs::remove_all(home);
   if (!alive || s0 < 0 || s1 < 0) return std::fprintf(stderr, "bench_studio: the studio exited before the idle measurement\n"), 1;
   const double studio_pct = 100 * (s1 - s0) / wall, xvfb_pct = 100 * (x1 - x0) / wall;
-  std::printf("idle (paused, nothing dragged or generating) over %.1f s on %s:\n", wall, inbetween::bench::cpu_model_name().c_str());
+  std::printf("idle (paused, nothing dragged or generating) over %.1f s on %s:\n", wall, inbetween::nn::cpu_model_name().c_str());
   std::printf("  studio %.2f %% of a core = %.2fx the %.0f %% target; its Xvfb %.2f %%\n", studio_pct,
               studio_pct / kIdleTargetPercent, kIdleTargetPercent, xvfb_pct);
   return 0;
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
   }
   if (!fs::exists(studio)) return std::fprintf(stderr, "bench_studio: %s not found (--studio PATH)\n", studio.c_str()), 1;
   const fs::path clip = fs::path(INBETWEEN_TEST_DATA_DIR) / "martial" / "03.bvh";
-  std::printf("bench_studio on %s\n", inbetween::bench::cpu_model_name().c_str());
+  std::printf("bench_studio on %s\n", inbetween::nn::cpu_model_name().c_str());
   if (!idle_only) {
     const fs::path home = fs::temp_directory_path() / "bench-studio-home";
     fs::create_directories(home);

@@ -33,7 +33,9 @@ set(CORE_SOURCES
     nn/artn.cpp
     nn/artn_params.cpp
     nn/batch.cpp
+    nn/cpu_features.cpp
     nn/init.cpp
+    nn/kernels/portable.cpp
     nn/optimizer.cpp
     nn/packed_gemm.cpp
     nn/param_buffer.cpp
@@ -55,7 +57,22 @@ add_custom_command(
   COMMENT "Embedding assets/profiles/cmu-aclstm-22.aliases.json"
   VERBATIM)
 
+# The vector kernels of core/nn: each table in its own unit with its own ISA flags, chosen at run
+# time from cpuid (core/nn/kernels/kernel_table.hpp); the rest of the library stays baseline.
+# No precompiled header for them (it was compiled with the baseline flags).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(X86_KERNEL_SOURCES nn/kernels/avx2.cpp nn/kernels/avx512.cpp)
+  list(APPEND CORE_SOURCES ${X86_KERNEL_SOURCES})
+  set_source_files_properties(nn/kernels/avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-mf16c" SKIP_PRECOMPILE_HEADERS ON)
+  set_source_files_properties(nn/kernels/avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-mf16c" SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
 add_library(inbetween_core STATIC ${CORE_SOURCES} ${EMBEDDED_ALIASES_CPP})
+if(X86_KERNEL_SOURCES)
+  target_compile_definitions(inbetween_core PRIVATE INBETWEEN_X86_KERNELS=1)
+endif()
 add_library(inbetween::core ALIAS inbetween_core)
 target_include_directories(inbetween_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(inbetween_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -15,7 +15,6 @@
 
 #include "core/nn/activation.hpp"
 #include "core/nn/init.hpp"
-#include "core/nn/packed_isa.hpp"
 #include "core/nn/lstm.hpp"
 
 namespace inbetween::nn {
@@ -85,8 +84,9 @@ struct ArtnWorkspace<Scalar>::State {
   // Training always packs (its backward needs Wᵀ panels); inference packs for B ≥ kPackedMinBatch.
   MatmulBackend backend_for(Index batch, bool training) const {
     if (forced_backend) return *forced_backend;
-    if constexpr (std::is_same_v<Scalar, float> && packed::detail::kCompiledWithKernels)
-      return training || batch >= kPackedMinBatch ? MatmulBackend::kPacked : MatmulBackend::kRowMajor;
+    if constexpr (std::is_same_v<Scalar, float>)
+      if (packed::available())
+        return training || batch >= kPackedMinBatch ? MatmulBackend::kPacked : MatmulBackend::kRowMajor;
     return MatmulBackend::kEigen;
   }
 };

@@ -51,8 +51,8 @@ enum class InferencePrecision {
 
 // Every buffer one pass of Artn needs, sized on first use for (shape, frames, B) and reused:
 // after the first call with the same sizes, forward_backward, loss_only and generate allocate
-// nothing (float with AVX-512; on the Eigen fallback Eigen's products allocate their own
-// blocking buffers). One workspace per thread; a workspace never touches the parameters.
+// nothing (float with a vector kernel, AVX2 or AVX-512; on the Eigen fallback Eigen's products
+// allocate their own blocking buffers). One workspace per thread; a workspace never touches the parameters.
 template <class Scalar>
 class ArtnWorkspace {
  public:
@@ -63,7 +63,7 @@ class ArtnWorkspace {
   ArtnWorkspace(const ArtnWorkspace&) = delete;
   ArtnWorkspace& operator=(const ArtnWorkspace&) = delete;
 
-  // Forces one product backend (tests compare them). By default: float with AVX-512 uses
+  // Forces one product backend (tests compare them). By default: float with a vector kernel uses
   // kPacked for B ≥ kPackedMinBatch (weights copied into panels once per call: ~2 ms at paper
   // size) and kRowMajor below (reads the parameters in place); everything else uses kEigen.
   void set_backend(MatmulBackend backend);
@@ -80,7 +80,7 @@ class ArtnWorkspace {
   // 1e-4 of their scale over 60 frames, see test_nn_layers). Later generate() calls with this workspace and B < kPackedMinBatch use
   // it until clear_inference_snapshot(); take a new snapshot whenever the weights change.
   // generate() asserts that it is called with the model the snapshot was taken from.
-  // float with AVX-512 only: elsewhere (double, or no AVX-512) this is a no-op.
+  // float with a vector kernel only (packed::available()): elsewhere this is a no-op.
   void snapshot_inference_weights(const Artn<Scalar>& model, InferencePrecision precision);
   void clear_inference_snapshot();
 

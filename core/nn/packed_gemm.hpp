@@ -1,23 +1,46 @@
-// Float matrix products for the ARTN step loop, written for AVX-512 (one core: ~210 GFLOP/s on
-// (2048, 1536) × (1536, 32) here, about twice Eigen's, which re-packs the weights on every call).
-// Weights are packed ONCE per batch into panels; each step then multiplies them by the step's
-// column block in place. Not a general BLAS: float only, C = A·X or C += A·X, nothing else.
-// Without AVX-512 the same functions run plain loops (correct, slow); callers use Eigen instead.
-// Nothing in this header depends on the compiler's ISA flags: a program that includes it with
-// the baseline flags sees the same types and answers as the library built with -march=native.
+// Float matrix products for the ARTN step loop. Weights are packed ONCE per batch into panels;
+// each step then multiplies them by the step's column block in place. Not a general BLAS: float
+// only, C = A·X or C += A·X, nothing else. The kernels are chosen at run time from cpuid
+// (active_kernel(): AVX-512, else AVX2 + FMA, else portable loops), so one build runs on every
+// x86-64 CPU and uses the widest registers it has; tests and benches can force each one.
+// Nothing in this header depends on the compiler's ISA flags.
 #pragma once
 
 #include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
+#include "core/nn/kernels/kernel_table.hpp"
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
+#include <type_traits>
 
 namespace inbetween::nn::packed {
 
 using Index = Eigen::Index;
 
-// Whether the library was compiled with the AVX-512 kernels (defined in packed_gemm.cpp, so every
-// caller gets the library's answer, not its own translation unit's flags).
+static_assert(std::is_same_v<Index, kernels::Index>, "Eigen::Index must be std::ptrdiff_t");
+
+// The instruction sets the kernels exist for, narrowest first.
+enum class Kernel { kPortable, kAvx2, kAvx512 };
+inline constexpr Kernel kAllKernels[] = {Kernel::kPortable, Kernel::kAvx2, Kernel::kAvx512};
+
+// "portable", "avx2", "avx512".
+const char* kernel_name(Kernel k) noexcept;
+// The kernel of that name, or nullopt.
+std::optional<Kernel> kernel_named(std::string_view name) noexcept;
+// Whether this build has kernel k and this CPU (and its OS) can run it.
+bool kernel_supported(Kernel k) noexcept;
+// The kernel every product below runs: the widest supported one, or the one the environment
+// variable INBETWEEN_KERNEL names (portable, avx2, avx512; an unknown or unsupported name is
+// reported once on stderr and ignored), or the last use_kernel().
+Kernel active_kernel() noexcept;
+// Makes k the active kernel if it is supported (tests, benches); returns whether it did. Call it
+// between products, not during one (not synchronized with running products).
+bool use_kernel(Kernel k) noexcept;
+
+// Whether the active kernel is a vectorized one (not the portable loops): callers use Eigen's own
+// products otherwise, which beat plain loops.
 bool available() noexcept;
 
 // Floats in one block aligned to kAlignBytes (a cache line, one AVX-512 register), whatever
@@ -44,7 +67,7 @@ class AlignedFloats {
   Index size_ = 0;
 };
 
-inline constexpr Index kPanelRows = 32;  // rows per panel: two 16-float registers
+inline constexpr Index kPanelRows = 32;  // rows per panel: two 16-float (or four 8-float) registers
 inline constexpr Index kTileCols = 8;    // columns per register tile
 
 // A (rows, depth) in panels of kPanelRows rows, element (m, k) at
@@ -87,12 +110,7 @@ void gemm(const PanelMatrix& a, const TileMatrix& x, float* c, Index ldc, bool a
 
 // One row-major block of a weight matrix made of column blocks: W_p(r, k) = data[r·ld + k]
 // multiplies rows [x_row0, x_row0 + cols) of X.
-struct RowMajorPart {
-  const float* data = nullptr;
-  Index cols = 0;
-  Index ld = 0;
-  Index x_row0 = 0;
-};
+using RowMajorPart = kernels::RowMajorBlock;
 
 // C (rows, n) (+)= Σ_p W_p · X[x_row0_p : x_row0_p + cols_p, :] reading the weights in place,
 // row by row (streams them once per 4 columns of X): the matrix-vector path for inference at
@@ -102,7 +120,7 @@ void gemm_rowmajor(const RowMajorPart* parts, int n_parts, Index rows, const flo
 
 // A (rows, depth) in panels of 16 rows for matrix × few vectors (inference at B = 1): element
 // (m, k) at [((m / 16) · depth + k) · 16 + m % 16], as float or IEEE half (fp16), so each panel
-// is one contiguous stream. Padding rows are zero. Half storage needs AVX-512 (else float).
+// is one contiguous stream. Padding rows are zero. Every kernel reads both storages.
 struct VectorPanels {
   static constexpr Index kRows = 16;
   bool half = false;

@@ -2,8 +2,6 @@
 // kernels or to Eigen, and the packing of weights, snapshots and deltas (see weight_operator.hpp).
 #include "core/nn/weight_operator.hpp"
 
-#include "core/nn/packed_isa.hpp"
-
 #include <omp.h>
 
 #include <algorithm>
@@ -14,8 +12,10 @@ namespace inbetween::nn {
 
 namespace {
 
+// The packed kernels are float only; whether one is active (not the portable loops) is asked at
+// run time (packed::available()).
 template <class Scalar>
-constexpr bool kPackedScalar = std::is_same_v<Scalar, float> && packed::detail::kCompiledWithKernels;
+constexpr bool kPackedScalar = std::is_same_v<Scalar, float>;
 
 }  // namespace
 
@@ -44,6 +44,7 @@ ConstRowMajorView<Scalar> WeightOperator<Scalar>::part_view(int p) const {
 template <class Scalar>
 void WeightOperator<Scalar>::snapshot(bool half) {
   if constexpr (kPackedScalar<Scalar>) {
+    if (!packed::available()) return;
     snapshot_.resize(rows_, depth_, half);
     for (int p = 0; p < n_parts_; ++p)
       packed::pack_vector_panels(snapshot_, part_row0_[p], parts_[p].data, rows_, parts_[p].cols,
@@ -56,7 +57,7 @@ void WeightOperator<Scalar>::snapshot(bool half) {
 
 template <class Scalar>
 void WeightOperator<Scalar>::prepare(MatmulBackend backend, bool transposed, bool use_snapshot) {
-  backend_ = kPackedScalar<Scalar> ? backend : MatmulBackend::kEigen;
+  backend_ = kPackedScalar<Scalar> && packed::available() ? backend : MatmulBackend::kEigen;
   has_transposed_ = false;
   use_snapshot_ = use_snapshot && has_snapshot_ && backend_ == MatmulBackend::kRowMajor;
   if constexpr (kPackedScalar<Scalar>) {
@@ -165,7 +166,7 @@ void OuterProductAccumulator<Scalar>::set_delta(ConstMatView<Scalar> delta,
   delta_rows_ = delta.rows();
   delta_cols_ = delta.cols();
   delta_stride_ = delta.outerStride();
-  use_packed_ = kPackedScalar<Scalar> && backend != MatmulBackend::kEigen;
+  use_packed_ = kPackedScalar<Scalar> && packed::available() && backend != MatmulBackend::kEigen;
   if constexpr (kPackedScalar<Scalar>) {
     // Δᵀ (N, out): Δᵀ(k, j) = Δ(j, k) = delta[k·stride + j].
     if (use_packed_)

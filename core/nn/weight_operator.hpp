@@ -13,8 +13,8 @@
 namespace inbetween::nn {
 
 // How products run. kEigen works for every Scalar; kPacked (panel copies of W, made once per
-// batch) and kRowMajor (reads the parameters in place, for a few columns) are float + AVX-512
-// only and fall back to kEigen elsewhere.
+// batch) and kRowMajor (reads the parameters in place, for a few columns) are float with a
+// vector kernel (AVX2 or AVX-512, packed::available()) only and fall back to kEigen elsewhere.
 enum class MatmulBackend { kEigen, kPacked, kRowMajor };
 
 template <class Scalar>
@@ -34,7 +34,7 @@ class WeightOperator {
   void prepare(MatmulBackend backend, bool transposed, bool use_snapshot = false);
 
   // Copies W (as set() describes it now) into 16-row panels that stream in one pass, in float
-  // or IEEE half precision (float + AVX-512 only; a no-op otherwise). Kept across set/prepare.
+  // or IEEE half precision (float with a vector kernel only; a no-op otherwise). Kept across set/prepare.
   void snapshot(bool half);
   void drop_snapshot() { has_snapshot_ = false; }
 
@@ -80,7 +80,7 @@ template <class Scalar>
 class OuterProductAccumulator {
  public:
   // Δ (out, N); kept by pointer until the next set_delta. Packs it once for several accumulate()
-  // (float + AVX-512 with any backend but kEigen; plain Eigen otherwise).
+  // (float with a vector kernel and any backend but kEigen; plain Eigen otherwise).
   void set_delta(ConstMatView<Scalar> delta, MatmulBackend backend);
   // dW += Δ · xᵀ, dW the (out, in) row-major block at dw with row stride ld; x (in, N).
   void accumulate(Scalar* dw, Index ld, ConstMatView<Scalar> x);

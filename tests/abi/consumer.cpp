@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
     return ci && std::strcmp(ci, "true") == 0 ? 1 : 77;
   }
   std::printf("consumer: EIGEN_MALLOC_ALREADY_ALIGNED %d, EIGEN_MAX_ALIGN_BYTES %d, EIGEN_MAX_STATIC_ALIGN_BYTES %d, "
-              "EIGEN_DEFAULT_ALIGN_BYTES %d; library packed kernels: %s\n",
+              "EIGEN_DEFAULT_ALIGN_BYTES %d; library product kernel: %s\n",
               EIGEN_MALLOC_ALREADY_ALIGNED, EIGEN_MAX_ALIGN_BYTES, EIGEN_MAX_STATIC_ALIGN_BYTES, EIGEN_DEFAULT_ALIGN_BYTES,
-              inbetween::nn::packed::available() ? "AVX-512" : "none (Eigen products)");
+              inbetween::nn::packed::kernel_name(inbetween::nn::packed::active_kernel()));
 
   auto clip = inbetween::read_bvh(clip_path);  // Clip (Eigen motion matrix) allocated in the library
   if (!clip) return fail(clip.message());

@@ -10,6 +10,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <string>
 #include <set>
 
 #include "core/nn/activation.hpp"
@@ -69,6 +71,22 @@ SequenceBatch<Scalar> random_batch(const ArtnShape& s, int f, int B, uint64_t se
   for (Index i = 0; i < batch.target.size(); ++i) batch.target.data()[i] = Scalar(rng.uniform(-1, 1));
   draw_teacher_mask(seed + 1, 0.3, batch.teacher_mask);
   return batch;
+}
+
+// Runs body() once with each kernel this CPU can run as the active one (a failure names it), then
+// restores the kernel that was active. A kernel this CPU cannot run is not run, and says so.
+template <class Body>
+void for_each_kernel(Body&& body) {
+  const packed::Kernel saved = packed::active_kernel();
+  for (packed::Kernel k : packed::kAllKernels) {
+    if (!packed::use_kernel(k)) {
+      std::printf("[  kernel  ] %s not run: this CPU cannot\n", packed::kernel_name(k));
+      continue;
+    }
+    SCOPED_TRACE(std::string("kernel ") + packed::kernel_name(k));
+    body();
+  }
+  packed::use_kernel(saved);
 }
 
 // Sets the parameter tensor `name` of a double network to `values` (row-major, its numel).

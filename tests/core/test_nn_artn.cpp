@@ -88,55 +88,59 @@ TEST(NnArtn, OneUnitNetworkByHand) {
 // ---- Float backends (packed / row-major kernels vs Eigen) and float vs double ----
 
 TEST(NnArtn, FloatBackendsAgree) {
-  for (int B : {3, 9}) {
-    Artn<float> model(kOddShape);
-    model.init(40);
-    const SequenceBatch<float> batch = random_batch<float>(kOddShape, 6, B, 41);
-    ArtnWorkspace<float> ws_eigen, ws_auto;
-    ws_eigen.set_backend(MatmulBackend::kEigen);
-    model.zero_grad();
-    const float loss_eigen = model.forward_backward(batch, ws_eigen);
-    const Vector<float> grads_eigen = model.params().grads();
-    model.zero_grad();
-    const float loss_auto = model.forward_backward(batch, ws_auto);
-    const Vector<float> grads_auto = model.params().grads();
-    EXPECT_NEAR(loss_auto, loss_eigen, kBackendTol * loss_eigen) << "B = " << B;
-    const float scale = grads_eigen.cwiseAbs().maxCoeff();
-    EXPECT_LE((grads_auto - grads_eigen).cwiseAbs().maxCoeff(), kBackendTol * scale) << "B = " << B;
+  for_each_kernel([&] {
+    for (int B : {3, 9}) {
+      Artn<float> model(kOddShape);
+      model.init(40);
+      const SequenceBatch<float> batch = random_batch<float>(kOddShape, 6, B, 41);
+      ArtnWorkspace<float> ws_eigen, ws_auto;
+      ws_eigen.set_backend(MatmulBackend::kEigen);
+      model.zero_grad();
+      const float loss_eigen = model.forward_backward(batch, ws_eigen);
+      const Vector<float> grads_eigen = model.params().grads();
+      model.zero_grad();
+      const float loss_auto = model.forward_backward(batch, ws_auto);
+      const Vector<float> grads_auto = model.params().grads();
+      EXPECT_NEAR(loss_auto, loss_eigen, kBackendTol * loss_eigen) << "B = " << B;
+      const float scale = grads_eigen.cwiseAbs().maxCoeff();
+      EXPECT_LE((grads_auto - grads_eigen).cwiseAbs().maxCoeff(), kBackendTol * scale) << "B = " << B;
 
-    Matrix<float> out_eigen(kOddShape.feature_dim, 7 * B), out_auto(kOddShape.feature_dim, 7 * B);
-    const Matrix<float> first = batch.truth.leftCols(B);
-    model.generate(first, batch.target, 7, ws_eigen, out_eigen);
-    model.generate(first, batch.target, 7, ws_auto, out_auto);
-    EXPECT_LE(scaled_error(out_auto, out_eigen), kBackendTol) << "B = " << B;
-  }
+      Matrix<float> out_eigen(kOddShape.feature_dim, 7 * B), out_auto(kOddShape.feature_dim, 7 * B);
+      const Matrix<float> first = batch.truth.leftCols(B);
+      model.generate(first, batch.target, 7, ws_eigen, out_eigen);
+      model.generate(first, batch.target, 7, ws_auto, out_auto);
+      EXPECT_LE(scaled_error(out_auto, out_eigen), kBackendTol) << "B = " << B;
+    }
+  });
 }
 
 // With 2 threads the sequences are split over the threads for the whole step loop; the result
 // must not depend on it (only summation order may differ).
 TEST(NnArtn, ThreadSplitMatchesOneThread) {
-  constexpr float kSplitTol = 1e-5f;
-  Artn<float> model(kOddShape);
-  model.init(45);
-  const SequenceBatch<float> batch = random_batch<float>(kOddShape, 5, 21, 46);
-  const Matrix<float> first = batch.truth.leftCols(21);
-  Vector<float> grads[2];
-  float losses[2];
-  Matrix<float> outs[2];
-  const int saved_threads = threads();
-  for (int n : {1, 2}) {
-    set_threads(n);
-    ArtnWorkspace<float> ws;
-    model.zero_grad();
-    losses[n - 1] = model.forward_backward(batch, ws);
-    grads[n - 1] = model.params().grads();
-    outs[n - 1].resize(kOddShape.feature_dim, 6 * 21);
-    model.generate(first, batch.target, 6, ws, outs[n - 1]);
-  }
-  set_threads(saved_threads);
-  EXPECT_NEAR(losses[1], losses[0], kSplitTol * losses[0]);
-  EXPECT_LE((grads[1] - grads[0]).cwiseAbs().maxCoeff(), kSplitTol * grads[0].cwiseAbs().maxCoeff());
-  EXPECT_LE(scaled_error(outs[1], outs[0]), kSplitTol);
+  for_each_kernel([&] {
+    constexpr float kSplitTol = 1e-5f;
+    Artn<float> model(kOddShape);
+    model.init(45);
+    const SequenceBatch<float> batch = random_batch<float>(kOddShape, 5, 21, 46);
+    const Matrix<float> first = batch.truth.leftCols(21);
+    Vector<float> grads[2];
+    float losses[2];
+    Matrix<float> outs[2];
+    const int saved_threads = threads();
+    for (int n : {1, 2}) {
+      set_threads(n);
+      ArtnWorkspace<float> ws;
+      model.zero_grad();
+      losses[n - 1] = model.forward_backward(batch, ws);
+      grads[n - 1] = model.params().grads();
+      outs[n - 1].resize(kOddShape.feature_dim, 6 * 21);
+      model.generate(first, batch.target, 6, ws, outs[n - 1]);
+    }
+    set_threads(saved_threads);
+    EXPECT_NEAR(losses[1], losses[0], kSplitTol * losses[0]);
+    EXPECT_LE((grads[1] - grads[0]).cwiseAbs().maxCoeff(), kSplitTol * grads[0].cwiseAbs().maxCoeff());
+    EXPECT_LE(scaled_error(outs[1], outs[0]), kSplitTol);
+  });
 }
 
 // Inference snapshots (paper size, B = 1, 60 frames): the float one reorders sums only; the fp16
@@ -145,35 +149,37 @@ TEST(NnArtn, ThreadSplitMatchesOneThread) {
 // frame, like a trained model); a plain random init random-walks to |x| ~ 80 and amplifies any
 // difference, which says nothing about the snapshot.
 TEST(NnArtn, InferenceSnapshotsStayCloseToParameters) {
-  constexpr float kFloatSnapshotTol = 1e-5f;  // relative to the output scale
-  constexpr float kHalfSnapshotTol = 2e-3f;   // measured 4e-4 (1.7e-3 absolute at frame 55)
-  Artn<float> model(ArtnShape{});
-  model.init(70);
-  model.params().matrix(model.ids().d1_2_w) *= 0.05f;
-  Xoshiro256ss rng(71);
-  Matrix<float> first(66, 1), target(66, 1);
-  for (Index i = 0; i < 66; ++i) {
-    first(i) = static_cast<float>(rng.uniform(-1, 1));
-    target(i) = static_cast<float>(rng.uniform(-1, 1));
-  }
-  Matrix<float> exact(66, 60), from_float(66, 60), from_half(66, 60);
-  ArtnWorkspace<float> ws;
-  model.generate(first, target, 60, ws, exact);
-  ws.snapshot_inference_weights(model, InferencePrecision::kFloat);
-  model.generate(first, target, 60, ws, from_float);
-  ws.snapshot_inference_weights(model, InferencePrecision::kHalf);
-  model.generate(first, target, 60, ws, from_half);
-  ws.clear_inference_snapshot();
-  Matrix<float> again(66, 60);
-  model.generate(first, target, 60, ws, again);
-  EXPECT_EQ(again, exact);
-  EXPECT_LE(scaled_error(from_float, exact), kFloatSnapshotTol);
-  const float half_error = scaled_error(from_half, exact);
-  RecordProperty("half_snapshot_error", std::to_string(half_error));
-  EXPECT_LE(half_error, kHalfSnapshotTol);
-  if (packed::available()) {
-    EXPECT_GT(half_error, 0.0f);  // it really is the fp16 copy
-  }
+  for_each_kernel([&] {
+    constexpr float kFloatSnapshotTol = 1e-5f;  // relative to the output scale
+    constexpr float kHalfSnapshotTol = 2e-3f;   // measured 4e-4 (1.7e-3 absolute at frame 55)
+    Artn<float> model(ArtnShape{});
+    model.init(70);
+    model.params().matrix(model.ids().d1_2_w) *= 0.05f;
+    Xoshiro256ss rng(71);
+    Matrix<float> first(66, 1), target(66, 1);
+    for (Index i = 0; i < 66; ++i) {
+      first(i) = static_cast<float>(rng.uniform(-1, 1));
+      target(i) = static_cast<float>(rng.uniform(-1, 1));
+    }
+    Matrix<float> exact(66, 60), from_float(66, 60), from_half(66, 60);
+    ArtnWorkspace<float> ws;
+    model.generate(first, target, 60, ws, exact);
+    ws.snapshot_inference_weights(model, InferencePrecision::kFloat);
+    model.generate(first, target, 60, ws, from_float);
+    ws.snapshot_inference_weights(model, InferencePrecision::kHalf);
+    model.generate(first, target, 60, ws, from_half);
+    ws.clear_inference_snapshot();
+    Matrix<float> again(66, 60);
+    model.generate(first, target, 60, ws, again);
+    EXPECT_EQ(again, exact);
+    EXPECT_LE(scaled_error(from_float, exact), kFloatSnapshotTol);
+    const float half_error = scaled_error(from_half, exact);
+    RecordProperty("half_snapshot_error", std::to_string(half_error));
+    EXPECT_LE(half_error, kHalfSnapshotTol);
+    if (packed::available()) {
+      EXPECT_GT(half_error, 0.0f);  // it really is the fp16 copy
+    }
+  });
 }
 
 // After a first call with the same sizes nothing allocates: generate (B = 1, the UI's case, and
@@ -183,7 +189,7 @@ TEST(NnArtn, NoAllocationAfterFirstCall) {
 #ifdef INBETWEEN_SANITIZED
   GTEST_SKIP() << "under a sanitizer, which owns malloc, allocations are not counted";
 #endif
-  if (!packed::available()) GTEST_SKIP() << "Eigen's own products allocate (no AVX-512 build)";
+  if (!packed::available()) GTEST_SKIP() << "Eigen's own products allocate (no vector kernel on this CPU)";
   const int saved_threads = threads();
   set_threads(2);
   Artn<float> model(ArtnShape{});
@@ -213,26 +219,28 @@ TEST(NnArtn, NoAllocationAfterFirstCall) {
 }
 
 TEST(NnArtn, FloatMatchesDouble) {
-  Artn<double> reference(kOddShape);
-  reference.init(50);
-  Artn<float> model(kOddShape);
-  model.params().values() = reference.params().values().cast<float>();
-  const SequenceBatch<double> batch_d = random_batch<double>(kOddShape, 8, 9, 51);
-  SequenceBatch<float> batch_f;
-  batch_f.resize(kOddShape.feature_dim, 8, 9);
-  batch_f.truth = batch_d.truth.cast<float>();
-  batch_f.target = batch_d.target.cast<float>();
-  batch_f.teacher_mask = batch_d.teacher_mask;
-  ArtnWorkspace<double> ws_d;
-  ArtnWorkspace<float> ws_f;
-  reference.zero_grad();
-  model.zero_grad();
-  const double loss_d = reference.forward_backward(batch_d, ws_d);
-  const float loss_f = model.forward_backward(batch_f, ws_f);
-  EXPECT_NEAR(loss_f, loss_d, kBackendTol * loss_d);
-  const Vector<double>& gd = reference.params().grads();
-  const Vector<double> gf = model.params().grads().cast<double>();
-  EXPECT_LE((gf - gd).cwiseAbs().maxCoeff(), kBackendTol * gd.cwiseAbs().maxCoeff());
+  for_each_kernel([&] {
+    Artn<double> reference(kOddShape);
+    reference.init(50);
+    Artn<float> model(kOddShape);
+    model.params().values() = reference.params().values().cast<float>();
+    const SequenceBatch<double> batch_d = random_batch<double>(kOddShape, 8, 9, 51);
+    SequenceBatch<float> batch_f;
+    batch_f.resize(kOddShape.feature_dim, 8, 9);
+    batch_f.truth = batch_d.truth.cast<float>();
+    batch_f.target = batch_d.target.cast<float>();
+    batch_f.teacher_mask = batch_d.teacher_mask;
+    ArtnWorkspace<double> ws_d;
+    ArtnWorkspace<float> ws_f;
+    reference.zero_grad();
+    model.zero_grad();
+    const double loss_d = reference.forward_backward(batch_d, ws_d);
+    const float loss_f = model.forward_backward(batch_f, ws_f);
+    EXPECT_NEAR(loss_f, loss_d, kBackendTol * loss_d);
+    const Vector<double>& gd = reference.params().grads();
+    const Vector<double> gf = model.params().grads().cast<double>();
+    EXPECT_LE((gf - gd).cwiseAbs().maxCoeff(), kBackendTol * gd.cwiseAbs().maxCoeff());
+  });
 }
 
 TEST(NnArtn, GenerateIsRepeatableAndStartsWithFirstFrame) {
