@@ -66,6 +66,26 @@ Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, 
   return {ms[ms.size() / 2], ms[ms.size() / 10], ms[ms.size() * 9 / 10]};
 }
 
+// The memory peer: GB/s at which one thread reads `bytes` of floats (a plain sum, 8 chains; the
+// buffer is larger than what stays in cache between passes when bytes is a step's weights), the
+// median of `runs` passes. A B = 1 step cannot stream its weights faster than this.
+double streaming_gb_per_s(double bytes, int runs) {
+  std::vector<float> buffer(static_cast<size_t>(bytes / sizeof(float)), 1.0f);
+  volatile float sink = 0.0f;
+  std::vector<double> rates;
+  for (int r = 0; r < runs + 2; ++r) {
+    const auto t0 = Clock::now();
+    float s[8] = {};
+    for (size_t i = 0; i + 8 <= buffer.size(); i += 8)
+      for (int u = 0; u < 8; ++u) s[u] += buffer[i + u];
+    sink = sink + s[0] + s[1] + s[2] + s[3] + s[4] + s[5] + s[6] + s[7];
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r >= 2) rates.push_back(bytes / seconds / 1e9);  // the first two passes warm up
+  }
+  std::sort(rates.begin(), rates.end());
+  return rates[rates.size() / 2];
+}
+
 // Median ms of one B = 1 transition in PyTorch (tools/artn_torch.py infer), or < 0 (torch_peer.hpp).
 double torch_ms(int frames) {
   return inbetween::bench::torch_peer_number("infer --frames " + std::to_string(frames) + " --threads 1", "ms", "torch");
@@ -109,7 +129,12 @@ int main(int argc, char** argv) {
     else
       std::printf(" peer: PyTorch unavailable (needs /usr/bin/python3 with torch: apt-get install python3-torch)\n");
   }
-  double exact_ms[2] = {0, 0};  // 1 thread, parameters in place: the 2-thread line's reference
+  const double stream = streaming_gb_per_s(step_macs * 4, runs);
+  std::printf(" memory peer: one thread reads a step's %.1f MB of floats at %.1f GB/s -> at least %.0f us/step "
+              "(f=30 %.2f ms, f=60 %.2f ms) for float weights\n",
+              step_macs * 4 / 1e6, stream, step_macs * 4 / (stream * 1e9) * 1e6,
+              step_macs * 4 * 29 / (stream * 1e9) * 1e3, step_macs * 4 * 59 / (stream * 1e9) * 1e3);
+  double one_thread_ms[2][2] = {};  // [source: in place, float snapshot][case]: the 2-thread lines' reference
   for (Source source : {Source::kParameters, Source::kFloatSnapshot, Source::kHalfSnapshot}) {
     std::printf(" %s:\n", name(source));
     const double bytes_per_weight = source == Source::kHalfSnapshot ? 2.0 : 4.0;
@@ -123,7 +148,7 @@ int main(int argc, char** argv) {
                   step_macs * bytes_per_weight * steps / (t.median_ms * 1e-3) / 1e9, c.target_ms,
                   t.median_ms / c.target_ms, t.median_ms <= c.target_ms ? "met" : "NOT met");
       if (peer_ms[ci] > 0) std::printf("        PyTorch / this: %.1fx\n", peer_ms[ci] / t.median_ms);
-      if (source == Source::kParameters) exact_ms[ci] = t.median_ms;
+      if (source != Source::kHalfSnapshot) one_thread_ms[source == Source::kFloatSnapshot][ci] = t.median_ms;
     }
   }
   // Both cores: WeightOperator::apply splits each product's output rows between the threads, so
@@ -132,16 +157,37 @@ int main(int argc, char** argv) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (cores > 1) {
     set_threads(cores);
-    std::printf(" parameters in place (exact), %d threads (output rows split between them):\n", cores);
-    for (int ci = 0; ci < 2; ++ci) {
-      const auto& c = cases[ci];
-      const Timing t = time_generate(model, c.frames, 1, runs, Source::kParameters);
-      std::printf("  f=%d: median %.2f ms (p10 %.2f, p90 %.2f); target %.1f ms -> median/target %.2f (%s); "
-                  "1 thread / %d threads: %.2fx\n",
-                  c.frames, t.median_ms, t.p10_ms, t.p90_ms, c.target_ms, t.median_ms / c.target_ms,
-                  t.median_ms <= c.target_ms ? "met" : "NOT met", cores, exact_ms[ci] / t.median_ms);
+    for (Source source : {Source::kParameters, Source::kFloatSnapshot}) {
+      std::printf(" %s%s, %d threads (output rows split between them):\n", name(source),
+                  source == Source::kFloatSnapshot ? " (exact)" : "", cores);
+      for (int ci = 0; ci < 2; ++ci) {
+        const auto& c = cases[ci];
+        const Timing t = time_generate(model, c.frames, 1, runs, source);
+        std::printf("  f=%d: median %.2f ms (p10 %.2f, p90 %.2f); target %.1f ms -> median/target %.2f (%s); "
+                    "1 thread / %d threads: %.2fx\n",
+                    c.frames, t.median_ms, t.p10_ms, t.p90_ms, c.target_ms, t.median_ms / c.target_ms,
+                    t.median_ms <= c.target_ms ? "met" : "NOT met", cores,
+                    one_thread_ms[source == Source::kFloatSnapshot][ci] / t.median_ms);
+      }
     }
     set_threads(1);
+  }
+  // The width the shipped default models have (assets/models/<style>-<f>.safetensors: H = E = 128),
+  // which `generate`, `render` and the studio load unless given another model.
+  {
+    const ArtnShape shipped{66, 128, 128, 256, 128};
+    Artn<float> small(shipped);
+    small.init(2);
+    const double macs = artn_forward_macs(shipped, 3) - artn_forward_macs(shipped, 2);
+    std::printf(" shipped default width (H=E=128, %.2f M MACs = %.2f MB of weights per step), 1 thread:\n", macs / 1e6,
+                macs * 4 / 1e6);
+    for (Source source : {Source::kParameters, Source::kFloatSnapshot})
+      for (const auto& c : cases) {
+        const Timing t = time_generate(small, c.frames, 1, runs, source);
+        std::printf("  %s, f=%d: median %.2f ms (p10 %.2f, p90 %.2f); target %.1f ms -> median/target %.2f (%s)\n",
+                    name(source), c.frames, t.median_ms, t.p10_ms, t.p90_ms, c.target_ms, t.median_ms / c.target_ms,
+                    t.median_ms <= c.target_ms ? "met" : "NOT met");
+      }
   }
   const Timing b32 = time_generate(model, 30, 32, std::max(5, runs / 10), Source::kParameters);
   std::printf("  (batch inference, f=30, B=32: median %.2f ms = %.0f transitions/s)\n", b32.median_ms,

@@ -1,7 +1,8 @@
 // `inbetween convert --model M --out OUT [--dtype f16|f32] [DIR...]`: rewrites a model file with
 // fp16 (or fp32) weights after measuring, on real windows, how far fp16 weights move ARTN's
-// outputs (they must stay within 1e-3 normalized of fp32). Also reports the fp16 inference snapshot that
-// the studio's live regeneration uses. Refuses to write an fp16 file outside the tolerance.
+// outputs (every joint must stay within 0.05 cm of fp32). Also reports bf16 weights and the fp16
+// inference snapshot that the studio's live regeneration uses. Refuses to write an fp16 file
+// outside the tolerance.
 #include <cstdio>
 #include <filesystem>
 
@@ -19,14 +20,15 @@ const char* kHelp =
     "Writes the model with its weights stored as f16 (default) or f32. Before writing f16 it runs\n"
     "ARTN with the fp32 and the fp16-rounded weights on every window of the given clips (default:\n"
     "the model's style folder under the data directory) and prints the largest and mean absolute\n"
-    "difference of the generated frames in normalized features (and the largest in cm). Above\n"
-    "1e-3 normalized it writes nothing and exits 1, unless --force. It also prints the same\n"
-    "measurement for the fp16 inference snapshot (live regeneration in the studio).";
+    "difference of the generated frames in normalized features and the largest in cm (after the\n"
+    "inverse feature transform). At 0.05 cm or more it writes nothing and exits 1, unless --force.\n"
+    "It also prints the same measurement for bf16 weights and for the fp16 inference snapshot\n"
+    "(live regeneration in the studio).";
 
 void print_drift(const char* what, const HalfDrift& d) {
-  std::printf("  %-26s max |d| %.2e normalized (mean %.2e), max %.4f cm over %zu windows: %s 1e-3\n", what,
+  std::printf("  %-26s max |d| %.2e normalized (mean %.2e), max %.4f cm over %zu windows: %s %.2f cm\n", what,
               d.max_abs_normalized, d.mean_abs_normalized, d.max_global_cm, d.windows,
-              d.within_tolerance() ? "within" : "OUTSIDE");
+              d.within_tolerance() ? "within" : "OUTSIDE", kExactToleranceCm);
 }
 
 }  // namespace
@@ -66,10 +68,11 @@ int cmd_convert(const Argv& argv) {
                 stride, d.clips.size());
     const HalfDrift file = measure_drift(*model, with_half_weights(*model), d, windows);
     print_drift("fp16 weights (file):", file);
+    print_drift("bf16 weights (comparison):", measure_drift(*model, with_bf16_weights(*model), d, windows));
     print_drift("fp16 inference snapshot:", measure_snapshot_drift(*model, d, windows));
     std::fflush(stdout);
     if (!file.within_tolerance() && !force)
-      return fail("convert", "fp16 weights move the outputs by more than 1e-3 normalized; nothing written (--force writes anyway)");
+      return fail("convert", "fp16 weights move a joint by 0.05 cm or more; nothing written (--force writes anyway)");
   }
   if (auto s = save_model(out, *model, dtype == "f16" ? DType::kF16 : DType::kF32); !s) return fail("convert", s.message());
   std::printf("wrote %s (%s weights, %.1f MB)\n", out.string().c_str(), dtype.c_str(),

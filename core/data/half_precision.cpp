@@ -41,6 +41,13 @@ Model with_half_weights(const Model& m) {
   return h;
 }
 
+Model with_bf16_weights(const Model& m) {
+  Model b = m;
+  float* p = b.net.params().data();
+  for (size_t i = 0; i < b.net.params().size(); ++i) p[i] = round_to_bf16(p[i]);
+  return b;
+}
+
 HalfDrift measure_drift(const Model& exact, const Model& candidate, const Dataset& d,
                         const std::vector<Window>& windows) {
   std::vector<JointPositions> reference(windows.size());

@@ -16,4 +16,11 @@ inline float half_to_float(std::uint16_t bits) {
   return static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(bits));
 }
 
+// float rounded to the nearest bfloat16 (the float's top 16 bits: 8 significant bits), ties to
+// even, returned as a float; infinities and NaNs pass unchanged. For measuring what bf16 weights
+// would do (core/data/half_precision.hpp); no file stores bf16.
+inline float round_to_bf16(float value) {
+  return static_cast<float>(Eigen::bfloat16(value));
+}
+
 }  // namespace inbetween

@@ -47,16 +47,21 @@ inbetween_cli_test(generate_bad_model nonzero "nope.safetensors" generate --mode
 inbetween_cli_test(generate_bad_method nonzero "--method: 'best' is not one of" generate --model m --clip c --method best)
 inbetween_cli_test(demo_synthetic 0 "synthetic \\(built-in\\)" demo --synthetic)
 
-# convert: flag errors, an exact f32 rewrite, and the fp16 drift check on real windows (the shipped
-# paper-protocol martial-30 model drifts above 1e-3 normalized, so f16 is refused and nothing is written).
+# convert: flag errors, an exact f32 rewrite, and the fp16 drift check on real windows: the
+# paper-protocol martial-30 model (H = 512) moves a joint of martial/07.bvh by 0.058 cm with fp16
+# weights (stride 60), at or above the 0.05 cm of exact use, so f16 is refused and nothing is written;
+# the default martial-30 model (H = 128) moves them by under 0.01 cm, so its f16 file is written.
 set(shipped_m30 ${PROJECT_SOURCE_DIR}/assets/models/paper/martial-30.safetensors)
 inbetween_cli_test(convert_bad_dtype nonzero "--dtype: 'f8' is not one of f16, f32" convert --model m --out o --dtype f8)
 inbetween_cli_test(convert_needs_out nonzero "--out is required" convert --model m)
 inbetween_cli_test(convert_f32 0 "wrote .*m30-f32.safetensors \\(f32 weights"
                    convert --model ${shipped_m30} --out ${scratch}/m30-f32.safetensors --dtype f32)
-inbetween_cli_test(convert_f16_drift_check nonzero "fp16 weights \\(file\\): +max \\|d\\| [0-9.e+-]+ normalized.*OUTSIDE 1e-3.*nothing written"
-                   convert --model ${shipped_m30} --out ${scratch}/m30-f16.safetensors --stride 120
-                   ${INBETWEEN_DATA_DIR}/martial/03.bvh)
+inbetween_cli_test(convert_f16_drift_check nonzero "fp16 weights \\(file\\): +max \\|d\\| [0-9.e+-]+ normalized.*max [0-9.]+ cm.*OUTSIDE 0.05 cm.*bf16 weights.*by 0.05 cm or more; nothing written"
+                   convert --model ${shipped_m30} --out ${scratch}/m30-f16.safetensors --stride 60
+                   ${INBETWEEN_DATA_DIR}/martial/07.bvh)
+inbetween_cli_test(convert_f16_within_tolerance 0 "fp16 weights \\(file\\): +max .* cm over [0-9]+ windows: within 0.05 cm.*wrote .*default-m30-f16.safetensors \\(f16 weights"
+                   convert --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
+                   --out ${scratch}/default-m30-f16.safetensors --stride 120 ${INBETWEEN_DATA_DIR}/martial/03.bvh)
 
 # generate: the shipped model is the default; a bad --style names the flag.
 inbetween_cli_test(generate_bad_style nonzero "--style: 'salsa' is not one of martial, indian" generate --style salsa --clip x.bvh)

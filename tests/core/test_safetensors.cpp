@@ -275,6 +275,18 @@ TEST(Safetensors, FloatHelpersCheckShapeAndDtype) {
 
 // ---------------------------------------------------------------- fp16
 
+// bf16 keeps a float's top 16 bits, rounded to nearest with ties to even.
+TEST(Half, Bf16RoundsToNearestEven) {
+  EXPECT_EQ(round_to_bf16(1.0f), 1.0f);
+  EXPECT_EQ(round_to_bf16(std::bit_cast<float>(0x3F808000u)), 1.0f);                       // tie: down to even
+  EXPECT_EQ(round_to_bf16(std::bit_cast<float>(0x3F818000u)), std::bit_cast<float>(0x3F820000u));  // tie: up to even
+  EXPECT_EQ(round_to_bf16(std::bit_cast<float>(0x3F808001u)), std::bit_cast<float>(0x3F810000u));  // above the tie
+  EXPECT_EQ(round_to_bf16(std::bit_cast<float>(0x3F807FFFu)), 1.0f);                       // below the tie
+  EXPECT_EQ(round_to_bf16(-3.0f), -3.0f);
+  EXPECT_EQ(round_to_bf16(std::numeric_limits<float>::infinity()), std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(round_to_bf16(std::numeric_limits<float>::quiet_NaN())));
+}
+
 TEST(Half, ConvertsExactValues) {
   EXPECT_EQ(float_to_half(1.0f), 0x3C00);
   EXPECT_EQ(float_to_half(-2.0f), 0xC000);

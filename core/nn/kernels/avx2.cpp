@@ -12,7 +12,6 @@ namespace inbetween::nn::packed::kernels {
 namespace {
 
 constexpr Index kPanel = 32;  // rows per panel
-constexpr Index kTile = 8;    // columns per tile of X
 
 inline Index imin(Index a, Index b) { return a < b ? a : b; }
 
