@@ -1,7 +1,8 @@
 // Eigen as every translation unit that uses the core must see it: the core's headers include
 // Eigen through this file. What Eigen derives from the compiler's ISA flags and what crosses the
 // library boundary is fixed here (and as PUBLIC compile definitions of inbetween::core), the same
-// for the library (-march=native in release) and for a program built with plain `g++ -O2`:
+// for the library (its kernel files built for AVX2 / AVX-512, -march=native in the native preset)
+// and for a program built with plain `g++ -O2`:
 //   EIGEN_MALLOC_ALREADY_ALIGNED 0   every heap block through Eigen's own aligned malloc, which
 //                                    frees a block whatever alignment it was made with (by
 //                                    default code built without -mavx uses glibc's malloc and

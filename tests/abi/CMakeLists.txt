@@ -1,7 +1,7 @@
 # The ABI tests. abi.consumer_default_flags: tests/abi/consumer.cpp compiled OUTSIDE the
 # project's target flags, exactly as a user would (`<c++> -O2 -std=c++20 -fopenmp`, no -march,
 # none of inbetween_core's compile definitions), linked against libinbetween_core.a as built here
-# (-march=native in release); it reads a real clip, loads a shipped model and generates a
+# (-march=native in the native preset; release is baseline with AVX2/AVX-512 kernel files); it reads a real clip, loads a shipped model and generates a
 # transition. Sanitizer builds add only their sanitizer flags. abi.eigen_first_is_refused: a
 # program that includes Eigen before the core's headers does not compile (core/eigen.hpp).
 set(ABI_CONSUMER ${CMAKE_CURRENT_BINARY_DIR}/abi_consumer)

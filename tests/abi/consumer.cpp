@@ -1,6 +1,6 @@
 // A program that uses libinbetween_core as a new user would: compiled with the distribution's
 // default flags (`g++ -O2`, no -march, none of the library's compile definitions) and linked
-// against the static library built with the project's flags (-march=native in release). It
+// against the static library built with the project's flags (-march=native in the native preset). It
 // reads a real clip, runs forward kinematics, loads a shipped model and generates a transition,
 // so Eigen objects allocated on one side are freed on the other. Exit 0: all agreed; 1: a wrong
 // result; 77: the data is missing (skipped outside CI); a crash ("double free or corruption",
