@@ -69,6 +69,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-mf16c" SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
+# Adam's update takes sqrt of v ≥ 0 only: without errno the loop is vectorized (sqrtps), with the
+# same correctly rounded results. Its own flags, so no precompiled header.
+set_source_files_properties(nn/optimizer.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno" SKIP_PRECOMPILE_HEADERS ON)
+
 add_library(inbetween_core STATIC ${CORE_SOURCES} ${EMBEDDED_ALIASES_CPP})
 if(X86_KERNEL_SOURCES)
   target_compile_definitions(inbetween_core PRIVATE INBETWEEN_X86_KERNELS=1)

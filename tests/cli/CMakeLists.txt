@@ -69,14 +69,16 @@ inbetween_cli_test(generate_shipped_default 0 "^frame,hip_x,hip_y,hip_z,.*\n30,"
                    generate --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 100 --method artnplus)
 
 # eval and select read the model's own split (window for the shipped models) unless --split says
-# otherwise (Table 1: martial f = 30 has 101 window-split and 142 file-split test windows).
+# otherwise (Table 1: martial f = 30 has 101 window-split and 142 file-split test windows). The
+# checks of other flags evaluate every fourth of those windows (--stride 60, 36 or 41 of them), so
+# the sanitizer suite does not spend minutes on paper-width evaluations.
 inbetween_cli_test(eval_model_split 0 "101 test animations \\(window split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial)
 inbetween_cli_test(eval_file_split_model 0 "142 test animations \\(file, test clip 08.bvh split\\)"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial)
-inbetween_cli_test(eval_split_override 0 "142 test animations \\(file, test clip 08.bvh split\\)"
-                   eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file)
+inbetween_cli_test(eval_split_override 0 "36 test animations \\(file, test clip 08.bvh split\\)"
+                   eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file --stride 60)
 inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
                    select --model ${shipped_m30} --frames 60 ${INBETWEEN_DATA_DIR}/martial)
 
@@ -103,10 +105,10 @@ inbetween_cli_test(eval_on_validation_needs_a_validation_clip nonzero "has no va
                    ${INBETWEEN_DATA_DIR}/martial --on validation)
 inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| HERMITE \\| ARTN \\| ARTN\\+ \\|"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
-                   ${INBETWEEN_DATA_DIR}/martial)
-inbetween_cli_test(eval_named_test_clip 0 "test clip 05.bvh"
+                   ${INBETWEEN_DATA_DIR}/martial --stride 60)
+inbetween_cli_test(eval_named_test_clip 0 "41 test animations \\(file, test clip 05.bvh split\\)"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
-                   ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh)
+                   ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh --stride 60)
 inbetween_cli_test(train_needs_held_out_windows nonzero "no validation windows"
                    train ${INBETWEEN_DATA_DIR}/martial/04.bvh --out ${scratch}/never.safetensors)
 
