@@ -20,6 +20,7 @@
 
 #include "bench/torch_peer.hpp"
 #include "core/nn/artn.hpp"
+#include "core/nn/cpu_features.hpp"
 #include "core/random.hpp"
 #include "core/nn/threads.hpp"
 #include "bench/cpu_report.hpp"
@@ -66,24 +67,76 @@ Timing time_generate(const Artn<float>& model, int frames, int batch, int runs, 
   return {ms[ms.size() / 2], ms[ms.size() / 10], ms[ms.size() * 9 / 10]};
 }
 
-// The memory peer: GB/s at which one thread reads `bytes` of floats (a plain sum, 8 chains; the
-// buffer is larger than what stays in cache between passes when bytes is a step's weights), the
-// median of `runs` passes. A B = 1 step cannot stream its weights faster than this.
-double streaming_gb_per_s(double bytes, int runs) {
-  std::vector<float> buffer(static_cast<size_t>(bytes / sizeof(float)), 1.0f);
-  volatile float sink = 0.0f;
-  std::vector<double> rates;
-  for (int r = 0; r < runs + 2; ++r) {
-    const auto t0 = Clock::now();
-    float s[8] = {};
-    for (size_t i = 0; i + 8 <= buffer.size(); i += 8)
-      for (int u = 0; u < 8; ++u) s[u] += buffer[i + u];
-    sink = sink + s[0] + s[1] + s[2] + s[3] + s[4] + s[5] + s[6] + s[7];
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (r >= 2) rates.push_back(bytes / seconds / 1e9);  // the first two passes warm up
+// Sum of n floats (n a multiple of 16 × 16, p 64-byte aligned), read as `streams` sequential
+// streams at once (the buffer's parts, one accumulator each): CPUs differ in how many streams
+// their prefetchers follow and how many misses a core keeps in flight, so the peer tries several.
+// GCC vector extensions, each function compiled for its own ISA (target attribute, leaf code with
+// no inline library calls), so the loads are as wide as the CPU allows and the adds never limit
+// the rate.
+template <class Lanes>
+inline float sum_lanes(const float* p, size_t n, int streams) {
+  constexpr size_t kW = sizeof(Lanes) / sizeof(float);
+  const size_t part = n / static_cast<size_t>(streams);
+  Lanes acc[16] = {};
+  for (size_t i = 0; i < part; i += kW)
+    for (int s = 0; s < streams; ++s) acc[s] += *reinterpret_cast<const Lanes*>(p + s * part + i);
+  Lanes t = acc[0];
+  for (int s = 1; s < streams; ++s) t += acc[s];
+  float sum = 0;
+  for (size_t k = 0; k < kW; ++k) sum += t[k];
+  return sum;
+}
+typedef float Lanes4 __attribute__((vector_size(16)));
+typedef float Lanes8 __attribute__((vector_size(32)));
+typedef float Lanes16 __attribute__((vector_size(64)));
+float sum_sse2(const float* p, size_t n, int streams) { return sum_lanes<Lanes4>(p, n, streams); }
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) float sum_avx2(const float* p, size_t n, int streams) {
+  return sum_lanes<Lanes8>(p, n, streams);
+}
+__attribute__((target("avx512f"))) float sum_avx512(const float* p, size_t n, int streams) {
+  return sum_lanes<Lanes16>(p, n, streams);
+}
+#endif
+
+// The memory peer: GB/s at which one thread reads `bytes` of floats (the sum above with the widest
+// vectors cpuid allows, as 1, 2, 4, 8 or 16 streams: the fastest pattern's median over `runs`
+// passes; the same buffer each pass, as a B = 1 step re-reads its weights). A B = 1 step cannot
+// stream its weights much faster than this. `isa` and `streams` receive what was used.
+double streaming_gb_per_s(double bytes, int runs, const char** isa, int* best_streams) {
+  const size_t n = static_cast<size_t>(bytes / sizeof(float)) / 256 * 256;
+  float* buffer = static_cast<float*>(std::aligned_alloc(64, n * sizeof(float)));
+  std::fill(buffer, buffer + n, 1.0f);
+  float (*sum)(const float*, size_t, int) = sum_sse2;
+  *isa = "sse2";
+#if defined(__x86_64__) && defined(__GNUC__)
+  const inbetween::nn::CpuFeatures& cpu = inbetween::nn::cpu_features();
+  if (cpu.avx512f && cpu.os_saves_avx512) {
+    sum = sum_avx512;
+    *isa = "avx512";
+  } else if (cpu.avx2 && cpu.os_saves_avx) {
+    sum = sum_avx2;
+    *isa = "avx2";
   }
-  std::sort(rates.begin(), rates.end());
-  return rates[rates.size() / 2];
+#endif
+  volatile float sink = 0.0f;
+  double best = 0;
+  for (int streams : {1, 2, 4, 8, 16}) {
+    std::vector<double> rates;
+    for (int r = 0; r < runs + 2; ++r) {
+      const auto t0 = Clock::now();
+      sink = sink + sum(buffer, n, streams);
+      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (r >= 2) rates.push_back(static_cast<double>(n * sizeof(float)) / seconds / 1e9);  // two warm-up passes
+    }
+    std::sort(rates.begin(), rates.end());
+    if (rates[rates.size() / 2] > best) {
+      best = rates[rates.size() / 2];
+      *best_streams = streams;
+    }
+  }
+  std::free(buffer);
+  return best;
 }
 
 // Median ms of one B = 1 transition in PyTorch (tools/artn_torch.py infer), or < 0 (torch_peer.hpp).
@@ -129,10 +182,12 @@ int main(int argc, char** argv) {
     else
       std::printf(" peer: PyTorch unavailable (needs /usr/bin/python3 with torch: apt-get install python3-torch)\n");
   }
-  const double stream = streaming_gb_per_s(step_macs * 4, runs);
-  std::printf(" memory peer: one thread reads a step's %.1f MB of floats at %.1f GB/s -> at least %.0f us/step "
-              "(f=30 %.2f ms, f=60 %.2f ms) for float weights\n",
-              step_macs * 4 / 1e6, stream, step_macs * 4 / (stream * 1e9) * 1e6,
+  const char* stream_isa = "";
+  int streams = 1;
+  const double stream = streaming_gb_per_s(step_macs * 4, runs, &stream_isa, &streams);
+  std::printf(" memory peer: one thread reads a step's %.1f MB of floats (%s loads, %d streams) at %.1f GB/s -> at "
+              "least %.0f us/step (f=30 %.2f ms, f=60 %.2f ms) for float weights\n",
+              step_macs * 4 / 1e6, stream_isa, streams, stream, step_macs * 4 / (stream * 1e9) * 1e6,
               step_macs * 4 * 29 / (stream * 1e9) * 1e3, step_macs * 4 * 59 / (stream * 1e9) * 1e3);
   double one_thread_ms[2][2] = {};  // [source: in place, float snapshot][case]: the 2-thread lines' reference
   for (Source source : {Source::kParameters, Source::kFloatSnapshot, Source::kHalfSnapshot}) {
