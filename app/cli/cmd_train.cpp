@@ -92,6 +92,9 @@ int cmd_train(const Argv& argv) {
   set.real("--teacher-p", o.teacher_probability, 0, 1, "scheduled-sampling probability of the ground truth");
   set.whole("--patience", patience, 0, 1000000, "stop after N epochs without a better validation loss, 0 = off")
       ->default_str("20; --paper: 0");
+  set.real("--average", o.average_decay, 0, 0.999999,
+           "validate and keep an exponential moving average of the weights with this decay per minibatch, 0 = off")
+      ->default_str("0");
   set.whole("--threads", o.threads, 1, 256, "threads");
   set.whole("--checkpoint-every", o.checkpoint_every, 1, 1000000, "epochs between checkpoints");
   set.text("--checkpoint", checkpoint, "FILE", "the checkpoint")->default_str("OUT.ckpt");

@@ -28,6 +28,13 @@ Status save_checkpoint(const std::filesystem::path& path, const Model& m, const 
     if (moment->size() > 0)
       if (auto st = put_float_tensor(*d, name, {n}, std::span<const float>(moment->data(), moment->size())); !st)
         return st;
+  if (s.weight_average.size() > 0) {
+    if (s.weight_average.size() != n) return Error{path.string() + ": weight average has the wrong size"};
+    if (auto st = put_float_tensor(*d, "train.weight_average", {n},
+                                   std::span<const float>(s.weight_average.data(), s.weight_average.size()));
+        !st)
+      return st;
+  }
   auto& md = d->metadata;
   md["ckpt.epochs_done"] = std::to_string(s.epochs_done);
   md["ckpt.next_batch"] = std::to_string(s.next_batch);
@@ -62,6 +69,12 @@ Status load_checkpoint(const std::filesystem::path& path, Model& m, nn::Optimize
     auto v = get_float_tensor(*d, name, {n});
     if (!v) return Error{src + ": " + v.message()};
     *moment = Eigen::Map<const nn::Vector<float>>(v->data(), n);
+  }
+  s.weight_average.resize(0);
+  if (d->tensors.count("train.weight_average")) {
+    auto v = get_float_tensor(*d, "train.weight_average", {n});
+    if (!v) return Error{src + ": " + v.message()};
+    s.weight_average = Eigen::Map<const nn::Vector<float>>(v->data(), n);
   }
   double fields[7];
   const char* keys[7] = {"ckpt.epochs_done", "ckpt.next_batch", "ckpt.loss_sum", "ckpt.best_val_loss",

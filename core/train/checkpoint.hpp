@@ -18,6 +18,8 @@ struct CheckpointState {
   int best_epoch = 0;
   int epochs_since_best = 0;
   std::string options_json;  // the training options the checkpoint was made with
+  // The weight average w̄ (TrainOptions::average_decay) in the parameter layout; empty = off.
+  nn::Vector<float> weight_average;
 };
 
 Status save_checkpoint(const std::filesystem::path& path, const Model& m, const nn::Optimizer<float>& opt,

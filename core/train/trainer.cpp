@@ -76,6 +76,30 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
   return sum / set.size();
 }
 
+// The weights validation sees: with a weight average (TrainOptions::average_decay) the network's
+// parameters are swapped with it for the lifetime of this object, and swapped back after.
+class AveragedWeights {
+ public:
+  AveragedWeights(nn::Artn<float>& net, nn::Vector<float>& average) : net_(net), average_(average) {
+    if (average_.size() > 0) net_.params().values().swap(average_);
+  }
+  ~AveragedWeights() {
+    if (average_.size() > 0) net_.params().values().swap(average_);
+  }
+  AveragedWeights(const AveragedWeights&) = delete;
+  AveragedWeights& operator=(const AveragedWeights&) = delete;
+
+ private:
+  nn::Artn<float>& net_;
+  nn::Vector<float>& average_;
+};
+
+// w̄ ← d·w̄ + (1 − d)·w with d = min(decay, (1 + t)/(10 + t)), t = optimizer steps taken.
+void update_average(nn::Vector<float>& average, const nn::Vector<float>& weights, double decay, std::int64_t t) {
+  const double d = std::min(decay, (1.0 + static_cast<double>(t)) / (10.0 + static_cast<double>(t)));
+  average += static_cast<float>(1 - d) * (weights - average);
+}
+
 // The data rows of a training log whose epoch (first column) is at most `epochs_done`. A missing
 // or unreadable log gives no rows.
 std::vector<std::string> log_rows_up_to(const std::filesystem::path& csv, int epochs_done) {
@@ -116,6 +140,7 @@ Json options_json(const TrainOptions& o, const DatasetOptions& d) {
   if (!d.validation_clip.empty()) j.set("validation_clip", d.validation_clip);
   if (!(o.recipe == Recipe::paper())) j.set("recipe", recipe_json(o.recipe));
   if (!o.init_from.empty()) j.set("init_from", o.init_from.filename().string());
+  if (o.average_decay > 0) j.set("average_decay", o.average_decay);
   return j;
 }
 
@@ -132,6 +157,7 @@ Status validate(const TrainOptions& o) {
   if (o.threads < 1 || o.threads > 256) return Error{"--threads must be in [1, 256]"};
   if (o.checkpoint_every < 1) return Error{"--checkpoint-every must be at least 1"};
   if (o.patience < 0) return Error{"--patience must be ≥ 0"};
+  if (!(o.average_decay >= 0 && o.average_decay < 1)) return Error{"--average must be in [0, 1)"};
   if (o.out.empty()) return Error{"--out is required"};
   return Status::ok();
 }
@@ -229,10 +255,14 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     }
     model.info.training_config = info.training_config;
     model.info.training_command = info.training_command;
+    if ((o.average_decay > 0) != (state.weight_average.size() > 0))
+      return Error{o.checkpoint.string() + (o.average_decay > 0 ? ": checkpoint has no weight average (it was made without --average)"
+                                                                : ": checkpoint has a weight average: resume with its --average")};
     say("resumed from " + o.checkpoint.string() + " at epoch " + std::to_string(state.epochs_done + 1) + ", batch " +
         std::to_string(state.next_batch + 1));
   } else {
     state.best_val_loss = std::numeric_limits<double>::infinity();
+    if (o.average_decay > 0) state.weight_average = net.params().values();
   }
 
   std::ofstream log;
@@ -295,6 +325,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
                      ") and model (" + o.out.string() + ") are kept. Try a lower --lr or --clip."};
       if (o.clip_norm > 0) nn::clip_grad_norm(net.params(), static_cast<float>(o.clip_norm));
       opt.step(net.params());
+      if (o.average_decay > 0) update_average(state.weight_average, net.params().values(), o.average_decay, opt.step_count());
       state.loss_sum += loss;
       state.next_batch = b + 1;
       samples_run += B;
@@ -313,6 +344,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
       }
     }
     const double train_loss = state.loss_sum / std::max(1, batches);
+    // Validated, and saved when best, with the averaged weights (if any).
+    std::optional<AveragedWeights> averaged(std::in_place, net, state.weight_average);
     const double val = validation_loss(net, val_set, B, val_ws, val_batch);
     state.epochs_done = epoch + 1;
     state.next_batch = 0;
@@ -329,6 +362,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     } else {
       ++state.epochs_since_best;
     }
+    averaged.reset();
     EpochReport r;
     r.epoch = epoch + 1;
     r.epochs = o.epochs;

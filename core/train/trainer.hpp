@@ -29,6 +29,11 @@ struct TrainOptions {
   int threads = 1;
   int checkpoint_every = 1;      // epochs; a kill loses at most one epoch
   int patience = 0;              // stop after this many epochs without a better val loss (0 = off)
+  // Polyak averaging: an exponential moving average of the weights, w̄ ← d·w̄ + (1 − d)·w after
+  // every minibatch, with d = min(average_decay, (1 + t)/(10 + t)) at step t so it leaves the
+  // initial weights quickly. Validation, the best model and Algorithm 1 use w̄; training goes on
+  // with w. 0 = off (the weights themselves are validated and saved).
+  double average_decay = 0;
   std::filesystem::path out;         // best model so far (by validation loss)
   std::filesystem::path checkpoint;  // resumable state
   std::filesystem::path log_csv;     // one row per epoch; on resume, rows after the checkpoint are dropped

@@ -367,5 +367,102 @@ TEST(Train, InitFromChecksWidthAndRecipe) {
   ASSERT_FALSE(other);
   EXPECT_NE(other.message().find("recipe"), std::string::npos) << other.message();
 }
+
+// The current weights w and the weight average w̄ a checkpoint holds (w̄ empty when off).
+std::pair<std::vector<float>, std::vector<float>> checkpoint_weights(const std::filesystem::path& p) {
+  auto d = read_safetensors(p);
+  EXPECT_TRUE(d) << d.message();
+  std::vector<float> avg;
+  if (d && d->tensors.count("train.weight_average")) {
+    const auto n = static_cast<std::int64_t>(d->tensors.at("train.weight_average").shape.at(0));
+    avg = *get_float_tensor(*d, "train.weight_average", {n});
+  }
+  return {weights(p), avg};
+}
+
+// Polyak averaging, recomputed here in double from the weights after every minibatch (the run is
+// interrupted after each one and resumed): w̄_t = d_t w̄_{t−1} + (1 − d_t) w_t with
+// d_t = min(decay, (1 + t)/(10 + t)); the model written at the end of an improving epoch holds w̄.
+TEST(Train, WeightAverageFollowsEveryStepAndIsWhatIsSaved) {
+  Fixture fx = make_fixture("train-average");
+  fx.options.recipe = Recipe::generalizing();
+  fx.options.epochs = 1;
+  fx.options.average_decay = 0.6;
+  std::atomic<bool> stop{false};
+  TrainCallbacks cb;
+  cb.on_batch = [&](const BatchReport&) { stop = true; };
+  std::vector<std::vector<float>> w, avg;  // after step t = 1, 2, …
+  for (int run = 0; run < 100; ++run) {
+    stop = false;
+    auto r = train(fx.data, fx.profile, fx.options, cb, &stop);
+    ASSERT_TRUE(r) << r.message();
+    fx.options.resume = true;
+    if (r->outcome != TrainOutcome::kInterrupted) break;
+    auto [wt, at] = checkpoint_weights(fx.options.checkpoint);
+    ASSERT_EQ(at.size(), wt.size());
+    w.push_back(wt);
+    avg.push_back(at);
+  }
+  ASSERT_GE(w.size(), 4u);
+  for (size_t t = 2; t <= w.size(); ++t) {
+    const double d = std::min(0.6, (1.0 + t) / (10.0 + t));
+    double worst = 0, moved = 0;
+    for (size_t i = 0; i < w[t - 1].size(); ++i) {
+      const double want = d * avg[t - 2][i] + (1 - d) * w[t - 1][i];
+      worst = std::max(worst, std::abs(want - avg[t - 1][i]));
+      moved = std::max(moved, std::abs(static_cast<double>(w[t - 1][i]) - avg[t - 1][i]));
+    }
+    EXPECT_LT(worst, 1e-6) << "step " << t;
+    EXPECT_GT(moved, 1e-6) << "step " << t << ": the average is the weights themselves";
+  }
+  // The single epoch improved on INTER (epoch 0), so the model file holds the average.
+  auto m = load_model(fx.options.out);
+  ASSERT_TRUE(m) << m.message();
+  ASSERT_EQ(m->info.best_epoch, 1);
+  const auto [w_end, avg_end] = checkpoint_weights(fx.options.checkpoint);
+  EXPECT_EQ(weights(fx.options.out), avg_end);
+  EXPECT_NE(weights(fx.options.out), w_end);
+}
+
+TEST(Train, WeightAverageResumesExactlyAndMustMatchTheCheckpoint) {
+  Fixture straight = make_fixture("train-average-straight");
+  straight.options.average_decay = 0.9;
+  ASSERT_TRUE(train(straight.data, straight.profile, straight.options, {}, nullptr));
+  Fixture split = make_fixture("train-average-split");
+  split.options.average_decay = 0.9;
+  std::atomic<bool> stop{false};
+  TrainCallbacks cb;
+  cb.on_batch = [&](const BatchReport& r) {
+    if (r.epoch == 2 && r.batch == 3) stop = true;
+  };
+  ASSERT_EQ(train(split.data, split.profile, split.options, cb, &stop)->outcome, TrainOutcome::kInterrupted);
+  Fixture plain = split;  // the same checkpoint resumed without --average is refused, and vice versa
+  plain.options.average_decay = 0;
+  plain.options.resume = true;
+  auto refused = train(plain.data, plain.profile, plain.options, {}, nullptr);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.message().find("weight average"), std::string::npos) << refused.message();
+  split.options.resume = true;
+  ASSERT_TRUE(train(split.data, split.profile, split.options, {}, nullptr));
+  EXPECT_EQ(checkpoint_weights(split.options.checkpoint), checkpoint_weights(straight.options.checkpoint));
+  EXPECT_EQ(weights(split.options.out), weights(straight.options.out));
+
+  Fixture none = make_fixture("train-average-none");
+  none.options.epochs = 1;
+  ASSERT_TRUE(train(none.data, none.profile, none.options, {}, nullptr));
+  none.options.resume = true;
+  none.options.epochs = 2;
+  none.options.average_decay = 0.9;
+  auto missing = train(none.data, none.profile, none.options, {}, nullptr);
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.message().find("no weight average"), std::string::npos) << missing.message();
+
+  TrainOptions o;
+  o.out = "x";
+  o.average_decay = 1;
+  auto s = validate(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("--average"), std::string::npos);
+}
 }  // namespace
 }  // namespace inbetween
