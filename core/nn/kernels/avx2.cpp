@@ -124,66 +124,6 @@ void pack_16_rows(float* d, const float* s, Index row_stride, Index n_depth) {
   }
 }
 
-// R rows × NC columns of C from row-major weight parts: R·NC running dot products (8 lanes each).
-template <int R, int NC>
-void rowmajor_block(const RowMajorBlock* parts, int n_parts, Index m0, const float* x, Index ldx,
-                    float* c, Index ldc, bool accumulate) {
-  __m256 s[R][NC];
-  for (int r = 0; r < R; ++r)
-    for (int n = 0; n < NC; ++n) s[r][n] = _mm256_setzero_ps();
-  for (int p = 0; p < n_parts; ++p) {
-    const RowMajorBlock& part = parts[p];
-    const float* w = part.data + m0 * part.ld;
-    const float* xp = x + part.x_row0;
-    Index k = 0;
-    for (; k + 8 <= part.cols; k += 8) {
-      __m256 xv[NC];
-      for (int n = 0; n < NC; ++n) xv[n] = _mm256_loadu_ps(xp + n * ldx + k);
-      for (int r = 0; r < R; ++r) {
-        const __m256 wv = _mm256_loadu_ps(w + r * part.ld + k);
-        for (int n = 0; n < NC; ++n) s[r][n] = _mm256_fmadd_ps(wv, xv[n], s[r][n]);
-      }
-    }
-    if (k < part.cols) {
-      const __m256i m = lane_mask(part.cols - k);
-      __m256 xv[NC];
-      for (int n = 0; n < NC; ++n) xv[n] = _mm256_maskload_ps(xp + n * ldx + k, m);
-      for (int r = 0; r < R; ++r) {
-        const __m256 wv = _mm256_maskload_ps(w + r * part.ld + k, m);
-        for (int n = 0; n < NC; ++n) s[r][n] = _mm256_fmadd_ps(wv, xv[n], s[r][n]);
-      }
-    }
-  }
-  for (int n = 0; n < NC; ++n)
-    for (int r = 0; r < R; ++r) {
-      const float v = horizontal_sum(s[r][n]);
-      float& out = c[n * ldc + m0 + r];
-      out = accumulate ? out + v : v;
-    }
-}
-
-template <int NC>
-void rowmajor_columns(const RowMajorBlock* parts, int n_parts, Index rows, const float* x, Index ldx,
-                      float* c, Index ldc, bool accumulate) {
-  constexpr int R = NC == 1 ? 8 : (NC == 2 ? 4 : 2);  // R·NC ≤ 8 accumulators
-  Index m = 0;
-  for (; m + R <= rows; m += R) rowmajor_block<R, NC>(parts, n_parts, m, x, ldx, c, ldc, accumulate);
-  for (; m < rows; ++m) rowmajor_block<1, NC>(parts, n_parts, m, x, ldx, c, ldc, accumulate);
-}
-
-void gemm_rowmajor(const RowMajorBlock* parts, int n_parts, Index rows, const float* x, Index ldx,
-                   Index n, float* c, Index ldc, bool accumulate) {
-  Index j = 0;
-  for (; j + 4 <= n; j += 4)
-    rowmajor_columns<4>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
-  switch (n - j) {
-    case 3: rowmajor_columns<3>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 2: rowmajor_columns<2>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 1: rowmajor_columns<1>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    default: break;
-  }
-}
-
 // The 16 rows of vector panel i at depth k, widened to float (two registers).
 template <bool kHalf>
 inline void load_16(const char* panel, Index k, __m256& lo, __m256& hi) {
@@ -238,27 +178,21 @@ void vector_panels_columns(const VectorPanelsRef& a, Index panel0, Index panel1,
                                      a.rows - p * 16, accumulate);
 }
 
-template <bool kHalf>
-void vector_panels_any(const VectorPanelsRef& a, Index p0, Index p1, const float* x, Index ldx,
-                       Index n, float* c, Index ldc, bool accumulate) {
-  Index j = 0;
-  for (; j + 4 <= n; j += 4)
-    vector_panels_columns<kHalf, 4>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
-  switch (n - j) {
-    case 3: vector_panels_columns<kHalf, 3>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 2: vector_panels_columns<kHalf, 2>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 1: vector_panels_columns<kHalf, 1>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    default: break;
-  }
-}
+// The register type and operations the shared blocks (vector_common.inl) are written in.
+struct Isa {
+  using V = __m256;
+  using Mask = __m256i;
+  static constexpr Index kLanes = 8;
+  static V zero() { return _mm256_setzero_ps(); }
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static Mask mask(Index valid) { return lane_mask(valid); }
+  static V load_masked(const float* p, Mask m) { return _mm256_maskload_ps(p, m); }
+  static V fma(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
+  static float sum(V v) { return horizontal_sum(v); }
+  static constexpr int rowmajor_rows(int nc) { return nc == 1 ? 8 : (nc == 2 ? 4 : 2); }  // R·NC ≤ 8 accumulators
+};
 
-void gemv_panels(const VectorPanelsRef& a, Index panel0, Index panel1, const float* x, Index ldx,
-                 Index n, float* c, Index ldc, bool accumulate) {
-  if (a.half)
-    vector_panels_any<true>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
-  else
-    vector_panels_any<false>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
-}
+#include "core/nn/kernels/vector_common.inl"
 
 constexpr KernelTable kTable{"avx2", panel_tile, pack_16_rows, gemm_rowmajor, gemv_panels};
 

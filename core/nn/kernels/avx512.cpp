@@ -151,53 +151,6 @@ void tile_direct_any(Index n_cols, const float* a, Index depth, const float* x, 
   }
 }
 
-// R rows × NC columns of C from row-major weight parts: R·NC running dot products.
-template <int R, int NC>
-void rowmajor_block(const RowMajorBlock* parts, int n_parts, Index m0, const float* x, Index ldx,
-                    float* c, Index ldc, bool accumulate) {
-  __m512 s[R][NC];
-  for (int r = 0; r < R; ++r)
-    for (int n = 0; n < NC; ++n) s[r][n] = _mm512_setzero_ps();
-  for (int p = 0; p < n_parts; ++p) {
-    const RowMajorBlock& part = parts[p];
-    const float* w = part.data + m0 * part.ld;
-    const float* xp = x + part.x_row0;
-    Index k = 0;
-    for (; k + 16 <= part.cols; k += 16) {
-      __m512 xv[NC];
-      for (int n = 0; n < NC; ++n) xv[n] = _mm512_loadu_ps(xp + n * ldx + k);
-      for (int r = 0; r < R; ++r) {
-        const __m512 wv = _mm512_loadu_ps(w + r * part.ld + k);
-        for (int n = 0; n < NC; ++n) s[r][n] = _mm512_fmadd_ps(wv, xv[n], s[r][n]);
-      }
-    }
-    if (k < part.cols) {
-      const __mmask16 m = lane_mask(part.cols - k);
-      __m512 xv[NC];
-      for (int n = 0; n < NC; ++n) xv[n] = _mm512_maskz_loadu_ps(m, xp + n * ldx + k);
-      for (int r = 0; r < R; ++r) {
-        const __m512 wv = _mm512_maskz_loadu_ps(m, w + r * part.ld + k);
-        for (int n = 0; n < NC; ++n) s[r][n] = _mm512_fmadd_ps(wv, xv[n], s[r][n]);
-      }
-    }
-  }
-  for (int n = 0; n < NC; ++n)
-    for (int r = 0; r < R; ++r) {
-      const float v = horizontal_sum(s[r][n]);
-      float& out = c[n * ldc + m0 + r];
-      out = accumulate ? out + v : v;
-    }
-}
-
-template <int NC>
-void rowmajor_columns(const RowMajorBlock* parts, int n_parts, Index rows, const float* x,
-                      Index ldx, float* c, Index ldc, bool accumulate) {
-  constexpr int R = 4;
-  Index m = 0;
-  for (; m + R <= rows; m += R) rowmajor_block<R, NC>(parts, n_parts, m, x, ldx, c, ldc, accumulate);
-  for (; m < rows; ++m) rowmajor_block<1, NC>(parts, n_parts, m, x, ldx, c, ldc, accumulate);
-}
-
 // One 16-row panel times NC columns: C[0:m_valid, 0:NC] (+)= panel (16, depth) · X.
 // Half panels are widened with vcvtph2ps; both read the panel as one stream.
 template <bool kHalf, int NC>
@@ -286,20 +239,6 @@ void vector_panels_columns(const VectorPanelsRef& a, Index panel0, Index panel1,
                             imin(16, a.rows - p * 16), accumulate);
 }
 
-template <bool kHalf>
-void vector_panels_any(const VectorPanelsRef& a, Index p0, Index p1, const float* x, Index ldx, Index n, float* c,
-                       Index ldc, bool accumulate) {
-  Index j = 0;
-  for (; j + 4 <= n; j += 4)
-    vector_panels_columns<kHalf, 4>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
-  switch (n - j) {
-    case 3: vector_panels_columns<kHalf, 3>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 2: vector_panels_columns<kHalf, 2>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 1: vector_panels_columns<kHalf, 1>(a, p0, p1, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    default: break;
-  }
-}
-
 void panel_tile(const float* a, Index depth, const float* x, Index x_col, Index x_k, float* c,
                 Index ldc, Index m_valid, Index n_valid, bool accumulate) {
   if (x_k == 1)
@@ -310,26 +249,21 @@ void panel_tile(const float* a, Index depth, const float* x, Index x_col, Index 
     __builtin_trap();  // no caller passes another X layout (packed_gemm.cpp)
 }
 
-void gemm_rowmajor(const RowMajorBlock* parts, int n_parts, Index rows, const float* x, Index ldx,
-                   Index n, float* c, Index ldc, bool accumulate) {
-  Index j = 0;
-  for (; j + 4 <= n; j += 4)
-    rowmajor_columns<4>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate);
-  switch (n - j) {
-    case 3: rowmajor_columns<3>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 2: rowmajor_columns<2>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    case 1: rowmajor_columns<1>(parts, n_parts, rows, x + j * ldx, ldx, c + j * ldc, ldc, accumulate); break;
-    default: break;
-  }
-}
+// The register type and operations the shared blocks (vector_common.inl) are written in.
+struct Isa {
+  using V = __m512;
+  using Mask = __mmask16;
+  static constexpr Index kLanes = 16;
+  static V zero() { return _mm512_setzero_ps(); }
+  static V load(const float* p) { return _mm512_loadu_ps(p); }
+  static Mask mask(Index valid) { return lane_mask(valid); }
+  static V load_masked(const float* p, Mask m) { return _mm512_maskz_loadu_ps(m, p); }
+  static V fma(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
+  static float sum(V v) { return horizontal_sum(v); }
+  static constexpr int rowmajor_rows(int) { return 4; }
+};
 
-void gemv_panels(const VectorPanelsRef& a, Index panel0, Index panel1, const float* x, Index ldx,
-                 Index n, float* c, Index ldc, bool accumulate) {
-  if (a.half)
-    vector_panels_any<true>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
-  else
-    vector_panels_any<false>(a, panel0, panel1, x, ldx, n, c, ldc, accumulate);
-}
+#include "core/nn/kernels/vector_common.inl"
 
 constexpr KernelTable kTable{"avx512", panel_tile, pack_16_rows, gemm_rowmajor, gemv_panels};
 

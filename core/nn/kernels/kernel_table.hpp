@@ -2,9 +2,11 @@
 // instruction set (portable C++, AVX2 + FMA, AVX-512), chosen at run time from cpuid
 // (packed_gemm.cpp). Each table is compiled in its own translation unit with its own ISA flags
 // (core/CMakeLists.txt), so the rest of the library is built for the x86-64 baseline and runs on
-// any CPU. Those units include only this header and the compiler's intrinsics: no inline function
-// of the standard library or Eigen is compiled with wider instructions than the baseline (an ODR
-// merge could otherwise run an AVX-512 copy on a CPU without it).
+// any CPU. Those units include only this header, the compiler's intrinsics and vector_common.inl
+// (the blocks common to every vector width, included into each unit's anonymous namespace over
+// its own register type): no inline function of the standard library or Eigen is compiled with
+// wider instructions than the baseline (an ODR merge could otherwise run an AVX-512 copy on a
+// CPU without it).
 // Layouts (documented in packed_gemm.hpp): a panel is 32 rows × depth, element (r, k) at
 // [k·32 + r]; a vector panel is 16 rows × depth, element (r, k) at [k·16 + r].
 #pragma once
