@@ -77,7 +77,7 @@ int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
     return std::fprintf(stderr, "bench_studio: idle CPU needs Xvfb and xdotool (apt-get install xvfb xdotool)\n"), 1;
   int fds[2];
   if (pipe(fds) != 0) return 1;
-  const pid_t xvfb = start({"/usr/bin/Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x720x24", "-nolisten", "tcp"}, {});
+  const pid_t xvfb = start({"/usr/bin/Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x720x24", "-nolisten", "tcp", "-noreset"}, {});
   close(fds[1]);
   std::string number;
   for (char c; read(fds[0], &c, 1) == 1 && c != '\n';) number += c;
