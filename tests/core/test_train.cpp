@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "core/artn_plus.hpp"
 #include "core/inter.hpp"
@@ -162,16 +163,21 @@ TEST(Train, ResumeAfterAKillLogsEachEpochOnce) {
   for (size_t i = 1; i < resumed.size(); ++i) EXPECT_EQ(loss_columns(resumed[i]), loss_columns(straight[i])) << i;
 }
 
-TEST(Train, ResumeRefusesChangedOptions) {
-  Fixture fx = make_fixture("train-changed");
+// Trains `fx` for one epoch, then resumes it for a second with `change` applied to its options:
+// the resume must be refused, with a message that contains `expected`.
+void expect_resume_refused(Fixture fx, const std::function<void(TrainOptions&)>& change, const std::string& expected) {
   fx.options.epochs = 1;
   ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
   fx.options.resume = true;
   fx.options.epochs = 2;
-  fx.options.learning_rate = 0.5;
+  change(fx.options);
   auto r = train(fx.data, fx.profile, fx.options, {}, nullptr);
   ASSERT_FALSE(r);
-  EXPECT_NE(r.message().find("learning_rate"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find(expected), std::string::npos) << r.message();
+}
+
+TEST(Train, ResumeRefusesChangedOptions) {
+  expect_resume_refused(make_fixture("train-changed"), [](TrainOptions& o) { o.learning_rate = 0.5; }, "learning_rate");
 }
 
 TEST(Train, DivergenceStopsAndKeepsLastGoodFiles) {
@@ -447,15 +453,8 @@ TEST(Train, WeightAverageResumesExactlyAndMustMatchTheCheckpoint) {
   EXPECT_EQ(checkpoint_weights(split.options.checkpoint), checkpoint_weights(straight.options.checkpoint));
   EXPECT_EQ(weights(split.options.out), weights(straight.options.out));
 
-  Fixture none = make_fixture("train-average-none");
-  none.options.epochs = 1;
-  ASSERT_TRUE(train(none.data, none.profile, none.options, {}, nullptr));
-  none.options.resume = true;
-  none.options.epochs = 2;
-  none.options.average_decay = 0.9;
-  auto missing = train(none.data, none.profile, none.options, {}, nullptr);
-  ASSERT_FALSE(missing);
-  EXPECT_NE(missing.message().find("no weight average"), std::string::npos) << missing.message();
+  expect_resume_refused(make_fixture("train-average-none"), [](TrainOptions& o) { o.average_decay = 0.9; },
+                        "no weight average");
 
   TrainOptions o;
   o.out = "x";
