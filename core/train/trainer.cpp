@@ -76,23 +76,11 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
   return sum / set.size();
 }
 
-// The weights validation sees: with a weight average (TrainOptions::average_decay) the network's
-// parameters are swapped with it for the lifetime of this object, and swapped back after.
-class AveragedWeights {
- public:
-  AveragedWeights(nn::Artn<float>& net, nn::Vector<float>& average) : net_(net), average_(average) {
-    if (average_.size() > 0) net_.params().values().swap(average_);
-  }
-  ~AveragedWeights() {
-    if (average_.size() > 0) net_.params().values().swap(average_);
-  }
-  AveragedWeights(const AveragedWeights&) = delete;
-  AveragedWeights& operator=(const AveragedWeights&) = delete;
-
- private:
-  nn::Artn<float>& net_;
-  nn::Vector<float>& average_;
-};
+// With a weight average (TrainOptions::average_decay), exchanges the network's parameters and
+// w̄ (a swap of two buffers): called before validation and again after it.
+void swap_average(nn::Artn<float>& net, nn::Vector<float>& average) {
+  if (average.size() > 0) net.params().values().swap(average);
+}
 
 // w̄ ← d·w̄ + (1 − d)·w with d = min(decay, (1 + t)/(10 + t)), t = optimizer steps taken.
 void update_average(nn::Vector<float>& average, const nn::Vector<float>& weights, double decay, std::int64_t t) {
@@ -344,8 +332,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
       }
     }
     const double train_loss = state.loss_sum / std::max(1, batches);
-    // Validated, and saved when best, with the averaged weights (if any).
-    std::optional<AveragedWeights> averaged(std::in_place, net, state.weight_average);
+    swap_average(net, state.weight_average);  // validated, and saved when best, with w̄ (if any)
     const double val = validation_loss(net, val_set, B, val_ws, val_batch);
     state.epochs_done = epoch + 1;
     state.next_batch = 0;
@@ -362,7 +349,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     } else {
       ++state.epochs_since_best;
     }
-    averaged.reset();
+    swap_average(net, state.weight_average);  // back to w for training
     EpochReport r;
     r.epoch = epoch + 1;
     r.epochs = o.epochs;

@@ -430,6 +430,25 @@ TEST(Train, WeightAverageFollowsEveryStepAndIsWhatIsSaved) {
   EXPECT_NE(weights(fx.options.out), w_end);
 }
 
+// The average is only looked at: training goes on with the weights, so after several epochs (and
+// their validations) the weights are bit for bit those of a run without it.
+TEST(Train, WeightAverageLeavesTheTrainingItself) {
+  Fixture plain = make_fixture("train-average-plain");
+  plain.options.recipe = Recipe::generalizing();
+  plain.options.epochs = 3;
+  ASSERT_TRUE(train(plain.data, plain.profile, plain.options, {}, nullptr));
+  Fixture averaged = make_fixture("train-average-averaged");
+  averaged.options.recipe = Recipe::generalizing();
+  averaged.options.epochs = 3;
+  averaged.options.average_decay = 0.6;
+  ASSERT_TRUE(train(averaged.data, averaged.profile, averaged.options, {}, nullptr));
+  const auto [w_plain, none] = checkpoint_weights(plain.options.checkpoint);
+  const auto [w_averaged, average] = checkpoint_weights(averaged.options.checkpoint);
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ(average.size(), w_averaged.size());
+  EXPECT_EQ(w_averaged, w_plain);
+}
+
 TEST(Train, WeightAverageResumesExactlyAndMustMatchTheCheckpoint) {
   Fixture straight = make_fixture("train-average-straight");
   straight.options.average_decay = 0.9;
