@@ -25,7 +25,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -232,18 +231,17 @@ class StudioGui : public ::testing::Test {
   Child xvfb, studio;
   std::string window_id;
   int shot_number = 0;
-  fs::path xdotool, xvfb_exe;
+  fs::path xdotool;
 
   void SetUp() override {
     INBETWEEN_REQUIRE_DATA();
-    auto xvfb_exe_found = find_program("Xvfb");
+    auto xvfb_exe = find_program("Xvfb");
     auto xdotool_exe = find_program("xdotool");
-    if (!xvfb_exe_found || !xdotool_exe) {
+    if (!xvfb_exe || !xdotool_exe) {
       if (inbetween::test::running_in_ci()) FAIL() << "CI=true but Xvfb or xdotool is missing (tools/quickstart installs them)";
       GTEST_SKIP() << "Xvfb or xdotool not installed";
     }
     xdotool = *xdotool_exe;
-    xvfb_exe = *xvfb_exe_found;
     work = fs::path(INBETWEEN_BINARY_DIR) / "tests" / "studio" / "gui";
     std::error_code ec;
     fs::remove_all(work, ec);
@@ -258,51 +256,16 @@ class StudioGui : public ::testing::Test {
     std::ofstream(home / ".config" / "user-dirs.dirs") << "XDG_PICTURES_DIR=\"$HOME/shots\"\n";
 
     // Xvfb picks a free display and writes its number to the pipe (-displayfd). Another Xvfb
-    // starting at the same moment (a parallel test, or a bench's xvfb-run) can take the same
-    // number first, and then the studio cannot open it: start both again, up to three times.
-    std::string out;
-    for (int attempt = 1;; ++attempt) {
-      ASSERT_NO_FATAL_FAILURE(start_display());
-      env = environment_with({"DISPLAY=" + display, "HOME=" + home.string(), "XDG_CONFIG_HOME=" + (home / ".config").string()});
-      env.erase(std::remove_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("XDG_PICTURES_DIR=", 0) == 0; }),
-                env.end());
-      const size_t log_start = studio_log().size();  // the log is appended to: read this attempt's part
-      studio.pid = spawn({INBETWEEN_STUDIO_EXE, "--width", std::to_string(kWindowWidth), "--height", std::to_string(kWindowHeight),
-                          "--report-state", report.string()},
-                         env, log);
-      ASSERT_GT(studio.pid, 0) << "cannot start " << INBETWEEN_STUDIO_EXE;
-      // The studio's X window, by its title (searched until it maps, for at most kStepTimeoutS).
-      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kStepTimeoutS);
-      bool lost_display = false;
-      while (run({xdotool.string(), "search", "--name", "^Inbetween Studio$"}, env, &out) != 0 || out.empty()) {
-        if (!studio.running()) {
-          lost_display = studio_log().find("Failed to open display", log_start) != std::string::npos;
-          ASSERT_TRUE(lost_display && attempt < 3) << "the studio exited before its window showed (attempt " << attempt << "):\n"
-                                                   << studio_log() << "\nXvfb (" << display << "):\n"
-                                                   << read_text(work / "xvfb.log");
-          break;
-        }
-        ASSERT_LT(std::chrono::steady_clock::now(), until) << "no studio window after " << kStepTimeoutS << " s";
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-      if (!lost_display) break;
-      std::cerr << "the studio could not open " << display << " (attempt " << attempt << "): starting Xvfb and the studio again\n";
-    }
-    window_id = out.substr(0, out.find('\n'));
-    wait_for("the first result is drawn", [](const Json& s) { return flag(member(s, "result"), "up_to_date"); });
-  }
-
-  // Starts Xvfb on a free display (-displayfd), tried up to three times; sets `display`. With
-  // -noreset: by default an X server resets when its last client disconnects, and a studio
-  // connecting during that reset (right after an xdotool search left) could not open the display
-  // (in the retry path of this test, 7 of 13 starts failed so before -noreset, none of 5 after).
-  void start_display() {
+    // starting at the same moment (a parallel test) can take the same number first: try again.
+    // -noreset: by default an X server resets when its last client disconnects, and a studio
+    // connecting during that reset (right after an xdotool search left) cannot open the display
+    // (7 of 13 starts failed so in a test that restarted Xvfb and the studio; none of 5 after).
     std::string number;
     for (int attempt = 0; attempt < 3 && number.empty(); ++attempt) {
       xvfb.stop();
       int fds[2];
       ASSERT_EQ(::pipe(fds), 0);
-      xvfb.pid = spawn({xvfb_exe.string(), "-displayfd", std::to_string(fds[1]), "-screen", "0",
+      xvfb.pid = spawn({xvfb_exe->string(), "-displayfd", std::to_string(fds[1]), "-screen", "0",
                         std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24", "-nolisten", "tcp", "-noreset"},
                        environment_with({}), work / "xvfb.log");
       ::close(fds[1]);
@@ -318,6 +281,25 @@ class StudioGui : public ::testing::Test {
     }
     ASSERT_FALSE(number.empty()) << "Xvfb did not report its display:\n" << read_text(work / "xvfb.log");
     display = ":" + number;
+    env = environment_with({"DISPLAY=" + display, "HOME=" + home.string(), "XDG_CONFIG_HOME=" + (home / ".config").string()});
+    env.erase(std::remove_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("XDG_PICTURES_DIR=", 0) == 0; }),
+              env.end());
+
+    studio.pid = spawn({INBETWEEN_STUDIO_EXE, "--width", std::to_string(kWindowWidth), "--height", std::to_string(kWindowHeight),
+                        "--report-state", report.string()},
+                       env, log);
+    ASSERT_GT(studio.pid, 0) << "cannot start " << INBETWEEN_STUDIO_EXE;
+    // The studio's X window, by its title (searched until it maps, for at most kStepTimeoutS).
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kStepTimeoutS);
+    std::string out;
+    while (run({xdotool.string(), "search", "--name", "^Inbetween Studio$"}, env, &out) != 0 || out.empty()) {
+      ASSERT_TRUE(studio.running()) << "the studio exited before its window showed:\n"
+                                    << studio_log() << "\nXvfb (" << display << "):\n" << read_text(work / "xvfb.log");
+      ASSERT_LT(std::chrono::steady_clock::now(), until) << "no studio window after " << kStepTimeoutS << " s";
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    window_id = out.substr(0, out.find('\n'));
+    wait_for("the first result is drawn", [](const Json& s) { return flag(member(s, "result"), "up_to_date"); });
   }
 
   void TearDown() override {
