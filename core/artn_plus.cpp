@@ -37,16 +37,21 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
 }
 
 Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
-                                              const std::function<void(const std::string&)>& say) {
+                                              const std::function<void(const std::string&)>& say,
+                                              std::optional<bool> pin_root) {
   auto m = load_model(model_path);
   if (!m) return m.error();
+  if (pin_root) m->info.recipe.pin_root = *pin_root;
   if (m->info.frames != d.options.frames)
     return Error{model_path.string() + ": model is for f = " + std::to_string(m->info.frames) + ", data windows have " +
                  std::to_string(d.options.frames)};
   // The paper runs Algorithm 1 on the training windows in normalized features. The generalizing
   // recipe chooses the index like every other setting, on the validation clip, in the space of
   // the reported metric (unnormalized features, cm).
-  const bool paper = m->info.recipe == Recipe::paper();
+  // Root pinning only bends the generated path: a paper model with it still selects as the paper.
+  Recipe meaning = m->info.recipe;
+  meaning.pin_root = false;
+  const bool paper = meaning == Recipe::paper();
   const std::vector<Window>& windows = paper || d.validation.empty() ? d.train : d.validation;
   const char* on = paper || d.validation.empty() ? "training" : "validation";
   if (windows.empty()) return Error{"Algorithm 1 needs training windows; none were given"};

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,10 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
 
 // Loads the model file, selects (paper recipe: on d.train in normalized features; any other recipe:
 // on d.validation when there is one, in unnormalized features), writes the index back
-// (atomically), reports.
+// (atomically), reports. pin_root, when given, first sets the recipe's root pinning, so the index
+// is chosen for the motion the model will generate; both are written together.
 Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
-                                              const std::function<void(const std::string&)>& say);
+                                              const std::function<void(const std::string&)>& say,
+                                              std::optional<bool> pin_root = std::nullopt);
 
 }  // namespace inbetween

@@ -28,6 +28,17 @@ JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<
   return out;
 }
 
+void pin_root_path(JointPositions& motion, const Eigen::Ref<const Eigen::RowVectorXf>& last) {
+  const Eigen::Index f = motion.rows(), D = motion.cols();
+  assert(last.size() == D && D % 3 == 0);
+  if (f < 3) return;
+  const Eigen::RowVector3f miss = last.head<3>() - motion.row(f - 1).head<3>();  // cm
+  for (Eigen::Index t = 2; t < f; ++t) {  // 0-based rows: x_1 and x_2 stay
+    const Eigen::RowVector3f shift = miss * (static_cast<float>(t - 1) / static_cast<float>(f - 2));
+    for (Eigen::Index j = 0; j < D; j += 3) motion.row(t).segment<3>(j) += shift;
+  }
+}
+
 TransitionGenerator::TransitionGenerator(const Model& model, nn::InferencePrecision precision)
     : model_(model), prep_(input_prep(model.info.recipe, model.info.profile)) {
   // Even in float the snapshot pays: panels stream in one pass per step (bench_infer: ~1.4× at B = 1).
@@ -72,6 +83,7 @@ void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vec
     for (int t = 0; t < f; ++t) i.row(t) = out_.col(static_cast<Eigen::Index>(t) * B + b).transpose();
     const Eigen::Vector3f root = turns_[b].apply(keys[b].first.head<3>().transpose());
     out[b] = turn(from_features(z.denormalize(i), root), turns_[b].inverse());
+    if (model_.info.recipe.pin_root) pin_root_path(out[b], keys[b].last);
   }
 }
 

@@ -37,6 +37,12 @@ struct Transition {
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
                                    int index);
 
+// Bends the path of a motion (f, 3J) so that its last frame's root is `last`'s root (x_f) while
+// x_1 and x_2 = x_1 + g_2 stay: frame t (1-based) moves by (t − 2)/(f − 2) of the root's miss at
+// frame f, every joint alike, so each pose relative to its root is kept. f < 3 is left as it is.
+// The recipe's pin_root applies it to ARTN.
+void pin_root_path(JointPositions& motion, const Eigen::Ref<const Eigen::RowVectorXf>& last);
+
 // Runs the model. One generator per thread (it owns the network workspace); the model must
 // outlive it and keep its weights. Allocation-free after the first call with the same batch size
 // and f. At batches below nn::ArtnWorkspace::kPackedMinBatch (B = 1: `generate`, the studio) the

@@ -26,13 +26,14 @@ const char* kHelp =
     "Trains ARTN (paper §3, §5) on windows of F frames: minibatches of 32, lr 0.0005, scheduled\n"
     "sampling p = 0.2. By default with the generalizing recipe (README \"Generalization\"): a file\n"
     "split with one validation clip (--split file --validation-clips 1), width 128, residual on\n"
-    "INTER, the Eq. 1 loss, canonical facing, mirrored training windows, weight decay 0.5, early\n"
-    "stop after 20 epochs without a better validation loss. --paper gives the paper's protocol\n"
+    "INTER, the Eq. 1 loss, canonical facing, mirrored training windows, weight decay 0.5, ARTN's\n"
+    "root path pinned to x_f's root, early stop after 20 epochs without a better validation loss.\n"
+    "--paper gives the paper's protocol\n"
     "instead: window split 90/10, ×4 rotations, width 512, normalized MSE, nothing else; each\n"
     "flag given still overrides it. Writes the model with the best validation loss to --out after\n"
     "every improving epoch, a CSV log and a checkpoint every --checkpoint-every epochs and on\n"
     "Ctrl-C. --resume continues exactly where it stopped. When training ends, Algorithm 1 chooses\n"
-    "the ARTN+ index on the training windows.";
+    "the ARTN+ index: on the training windows for the paper's recipe, else on the validation clip.";
 
 // "0.8,1.25" → {0.8, 1.25}; errors name the bad item.
 Result<std::vector<double>> time_warps(const std::string& list) {
@@ -79,7 +80,8 @@ int cmd_train(const Argv& argv) {
                                                      time_warp;
   int hidden = 128, patience = 20;
   std::string rotations = "1";
-  bool residual = general.residual, mirror = general.mirror, paper = false, no_select = false;
+  bool residual = general.residual, mirror = general.mirror, pin_root = general.pin_root, paper = false,
+       no_select = false;
   double weight_decay = general.weight_decay;
   std::vector<std::string> inputs;
   set.text("--out", out, "MODEL.safetensors", "where the best model is written (required)");
@@ -112,6 +114,8 @@ int cmd_train(const Argv& argv) {
   set.choice("--facing", facing, {"canonical", "given"}, "turn each transition to face +Z")
       ->default_str("canonical; --paper: given");
   set.on_off("--mirror", mirror, "also train on left/right mirrored windows")->default_str("on; --paper: off");
+  set.on_off("--pin-root", pin_root, "bend ARTN's root path to end at x_f's root (generation only, not in the loss)")
+      ->default_str("on; --paper: off");
   set.choice("--rotations", rotations, {"1", "4"}, "×4 quarter-turn copies of training windows")
       ->default_str("1; --paper: 4");
   set.checked("--time-warp", time_warp, "S,S...",
@@ -128,6 +132,7 @@ int cmd_train(const Argv& argv) {
   Recipe recipe = paper ? paper_recipe : general;
   if (set.given("--residual")) recipe.residual = residual;
   if (set.given("--mirror")) recipe.mirror = mirror;
+  if (set.given("--pin-root")) recipe.pin_root = pin_root;
   if (set.given("--loss")) recipe.loss = *parse_loss_space(loss);
   if (set.given("--facing")) recipe.canonical_facing = facing == "canonical";
   if (set.given("--weight-decay")) recipe.weight_decay = weight_decay;

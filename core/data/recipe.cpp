@@ -33,6 +33,7 @@ Recipe Recipe::generalizing() {
   r.canonical_facing = true;
   r.mirror = true;
   r.weight_decay = 0.5;
+  r.pin_root = true;
   return r;
 }
 
@@ -49,6 +50,7 @@ Json recipe_json(const Recipe& r) {
     for (double s : r.time_warp) speeds.push_back(s);
     j.set("time_warp", speeds);
   }
+  if (r.pin_root) j.set("pin_root", true);
   return j;
 }
 
@@ -56,7 +58,8 @@ Result<Recipe> recipe_from_json(const Json& j, const std::string& where) {
   if (!j.is_object()) return Error{where + ": must be a JSON object"};
   Recipe r = Recipe::paper();
   for (auto [key, field] : {std::pair{"residual", &r.residual}, {"canonical_facing", &r.canonical_facing},
-                            {"mirror", &r.mirror}}) {
+                            {"mirror", &r.mirror},
+                            {"pin_root", &r.pin_root}}) {
     if (const Json* v = j.find(key)) {
       if (!v->is_bool()) return Error{where + ": \"" + key + "\" must be true or false"};
       *field = v->as_bool();

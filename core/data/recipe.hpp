@@ -39,6 +39,10 @@ struct Recipe {
   // factor s here (resampled linearly, dataset.hpp time_warped); empty = off. Validation and test
   // clips are never warped.
   std::vector<double> time_warp;
+  // ARTN's root path is bent so that its frame f lands on x_f's root (transition.hpp
+  // pin_root_path); the pose relative to the root stays the network's. Applied when generating
+  // (so also by Algorithm 1 and eval), not seen by the training loss.
+  bool pin_root = false;
 
   static Recipe paper();         // everything off: the paper's protocol
   static Recipe generalizing();  // the default of `inbetween train` (README "Generalization")

@@ -190,11 +190,12 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
                    " (pass the same --hidden)"};
     if (loaded->info.profile.joint_names != profile_names.joint_names)
       return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
-    // The recipe fixes what the weights mean; time warping only adds training data, so a model
-    // may be fine-tuned with or without it.
+    // The recipe fixes what the weights mean; time warping only adds training data and root
+    // pinning only bends the generated path, so a model may be fine-tuned with or without either.
     Recipe loaded_meaning = loaded->info.recipe, run_meaning = o.recipe;
     loaded_meaning.time_warp.clear();
     run_meaning.time_warp.clear();
+    loaded_meaning.pin_root = run_meaning.pin_root = false;
     if (!(loaded_meaning == run_meaning))
       return Error{where + "its recipe " + write_json(recipe_json(loaded->info.recipe)) + " differs from this run's " +
                    write_json(recipe_json(o.recipe))};

@@ -79,6 +79,10 @@ inbetween_cli_test(eval_file_split_model 0 "142 test animations \\(file, test cl
                    ${INBETWEEN_DATA_DIR}/martial)
 inbetween_cli_test(eval_split_override 0 "36 test animations \\(file, test clip 08.bvh split\\)"
                    eval --model ${shipped_m30} ${INBETWEEN_DATA_DIR}/martial --split file --stride 60)
+inbetween_cli_test(select_bad_pin_root nonzero "flag --pin-root: 'yes' is not one of on, off"
+                   select --model ${shipped_m30} --pin-root yes ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(train_help_pin_root 0 "--pin-root on\\|off +bend ARTN's root path to end at x_f's root.*default on; --paper: off"
+                   train --help)
 inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
                    select --model ${shipped_m30} --frames 60 ${INBETWEEN_DATA_DIR}/martial)
 

@@ -3,6 +3,7 @@
 // the same motion whatever the heading of the keys).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -260,6 +261,17 @@ TEST(Recipe, JsonRoundTripAndErrorsNameTheField) {
   ASSERT_TRUE(wb) << wb.message();
   EXPECT_EQ(wb->time_warp, warped.time_warp);
   EXPECT_FALSE(recipe_json(r).find("time_warp"));  // files without it read as before
+  EXPECT_TRUE(r.pin_root);
+  EXPECT_TRUE(recipe_json(r).find("pin_root"));
+  EXPECT_FALSE(recipe_json(Recipe::paper()).find("pin_root"));
+  Recipe unpinned = r;
+  unpinned.pin_root = false;
+  EXPECT_EQ(*recipe_from_json(recipe_json(unpinned), "r"), unpinned);
+  Json bad_pin = recipe_json(r);
+  bad_pin.set("pin_root", "yes");
+  auto ep = recipe_from_json(bad_pin, "w");
+  ASSERT_FALSE(ep);
+  EXPECT_NE(ep.message().find("pin_root"), std::string::npos);
   Json bad_warp = recipe_json(warped);
   Json one = Json::array();
   one.push_back(1.0);
@@ -315,6 +327,9 @@ TEST(Generation, ResidualWithZeroDecoderIsInterExactly) {
   for (bool canonical : {false, true}) {
     Recipe r = Recipe::generalizing();
     r.canonical_facing = canonical;
+    // The network's own output: frame 2 follows g_2, so with the root pinned to x_f the later
+    // velocities differ from INTER's (tested below).
+    r.pin_root = false;
     Model m = small_model(r);
     m.net.params().matrix(m.net.ids().d1_2_w).setZero();
     m.net.params().vector(m.net.ids().d1_2_b).setZero();
@@ -326,6 +341,45 @@ TEST(Generation, ResidualWithZeroDecoderIsInterExactly) {
     // Frame 2 follows the given g_2.
     EXPECT_TRUE((t.artn.row(1).head<3>() - t.artn.row(0).head<3>()).transpose().isApprox(k.root_velocity, 1e-4f));
   }
+}
+
+TEST(Generation, PinRootPathEndsAtTheLastRootAndKeepsEachPose) {
+  const JointPositions motion = synthetic_positions(30).middleRows(3, 20);
+  Eigen::RowVectorXf last = motion.row(19);
+  last.head<3>() += Eigen::RowVector3f(12.0f, -3.0f, 40.0f);  // the root's miss: 12, −3, 40 cm
+  JointPositions pinned = motion;
+  pin_root_path(pinned, last);
+  EXPECT_LT((pinned.row(19).head<3>() - last.head<3>()).cwiseAbs().maxCoeff(), kExactTol);
+  EXPECT_EQ(pinned.topRows(2), motion.topRows(2));  // x_1 and x_2 = x_1 + g_2 stay
+  for (int t = 0; t < 20; ++t) {
+    // Every joint moves with the root: the pose relative to it is the network's.
+    const Eigen::RowVector3f shift = pinned.row(t).head<3>() - motion.row(t).head<3>();
+    for (int j = 0; j < 66; j += 3)
+      EXPECT_LT((pinned.row(t).segment<3>(j) - motion.row(t).segment<3>(j) - shift).cwiseAbs().maxCoeff(), kExactTol);
+    // Linearly in time from frame 2 on: (t − 2)/(f − 2) of the miss at 1-based frame t = row + 1.
+    const float share = std::max(0, t - 1) / 18.0f;
+    EXPECT_LT((shift - Eigen::RowVector3f(12.0f, -3.0f, 40.0f) * share).cwiseAbs().maxCoeff(), kExactTol) << t;
+  }
+  // A path already ending at x_f's root is left as it is.
+  JointPositions already = motion;
+  pin_root_path(already, motion.row(19));
+  EXPECT_EQ(already, motion);
+}
+
+TEST(Generation, PinnedRecipeEndsArtnAtTheLastRoot) {
+  const TransitionKeys k = keys_of(synthetic_positions(40).middleRows(8, 12));
+  Recipe free_path = Recipe::generalizing();
+  free_path.pin_root = false;
+  const Model mf = small_model(free_path), mp = small_model(Recipe::generalizing());
+  const Transition tf = TransitionGenerator(mf).generate(k), tp = TransitionGenerator(mp).generate(k);
+  // The untrained network misses x_f's root; pinned, ARTN ends on it, the same network otherwise.
+  EXPECT_GT((tf.artn.row(11).head<3>() - k.last.head<3>()).norm(), 0.1f);
+  EXPECT_LT((tp.artn.row(11).head<3>() - k.last.head<3>()).cwiseAbs().maxCoeff(), 1e-3f);
+  JointPositions bent = tf.artn;
+  pin_root_path(bent, k.last);
+  EXPECT_LT((tp.artn - bent).cwiseAbs().maxCoeff(), 1e-3f);
+  // Frame 2 still follows the given g_2.
+  EXPECT_TRUE((tp.artn.row(1).head<3>() - tp.artn.row(0).head<3>()).transpose().isApprox(k.root_velocity, 1e-4f));
 }
 
 TEST(Generation, CanonicalFacingIgnoresTheHeadingOfTheKeys) {

@@ -276,6 +276,32 @@ TEST(ArtnPlus, SelectionMatchesAnIndependentEq1AndStoresTheArgMin) {
     EXPECT_NEAR(cm.average_error[k], expected_cm[k], kRelTol * expected_cm[k]) << "trans = " << f / 2 + k;
 }
 
+// select_and_store_index's pin_root sets the recipe's root pinning and chooses the index for the
+// pinned motion; a paper model with pinning still selects as the paper (training windows,
+// normalized features).
+TEST(ArtnPlus, SelectionSetsRootPinningAndChoosesForIt) {
+  constexpr double kRelTol = 1e-4;
+  Fixture fx = make_fixture("train-select-pin");
+  fx.options.epochs = 2;
+  ASSERT_TRUE(train(fx.data, fx.profile, fx.options, {}, nullptr));
+  auto sel = select_and_store_index(fx.options.out, fx.data, 1, nullptr, true);
+  ASSERT_TRUE(sel) << sel.message();
+  auto m = load_model(fx.options.out);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->info.recipe.pin_root);
+  EXPECT_EQ(m->info.artn_plus_index, sel->index);
+  ASSERT_EQ(sel->space, ErrorSpace::kNormalized);
+  const std::vector<double> pinned = independent_averages(*m, fx.data, fx.data.train, ErrorSpace::kNormalized);
+  for (size_t k = 0; k < pinned.size(); ++k) EXPECT_NEAR(sel->average_error[k], pinned[k], kRelTol * pinned[k]);
+  auto off = select_and_store_index(fx.options.out, fx.data, 1, nullptr, false);
+  ASSERT_TRUE(off) << off.message();
+  EXPECT_FALSE(load_model(fx.options.out)->info.recipe.pin_root);
+  // The pinned errors are the pinned motion's, not the free one's.
+  double moved = 0;
+  for (size_t k = 0; k < pinned.size(); ++k) moved = std::max(moved, std::abs(off->average_error[k] - pinned[k]));
+  EXPECT_GT(moved, 1e-3);
+}
+
 // After a resume, samples/s and the ETA count only the work of this run: resumed at the last
 // batch of epoch 1 of 4, the first report ran 1 batch (not the whole epoch) and 3 epochs remain.
 TEST(Train, ResumeRatesCountOnlyTheWorkSinceTheResume) {
@@ -360,6 +386,15 @@ TEST(Train, InitFromChecksWidthAndRecipe) {
   ASSERT_TRUE(ok) << ok.message();
   // It starts from the first model: its epoch 0 is that model, so the result is no worse.
   EXPECT_LE(load_model(again.options.out)->info.val_loss, load_model(first)->info.val_loss * (1 + 1e-6));
+  // Root pinning only bends the generated path: a fine-tune may turn it off (and keeps it off).
+  Fixture unpinned = make_fixture("train-init-from-5");
+  unpinned.options.recipe = Recipe::generalizing();
+  unpinned.options.recipe.pin_root = false;
+  unpinned.options.epochs = 1;
+  unpinned.options.init_from = first;
+  auto up = train(unpinned.data, unpinned.profile, unpinned.options, {}, nullptr);
+  ASSERT_TRUE(up) << up.message();
+  EXPECT_FALSE(load_model(unpinned.options.out)->info.recipe.pin_root);
   Fixture wider = make_fixture("train-init-from-3");
   wider.options.recipe = Recipe::generalizing();
   wider.options.shape = {66, 24, 24, 12, 8};
