@@ -83,6 +83,12 @@ inbetween_cli_test(select_bad_pin_root nonzero "flag --pin-root: 'yes' is not on
                    select --model ${shipped_m30} --pin-root yes ${INBETWEEN_DATA_DIR}/martial)
 inbetween_cli_test(train_help_pin_root 0 "--pin-root on\\|off +bend ARTN's root path to end at x_f's root.*default on; --paper: off"
                    train --help)
+# select runs Algorithm 1 as training did, at the training stride: the default martial-30 model
+# was trained at stride 5, and its validation clip 09.bvh has 2002 frames, so (2002 − 30)/5 + 1 =
+# 395 windows (132 at the tables' stride 15). On a copy, since select rewrites the model.
+configure_file(${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors ${scratch}/select-m30.safetensors COPYONLY)
+inbetween_cli_test(select_training_stride 0 "ARTN\\+ index [0-9]+ of f = 30 \\(Algorithm 1 over 395 validation animations"
+                   select --model ${scratch}/select-m30.safetensors ${INBETWEEN_DATA_DIR}/martial)
 inbetween_cli_test(select_refuses_frames nonzero "--frames: f comes from the model"
                    select --model ${shipped_m30} --frames 60 ${INBETWEEN_DATA_DIR}/martial)
 
