@@ -370,10 +370,12 @@ TEST(Generation, PinnedRecipeEndsArtnAtTheLastRoot) {
   const TransitionKeys k = keys_of(synthetic_positions(40).middleRows(8, 12));
   Recipe free_path = Recipe::generalizing();
   free_path.pin_root = false;
-  const Model mf = small_model(free_path), mp = small_model(Recipe::generalizing());
+  Model mf = small_model(free_path), mp = small_model(Recipe::generalizing());
+  // A decoder bias that drifts the root (the residual network starts at INTER, which nearly ends there).
+  for (Model* m : {&mf, &mp}) m->net.params().vector(m->net.ids().d1_2_b).setConstant(0.3f);
   const Transition tf = TransitionGenerator(mf).generate(k), tp = TransitionGenerator(mp).generate(k);
-  // The untrained network misses x_f's root; pinned, ARTN ends on it, the same network otherwise.
-  EXPECT_GT((tf.artn.row(11).head<3>() - k.last.head<3>()).norm(), 0.1f);
+  // The free network misses x_f's root; pinned, ARTN ends on it, the same network otherwise.
+  EXPECT_GT((tf.artn.row(11).head<3>() - k.last.head<3>()).norm(), 5.0f);
   EXPECT_LT((tp.artn.row(11).head<3>() - k.last.head<3>()).cwiseAbs().maxCoeff(), 1e-3f);
   JointPositions bent = tf.artn;
   pin_root_path(bent, k.last);
