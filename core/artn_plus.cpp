@@ -48,10 +48,8 @@ Result<FrameSelection> select_and_store_index(const std::filesystem::path& model
   // The paper runs Algorithm 1 on the training windows in normalized features. The generalizing
   // recipe chooses the index like every other setting, on the validation clip, in the space of
   // the reported metric (unnormalized features, cm).
-  // Root pinning only bends the generated path: a paper model with it still selects as the paper.
-  Recipe meaning = m->info.recipe;
-  meaning.pin_root = false;
-  const bool paper = meaning == Recipe::paper();
+  // A paper model with root pinning (or time warps) still selects as the paper.
+  const bool paper = weights_meaning(m->info.recipe) == Recipe::paper();
   const std::vector<Window>& windows = paper || d.validation.empty() ? d.train : d.validation;
   const char* on = paper || d.validation.empty() ? "training" : "validation";
   if (windows.empty()) return Error{"Algorithm 1 needs training windows; none were given"};

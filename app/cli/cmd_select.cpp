@@ -5,7 +5,6 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "core/artn_plus.hpp"
-#include "core/io/json.hpp"
 
 namespace inbetween::cli {
 
@@ -32,12 +31,9 @@ int cmd_select(const Argv& argv) {
   if (model.empty()) return usage_error("select", "--model is required");
   auto m = load_model(model);
   if (!m) return fail("select", m.message());
-  auto o = dataset.of_model(m->info);  // the model's training split unless overridden
+  // The model's training split and stride unless overridden: the windows `train` chose the index on.
+  auto o = dataset.of_model(m->info, /*as_trained=*/true);
   if (!o) return usage_error("select", o.message());
-  // Algorithm 1 as training ran it: at the training stride (of_model measures a file split's
-  // held-out clips at the tables' Δ = 15), so select reproduces the index `train` stored.
-  if (auto cfg = parse_json(m->info.training_config); !dataset.given("--stride") && cfg && cfg->is_object())
-    if (const Json* v = cfg->find("stride"); v && v->is_number()) o->stride = static_cast<int>(v->as_number());
   auto paths = input_paths(inputs);
   if (!paths) return usage_error("select", paths.message());
   auto clips = load_clips(*paths, m->info.profile);

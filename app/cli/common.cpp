@@ -81,17 +81,18 @@ Result<DatasetOptions> DatasetFlags::over(DatasetOptions o) const {
   return o;
 }
 
-Result<DatasetOptions> DatasetFlags::of_model(const ModelInfo& info) const {
+Result<DatasetOptions> DatasetFlags::of_model(const ModelInfo& info, bool as_trained) const {
   if (given("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
   DatasetOptions base;
   base.frames = info.frames;
   if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
     // The window split depends on the stride, so a window-split model is evaluated at its own.
     // A file split holds out whole clips: the training stride only thinned or thickened the
-    // training windows, and held-out clips are measured at the paper's Δ = 15 like every table.
+    // training windows, and held-out clips are measured at the paper's Δ = 15 like every table
+    // (as_trained: at the training stride, as training built them).
     const Json* split = cfg->find("split");
     const bool file_split = split && split->is_string() && split->as_string() == "file";
-    if (const Json* v = cfg->find("stride"); v && v->is_number() && !file_split) base.stride = static_cast<int>(v->as_number());
+    if (const Json* v = cfg->find("stride"); v && v->is_number() && (as_trained || !file_split)) base.stride = static_cast<int>(v->as_number());
     if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
     if (file_split) base.split = SplitMode::kFile;
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();

@@ -52,7 +52,9 @@ class DatasetFlags {
   // validation clips, from its training config; a file-split model's stride is the default 15,
   // since its held-out clips do not depend on it), then any flag given; --frames is refused (f is
   // the model's). So `eval` and `select` see the model's own test, validation and training clips.
-  Result<DatasetOptions> of_model(const ModelInfo& info) const;
+  // as_trained: the training stride for every clip, as training built its dataset (`select`
+  // reruns Algorithm 1 on the same windows as `train`).
+  Result<DatasetOptions> of_model(const ModelInfo& info, bool as_trained = false) const;
   bool given(const char* flag) const { return set_.given(flag); }
 
  private:

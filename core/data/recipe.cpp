@@ -37,6 +37,12 @@ Recipe Recipe::generalizing() {
   return r;
 }
 
+Recipe weights_meaning(Recipe r) {
+  r.time_warp.clear();
+  r.pin_root = false;
+  return r;
+}
+
 Json recipe_json(const Recipe& r) {
   Json j = Json::object();
   j.set("residual", r.residual);

@@ -49,6 +49,11 @@ struct Recipe {
   bool operator==(const Recipe&) const = default;
 };
 
+// The recipe without the fields that leave what the weights mean alone: time warps (they only add
+// training data) and root pinning (it only bends the generated path). Two models whose meanings
+// are equal can be fine-tuned one from the other.
+Recipe weights_meaning(Recipe r);
+
 // A usable time-warp speed factor: finite, in [0.25, 4] and not 1.
 bool valid_time_warp(double speed);
 

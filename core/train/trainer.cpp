@@ -190,13 +190,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
                    " (pass the same --hidden)"};
     if (loaded->info.profile.joint_names != profile_names.joint_names)
       return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
-    // The recipe fixes what the weights mean; time warping only adds training data and root
-    // pinning only bends the generated path, so a model may be fine-tuned with or without either.
-    Recipe loaded_meaning = loaded->info.recipe, run_meaning = o.recipe;
-    loaded_meaning.time_warp.clear();
-    run_meaning.time_warp.clear();
-    loaded_meaning.pin_root = run_meaning.pin_root = false;
-    if (!(loaded_meaning == run_meaning))
+    // The recipe fixes what the weights mean (time warps and root pinning do not).
+    if (!(weights_meaning(loaded->info.recipe) == weights_meaning(o.recipe)))
       return Error{where + "its recipe " + write_json(recipe_json(loaded->info.recipe)) + " differs from this run's " +
                    write_json(recipe_json(o.recipe))};
     info.normalizer = loaded->info.normalizer;  // the weights expect the inputs they were trained on
