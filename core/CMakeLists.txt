@@ -5,6 +5,7 @@ set(CORE_SOURCES
     artn_plus.cpp
     clip_export.cpp
     clip_transition.cpp
+    data/any_rig_clips.cpp
     data/dataset.cpp
     data/evaluation.cpp
     data/features.cpp
@@ -42,6 +43,7 @@ set(CORE_SOURCES
     nn/threads.cpp
     nn/weight_operator.cpp
     train/checkpoint.cpp
+    train/sampled_sequences.cpp
     train/sequence_set.cpp
     train/trainer.cpp
     transition.cpp)

@@ -94,7 +94,10 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
   std::vector<JointPositions> artn;
   this->artn({keys}, artn);
   t.artn = std::move(artn.front());
-  if (index <= 0) index = model_.info.artn_plus_index > 0 ? model_.info.artn_plus_index : keys.frames;
+  if (index <= 0) {
+    const int stored = artn_plus_index_for(model_.info, keys.frames);
+    index = stored > 0 ? stored : keys.frames;
+  }
   t.index = std::clamp(index, 2, keys.frames);
   t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index);
   return t;

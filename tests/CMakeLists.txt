@@ -43,6 +43,7 @@ set(CORE_TESTS
   core/test_export.cpp
   core/test_features.cpp
   core/test_fuzz_regressions.cpp
+  core/test_general_model.cpp
   core/test_hermite.cpp
   core/test_json.cpp
   core/test_kinematics.cpp

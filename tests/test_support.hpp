@@ -19,6 +19,15 @@ inline std::filesystem::path data_dir() {
 // Real BVH files of other exporters and rigs (../shared/data/bvh-zoo), beside the acLSTM folder.
 inline std::filesystem::path zoo_dir() { return (data_dir() / ".." / "bvh-zoo").lexically_normal(); }
 
+// The unpacked Bandai Namco takes (tools/unpack_bandai): $INBETWEEN_BANDAI_DIR, else the tool's
+// default folder under $XDG_CACHE_HOME (or ~/.cache).
+inline std::filesystem::path bandai_dir() {
+  if (const char* env = std::getenv("INBETWEEN_BANDAI_DIR")) return env;
+  if (const char* cache = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(cache) / "inbetween/data/bandai-namco-2";
+  const char* home = std::getenv("HOME");
+  return std::filesystem::path(home ? home : "/") / ".cache/inbetween/data/bandai-namco-2";
+}
+
 inline bool running_in_ci() {
   const char* ci = std::getenv("CI");
   return ci && std::string(ci) == "true";

@@ -3,6 +3,8 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
+#include "core/data/any_rig_clips.hpp"
 #include "core/io/json.hpp"
 
 namespace inbetween::cli {
@@ -24,6 +26,7 @@ const char* kHelp =
 int cmd_dataset(const Argv& argv) {
   FlagSet set("inbetween dataset", kHelp);
   const DatasetFlags dataset(set, DatasetOptions{});
+  const RigFlags rig(set);
   bool json = false;
   std::vector<std::string> inputs;
   set.toggle("--json", json, "print one JSON object");
@@ -33,8 +36,11 @@ int cmd_dataset(const Argv& argv) {
   if (!options) return usage_error("dataset", options.message());
   auto paths = input_paths(inputs);
   if (!paths) return usage_error("dataset", paths.message());
-  auto clips = load_clips(*paths, cmu_aclstm_22_names());
+  auto profile = profile_for_inputs(*paths, cmu_aclstm_22_names());
+  if (!profile) return fail("dataset", profile.message());
+  auto clips = read_rig_inputs(*paths, *profile, rig);
   if (!clips) return fail("dataset", clips.message());
+  if (auto s = check_named_clips(*clips, *options); !s) return fail("dataset", s.message());
   const Dataset d = make_dataset(std::move(*clips), *options);
   const double fps = d.clips.empty() ? 0 : d.clips.front().fps;
   long resampled_frames = 0;
@@ -56,15 +62,18 @@ int cmd_dataset(const Argv& argv) {
     j.set("windows", d.window_count());
     j.set("train", static_cast<double>(d.train.size()));
     j.set("augmented", static_cast<double>(d.augmented.size()));
+    j.set("validation", static_cast<double>(d.validation.size()));
     j.set("test", static_cast<double>(d.test.size()));
+    j.set("min_frames", d.options.min_frames);
     std::printf("%s\n", write_json(j).c_str());
     return 0;
   }
   std::printf("%zu clips, %ld frames at %.6g fps; windows of f = %d frames (%.3g s), stride %d, %s-level split, seed %llu\n",
               d.clips.size(), resampled_frames, fps, d.options.frames, d.options.frames / fps, d.options.stride,
               split_name(d.options.split), static_cast<unsigned long long>(d.options.seed));
-  std::printf("\n| windows | training set | augmented training set | test set |\n|---:|---:|---:|---:|\n");
-  std::printf("| %d | %zu | %zu | %zu |\n", d.window_count(), d.train.size(), d.augmented.size(), d.test.size());
+  std::printf("\n| windows | training set | augmented training set | validation set | test set |\n|---:|---:|---:|---:|---:|\n");
+  std::printf("| %zu | %zu | %zu | %zu | %zu |\n", d.train.size() + d.validation.size() + d.test.size(), d.train.size(),
+              d.augmented.size(), d.validation.size(), d.test.size());
   return 0;
 }
 

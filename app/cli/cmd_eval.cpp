@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
 #include "app/cli/eval_report.hpp"
 #include "app/cli/paper_numbers.hpp"
 #include "core/data/evaluation.hpp"
@@ -40,6 +41,7 @@ int cmd_eval(const Argv& argv) {
   std::vector<std::string> inputs;
   set.text("--model", model_path, "M.safetensors", "the model to evaluate");
   const DatasetFlags dataset(set, DatasetOptions{});
+  const RigFlags rig(set);
   set.choice("--on", on, {"test", "validation"}, "which held-out clip of the model's split");
   set.toggle("--all", all, "every window of the given clips instead of the model's split");
   set.text("--report", report, "OUTDIR", "write tables.md, the CSVs and the figures there");
@@ -57,7 +59,7 @@ int cmd_eval(const Argv& argv) {
   if (!options) return usage_error("eval", options.message());
   const DatasetOptions o = *options;
 
-  auto clips = load_clips(*paths, model->info.profile);
+  auto clips = read_rig_inputs(*paths, model->info.profile, rig);
   if (!clips) return fail("eval", clips.message());
   if (auto s = check_named_clips(*clips, o); !s) return fail("eval", s.message());
   const Dataset d = make_dataset(std::move(*clips), o);

@@ -4,6 +4,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
 #include "core/artn_plus.hpp"
 
 namespace inbetween::cli {
@@ -26,6 +27,7 @@ int cmd_select(const Argv& argv) {
   set.whole("--threads", threads, 1, 256, "threads for ARTN over the training windows");
   set.on_off("--pin-root", pin_root, "bend ARTN's root path to end at x_f's root")->default_str("the model's");
   const DatasetFlags dataset(set, DatasetOptions{});
+  const RigFlags rig(set);
   set.positionals("DIR_OR_BVH", inputs, "the model's training clips (folders or .bvh files)");
   if (auto exit = parse_flags(set, argv, "select")) return *exit;
   if (model.empty()) return usage_error("select", "--model is required");
@@ -36,7 +38,7 @@ int cmd_select(const Argv& argv) {
   if (!o) return usage_error("select", o.message());
   auto paths = input_paths(inputs);
   if (!paths) return usage_error("select", paths.message());
-  auto clips = load_clips(*paths, m->info.profile);
+  auto clips = read_rig_inputs(*paths, m->info.profile, rig);
   if (!clips) return fail("select", clips.message());
   const Dataset d = make_dataset(std::move(*clips), *o);
   auto sel = select_and_store_index(model, d, threads,

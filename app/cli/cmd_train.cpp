@@ -12,6 +12,8 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/rig_input.hpp"
+#include "core/data/any_rig_clips.hpp"
 #include "core/artn_plus.hpp"
 #include "core/motion/body_frame.hpp"
 #include "core/io/json.hpp"
@@ -52,6 +54,27 @@ Result<std::vector<double>> time_warps(const std::string& list) {
   return speeds;
 }
 
+// What the inputs are and the licence that follows (model metadata "training_data", "licence"):
+// the two datasets of ../shared are recognised by their folder names; anything else is "own data"
+// under the user's terms unless --data / --licence say more.
+std::pair<std::string, std::string> describe_inputs(const std::vector<std::filesystem::path>& paths) {
+  bool bandai = false, cmu = false, other = false;
+  for (const auto& p : paths) {
+    const std::string s = std::filesystem::absolute(p).lexically_normal().string();
+    if (s.find("bandai-namco") != std::string::npos) bandai = true;
+    else if (s.find("cmu") != std::string::npos) cmu = true;
+    else other = true;
+  }
+  std::string data, licence;
+  if (cmu) data += "CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu), acLSTM's clips";
+  if (bandai) data += std::string(data.empty() ? "" : "; ") + "Bandai Namco Research Motion Dataset 2 (Bandai Namco Research Inc.)";
+  if (other) data += std::string(data.empty() ? "" : "; ") + "the user's own clips";
+  if (bandai) licence = "CC BY-NC 4.0: non-commercial use only (trained on Bandai Namco Research Motion Dataset 2)";
+  else if (cmu && !other) licence = "CMU mocap terms: free for research and commercial use, cite mocap.cs.cmu.edu";
+  else licence = "as the training clips' own licences";
+  return {data, licence};
+}
+
 std::atomic<bool> g_stop{false};
 
 void on_sigint(int) { g_stop.store(true); }
@@ -84,6 +107,14 @@ int cmd_train(const Argv& argv) {
        no_select = false;
   double weight_decay = general.weight_decay;
   std::vector<std::string> inputs;
+  std::string profile_from, data_note, licence;
+  const RigFlags rig(set);
+  set.text("--profile-from", profile_from, "M.safetensors|F.bvh",
+           "the profile (joints, rest offsets) to train on: a model's, or a clip of the profile's own rig")
+      ->default_str("the first input clip of the cmu-aclstm-22 rig");
+  set.text("--data", data_note, "TEXT", "what the clips are, stored in the model")->default_str("recognised from the input folders");
+  set.text("--licence", licence, "TEXT", "the licence that follows from the data, stored in the model")
+      ->default_str("recognised from the input folders");
   set.text("--out", out, "MODEL.safetensors", "where the best model is written (required)");
   set.whole("--epochs", o.epochs, 1, 1000000, "epochs at most (the paper's 400)");
   set.whole("--batch", o.batch, 1, 4096, "minibatch size");
@@ -161,10 +192,24 @@ int cmd_train(const Argv& argv) {
   if (o.resume && !std::filesystem::exists(o.checkpoint))
     return usage_error("train", "--resume: no checkpoint at " + o.checkpoint.string());
 
-  auto clips = load_clips(*paths, cmu_aclstm_22_names());
-  if (!clips) return fail("train", clips.message());
-  auto profile = profile_for_clips(*paths, cmu_aclstm_22_names());
+  Result<JointProfile> profile = Error{"no profile"};
+  if (profile_from.empty()) {
+    profile = profile_for_inputs(*paths, cmu_aclstm_22_names());
+  } else if (std::filesystem::path(profile_from).extension() == ".safetensors") {
+    auto m = load_model(profile_from);
+    profile = m ? Result<JointProfile>(m->info.profile) : Result<JointProfile>(Error{"--profile-from: " + m.message()});
+  } else {
+    profile = profile_for_clips({profile_from}, cmu_aclstm_22_names());
+    if (!profile) profile = Error{"--profile-from: " + profile.message()};
+  }
   if (!profile) return fail("train", profile.message());
+  auto clips = read_rig_inputs(*paths, *profile, rig);
+  if (!clips) return fail("train", clips.message());
+  {
+    auto [d_note, l_note] = describe_inputs(*paths);
+    o.training_data = set.given("--data") ? data_note : d_note;
+    o.licence = set.given("--licence") ? licence : l_note;
+  }
   if (recipe.mirror) {
     auto map = mirror_map(*profile);
     if (!map) return fail("train", "--mirror on: " + map.message());
@@ -177,6 +222,11 @@ int cmd_train(const Argv& argv) {
     for (const auto& n : v) s += (s.empty() ? "" : ",") + n;
     return s.empty() ? std::string("-") : s;
   };
+  if (d.options.min_frames > 0)
+    std::printf("lengths %d–%d frames at %.6g fps (%.3g–%.3g s), one model with a time-to-arrival input\n", d.options.min_frames,
+                d.options.frames, d.clips.empty() ? 0.0 : d.clips.front().fps,
+                d.clips.empty() ? 0.0 : (d.options.min_frames - 1) / d.clips.front().fps,
+                d.clips.empty() ? 0.0 : (d.options.frames - 1) / d.clips.front().fps);
   std::printf("training %s: %zu clips, f = %d, %zu training windows (augmented %zu), %zu validation windows (%s), "
               "%zu test windows (%s), recipe %s, %s, %d thread%s\n",
               o.style.c_str(), d.clips.size(), d.options.frames, d.train.size(), d.augmented.size(),

@@ -48,32 +48,37 @@ DatasetFlags::DatasetFlags(FlagSet& set, const DatasetOptions& d, bool seed_and_
     : set_(set),
       seed_and_split_(seed_and_split),
       frames_(d.frames),
+      min_frames_(d.min_frames),
       stride_(d.stride),
       validation_clips_(d.validation_clips),
       fps_(d.fps),
       seed_(static_cast<long>(d.seed)),
-      split_(d.split == SplitMode::kFile ? "file" : "window"),
+      split_(split_name(d.split)),
       test_clip_(d.test_clip),
       validation_clip_(d.validation_clip) {
-  set.whole("--frames", frames_, 3, 100000, "transition length f, frames x_1 … x_f");
+  set.whole("--frames", frames_, 3, 100000, "transition length f, frames x_1 … x_f (with --min-frames: the longest)");
+  set.whole("--min-frames", min_frames_, 0, 100000,
+            "train one model for every length from this to --frames (time-to-arrival), 0 = --frames only");
   set.whole("--stride", stride_, 1, 100000, "frames between the starts of two windows (the paper's Δ)");
   set.real("--fps", fps_, 0, 10000, "resample every clip to this rate (0 = each clip's own)");
   set.whole("--seed", seed_, 0, 1L << 62, "seed of the split (and of training)");
-  set.choice("--split", split_, {"window", "file"},
-             "window: the paper's 90/10 split of windows; file: whole clips held out, no frame shared");
+  set.choice("--split", split_, {"window", "file", "take"},
+             "window: the paper's 90/10 split of windows; file: whole clips held out, no frame shared; take: "
+             "per take group (NAME_<take>.bvh, or a folder) one test and one validation take");
   set.whole("--validation-clips", validation_clips_, 0, 1000, "file split: clips held out for validation");
-  set.text("--test-clip", test_clip_, "NAME", "file split: the test clip by name (e.g. 08.bvh)");
-  set.text("--validation-clip", validation_clip_, "NAME", "file split: the validation clip by name");
+  set.text("--test-clip", test_clip_, "NAME[,NAME]", "file split: the test clip by name (e.g. 08.bvh); take split: a list, one per group");
+  set.text("--validation-clip", validation_clip_, "NAME[,NAME]", "file split: the validation clip by name; take split: a list");
 }
 
 Result<DatasetOptions> DatasetFlags::over(DatasetOptions o) const {
   if (!seed_and_split_ && (given("--split") || given("--seed")))
     return Error{"--split and --seed do not apply: every window is used"};
   if (given("--frames")) o.frames = frames_;
+  if (given("--min-frames")) o.min_frames = min_frames_;
   if (given("--stride")) o.stride = stride_;
   if (given("--fps")) o.fps = fps_;
   if (given("--seed")) o.seed = static_cast<std::uint64_t>(seed_);
-  if (given("--split")) o.split = split_ == "file" ? SplitMode::kFile : SplitMode::kWindow;
+  if (given("--split")) o.split = split_ == "file" ? SplitMode::kFile : split_ == "take" ? SplitMode::kTake : SplitMode::kWindow;
   if (given("--validation-clips")) o.validation_clips = validation_clips_;
   if (given("--test-clip")) o.test_clip = test_clip_;
   if (given("--validation-clip")) o.validation_clip = validation_clip_;
@@ -83,18 +88,20 @@ Result<DatasetOptions> DatasetFlags::over(DatasetOptions o) const {
 
 Result<DatasetOptions> DatasetFlags::of_model(const ModelInfo& info, bool as_trained) const {
   if (given("--frames")) return Error{"flag --frames: f comes from the model; do not pass it"};
+  if (given("--min-frames")) return Error{"flag --min-frames: the lengths come from the model; do not pass it"};
   DatasetOptions base;
   base.frames = info.frames;
+  base.min_frames = info.min_frames;
   if (auto cfg = parse_json(info.training_config); cfg && cfg->is_object()) {
     // The window split depends on the stride, so a window-split model is evaluated at its own.
     // A file split holds out whole clips: the training stride only thinned or thickened the
     // training windows, and held-out clips are measured at the paper's Δ = 15 like every table
     // (as_trained: at the training stride, as training built them).
     const Json* split = cfg->find("split");
-    const bool file_split = split && split->is_string() && split->as_string() == "file";
+    const bool file_split = split && split->is_string() && (split->as_string() == "file" || split->as_string() == "take");
     if (const Json* v = cfg->find("stride"); v && v->is_number() && (as_trained || !file_split)) base.stride = static_cast<int>(v->as_number());
     if (const Json* v = cfg->find("split_seed"); v && v->is_number()) base.seed = static_cast<std::uint64_t>(v->as_number());
-    if (file_split) base.split = SplitMode::kFile;
+    if (file_split) base.split = split->as_string() == "take" ? SplitMode::kTake : SplitMode::kFile;
     if (const Json* v = cfg->find("fps"); v && v->is_number()) base.fps = v->as_number();
     if (const Json* v = cfg->find("validation_clips"); v && v->is_number())
       base.validation_clips = static_cast<int>(v->as_number());
@@ -125,6 +132,8 @@ Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::st
   return std::vector<std::filesystem::path>(inputs.begin(), inputs.end());
 }
 
-const char* split_name(SplitMode s) { return s == SplitMode::kWindow ? "window" : "file"; }
+const char* split_name(SplitMode s) {
+  return s == SplitMode::kWindow ? "window" : s == SplitMode::kFile ? "file" : "take";
+}
 
 }  // namespace inbetween::cli

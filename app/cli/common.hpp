@@ -60,7 +60,7 @@ class DatasetFlags {
  private:
   FlagSet& set_;
   bool seed_and_split_;
-  int frames_, stride_, validation_clips_;
+  int frames_, min_frames_, stride_, validation_clips_;
   double fps_;
   long seed_;
   std::string split_, test_clip_, validation_clip_;

@@ -1,7 +1,11 @@
 // Reading a clip of any rig with the rig flags (see rig_input.hpp).
 #include "app/cli/rig_input.hpp"
 
+#include "core/data/any_rig_clips.hpp"
+
 #include <cassert>
+#include <cstdio>
+#include <unistd.h>
 #include <optional>
 
 namespace inbetween::cli {
@@ -18,8 +22,10 @@ RigFlags::RigFlags(FlagSet& set) {
       "the file's up axis: Y, -Y, Z, -Z (default: guessed)");
 }
 
-Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const RigFlags& flags) {
-  std::optional<UserMapping> user;
+namespace {
+
+// The rig flags as read_rig_clip's options; `user` holds the mapping file the options point to.
+Result<RigClipOptions> rig_options(const RigFlags& flags, std::optional<UserMapping>& user) {
   if (!flags.mapping.empty()) {
     auto u = read_user_mapping(flags.mapping);
     if (!u) return Error{"flag --mapping: " + u.message()};
@@ -29,7 +35,26 @@ Result<RigInput> read_rig_input(const std::string& path, const JointProfile& pro
   o.user = user ? &*user : nullptr;
   o.units = flags.units;
   o.up = flags.up;
-  return read_rig_clip(path, profile, o);
+  return o;
+}
+
+}  // namespace
+
+Result<RigInput> read_rig_input(const std::string& path, const JointProfile& profile, const RigFlags& flags) {
+  std::optional<UserMapping> user;
+  auto o = rig_options(flags, user);
+  if (!o) return o.error();
+  return read_rig_clip(path, profile, *o);
+}
+
+Result<std::vector<MotionClip>> read_rig_inputs(const std::vector<std::filesystem::path>& paths,
+                                                const JointProfile& profile, const RigFlags& flags) {
+  std::optional<UserMapping> user;
+  auto o = rig_options(flags, user);
+  if (!o) return o.error();
+  return load_any_rig_clips(paths, profile, *o, [](size_t done, size_t all) {
+    if (all > 200 && isatty(fileno(stderr))) std::fprintf(stderr, "\rread %zu/%zu clips%s", done, all, done == all ? "\n" : "");
+  });
 }
 
 MotionClip profile_clip(const RigInput& in) {

@@ -82,13 +82,40 @@ MotionClip time_warped(const MotionClip& clip, double speed) {
   return out;
 }
 
+std::string take_group(const std::string& source) {
+  const fs::path p(source);
+  const std::string stem = p.stem().string(), folder = p.parent_path().filename().string();
+  const size_t underscore = stem.find_last_of('_');
+  const bool numbered = underscore != std::string::npos && underscore > 0 && underscore + 1 < stem.size() &&
+                        std::all_of(stem.begin() + static_cast<long>(underscore) + 1, stem.end(),
+                                    [](char c) { return c >= '0' && c <= '9'; });
+  return numbered ? folder + "/" + stem.substr(0, underscore) : folder;
+}
+
+std::vector<std::string> clip_name_list(const std::string& names) {
+  std::vector<std::string> out;
+  size_t from = 0;
+  while (from < names.size()) {
+    const size_t comma = std::min(names.find(',', from), names.size());
+    if (comma > from) out.push_back(names.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return out;
+}
+
 Status validate(const DatasetOptions& o) {
   if (o.frames < 3) return Error{"--frames: " + std::to_string(o.frames) + " is below 3"};
+  if (o.min_frames != 0 && (o.min_frames < 3 || o.min_frames > o.frames))
+    return Error{"--min-frames: " + std::to_string(o.min_frames) + " is outside [3, --frames = " +
+                 std::to_string(o.frames) + "]"};
+  if (o.split != SplitMode::kTake &&
+      (o.test_clip.find(',') != std::string::npos || o.validation_clip.find(',') != std::string::npos))
+    return Error{"--test-clip/--validation-clip: a list of clips needs --split take"};
   if (o.stride < 1) return Error{"--stride: " + std::to_string(o.stride) + " is below 1"};
   if (o.fps < 0 || !std::isfinite(o.fps)) return Error{"--fps: must be positive (0 = native)"};
   if (!(o.test_fraction >= 0 && o.test_fraction < 1)) return Error{"test fraction must be in [0, 1)"};
   if (o.validation_clips < 0 || o.validation_clips > 1000) return Error{"--validation-clips must be in [0, 1000]"};
-  if (o.validation_clips > 0 && o.split != SplitMode::kFile)
+  if (o.validation_clips > 0 && o.split == SplitMode::kWindow)
     return Error{"--validation-clips needs --split file (whole clips are held out)"};
   for (double s : o.time_warps)
     if (!valid_time_warp(s)) return Error{"--time-warp: speed " + std::to_string(s) + " is not in [0.25, 4] or is 1"};
@@ -102,17 +129,35 @@ bool clip_is_named(const MotionClip& clip, const std::string& name) {
 }
 
 Status check_named_clips(const std::vector<MotionClip>& clips, const DatasetOptions& o) {
-  for (const std::string* name : {&o.test_clip, &o.validation_clip}) {
-    if (name->empty()) continue;
-    if (o.split != SplitMode::kFile) return Error{"--test-clip/--validation-clip need --split file"};
+  std::vector<std::string> wanted = clip_name_list(o.test_clip);
+  const size_t n_test = wanted.size();
+  for (const auto& n : clip_name_list(o.validation_clip)) wanted.push_back(n);
+  std::vector<std::string> groups;
+  for (size_t k = 0; k < wanted.size(); ++k) {
+    const std::string* name = &wanted[k];
+    if (o.split == SplitMode::kWindow) return Error{"--test-clip/--validation-clip need --split file or take"};
     int found = 0;
     std::string names;
+    int listed = 0;
     for (const auto& c : clips) {
       found += clip_is_named(c, *name);
-      names += (names.empty() ? "" : ", ") + fs::path(c.source).filename().string();
+      if (++listed <= 10) names += (names.empty() ? "" : ", ") + fs::path(c.source).filename().string();
     }
+    if (listed > 10) names += ", … " + std::to_string(listed - 10) + " more";
     if (found == 0) return Error{"clip " + *name + " is not among the inputs (" + names + ")"};
     if (found > 1) return Error{"clip name " + *name + " matches " + std::to_string(found) + " inputs; add its folder (e.g. indian/" + *name + ")"};
+    for (size_t other = 0; other < k; ++other)
+      if (wanted[other] == *name) return Error{"clip " + *name + " is named twice in --test-clip/--validation-clip"};
+    if (o.split == SplitMode::kTake) {
+      for (const auto& c : clips)
+        if (clip_is_named(c, *name)) {
+          const std::string g = take_group(c.source) + (k < n_test ? " (test)" : " (validation)");
+          if (std::find(groups.begin(), groups.end(), g) != groups.end())
+            return Error{"--" + std::string(k < n_test ? "test" : "validation") + "-clip: two clips of take group " +
+                         take_group(c.source) + " are named; name at most one per group"};
+          groups.push_back(g);
+        }
+    }
   }
   if (!o.test_clip.empty() && o.test_clip == o.validation_clip)
     return Error{"--test-clip and --validation-clip name the same clip " + o.test_clip};
@@ -144,7 +189,54 @@ Dataset make_dataset(std::vector<MotionClip> clips, const DatasetOptions& o) {
     for (auto& c : clips) c = resample(c, o.fps);
   d.clips = std::move(clips);
   std::vector<Window> windows = all_windows(d.clips, o.frames, o.stride);
-  if (o.split == SplitMode::kWindow) {
+  if (o.split == SplitMode::kTake) {
+    // Per take group: a seeded draw of one test and one validation take (a named clip of the
+    // group replaces its draw); groups of fewer than three takes train only.
+    enum Part { kTrain, kTest, kValidation };
+    std::vector<Part> part(d.clips.size(), kTrain);
+    std::vector<std::string> group_names;
+    std::vector<std::vector<int>> groups;
+    for (int c = 0; c < static_cast<int>(d.clips.size()); ++c) {
+      const std::string g = take_group(d.clips[c].source);
+      auto it = std::find(group_names.begin(), group_names.end(), g);
+      if (it == group_names.end()) {
+        group_names.push_back(g);
+        groups.emplace_back();
+        it = group_names.end() - 1;
+      }
+      groups[static_cast<size_t>(it - group_names.begin())].push_back(c);
+    }
+    const std::vector<std::string> test_names = clip_name_list(o.test_clip), val_names = clip_name_list(o.validation_clip);
+    auto named_in = [&](const std::vector<int>& members, const std::vector<std::string>& names) {
+      for (int c : members)
+        for (const auto& n : names)
+          if (clip_is_named(d.clips[c], n)) return c;
+      return -1;
+    };
+    for (size_t g = 0; g < groups.size(); ++g) {
+      std::vector<int> order = groups[g];
+      std::uint64_t h = o.seed;
+      for (char ch : group_names[g]) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+      seeded_shuffle(order, h);
+      const int named_test = named_in(groups[g], test_names), named_val = named_in(groups[g], val_names);
+      if (named_test >= 0) part[named_test] = kTest;
+      if (named_val >= 0) part[named_val] = kValidation;
+      if (groups[g].size() < 3) continue;
+      bool has_test = named_test >= 0, has_val = named_val >= 0;
+      for (int c : order) {
+        if (part[c] != kTrain) continue;
+        if (!has_test) {
+          part[c] = kTest;
+          has_test = true;
+        } else if (!has_val) {
+          part[c] = kValidation;
+          has_val = true;
+        }
+      }
+    }
+    for (const auto& w : windows)
+      (part[w.clip] == kTest ? d.test : part[w.clip] == kValidation ? d.validation : d.train).push_back(w);
+  } else if (o.split == SplitMode::kWindow) {
     // Paper §6: the windows themselves are split 90/10 (overlapping windows may straddle).
     seeded_shuffle(windows, o.seed);
     const size_t n_test = static_cast<size_t>(std::floor(o.test_fraction * windows.size()));
@@ -266,6 +358,7 @@ std::uint64_t fingerprint(const std::vector<MotionClip>& clips, const DatasetOpt
   if (!o.mirror_map.empty()) mix(o.mirror_map.data(), sizeof(int) * o.mirror_map.size());
   if (o.validation_clips != 0) mix(&o.validation_clips, sizeof o.validation_clips);
   if (!o.time_warps.empty()) mix(o.time_warps.data(), sizeof(double) * o.time_warps.size());
+  if (o.min_frames != 0) mix(&o.min_frames, sizeof o.min_frames);
   for (const std::string* n : {&o.test_clip, &o.validation_clip}) mix(n->data(), n->size());
   mix(&o.seed, sizeof o.seed);
   mix(&o.fps, sizeof o.fps);

@@ -26,10 +26,16 @@ struct Window {
   bool mirrored = false;
 };
 
-enum class SplitMode { kWindow, kFile };
+// kWindow: the paper's 90/10 split of windows; kFile: whole clips held out (a seeded draw or
+// named clips); kTake: per take group (take_group: e.g. one content × style of Bandai Namco, or one
+// acLSTM folder), one whole take for test and one for validation, the rest for training.
+enum class SplitMode { kWindow, kFile, kTake };
 
 struct DatasetOptions {
-  int frames = 30;             // f ≥ 3
+  int frames = 30;             // f ≥ 3; with min_frames, the longest transition (windows are this long)
+  // Variable length (the general model): > 0 trains on transitions of every length in
+  // [min_frames, frames], cut from the windows (core/train/sampled_sequences.hpp); 0 = f only.
+  int min_frames = 0;
   int stride = 15;             // Δ
   double fps = 0;              // 0 = native; otherwise resample clips to this rate
   SplitMode split = SplitMode::kWindow;
@@ -48,6 +54,8 @@ struct DatasetOptions {
   int validation_clips = 0;
   // File split only: name the test clip and the validation clip (e.g. "08.bvh", "indian/04.bvh")
   // instead of drawing them; empty = drawn as above. For leave-one-clip-out tables.
+  // Take split: comma-separated lists, at most one name per take group; a group with a named clip
+  // uses it instead of its draw.
   std::string test_clip, validation_clip;
 };
 
@@ -80,6 +88,12 @@ Result<JointProfile> profile_for_clips(const std::vector<std::filesystem::path>&
 MotionClip time_warped(const MotionClip& clip, double speed);
 
 Status validate(const DatasetOptions& o);
+// The take group of a clip (take split): "<folder>/<name>" for a file named <name>_<digits>.bvh
+// (Bandai Namco's dataset-2_walk_active_001.bvh → "…/dataset-2_walk_active"), else its folder
+// ("martial/08.bvh" → "martial").
+std::string take_group(const std::string& source);
+// "a,b" → {"a", "b"}; "" → {}.
+std::vector<std::string> clip_name_list(const std::string& names);
 // A clip is named `name` when its path is `name` or ends with "/" + name ("08.bvh", "martial/08.bvh").
 bool clip_is_named(const MotionClip& clip, const std::string& name);
 // The named clips of `o` exist among `clips`, each exactly once, and differ; errors name the clip.

@@ -11,7 +11,8 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
   Evaluation ev;
   const int f = d.options.frames;
   ev.frames = f;
-  ev.index = m.info.artn_plus_index > 0 ? m.info.artn_plus_index : f;
+  const int stored = artn_plus_index_for(m.info, f);  // per length for a variable-length model
+  ev.index = stored > 0 ? stored : f;
   const Normalizer& z = m.info.normalizer;
   for_each_artn_window(m, d, windows, [&](size_t n, const JointPositions& truth_pos, const TransitionKeys& keys,
                                           const JointPositions& artn) {

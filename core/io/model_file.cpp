@@ -2,6 +2,7 @@
 // structured fields are JSON strings.
 #include "core/io/model_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,6 +27,7 @@ Json shape_json(const nn::ArtnShape& s) {
   j.set("encoder", s.encoder);
   j.set("dec1", s.dec1);
   j.set("dec2", s.dec2);
+  if (s.tta > 0) j.set("tta", s.tta);  // absent: the fixed-length network of older files
   return j;
 }
 
@@ -97,7 +99,37 @@ Status validate(const ModelInfo& info, const nn::ArtnShape& shape, const std::st
   if (!(info.fps > 0)) return Error{source + ": fps must be positive"};
   if (info.artn_plus_index != 0 && (info.artn_plus_index < info.frames / 2 || info.artn_plus_index > info.frames))
     return Error{source + ": artn_plus_index " + std::to_string(info.artn_plus_index) + " is outside [f/2, f]"};
+  if (info.min_frames != 0 && (info.min_frames < 3 || info.min_frames > info.frames))
+    return Error{source + ": min_frames " + std::to_string(info.min_frames) + " is outside [3, frames]"};
+  if (info.min_frames != 0 && shape.tta < info.frames - 1)
+    return Error{source + ": a variable-length model (min_frames " + std::to_string(info.min_frames) +
+                 ") needs a time-to-arrival table of at least frames − 1 = " + std::to_string(info.frames - 1) + " rows"};
+  int previous = 0;
+  for (auto [f, index] : info.artn_plus_indices) {
+    if (f <= previous || f < shortest_frames(info) || f > info.frames || index < f / 2 || index > f)
+      return Error{source + ": artn_plus_indices entry (" + std::to_string(f) + ", " + std::to_string(index) +
+                   ") is out of order, outside the model's lengths or outside [f/2, f]"};
+    previous = f;
+  }
   return Status::ok();
+}
+
+int artn_plus_index_for(const ModelInfo& i, int f) {
+  const auto& table = i.artn_plus_indices;
+  if (table.empty()) return f == i.frames || i.artn_plus_index == 0 ? i.artn_plus_index
+                                                                     : std::clamp(static_cast<int>(std::lround(1 + (i.artn_plus_index - 1.0) * (f - 1) / (i.frames - 1.0))), f / 2, f);
+  auto fraction = [](std::pair<int, int> e) { return (e.second - 1.0) / (e.first - 1.0); };
+  double share = fraction(table.front());
+  if (f >= table.back().first) share = fraction(table.back());
+  for (size_t k = 0; k + 1 < table.size(); ++k)
+    if (f >= table[k].first && f <= table[k + 1].first) {
+      if (f == table[k].first) return table[k].second;
+      if (f == table[k + 1].first) return table[k + 1].second;
+      const double a = (f - table[k].first) / static_cast<double>(table[k + 1].first - table[k].first);
+      share = (1 - a) * fraction(table[k]) + a * fraction(table[k + 1]);
+    }
+  if (table.size() == 1 && f == table.front().first) return table.front().second;
+  return std::clamp(static_cast<int>(std::lround(1 + share * (f - 1))), f / 2, f);
 }
 
 Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype) {
@@ -133,6 +165,15 @@ Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype) {
   md["shape"] = write_json(shape_json(m.net.shape()));
   md["profile"] = write_json(profile_json(i.profile));
   md["weights_dtype"] = std::string(dtype_name(weights_dtype));
+  // Fields of the general model, written only when set so older files are unchanged.
+  if (i.min_frames > 0) md["min_frames"] = std::to_string(i.min_frames);
+  if (!i.artn_plus_indices.empty()) {
+    Json table = Json::object();
+    for (auto [f, index] : i.artn_plus_indices) table.set(std::to_string(f), index);
+    md["artn_plus_indices"] = write_json(table);
+  }
+  if (!i.training_data.empty()) md["training_data"] = i.training_data;
+  if (!i.licence.empty()) md["licence"] = i.licence;
   return d;
 }
 
@@ -152,6 +193,11 @@ Result<Model> model_from_tensors(const TensorDict& d, const std::string& source)
     auto v = json_int(*shape, key, shape_where);
     if (!v) return v.error();
     *field = *v;
+  }
+  if (shape->find("tta")) {
+    auto v = json_int(*shape, "tta", shape_where);
+    if (!v) return v.error();
+    net_shape.tta = *v;
   }
   auto profile = r.json("profile");
   if (!profile) return profile.error();
@@ -213,6 +259,28 @@ Result<Model> model_from_tensors(const TensorDict& d, const std::string& source)
     if (!recipe) return recipe.error();
     i.recipe = *recipe;
   }
+  if (d.metadata.count("min_frames")) {
+    auto v = r.number("min_frames", 3, 1e6);
+    if (!v) return v.error();
+    i.min_frames = static_cast<int>(*v);
+  }
+  if (d.metadata.count("artn_plus_indices")) {
+    auto table = r.json("artn_plus_indices");
+    if (!table) return table.error();
+    const std::string where = source + ": metadata field \"artn_plus_indices\"";
+    if (!table->is_object()) return Error{where + " is not an object of length: index"};
+    for (const auto& [key, value] : table->as_object()) {
+      char* end = nullptr;
+      const long f = std::strtol(key.c_str(), &end, 10);
+      if (key.empty() || *end != '\0' || f < 3 || f > 1000000 || !value.is_number() ||
+          value.as_number() != std::floor(value.as_number()))
+        return Error{where + ": entry \"" + key + "\" is not a length with a whole index"};
+      i.artn_plus_indices.emplace_back(static_cast<int>(f), static_cast<int>(value.as_number()));
+    }
+    std::sort(i.artn_plus_indices.begin(), i.artn_plus_indices.end());
+  }
+  i.training_data = r.str("training_data").is_ok() ? *r.str("training_data") : "";
+  i.licence = r.str("licence").is_ok() ? *r.str("licence") : "";
   if (auto s = validate(i, net_shape, source); !s) return Error{s.message()};
 
   Model m{std::move(info), nn::Artn<float>(net_shape)};

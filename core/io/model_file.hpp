@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/data/features.hpp"
 #include "core/nn/artn.hpp"
@@ -26,7 +28,17 @@ const char* library_version();
 
 struct ModelInfo {
   std::string style;             // "martial", "indian", or what the trainer was told
-  int frames = 30;               // f the model was trained for
+  int frames = 30;               // f the model was trained for; a variable-length model: the longest
+  // A variable-length model (time-to-arrival, ArtnShape::tta > 0): the shortest transition it was
+  // trained on, in frames at `fps`; it generates every length in [min_frames, frames]. 0 = one
+  // length, `frames` (metadata "min_frames", written only when set).
+  int min_frames = 0;
+  // Algorithm 1 per length for a variable-length model: (f, index) pairs sorted by f, each index
+  // in [f/2, f] (metadata "artn_plus_indices"); artn_plus_index_for() reads it.
+  std::vector<std::pair<int, int>> artn_plus_indices;
+  // What the weights were trained on and the licence that follows from it (metadata
+  // "training_data", "licence"; empty = not recorded, e.g. older files).
+  std::string training_data, licence;
   double fps = 120.0;            // frame rate of the training windows
   int artn_plus_index = 0;       // Algorithm 1's index, 1-based frame in [f/2, f]; 0 = not selected
   int epochs = 0;                // epochs trained so far
@@ -42,6 +54,15 @@ struct ModelInfo {
   JointProfile profile;
   Normalizer normalizer;
 };
+
+// The lengths a model generates without stretching time: [min_frames, frames], or frames alone.
+inline int shortest_frames(const ModelInfo& i) { return i.min_frames > 0 ? i.min_frames : i.frames; }
+inline bool covers_length(const ModelInfo& i, int f) { return f >= shortest_frames(i) && f <= i.frames; }
+// ARTN+'s switch index for an f-frame transition: the fixed model's index; for a variable-length
+// model the stored index of f, else the switch fraction (index − 1)/(f − 1) interpolated
+// linearly between the nearest stored lengths (clamped at the ends) and rounded into [f/2, f].
+// 0 when nothing was selected.
+int artn_plus_index_for(const ModelInfo& i, int f);
 
 struct Model {
   ModelInfo info;

@@ -170,7 +170,16 @@ struct StepViews {
   MatView<Scalar> a_d1_1;          // (dec2, B)
   MatView<Scalar> y;               // (D, B) î_{t+1}
   ConstMatView<Scalar> skip;       // (D, B) what D1's output is added to: x_t, or base_{t+1} (residual)
+  const Scalar* tta = nullptr;     // (4H) the step's row of lstm.tta, added to every column's gates; null: none
 };
+
+// The step's row of lstm.tta (artn_params.hpp tta_column), or null without a table.
+template <class Scalar>
+const Scalar* tta_row(const ArtnShape& s, const ParamBuffer<Scalar>& p, const ArtnTensorIds& id, Index frames, Index t) {
+  if (s.tta == 0) return nullptr;
+  return p.data() + p.tensors()[id.lstm_tta].offset +
+         static_cast<Index>(tta_column(static_cast<int>(frames), static_cast<int>(t), s.tta)) * 4 * s.hidden;
+}
 
 template <class Scalar>
 using State = typename ArtnWorkspace<Scalar>::State;
@@ -258,6 +267,7 @@ void step_forward(const St& st, const StepBiases<Scalar>& b, StepViews<Scalar>& 
   bias_leaky_relu_forward(e3, b.e3_1);
   st.w_gates.apply(s.gates, as_const(s.lstm_in), false);
   s.gates += s.e2_gates;
+  if (s.tta) s.gates.colwise() += Eigen::Map<const Vector<Scalar>>(s.tta, s.gates.rows());
   lstm_cell_forward(s.gates, s.cell_prev, s.cell, s.tanh_cell, s.h);
   st.w_d1_0.apply(s.a_d1_0, as_const(s.h), false);
   bias_leaky_relu_forward(s.a_d1_0, b.d1_0);
@@ -406,7 +416,8 @@ double forward_columns(const ArtnShape& s, const ParamBuffer<Scalar>& p, const A
                          cols(st.a_d1_0, j, B, b0, nb),
                          cols(st.a_d1_1, j, B, b0, nb),
                          cols(st.y, j, B, b0, nb),
-                         batch.residual ? cols(batch.base, t, B, b0, nb) : as_const(x)};
+                         batch.residual ? cols(batch.base, t, B, b0, nb) : as_const(x),
+                         tta_row(s, p, id, f, t)};
     step_forward(st, biases, sv);
     sum_loss += step_loss_sum(batch, as_const(sv.y), cols(batch.truth, t, B, b0, nb));
   }
@@ -637,6 +648,15 @@ Scalar Artn<Scalar>::forward_backward(const SequenceBatch<Scalar>& batch,
   outer.accumulate(grad_at(id.lstm_w_ih), 3 * E, e1_all);
   outer.accumulate(grad_at(id.lstm_w_ih) + 2 * E, 3 * E, e3_all);
   outer.accumulate(grad_at(id.lstm_w_hh), H, h_prev_all);
+  if (s.tta > 0) {
+    // lstm.tta: each step's gate deltas, summed over the batch, into the row it read (forward: the
+    // row broadcast over the B columns of step t = j + 1).
+    const ConstMatView<Scalar> d_gates_all = view(std::as_const(st.d_gates));
+    for (Index j = 0; j + 1 < f; ++j) {
+      Eigen::Map<Vector<Scalar>> row(grad_at(id.lstm_tta) + static_cast<Index>(tta_column(static_cast<int>(f), static_cast<int>(j + 1), s.tta)) * 4 * H, 4 * H);
+      row += d_gates_all.middleCols(j * B, B).rowwise().sum().transpose();
+    }
+  }
   struct Layer {
     const Matrix<Scalar>* delta;
     ConstMatView<Scalar> input;
@@ -724,7 +744,8 @@ void Artn<Scalar>::generate(const ConstMatrixRef& first, const ConstMatrixRef& t
                            cols(st.g_a_d1_1, 0, B, b0, nb),
                            sub(all, 0, D, t * B + b0, nb),
                            residual ? sub(base_all, 0, D, t * B + b0, nb)
-                                    : sub(as_const(all), 0, D, (t - 1) * B + b0, nb)};
+                                    : sub(as_const(all), 0, D, (t - 1) * B + b0, nb),
+                           tta_row(s, params_, ids_, frames, t)};
       step_forward(st, biases, sv);
     }
   });

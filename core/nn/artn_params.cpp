@@ -34,6 +34,7 @@ ArtnTensorIds declare_artn_parameters(const ArtnShape& s, ParamBuffer<Scalar>& p
   id.d1_1_b = p.add("d1.1.bias", {s.dec2});
   id.d1_2_w = p.add("d1.2.weight", {D, s.dec2});
   id.d1_2_b = p.add("d1.2.bias", {D});
+  if (s.tta > 0) id.lstm_tta = p.add("lstm.tta", {s.tta, 4 * H});
   p.finalize();
   return id;
 }

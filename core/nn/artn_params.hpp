@@ -16,6 +16,12 @@ struct ArtnShape {
   int encoder = 512;     // E, width of both layers of E1, E2, E3
   int dec1 = 256;        // d1.0 outputs
   int dec2 = 128;        // d1.1 outputs
+  // Time-to-arrival (README "The general model"): 0 = none (the paper's network). T > 0 adds a
+  // learned table lstm.tta to the LSTM: the step that predicts frame t+1 of f adds row
+  // k = min(f − t − 1, T − 1) (the frames still to come after it) to its gate pre-activations, so
+  // one network serves every length up to T + 1 frames. A zero table is the fixed-length network.
+  // Stored (T, 4H) row-major, so the row of one step is contiguous.
+  int tta = 0;
 };
 
 // Index of every tensor in ParamBuffer::tensors(), in table order.
@@ -32,7 +38,15 @@ struct ArtnTensorIds {
   size_t d1_0_w, d1_0_b;          // (dec1, H), (dec1)
   size_t d1_1_w, d1_1_b;          // (dec2, dec1), (dec2)
   size_t d1_2_w, d1_2_b;          // (D, dec2), (D)
+  size_t lstm_tta = 0;            // (T, 4H), only when ArtnShape::tta > 0 (last in the table)
 };
+
+// Row of lstm.tta for the step that predicts frame t+1 (t = 1 … f−1) of an f-frame
+// transition: the frames still to come after it, clamped to the table.
+inline int tta_column(int frames, int t, int columns) {
+  const int k = frames - t - 1;
+  return k < columns ? k : columns - 1;
+}
 
 // Declares every ARTN tensor in `params` (which must be empty) and finalizes it.
 template <class Scalar>

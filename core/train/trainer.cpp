@@ -14,6 +14,7 @@
 #include "core/nn/threads.hpp"
 #include "core/random.hpp"
 #include "core/train/checkpoint.hpp"
+#include "core/train/sampled_sequences.hpp"
 #include "core/train/sequence_set.hpp"
 
 namespace inbetween {
@@ -76,6 +77,33 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
   return sum / set.size();
 }
 
+// The same over the validation cuts of a variable-length run: consecutive cuts of one length
+// make a minibatch (at most B), the mean over every cut.
+double validation_loss(const nn::Artn<float>& net, const SampledSequences& set, const std::vector<Cut>& cuts, int B,
+                       nn::ArtnWorkspace<float>& ws, nn::SequenceBatch<float>& batch) {
+  if (cuts.empty()) return 0;
+  double sum = 0;
+  for (size_t start = 0; start < cuts.size();) {
+    size_t n = 1;
+    while (start + n < cuts.size() && n < static_cast<size_t>(B) && cuts[start + n].frames == cuts[start].frames) ++n;
+    set.gather(cuts.data() + start, static_cast<int>(n), batch);
+    sum += static_cast<double>(net.loss_only(batch, nn::Feedback::kFreeRunning, ws)) * static_cast<double>(n);
+    start += n;
+  }
+  return sum / static_cast<double>(cuts.size());
+}
+
+// Every k-th window so that at most `most` remain (the normalizer of a large variable-length run
+// is fitted on a thinned set: consecutive windows overlap almost entirely).
+std::vector<Window> thinned(const std::vector<Window>& windows, size_t most) {
+  if (windows.size() <= most) return windows;
+  std::vector<Window> kept;
+  const size_t step = (windows.size() + most - 1) / most;
+  for (size_t k = 0; k < windows.size(); k += step) kept.push_back(windows[k]);
+  return kept;
+}
+constexpr size_t kNormalizerWindows = 20000;
+
 // With a weight average (TrainOptions::average_decay), exchanges the network's parameters and
 // w̄ (a swap of two buffers): called before validation and again after it.
 void swap_average(nn::Artn<float>& net, nn::Vector<float>& average) {
@@ -115,9 +143,10 @@ Json options_json(const TrainOptions& o, const DatasetOptions& d) {
   j.set("threads", o.threads);
   j.set("patience", o.patience);
   j.set("frames", d.frames);
+  if (d.min_frames != 0) j.set("min_frames", d.min_frames);
   j.set("stride", d.stride);
   j.set("fps", d.fps);
-  j.set("split", d.split == SplitMode::kWindow ? "window" : "file");
+  j.set("split", d.split == SplitMode::kWindow ? "window" : d.split == SplitMode::kFile ? "file" : "take");
   j.set("split_seed", static_cast<double>(d.seed));
   j.set("augment", d.augment);
   // Fields of the generalizing recipe, written only when they differ from the paper's so that
@@ -161,12 +190,18 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   };
   nn::set_threads(o.threads);
   const int f = d.options.frames, B = o.batch;
+  // Variable length (README "The general model"): cuts of every length in [min_frames, f], the
+  // network told the time to arrival (ArtnShape::tta).
+  const bool variable = d.options.min_frames > 0;
 
   // Model description: profile with rest offsets from the first clip's skeleton is supplied by
   // the caller (profile_names carries offsets already); μ, σ from the augmented training windows.
   ModelInfo info;
   info.style = o.style;
+  info.training_data = o.training_data;
+  info.licence = o.licence;
   info.frames = f;
+  info.min_frames = d.options.min_frames;
   info.fps = d.clips.empty() ? 120.0 : d.clips.front().fps;
   info.optimizer = o.optimizer;
   info.training_command = o.command_line;
@@ -175,9 +210,10 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   info.profile = profile_names;
   info.recipe = o.recipe;
   const InputPrep prep = input_prep(o.recipe, profile_names);
-  info.normalizer = fit_normalizer(d, d.augmented, prep);
+  info.normalizer = fit_normalizer(d, variable ? thinned(d.augmented, kNormalizerWindows) : d.augmented, prep);
   nn::ArtnShape shape = o.shape;
   shape.feature_dim = profile_names.feature_dim();
+  shape.tta = variable ? f - 1 : 0;
   std::optional<Model> start;
   if (!o.init_from.empty()) {
     auto loaded = load_model(o.init_from);
@@ -185,9 +221,10 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     const nn::ArtnShape& s = loaded->net.shape();
     const std::string where = "--init-from " + o.init_from.string() + ": ";
     if (s.feature_dim != shape.feature_dim || s.hidden != shape.hidden || s.encoder != shape.encoder ||
-        s.dec1 != shape.dec1 || s.dec2 != shape.dec2)
+        s.dec1 != shape.dec1 || s.dec2 != shape.dec2 || s.tta != shape.tta)
       return Error{where + "width " + std::to_string(s.hidden) + " differs from this run's " + std::to_string(shape.hidden) +
-                   " (pass the same --hidden)"};
+                   " (pass the same --hidden)" + (s.tta != shape.tta ? std::string("; its time-to-arrival rows ") + std::to_string(s.tta) +
+                   " differ from this run's " + std::to_string(shape.tta) + " (the same --frames and --min-frames)" : std::string()) + ""};
     if (loaded->info.profile.joint_names != profile_names.joint_names)
       return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
     // The recipe fixes what the weights mean (time warps and root pinning do not).
@@ -199,13 +236,27 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   }
 
   const auto t_prep = Clock::now();
-  const SequenceSet train_set(d, d.augmented, info.normalizer, prep);
-  const SequenceSet val_set(d, d.validation_or_test(), info.normalizer, prep);
-  if (val_set.size() == 0)
+  std::optional<SequenceSet> train_set, val_set;  // fixed length: precomputed
+  std::optional<SampledSequences> train_cuts, val_cuts;  // variable length: cut on the fly
+  std::vector<Cut> val_list;
+  if (variable) {
+    train_cuts.emplace(d, d.augmented, info.normalizer, prep);
+    val_cuts.emplace(d, d.validation_or_test(), info.normalizer, prep);
+    val_list = validation_cuts(val_cuts->size(), d.options.min_frames, f);
+  } else {
+    train_set.emplace(d, d.augmented, info.normalizer, prep);
+    val_set.emplace(d, d.validation_or_test(), info.normalizer, prep);
+  }
+  const int n_train = variable ? train_cuts->size() : train_set->size();
+  const int n_val = variable ? val_cuts->size() : val_set->size();
+  if (n_val == 0)
     return Error{"no validation windows: early stopping needs held-out windows (a file split needs at least two "
                  "clips, three with a validation clip; or use --split window)"};
-  say("prepared " + std::to_string(train_set.size()) + " training and " + std::to_string(val_set.size()) +
-      " validation sequences of " + std::to_string(f) + " frames in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
+  say("prepared " + std::to_string(n_train) + " training and " + std::to_string(n_val) + " validation " +
+      (variable ? "windows of " + std::to_string(f) + " frames, cut to " + std::to_string(d.options.min_frames) + "–" +
+                      std::to_string(f) + " frames,"
+                : "sequences of " + std::to_string(f) + " frames") +
+      " in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
 
   Model model{info, nn::Artn<float>(shape)};
   nn::Artn<float>& net = model.net;
@@ -266,9 +317,13 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   nn::SequenceBatch<float> batch, val_batch;  // sized (and given their base) by SequenceSet::gather
   set_loss(o.recipe, info.normalizer, batch);
   set_loss(o.recipe, info.normalizer, val_batch);
+  auto validate_now = [&]() {
+    return variable ? validation_loss(net, *val_cuts, val_list, B, val_ws, val_batch)
+                    : validation_loss(net, *val_set, B, val_ws, val_batch);
+  };
   if (!o.resume && (o.recipe.residual || start)) {
     // Epoch 0: INTER itself (or the starting model); later epochs must beat it to replace it.
-    const double val0 = validation_loss(net, val_set, B, val_ws, val_batch);
+    const double val0 = validate_now();
     if (!std::isfinite(val0)) return Error{"validation loss of the untrained network is not finite"};
     state.best_val_loss = val0;
     state.best_epoch = 0;
@@ -278,7 +333,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     say(std::string(start ? "epoch 0 (the --init-from model)" : "epoch 0 (INTER, the untrained residual network)") +
         ": val " + std::to_string(val0));
   }
-  const int batches = train_set.size() / B;  // the remainder is dropped; shuffles differ per epoch
+  const int batches = n_train / B;  // the remainder is dropped; shuffles differ per epoch
   const auto t_run = Clock::now();
   long samples_run = 0;
   TrainSummary summary;
@@ -296,9 +351,17 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   for (int epoch = state.epochs_done; epoch < o.epochs; ++epoch) {
     const auto t_epoch = Clock::now();
     const int first_batch = state.next_batch;  // > 0 only in the epoch a resume lands in
-    const std::vector<int> order = epoch_order(train_set.size(), o.seed, epoch);
+    const std::vector<int> order = epoch_order(n_train, o.seed, epoch);
     for (int b = state.next_batch; b < batches; ++b) {
-      train_set.gather(order.data() + static_cast<size_t>(b) * B, B, batch);
+      const int* ids = order.data() + static_cast<size_t>(b) * B;
+      if (variable) {
+        const std::vector<Cut> cuts =
+            draw_cuts(mix_seed(o.seed ^ 0xC075ull, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(b) + 1),
+                      ids, B, d.options.min_frames, f, f);
+        train_cuts->gather(cuts.data(), B, batch);
+      } else {
+        train_set->gather(ids, B, batch);
+      }
       nn::draw_teacher_mask(mix_seed(o.seed, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(b) + 1),
                             o.teacher_probability, batch.teacher_mask);
       net.zero_grad();
@@ -329,7 +392,7 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     }
     const double train_loss = state.loss_sum / std::max(1, batches);
     swap_average(net, state.weight_average);  // validated, and saved when best, with w̄ (if any)
-    const double val = validation_loss(net, val_set, B, val_ws, val_batch);
+    const double val = validate_now();
     state.epochs_done = epoch + 1;
     state.next_batch = 0;
     state.loss_sum = 0;

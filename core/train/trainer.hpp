@@ -46,6 +46,7 @@ struct TrainOptions {
   std::filesystem::path init_from;
   std::string style;
   std::string command_line;
+  std::string training_data, licence;  // stored in the model (ModelInfo)
 };
 
 Status validate(const TrainOptions& o);

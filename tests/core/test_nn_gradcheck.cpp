@@ -3,6 +3,7 @@
 // teacher-forced and fed-back steps), every entry of every parameter tensor.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -221,10 +222,13 @@ struct LossSetup {
   LossKind kind = LossKind::kSquared;
   bool weighted = false;
   bool residual = false;
+  int tta = 0;  // rows of the time-to-arrival table (ArtnShape::tta); 0 = none
 };
 
 void check_whole_network(const MaskMatrix& mask, const LossSetup& setup = {}) {
-  Artn<double> model(kSmallShape);
+  ArtnShape shape = kSmallShape;
+  shape.tta = setup.tta;
+  Artn<double> model(shape);
   randomize(model, 11);
   SequenceBatch<double> batch = small_batch(12);
   batch.teacher_mask = mask;
@@ -285,6 +289,41 @@ TEST(NnGradcheck, WholeNetworkResidualMode) {
   mask(3, 2) = 1;
   check_whole_network(mask, {LossKind::kSquared, false, true});
   check_whole_network(mask, {LossKind::kFrameNorm, true, true});
+}
+
+// Time-to-arrival table of 3 rows on 5 frames: the steps read rows min(f − t − 1, 2) = 2, 2, 1,
+// 0, so the clamped row is shared by two steps and every row gets a gradient.
+TEST(NnGradcheck, WholeNetworkTimeToArrival) {
+  MaskMatrix mask = MaskMatrix::Zero(kSmallFrames, kSmallBatch);
+  mask(2, 0) = 1;
+  check_whole_network(mask, {LossKind::kSquared, false, false, 3});
+  check_whole_network(mask, {LossKind::kFrameNorm, true, true, 3});
+}
+
+// A zero time-to-arrival table is the fixed-length network exactly (artn_params.hpp); a non-zero
+// row changes only the steps that read it.
+TEST(NnTimeToArrival, ZeroTableIsTheFixedLengthNetwork) {
+  Artn<double> fixed(kSmallShape);
+  randomize(fixed, 21);
+  ArtnShape shape = kSmallShape;
+  shape.tta = kSmallFrames - 1;
+  Artn<double> timed(shape);
+  const auto& ft = fixed.params().tensors();
+  for (size_t k = 0; k < ft.size(); ++k)
+    std::copy_n(fixed.params().data() + ft[k].offset, ft[k].numel, timed.params().data() + timed.params().tensors()[k].offset);
+  const SequenceBatch<double> batch = small_batch(22);
+  ArtnWorkspace<double> ws;
+  const Matrix<double> first = batch.truth.leftCols(kSmallBatch);
+  Matrix<double> a(kSmallShape.feature_dim, kSmallFrames * kSmallBatch), b = a;
+  fixed.generate(first, batch.target, kSmallFrames, ws, a);
+  timed.generate(first, batch.target, kSmallFrames, ws, b);
+  EXPECT_EQ(a, b);
+  // Row 0 (no frame left after the predicted one) is read only by the last step, t = f − 1.
+  timed.params().matrix(timed.ids().lstm_tta).row(0).setConstant(0.5);
+  timed.generate(first, batch.target, kSmallFrames, ws, b);
+  const Index D = kSmallShape.feature_dim, last = (kSmallFrames - 1) * kSmallBatch;
+  EXPECT_EQ(a.leftCols(last), b.leftCols(last));
+  EXPECT_GT((a.rightCols(kSmallBatch) - b.rightCols(kSmallBatch)).cwiseAbs().maxCoeff(), 1e-6) << D;
 }
 
 // Each loss follows its formula: computed here from the free-running predictions of generate().
