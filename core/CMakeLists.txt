@@ -9,6 +9,7 @@ set(CORE_SOURCES
     data/dataset.cpp
     data/evaluation.cpp
     data/features.cpp
+    data/field_metrics.cpp
     data/half_precision.cpp
     data/metrics.cpp
     data/network_inputs.cpp
@@ -46,6 +47,7 @@ set(CORE_SOURCES
     train/sampled_sequences.cpp
     train/sequence_set.cpp
     train/trainer.cpp
+    slerp.cpp
     transition.cpp)
 
 # Data assets the library reads at run time, embedded as string constants.

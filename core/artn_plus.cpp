@@ -36,6 +36,14 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
   return sel;
 }
 
+std::vector<int> selection_lengths(int shortest, int longest) {
+  std::vector<int> lengths = {shortest};
+  for (int f : {10, 15, 20, 25, 30, 40, 45, 50, 60, 75, 90, 120})
+    if (f > shortest && f < longest) lengths.push_back(f);
+  if (longest > shortest) lengths.push_back(longest);
+  return lengths;
+}
+
 Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
                                               const std::function<void(const std::string&)>& say,
                                               std::optional<bool> pin_root) {
@@ -54,7 +62,31 @@ Result<FrameSelection> select_and_store_index(const std::filesystem::path& model
   const char* on = paper || d.validation.empty() ? "training" : "validation";
   if (windows.empty()) return Error{"Algorithm 1 needs training windows; none were given"};
   nn::set_threads(threads);
-  const FrameSelection sel = select_frame_index(*m, d, windows, paper ? ErrorSpace::kNormalized : ErrorSpace::kFeatures);
+  const ErrorSpace space = paper ? ErrorSpace::kNormalized : ErrorSpace::kFeatures;
+  if (m->info.min_frames > 0) {
+    // A variable-length model: Algorithm 1 at each length of selection_lengths (the first L
+    // frames of every window), stored per length; the model's own index is that of its longest.
+    m->info.artn_plus_indices.clear();
+    FrameSelection last;
+    double seconds = 0;
+    std::string table;
+    Dataset dl = d;
+    for (int f : selection_lengths(m->info.min_frames, m->info.frames)) {
+      dl.options.frames = f;
+      last = select_frame_index(*m, dl, windows, space);
+      seconds += last.seconds;
+      m->info.artn_plus_indices.emplace_back(f, last.index);
+      table += (table.empty() ? "" : ", ") + std::to_string(f) + ": " + std::to_string(last.index);
+    }
+    m->info.artn_plus_index = last.index;
+    last.seconds = seconds;
+    if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
+    if (say)
+      say("ARTN+ index per length (f: index) " + table + " (Algorithm 1 over " + std::to_string(last.animations) + " " + on +
+          " animations each, " + space_name(space) + ", " + std::to_string(seconds).substr(0, 5) + " s)");
+    return last;
+  }
+  const FrameSelection sel = select_frame_index(*m, d, windows, space);
   m->info.artn_plus_index = sel.index;
   if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
   char buf[256];

@@ -28,9 +28,14 @@ struct FrameSelection {
 FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::vector<Window>& windows,
                                   ErrorSpace space = ErrorSpace::kNormalized);
 
+// The lengths at which a variable-length model's index is chosen (ModelInfo::artn_plus_indices;
+// other lengths interpolate the switch fraction): the shortest, 10, 15, 20, 25, 30, 40, 45, 50,
+// 60, 75, 90, 120 frames inside the range, and the longest.
+std::vector<int> selection_lengths(int shortest, int longest);
+
 // Loads the model file, selects (paper recipe: on d.train in normalized features; any other recipe:
 // on d.validation when there is one, in unnormalized features), writes the index back
-// (atomically), reports. pin_root, when given, first sets the recipe's root pinning, so the index
+// (atomically), reports; a variable-length model gets one index per selection_lengths. pin_root, when given, first sets the recipe's root pinning, so the index
 // is chosen for the motion the model will generate; both are written together.
 Result<FrameSelection> select_and_store_index(const std::filesystem::path& model_path, const Dataset& d, int threads,
                                               const std::function<void(const std::string&)>& say,

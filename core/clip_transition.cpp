@@ -1,6 +1,7 @@
 // Transitions on any clip's skeleton (see clip_transition.hpp).
 #include "core/clip_transition.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/hermite.hpp"
@@ -73,6 +74,23 @@ int model_span_frames(double clip_fps, const ModelInfo& model) {
   return std::max(1, static_cast<int>(std::lround((model.frames - 1) * clip_fps / model.fps)));
 }
 
+ModelLength model_length_for_span(const ModelInfo& model, double clip_fps, int n) {
+  ModelLength l;
+  const double seconds = (n - 1) / clip_fps;
+  const int wanted = static_cast<int>(std::lround(seconds * model.fps)) + 1;
+  l.frames = std::clamp(wanted, shortest_frames(model), model.frames);
+  // Key span over the clip frames the model's f frames span (rounded, so a model of 120.00004 fps
+  // on a 120 fps clip plays at 1×).
+  l.time_stretch = (n - 1) / std::max(1.0, std::round((l.frames - 1) * clip_fps / model.fps));
+  return l;
+}
+
+int default_span_frames(const ModelInfo& model, double clip_fps) {
+  if (model.min_frames == 0) return model_span_frames(clip_fps, model) + 1;
+  const double lo = (shortest_frames(model) - 1) / model.fps, hi = (model.frames - 1) / model.fps;
+  return static_cast<int>(std::lround(std::clamp(1.0, lo, hi) * clip_fps)) + 1;
+}
+
 Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
                                        TransitionGenerator* generator, const ModelInfo* model, int start, int end,
                                        int index) {
@@ -98,9 +116,10 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
 
   // The model's f frames spread evenly over the key span; its g_2 is the root's move over one
   // model frame of that span, read from the clip between frames.
-  const int f = model->frames;
+  const ModelLength length = model_length_for_span(*model, clip.fps(), n);
+  const int f = length.frames;
   const double step = static_cast<double>(n - 1) / (f - 1);  // clip frames per model frame
-  t.time_stretch = (n - 1) / static_cast<double>(model_span_frames(clip.fps(), *model));
+  t.time_stretch = length.time_stretch;
   JointPositions around(3, positions.cols());
   around.row(0) = positions.row(start);
   around.row(1) = row_at(positions, start + step);

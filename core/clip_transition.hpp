@@ -18,6 +18,22 @@ namespace inbetween {
 // 29 for f = 30 on a 120 fps clip (the model's own rate), 7 on a 30 fps clip.
 int model_span_frames(double clip_fps, const ModelInfo& model);
 
+// The one route from a clip's key span to the network's length (README "The general model"):
+// keys n clip frames apart (n = end − start + 1, keys included) at clip_fps last (n − 1)/clip_fps
+// seconds; the model generates f = round((n − 1) · model fps / clip fps) + 1 frames at its own
+// rate, the same duration, when it covers f (covers_length). A fixed-length model, or a span
+// outside a variable-length model's range, gets the nearest length it has and the motion is
+// stretched in time: time_stretch = (n − 1) / round((f − 1) · clip fps / model fps) ≠ 1.
+struct ModelLength {
+  int frames = 0;           // f, the network's transition length
+  double time_stretch = 1;  // 1 = played at the clip's own pace
+};
+ModelLength model_length_for_span(const ModelInfo& model, double clip_fps, int n);
+
+// The studio's, `generate`'s and `export`'s default key span in clip frames (keys included): a
+// variable-length model's 1 s at the clip's rate (inside its range), a fixed model's f at its rate.
+int default_span_frames(const ModelInfo& model, double clip_fps);
+
 struct ClipTransition {
   int start = 0, end = 0;  // key frames of the clip (0-based); n = end − start + 1 rows below
   // (n, 3 × clip joints) global positions in the file's units and axes, End Sites included.
@@ -26,7 +42,7 @@ struct ClipTransition {
   ChannelMatrix artn_channels, artn_plus_channels;
   bool has_model = false;
   int index = 0;            // ARTN+ index used (1-based, of the model's f frames)
-  double time_stretch = 1;  // key span / the model's span (1 = the model's own rate)
+  double time_stretch = 1;  // key span / the model's span (1 = the clip's own pace; model_length_for_span)
   // How far the fitted motion's mapped joints are from the generated directions laid out with
   // the clip's own lengths (cm of the clip's unit, mean over frames and mapped joints), and how
   // far the generated profile positions were from a rigid skeleton (mean | bone length − the

@@ -1,5 +1,5 @@
 // The methods a transition can be made with (paper §4: INTER, ARTN, ARTN+; HERMITE is this
-// project's cubic baseline) and ground truth, with the one table of their names: the key every
+// project's cubic baseline, SLERP what a DCC does between two keys, core/slerp.hpp) and ground truth, with the one table of their names: the key every
 // command line and JSON output uses, the label panes and tables print, and the old spellings
 // still accepted. Not for: how a method computes its frames (inter, hermite, transition) or its
 // colour (render/methods.hpp).
@@ -12,8 +12,8 @@
 namespace inbetween {
 
 // Values are stable ids (stored nowhere, but arrays of render/ and the evaluation index them).
-enum class Method { kInter = 0, kArtn = 1, kArtnPlus = 2, kHermite = 3, kGroundTruth = 4 };
-inline constexpr int kMethodIds = 5;  // every Method value, ground truth included
+enum class Method { kInter = 0, kArtn = 1, kArtnPlus = 2, kHermite = 3, kGroundTruth = 4, kSlerp = 5 };
+inline constexpr int kMethodIds = 6;  // every Method value, ground truth included
 
 struct MethodNames {
   Method method;
@@ -27,6 +27,7 @@ inline constexpr MethodNames kMethodNames[kMethodIds] = {
     {Method::kGroundTruth, "gt", "Ground truth", "truth"},
     {Method::kInter, "inter", "INTER", "linear"},
     {Method::kHermite, "hermite", "HERMITE", ""},
+    {Method::kSlerp, "slerp", "SLERP", ""},
     {Method::kArtn, "artn", "ARTN", ""},
     {Method::kArtnPlus, "artnplus", "ARTN+", "artn+"},
 };

@@ -42,6 +42,7 @@ set(CORE_TESTS
   core/test_dataset.cpp
   core/test_export.cpp
   core/test_features.cpp
+  core/test_field_metrics.cpp
   core/test_fuzz_regressions.cpp
   core/test_general_model.cpp
   core/test_hermite.cpp
@@ -60,6 +61,7 @@ set(CORE_TESTS
   core/test_recipe.cpp
   core/test_rig.cpp
   core/test_safetensors.cpp
+  core/test_slerp.cpp
   core/test_text_file.cpp
   core/test_train.cpp
   core/test_train_kill.cpp

@@ -18,7 +18,7 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
-    "                      [--on test|validation] [--all] [--report OUTDIR] [--json]\n\n"
+    "                      [--on test|validation] [--all] [--length F] [--report OUTDIR] [--json]\n\n"
     "Evaluates INTER, HERMITE, ARTN and ARTN+ (the model's index) on the test windows of the\n"
     "model's own split: frames, split mode, seed and held-out clips come from the model's training\n"
     "configuration (and the stride, for a window split; a file split's held-out clips are measured\n"
@@ -46,6 +46,10 @@ int cmd_eval(const Argv& argv) {
   set.toggle("--all", all, "every window of the given clips instead of the model's split");
   set.text("--report", report, "OUTDIR", "write tables.md, the CSVs and the figures there");
   set.toggle("--json", json, "print one JSON object");
+  int length = 0;
+  set.whole("--length", length, 3, 100000,
+            "a variable-length model: evaluate transitions of this many frames (any in its range)")
+      ->default_str("the model's f (its longest)");
   set.positionals("DIR_OR_BVH", inputs, "the clips (folders or .bvh files)");
   if (auto exit = parse_flags(set, argv, "eval")) return *exit;
   if (model_path.empty()) return usage_error("eval", "--model is required");
@@ -57,6 +61,12 @@ int cmd_eval(const Argv& argv) {
   // The model's own dataset options, then overrides.
   auto options = dataset.of_model(model->info);
   if (!options) return usage_error("eval", options.message());
+  if (set.given("--length")) {
+    if (!covers_length(model->info, length))
+      return usage_error("eval", "flag --length: " + std::to_string(length) + " frames is outside the lengths the model covers, [" +
+                                     std::to_string(shortest_frames(model->info)) + ", " + std::to_string(model->info.frames) + "]");
+    options->frames = length;
+  }
   const DatasetOptions o = *options;
 
   auto clips = read_rig_inputs(*paths, model->info.profile, rig);
@@ -74,6 +84,8 @@ int cmd_eval(const Argv& argv) {
     split += ", " + on + " clip";
     for (const auto& n : clip_names(d, windows)) split += " " + n;
   }
+  if (!all && o.split == SplitMode::kTake)
+    split += ", " + on + " takes (" + std::to_string(clip_names(d, windows).size()) + " clips)";
   const PaperRow* paper = paper_row(model->info.style, model->info.frames);
 
   if (!report.empty()) {

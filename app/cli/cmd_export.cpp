@@ -1,6 +1,7 @@
 // `inbetween export --clip F.bvh --start N [--end E | --frames F] --out out.bvh [--splice]`: a
 // transition as BVH motion on the clip's own skeleton (rotations fitted to the generated
 // positions, core/motion/retarget.hpp), alone or spliced into the whole clip, with a CSV of positions.
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -66,10 +67,14 @@ int cmd_export(const Argv& argv) {
   if (n < 3) return fail("export", clip.source + " has " + std::to_string(n) + " frames; a transition needs 3");
   if (Status s = check_range("--start", start, 0, n - 3); !s)
     return usage_error("export", s.message() + " (the clip has " + std::to_string(n) + " frames)");
-  if (!set.given("--frames")) frames = model_span_frames(clip.fps(), model->info) + 1;
-  if (Status s = check_range("--frames", frames, 3, n - start); !s)
-    return usage_error("export", s.message() + " (frames " + std::to_string(start) + " … " + std::to_string(n - 1) + " are left)");
-  if (!set.given("--end")) end = start + frames - 1;
+  if (!set.given("--end")) {
+    // The span: --frames, else the model's default (default_span_frames), kept inside the clip
+    // when --frames is not given.
+    if (!set.given("--frames")) frames = std::min(default_span_frames(model->info, clip.fps()), n - start);
+    if (Status s = check_range("--frames", frames, 3, n - start); !s)
+      return usage_error("export", s.message() + " (frames " + std::to_string(start) + " … " + std::to_string(n - 1) + " are left)");
+    end = start + frames - 1;
+  }
   if (Status s = check_range("--end", end, start + 2, n - 1); !s)
     return usage_error("export", s.message() + " (the clip has " + std::to_string(n) + " frames)");
   const Method m = method_named(method_text);

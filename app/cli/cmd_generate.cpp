@@ -51,7 +51,7 @@ Status check_index(const FlagSet& set, int index, int f) {
 // The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
 int generate_on_clip(const RigInput& rig, const Model& model, Method method, const FlagSet& set, const GenerateFlags& g) {
   const Clip& clip = rig.clip;
-  const int span = model_span_frames(clip.fps(), model.info);
+  const int span = default_span_frames(model.info, clip.fps()) - 1;
   const int n = clip.frame_count();
   if (Status s = check_range("--start", g.start, 0, std::max(0, n - 3)); !s)
     return usage_error("generate", s.message() + " (the clip has " + std::to_string(n) + " frames)");

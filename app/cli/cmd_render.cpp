@@ -169,7 +169,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   if ((needs_model || !own_skeleton) && !rig.mapping.usable())
     return Error{mapping_error(rig.mapping, model->info.profile, clip.source) +
                  " (INTER and HERMITE still draw on the clip's skeleton: --methods gt,inter,hermite; or give --mapping)"};
-  const int span = model ? model_span_frames(clip.fps(), model->info) + 1 : 30;
+  const int span = model ? default_span_frames(model->info, clip.fps()) : 30;
   // Ground truth alone draws any clip, even a single pose (a T-pose file); a transition needs 3 frames.
   const bool truth_only = ids.size() == 1 && ids[0] == Method::kGroundTruth;
   const int n = set.given("--frames") ? r.frames : std::min(span, truth_only ? clip.frame_count() : span);

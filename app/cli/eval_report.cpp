@@ -27,6 +27,7 @@ std::string paper_cell(const PaperRow& paper, Method m, bool tail) {
     case Method::kArtn: return fmt(tail ? paper.tail_artn : paper.artn);
     case Method::kArtnPlus: return fmt(tail ? paper.tail_artn_plus : paper.artn_plus);
     case Method::kHermite:
+    case Method::kSlerp:
     case Method::kGroundTruth: break;
   }
   return "-";
@@ -72,12 +73,24 @@ std::string csv_table(const SpaceMethodTable& v) {
 std::string eval_markdown(const Model& m, const Evaluation& ev, const std::string& split, const PaperRow* paper) {
   std::ostringstream o;
   o << "model " << m.info.style << ", f = " << ev.frames << ", ARTN+ index " << ev.index << ", " << ev.animations.size()
-    << " test animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
+    << " animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
   table(o, "Table 2: average Eq. 1 error over whole transitions", ev.whole, ev, paper, false);
   table(o, "Table 3: average Eq. 1 error from frame index to f (divided by f, as Eq. 1)", ev.tail, ev, paper, true);
   o << "\nmean per-joint position error (global positions, cm):";
   for (int k = 0; k < kMethodCount; ++k) o << (k ? ", " : " ") << method_name(kMethods[k]) << " " << fmt(ev.mpjpe_cm[k]);
   o << "\n";
+  // The field's metrics (docs/metrics.md), frames 2 … f − 1.
+  o << "\n| metric (frames 2 … f − 1) |";
+  for (Method mm : kMethods) o << " " << method_name(mm) << " |";
+  o << "\n|---|";
+  for (int k = 0; k < kMethodCount; ++k) o << "---:|";
+  o << "\n";
+  for (auto [name, v] : {std::pair{"L2P (z-scored global positions)", ev.l2p}, {"L2Q (global quaternions)", ev.l2q},
+                         {"NPSS (global quaternions)", ev.npss}}) {
+    o << "| " << name << " |";
+    for (int k = 0; k < kMethodCount; ++k) o << " " << fmt(v[k], 4) << " |";
+    o << "\n";
+  }
   if (paper) o << "paper numbers: Tables 2 and 3 of Rocha, Freire, Delgado (unnormalized feature space)\n";
   return o.str();
 }
@@ -106,6 +119,13 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
   Json mp = Json::object();
   for (int k = 0; k < kMethodCount; ++k) mp.set(method_key(kMethods[k]), ev.mpjpe_cm[k]);
   j.set("mpjpe_cm", mp);
+  for (auto [key, v] : {std::pair{"l2p", ev.l2p}, {"l2q", ev.l2q}, {"npss", ev.npss}}) {
+    Json row = Json::object();
+    for (int k = 0; k < kMethodCount; ++k) row.set(method_key(kMethods[k]), v[k]);
+    j.set(key, row);
+  }
+  j.set("min_frames", shortest_frames(m.info));
+  j.set("fps", m.info.fps);
   if (paper) {
     Json p = Json::object();
     // The paper has no HERMITE: null keeps every method key present.

@@ -1,15 +1,54 @@
 // INTER / HERMITE / ARTN / ARTN+ evaluation over windows (see evaluation.hpp).
 #include "core/data/evaluation.hpp"
 
+#include <algorithm>
+
+#include "core/data/field_metrics.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/slerp.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween {
 
+namespace {
+
+// The window moved on the floor plane so that its first frame's root is at the origin (L2P).
+JointPositions floor_centred(JointPositions p) {
+  const float x = p(0, 0), z = p(0, 2);
+  for (Eigen::Index j = 0; j < p.cols(); j += 3) {
+    p.col(j).array() -= x;
+    p.col(j + 2).array() -= z;
+  }
+  return p;
+}
+
+}  // namespace
+
+void position_statistics(const Dataset& d, const std::vector<Window>& windows, Eigen::RowVectorXf& mean,
+                         Eigen::RowVectorXf& std) {
+  const size_t step = std::max<size_t>(1, (windows.size() + 3999) / 4000);
+  Eigen::RowVectorXd sum, sum2;
+  double n = 0;
+  for (size_t k = 0; k < windows.size(); k += step) {
+    const Eigen::MatrixXd p = floor_centred(window_positions(d, windows[k])).cast<double>();
+    if (sum.size() == 0) sum = sum2 = Eigen::RowVectorXd::Zero(p.cols());
+    sum += p.colwise().sum();
+    sum2 += p.array().square().matrix().colwise().sum();
+    n += static_cast<double>(p.rows());
+  }
+  if (n == 0) return;
+  const Eigen::RowVectorXd mu = sum / n;
+  mean = mu.cast<float>();
+  std = ((sum2 / n).array() - mu.array().square()).max(0.0).sqrt().max(Normalizer::kStdFloor).matrix().cast<float>();
+}
+
 Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows) {
   Evaluation ev;
   const int f = d.options.frames;
+  position_statistics(d, d.train.empty() ? windows : d.train, ev.position_mean, ev.position_std);
+  std::vector<JointQuaternions> npss_truth;
+  std::vector<JointQuaternions> npss_pred[kMethodCount];
   ev.frames = f;
   const int stored = artn_plus_index_for(m.info, f);  // per length for a variable-length model
   ev.index = stored > 0 ? stored : f;
@@ -24,6 +63,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
       switch (kMethods[k]) {
         case Method::kInter: motions[k] = interpolate_linear(keys.first, keys.last, f); break;
         case Method::kHermite: motions[k] = interpolate_hermite(keys); break;
+        case Method::kSlerp: motions[k] = slerp_profile_positions(m.info.profile, keys.first, keys.last, f); break;
         case Method::kArtn: motions[k] = artn; break;
         case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index); break;
         case Method::kGroundTruth: motions[k] = truth_pos; break;  // not in kMethods
@@ -39,6 +79,23 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
       }
     }
     for (int k = 0; k < kMethodCount; ++k) a.mpjpe_cm[k] = mpjpe_cm(motions[k], truth_pos);
+    if (f > 2) {
+      // The field's metrics on the generated frames 2 … f − 1 (the keys are given).
+      const JointPositions truth_mid = floor_centred(truth_pos).middleRows(1, f - 2);
+      const JointQuaternions q_truth = global_quaternions(m.info.profile, truth_pos).middleRows(1, f - 2);
+      npss_truth.push_back(q_truth);
+      for (int k = 0; k < kMethodCount; ++k) {
+        JointPositions centred = motions[k];
+        for (Eigen::Index j = 0; j < centred.cols(); j += 3) {
+          centred.col(j).array() -= truth_pos(0, 0);
+          centred.col(j + 2).array() -= truth_pos(0, 2);
+        }
+        a.l2p[k] = l2p(centred.middleRows(1, f - 2), truth_mid, ev.position_mean, ev.position_std);
+        const JointQuaternions q = global_quaternions(m.info.profile, motions[k]).middleRows(1, f - 2);
+        a.l2q[k] = l2q(q, q_truth);
+        npss_pred[k].push_back(q);
+      }
+    }
     ev.animations.push_back(std::move(a));
   });
   const double n = std::max<size_t>(1, ev.animations.size());
@@ -49,7 +106,10 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         ev.tail[s][k] += a.tail[s][k] / n;
       }
       ev.mpjpe_cm[k] += a.mpjpe_cm[k] / n;
+      ev.l2p[k] += a.l2p[k] / n;
+      ev.l2q[k] += a.l2q[k] / n;
     }
+  for (int k = 0; k < kMethodCount; ++k) ev.npss[k] = npss_truth.empty() ? 0.0 : npss(npss_pred[k], npss_truth);
   return ev;
 }
 

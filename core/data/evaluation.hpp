@@ -16,11 +16,11 @@ namespace inbetween {
 
 // The methods evaluated (core/method.hpp, ground truth aside); arrays below are indexed by
 // position in kMethods.
-inline constexpr int kMethodCount = 4;
+inline constexpr int kMethodCount = 5;
 inline constexpr int kSpaceCount = 3;
 // Table column order: the classical baselines, then the network.
-inline constexpr std::array<Method, kMethodCount> kMethods = {Method::kInter, Method::kHermite, Method::kArtn,
-                                                              Method::kArtnPlus};
+inline constexpr std::array<Method, kMethodCount> kMethods = {Method::kInter, Method::kSlerp, Method::kHermite,
+                                                              Method::kArtn, Method::kArtnPlus};
 inline constexpr std::array<ErrorSpace, kSpaceCount> kSpaces = {ErrorSpace::kFeatures, ErrorSpace::kGlobal,
                                                                 ErrorSpace::kNormalized};
 
@@ -38,6 +38,9 @@ struct AnimationErrors {
   double whole[kSpaceCount][kMethodCount] = {};
   double tail[kSpaceCount][kMethodCount] = {};
   double mpjpe_cm[kMethodCount] = {};
+  // The field's metrics (field_metrics.hpp, docs/metrics.md) over the transition frames 2 … f − 1:
+  // L2P (global positions z-scored by Evaluation::position_mean/std) and L2Q (global quaternions).
+  double l2p[kMethodCount] = {}, l2q[kMethodCount] = {};
   // Per-frame error e_t (the paper's Figures 5–6), [space][method](f).
   std::array<std::array<Eigen::VectorXf, kMethodCount>, kSpaceCount> curve;
 };
@@ -50,9 +53,21 @@ struct Evaluation {
   double whole[kSpaceCount][kMethodCount] = {};
   double tail[kSpaceCount][kMethodCount] = {};
   double mpjpe_cm[kMethodCount] = {};
+  double l2p[kMethodCount] = {}, l2q[kMethodCount] = {};
+  double npss[kMethodCount] = {};  // pooled over every animation (field_metrics.hpp npss)
+  // L2P's statistics: per-coordinate mean and std (3J, cm) of the global positions of the
+  // dataset's training windows, each moved so its first frame's root is at the origin of the
+  // floor plane (so they do not depend on where in the room a take was captured).
+  Eigen::RowVectorXf position_mean, position_std;
 };
 
-// Runs the four methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them.
+// L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,
+// evenly spaced, are read.
+void position_statistics(const Dataset& d, const std::vector<Window>& windows, Eigen::RowVectorXf& mean,
+                         Eigen::RowVectorXf& std);
+
+// Runs the methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them;
+// L2P's statistics come from d.train (the windows themselves when d has none).
 Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows);
 
 }  // namespace inbetween
