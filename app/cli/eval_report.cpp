@@ -73,7 +73,7 @@ std::string csv_table(const SpaceMethodTable& v) {
 std::string eval_markdown(const Model& m, const Evaluation& ev, const std::string& split, const PaperRow* paper) {
   std::ostringstream o;
   o << "model " << m.info.style << ", f = " << ev.frames << ", ARTN+ index " << ev.index << ", " << ev.animations.size()
-    << " animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
+    << " test animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
   table(o, "Table 2: average Eq. 1 error over whole transitions", ev.whole, ev, paper, false);
   table(o, "Table 3: average Eq. 1 error from frame index to f (divided by f, as Eq. 1)", ev.tail, ev, paper, true);
   o << "\nmean per-joint position error (global positions, cm):";

@@ -113,7 +113,7 @@ inbetween_cli_test(eval_on_bad nonzero "flag --on: 'train' is not one of test, v
 inbetween_cli_test(eval_on_validation_needs_a_validation_clip nonzero "has no validation clip"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial --on validation)
-inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| HERMITE \\| ARTN \\| ARTN\\+ \\|"
+inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| SLERP \\| HERMITE \\| ARTN \\| ARTN\\+ \\|"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial --stride 60)
 inbetween_cli_test(eval_named_test_clip 0 "41 test animations \\(file, test clip 05.bvh split\\)"

@@ -83,10 +83,11 @@ TEST(Hermite, RootStartsWithTheGivenVelocity) {
   }
 }
 
-TEST(Hermite, IsTheSecondEvaluatedMethod) {
-  ASSERT_EQ(kMethodCount, 4);
-  const char* names[kMethodCount] = {"INTER", "HERMITE", "ARTN", "ARTN+"};
-  const char* keys[kMethodCount] = {"inter", "hermite", "artn", "artnplus"};
+// The table order: the classical baselines (INTER, SLERP, HERMITE), then the network.
+TEST(Hermite, IsTheThirdEvaluatedMethodAfterInterAndSlerp) {
+  ASSERT_EQ(kMethodCount, 5);
+  const char* names[kMethodCount] = {"INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"};
+  const char* keys[kMethodCount] = {"inter", "slerp", "hermite", "artn", "artnplus"};
   for (int k = 0; k < kMethodCount; ++k) {
     EXPECT_STREQ(method_name(kMethods[k]), names[k]);
     EXPECT_STREQ(method_key(kMethods[k]), keys[k]);

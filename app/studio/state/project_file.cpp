@@ -340,7 +340,7 @@ Status apply_project(StudioState& state, const Project& p) {
   state.playback.frame = std::min(state.playback.frame, keys.frames - 1);
   state.view = p.view;
   // A saved end frame other than start + f − 1 was the user's choice: keep it when models change.
-  state.end_follows_model = keys.clip < 0 || keys.end == keys.start + state.model()->info.frames - 1;
+  state.end_follows_model = keys.clip < 0 || keys.end == keys.start + state.default_frames() - 1;
   // The opened work is where undo stops: undoing past it would swap in whatever was open before.
   state.clear_history();
   return Status::ok();

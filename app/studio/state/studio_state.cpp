@@ -65,17 +65,23 @@ KeyState demo_keys(const JointProfile& profile, int frames) {
   return k;
 }
 
+int StudioState::default_frames() const {
+  const ModelInfo& m = model_->info;
+  if (m.min_frames == 0) return m.frames;
+  return std::clamp(static_cast<int>(std::lround(m.fps)) + 1, m.min_frames, m.frames);
+}
+
 void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
   const bool had = model_ != nullptr;
   const bool same = had && same_joints(model_->info.profile, model->info.profile);
-  const int old_frames = had ? model_->info.frames : 0;
+  const int old_frames = had ? default_frames() : 0;
   model_ = std::move(model);
   model_path_ = std::move(path);
   ++revision_, ++framing_revision_;
   if (same) {
     // The same skeleton with another f: keys that follow the model's length take the new one.
     // Part of loading the model, not an undo step (as loading a model of another skeleton is not).
-    const int f = model_->info.frames;
+    const int f = default_frames();
     if (keys_.clip >= 0 && !keys_.edited && end_follows_model) {
       const int n = clips_[keys_.clip].clip.frame_count();
       const int end = std::min(n - 1, keys_.start + f - 1);
@@ -114,11 +120,11 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
     const KeyState k = keys_;
     keys_.clip = new_key_clip;
     const int n = clips_[new_key_clip].clip.frame_count();
-    const int end = end_follows_model ? std::min(n - 1, k.start + model_->info.frames - 1) : k.end;
-    if (!set_keys_from_clip(new_key_clip, k.start, end)) keys_ = demo_keys(profile(), model_->info.frames);
+    const int end = end_follows_model ? std::min(n - 1, k.start + default_frames() - 1) : k.end;
+    if (!set_keys_from_clip(new_key_clip, k.start, end)) keys_ = demo_keys(profile(), default_frames());
     history_.clear();
   } else {
-    keys_ = demo_keys(profile(), model_->info.frames);
+    keys_ = demo_keys(profile(), default_frames());
   }
 }
 
@@ -260,7 +266,7 @@ void StudioState::edit(const char* label, Edit&& apply) {
 
 Status StudioState::set_keys_from_clip(int clip, int start, int end) {
   if (!model_) return Error{"no model loaded"};
-  if (end < 0) end = start + model_->info.frames - 1;
+  if (end < 0) end = start + default_frames() - 1;
   if (Status s = check_clip_range(clip, start, end); !s) return s;
   const JointPositions& p = clips_[clip].clip.positions;
   if (!clips_[clip].model_can_use()) {
@@ -291,7 +297,7 @@ Status StudioState::set_end_frame(int end) {
 
 void StudioState::set_demo_keys() {
   if (!model_) return;
-  KeyState demo = demo_keys(profile(), model_->info.frames);
+  KeyState demo = demo_keys(profile(), default_frames());
   edit("demo keys", [&](KeyState& k) { k = demo; });
   ++framing_revision_;  // the demo pair stands elsewhere than clip keys of the same length
 }
@@ -444,7 +450,11 @@ std::optional<JointPositions> StudioState::ground_truth() const {
 }
 
 std::string StudioState::length_warning() const {
-  if (!model_ || keys_.frames == model_->info.frames) return {};
+  if (!model_ || covers_length(model_->info, keys_.frames)) return {};
+  if (model_->info.min_frames > 0)
+    return "The transition has " + std::to_string(keys_.frames) + " frames; the model covers " +
+           std::to_string(model_->info.min_frames) + " to " + std::to_string(model_->info.frames) +
+           " frames. ARTN runs at the nearest length it covers, stretched in time, and may be less reliable.";
   return "The transition has " + std::to_string(keys_.frames) + " frames; the model was trained for f = " +
          std::to_string(model_->info.frames) + ". ARTN may be less reliable.";
 }

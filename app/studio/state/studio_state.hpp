@@ -98,6 +98,9 @@ class StudioState {
   std::shared_ptr<const Model> shared_model() const { return model_; }
   const std::filesystem::path& model_path() const { return model_path_; }
   const JointProfile& profile() const { return model_->info.profile; }
+  // The keys' default length in the model's frames (keys included): a fixed-length model's f; a
+  // variable-length model's 1 s at its rate, inside the lengths it covers (ModelInfo::min_frames).
+  int default_frames() const;
 
   // ---- clips ----
   // Reads a BVH and maps it on the model's profile; a rig the model cannot use loads too (see

@@ -164,7 +164,7 @@ void open_path(App& app, const fs::path& path) {
       return;
     }
     if (app.state.keys().clip < 0 && !app.state.keys().edited)
-      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.model()->info.frames - 1));
+      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.default_frames() - 1));
     app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
   } else if (ext == ".safetensors") {
     if (Status s = app.state.load_model(path); !s) return show_error(app, "Could not load the model:\n" + s.message());

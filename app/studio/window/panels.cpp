@@ -39,9 +39,22 @@ void model_section(App& app) {
     ImGui::EndCombo();
   }
   note_control(app, "inspector.model");
-  ImGui::TextWrapped("Style %s, f = %d frames at %.0f fps, %d epochs (weights of epoch %d), ARTN+ index %d%s",
-                     m.style.c_str(), m.frames, m.fps, m.epochs, m.best_epoch,
-                     m.artn_plus_index > 0 ? m.artn_plus_index : m.frames, m.artn_plus_index > 0 ? "" : " (not selected)");
+  if (m.min_frames > 0)
+    ImGui::TextWrapped("Style %s, any length of %d to %d frames at %.0f fps (%.2f to %.2f s), %d epochs (weights of epoch "
+                       "%d), ARTN+ index %d at f = %d%s",
+                       m.style.c_str(), m.min_frames, m.frames, m.fps, (m.min_frames - 1) / m.fps, (m.frames - 1) / m.fps,
+                       m.epochs, m.best_epoch, artn_plus_index_for(m, s.keys().frames), s.keys().frames,
+                       m.artn_plus_indices.empty() ? " (not selected)" : "");
+  else
+    ImGui::TextWrapped("Style %s, f = %d frames at %.0f fps, %d epochs (weights of epoch %d), ARTN+ index %d%s",
+                       m.style.c_str(), m.frames, m.fps, m.epochs, m.best_epoch,
+                       m.artn_plus_index > 0 ? m.artn_plus_index : m.frames, m.artn_plus_index > 0 ? "" : " (not selected)");
+  if (!m.training_data.empty()) ImGui::TextWrapped("Trained on: %s", m.training_data.c_str());
+  if (!m.licence.empty()) {
+    const bool non_commercial = m.licence.find("NC") != std::string::npos;
+    if (non_commercial) ImGui::TextColored(kWarning, "Licence: %s", m.licence.c_str());
+    else ImGui::TextWrapped("Licence: %s", m.licence.c_str());
+  }
   ImGui::TextDisabled("%d joints (%s)", m.profile.joint_count(), m.profile.name.c_str());
 }
 
@@ -71,7 +84,7 @@ void clips_section(App& app) {
         } else {
           const int start = selected ? s.keys().start : 0;
           if (Status st = s.set_keys_from_clip(i, std::min(start, c.clip.frame_count() - kMinFrames),
-                                               std::min(c.clip.frame_count() - 1, start + s.model()->info.frames - 1));
+                                               std::min(c.clip.frame_count() - 1, start + s.default_frames() - 1));
               !st)
             app.error_popup = st.message();
         }
@@ -108,7 +121,7 @@ void clips_section(App& app) {
 void start_frame_field(App& app, int clip_frames) {
   StudioState& s = app.state;
   const KeyState& k = s.keys();
-  const int f = s.model()->info.frames;
+  const int f = s.default_frames();
   auto apply = [&](int start) {
     int end = s.end_follows_model ? start + f - 1 : std::max(k.end, start + kMinFrames - 1);
     if (s.end_follows_model) end = std::min(end, clip_frames - 1);
@@ -143,14 +156,16 @@ void start_frame_field(App& app, int clip_frames) {
 void keys_section(App& app) {
   StudioState& s = app.state;
   const KeyState& k = s.keys();
-  const int f = s.model()->info.frames;
+  const int f = s.default_frames();
   if (k.clip >= 0) {
     const ClipEntry& c = s.clips()[k.clip];
     const int n = c.clip.frame_count();
     ImGui::Text("Keys from %s%s (frames 0..%d)", c.path.filename().string().c_str(), k.edited ? " (edited)" : "", n - 1);
     ImGui::TextUnformatted("Start frame");
     start_frame_field(app, n);
-    if (ImGui::Checkbox("End = start + f - 1", &s.end_follows_model) && s.end_follows_model)
+    const std::string follows = s.model()->info.min_frames > 0 ? "End = start + " + std::to_string(f - 1) + " (1 s)"
+                                                                : std::string("End = start + f - 1");
+    if (ImGui::Checkbox(follows.c_str(), &s.end_follows_model) && s.end_follows_model)
       if (Status st = s.set_keys_from_clip(k.clip, k.start, std::min(n - 1, k.start + f - 1)); !st)
         set_status(app, st.message(), true);
     note_control(app, "keys.end_follows");
@@ -163,10 +178,21 @@ void keys_section(App& app) {
     } else {
       ImGui::TextDisabled("End frame %d (f = %d)", k.end, f);
     }
+    // The length itself, typed or dragged (frames of the model's rate, keys included).
+    int length = k.frames;
+    ImGui::SetNextItemWidth(-1);
+    const int longest = std::max(kMinFrames, std::min(n - k.start, kMaxFrames));
+    if (ImGui::SliderInt("##length", &length, kMinFrames, longest, "length %d frames")) {
+      s.end_follows_model = false;
+      if (Status st = s.set_frames(length); !st) set_status(app, "Length: " + st.message(), true);
+    }
+    note_control(app, "keys.length");
+    undoable_item(s, "transition length");
+    ImGui::TextDisabled("%.2f s at %.0f fps", (k.frames - 1) / s.model()->info.fps, s.model()->info.fps);
   } else {
     ImGui::TextWrapped("Keys posed by hand (%d frames). Load a clip and pick a start frame for ground truth.", k.frames);
     int frames = k.frames;
-    if (ImGui::SliderInt("Frames f", &frames, kMinFrames, 4 * f)) (void)s.set_frames(frames);
+    if (ImGui::SliderInt("Frames f", &frames, kMinFrames, std::max(4 * f, s.model()->info.frames))) (void)s.set_frames(frames);
     undoable_item(s, "transition length");
   }
   if (const std::string w = s.length_warning(); !w.empty()) text_warning(w);
