@@ -45,6 +45,9 @@ Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Meth
   const bool splice = options.splice;
   const Clip& clip = rig.clip;
   const bool learned = method == Method::kArtn || method == Method::kArtnPlus;
+  if (method == Method::kSlerp && t.slerp_channels.rows() == 0)
+    return Error{clip.source + ": SLERP could not be made between frames " + std::to_string(t.start) + " and " +
+                 std::to_string(t.end)};
   if (learned && !t.has_model)
     return Error{clip.source + ": " + method_name(method) + " needs the model, and the rig cannot be mapped onto it" +
                  (rig.mapping.usable() ? "" : " (" + rig.mapping.problems.front() + ")")};
@@ -61,6 +64,7 @@ Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Meth
     // The method's positions on every joint (the fitted ones for ARTN/ARTN+), offset, fitted again.
     const JointPositions& method_positions = method == Method::kInter     ? t.inter
                                              : method == Method::kHermite ? t.hermite
+                                             : method == Method::kSlerp   ? t.slerp
                                              : method == Method::kArtn    ? t.artn
                                                                           : t.artn_plus;
     const Eigen::RowVectorXf before = t.start > 0 ? Eigen::RowVectorXf(rig.positions.row(t.start - 1)) : Eigen::RowVectorXf();
@@ -81,6 +85,11 @@ Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Meth
     channels = artn ? t.artn_channels : t.artn_plus_channels;
     e.fit_cm = artn ? t.artn_fit_cm : t.artn_plus_fit_cm;
     e.rigid_cm = artn ? t.artn_bone_deviation_cm : t.artn_plus_bone_deviation_cm;
+  } else if (method == Method::kSlerp) {
+    // The DCC's own curves: the slerped channels as they are (keys bit for bit, rigid).
+    channels = t.slerp_channels;
+    e.fit_cm = 0;
+    e.rigid_cm = rigid_deviation(clip.skeleton, t.slerp) * cm;
   } else {
     const JointPositions& p = method == Method::kInter ? t.inter : t.hermite;
     channels = channels_for_positions(clip, retarget, t.start, t.end, p, &e.fit_cm);

@@ -6,6 +6,7 @@
 
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/slerp.hpp"
 
 namespace inbetween {
 namespace {
@@ -112,6 +113,13 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   keys.root_velocity = (positions.block<1, 3>(start + 1, 3 * hip) - positions.block<1, 3>(start, 3 * hip)).transpose();
   keys.frames = n;
   t.hermite = interpolate_hermite(keys);
+  if (auto channels = inbetween::slerp_channels(clip, start, end)) {
+    t.slerp_channels = std::move(*channels);
+    Clip slerped;
+    slerped.skeleton = clip.skeleton;
+    slerped.channels = t.slerp_channels;
+    t.slerp = forward_kinematics(slerped);
+  }
   if (!retarget || !generator || !model) return t;
 
   // The model's f frames spread evenly over the key span; its g_2 is the root's move over one

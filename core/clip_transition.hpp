@@ -38,6 +38,10 @@ struct ClipTransition {
   int start = 0, end = 0;  // key frames of the clip (0-based); n = end − start + 1 rows below
   // (n, 3 × clip joints) global positions in the file's units and axes, End Sites included.
   JointPositions truth, inter, hermite, artn, artn_plus;
+  // SLERP on the clip's own skeleton (core/slerp.hpp slerp_channels): what a DCC does between the
+  // two keys; its channels are exported as they are. Empty when the slerp cannot be made.
+  JointPositions slerp;
+  ChannelMatrix slerp_channels;
   // (n, channels) the learned methods as BVH channel values on the clip's skeleton.
   ChannelMatrix artn_channels, artn_plus_channels;
   bool has_model = false;

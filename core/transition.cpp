@@ -6,6 +6,7 @@
 
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/slerp.hpp"
 
 namespace inbetween {
 
@@ -91,6 +92,7 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
   Transition t;
   t.inter = interpolate_linear(keys.first, keys.last, keys.frames);
   t.hermite = interpolate_hermite(keys);
+  t.slerp = slerp_profile_positions(model_.info.profile, keys.first, keys.last, keys.frames);
   std::vector<JointPositions> artn;
   this->artn({keys}, artn);
   t.artn = std::move(artn.front());

@@ -27,6 +27,7 @@ TransitionKeys keys_of(const JointPositions& window);
 
 struct Transition {
   JointPositions inter, hermite, artn, artn_plus;  // each (f, 3J), global cm; row 0 = x_1
+  JointPositions slerp;                            // (f, 3J): local rotations slerped on the profile (core/slerp.hpp)
   int index = 0;                                   // 1-based ARTN+ switch frame used
 };
 

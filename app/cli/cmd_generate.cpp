@@ -1,6 +1,7 @@
 // `inbetween generate [--model M | --style S --frames F] --clip F.bvh --start N`: one transition from a clip's keys
 // (x_N, the root velocity x_{N+1} − x_N, x_{N+f−1}) by INTER, HERMITE, ARTN or ARTN+, written as
 // CSV of global joint positions (cm).
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -77,6 +78,7 @@ int generate_on_clip(const RigInput& rig, const Model& model, Method method, con
   if (!t) return fail("generate", t.message());
   const JointPositions& out = method == Method::kInter     ? t->inter
                               : method == Method::kHermite ? t->hermite
+                              : method == Method::kSlerp   ? t->slerp
                               : method == Method::kArtn    ? t->artn
                                                            : t->artn_plus;
   const std::string csv = joint_positions_csv(clip.skeleton, out, t->start);
@@ -121,12 +123,15 @@ int cmd_generate(const Argv& argv) {
   auto rig = read_rig_input(g.clip, model->info.profile, rig_flags);
   if (!rig) return fail("generate", rig.message());
   const std::string skeleton = set.given("--skeleton") ? g.skeleton : rig->mapping.by_name() ? "profile" : "clip";
-  if (skeleton == "clip" || set.given("--end")) return generate_on_clip(*rig, *model, method, set, g);
+  // A clip at another rate than the model's (a 120 fps acLSTM clip and the 30 fps general model)
+  // goes the clip's way too, where the key span becomes the model's length at its own rate.
+  const bool other_rate = std::abs(rig->clip.fps() - model->info.fps) > 1e-3 * model->info.fps;
+  if (skeleton == "clip" || set.given("--end") || other_rate) return generate_on_clip(*rig, *model, method, set, g);
   if (!rig->mapping.by_name())
     return usage_error("generate", "flag --skeleton profile: " + g.clip +
                                        " is another rig; its transition comes on its own skeleton (--skeleton clip)");
   const MotionClip clip = profile_clip(*rig);
-  const int f = model->info.frames;
+  const int f = default_span_frames(model->info, clip.fps);
   if (Status s = check_range("--start", g.start, 0, std::max(0, clip.frame_count() - f)); !s)
     return usage_error("generate", s.message() + " (the clip has " + std::to_string(clip.frame_count()) + " frames and f = " +
                                        std::to_string(f) + ")");
@@ -141,6 +146,7 @@ int cmd_generate(const Argv& argv) {
   const JointPositions hermite = method == Method::kHermite ? interpolate_hermite(keys) : JointPositions();
   const JointPositions& out = method == Method::kInter     ? t.inter
                               : method == Method::kHermite ? hermite
+                              : method == Method::kSlerp   ? t.slerp
                               : method == Method::kArtn    ? t.artn
                                                     : t.artn_plus;
 

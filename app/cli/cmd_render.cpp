@@ -16,6 +16,7 @@
 #include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/slerp.hpp"
 #include "core/io/text_file.hpp"
 #include "core/transition.hpp"
 #include "render/figures.hpp"
@@ -69,6 +70,7 @@ struct RenderFlags {
 struct MethodInputs {
   const JointPositions& window;       // ground truth (F, 3J)
   const Transition* generated;        // INTER/ARTN/ARTN+ from the model, or nullptr
+  const JointProfile* profile;        // the window's skeleton with rest offsets (SLERP)
 };
 
 // The methods as data: which one (names in core/method.hpp, colours in render/methods.hpp),
@@ -87,6 +89,11 @@ const MethodSource kMethodSources[] = {
                                  static_cast<int>(in.window.rows()));
      }},
     {Method::kHermite, false, [](const MethodInputs& in) { return interpolate_hermite(keys_of(in.window)); }},
+    {Method::kSlerp, false,
+     [](const MethodInputs& in) {
+       return slerp_profile_positions(*in.profile, in.window.row(0), in.window.row(in.window.rows() - 1),
+                                      static_cast<int>(in.window.rows()));
+     }},
     {Method::kArtn, true, [](const MethodInputs& in) { return in.generated->artn; }},
     {Method::kArtnPlus, true, [](const MethodInputs& in) { return in.generated->artn_plus; }},
 };
@@ -216,6 +223,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
       const JointPositions& p = id == Method::kGroundTruth ? t->truth
                               : id == Method::kInter       ? t->inter
                               : id == Method::kHermite     ? t->hermite
+                              : id == Method::kSlerp       ? t->slerp
                               : id == Method::kArtn        ? t->artn
                                                            : t->artn_plus;
       out.input.tracks.push_back({method_name(id), render::method_colour(id), draw(p)});
@@ -235,8 +243,9 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     }
     return out;
   }
-  // The profile, retargeted: the clip sampled at the model's f frame times over the key span.
-  const int f = model->info.frames;
+  // The profile, retargeted: the clip sampled at the model's f frame times over the key span (f
+  // from the one route of core/clip_transition.hpp, model_length_for_span).
+  const int f = model_length_for_span(model->info, clip.fps(), last - first + 1).frames;
   JointPositions sampled(f, rig.positions.cols());
   for (int k = 0; k < f; ++k) {
     const double row = first + static_cast<double>(k) * (last - first) / (f - 1);
@@ -251,7 +260,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   out.input.keys.row(0) = window.row(0);
   out.input.keys.row(1) = window.row(f - 1);
   out.input.yaw_deg = facing_yaw_deg(model->info.profile, window);
-  const MethodInputs method_inputs{window, &generated};
+  const MethodInputs method_inputs{window, &generated, &model->info.profile};
   for (Method id : ids) out.input.tracks.push_back({method_name(id), render::method_colour(id), source_of(id).frames(method_inputs)});
   out.frames = f;
   out.fps = clip.fps() * (f - 1) / std::max(1, last - first);
@@ -373,7 +382,11 @@ int cmd_render(const Argv& argv) {
     if (!loaded) return fail("render", loaded.message());
     model.emplace(std::move(*loaded));
   }
-  const JointProfile profile = model ? model->info.profile : cmu_aclstm_22_names();
+  // Without a model, the profile's rest offsets come from the clip when it has the profile's rig
+  // (SLERP runs on them); a rig of its own is drawn on its own skeleton.
+  JointProfile profile = model ? model->info.profile : cmu_aclstm_22_names();
+  if (!model)
+    if (auto own = profile_for_clips({r.clip}, cmu_aclstm_22_names())) profile = *own;
   auto rig = read_rig_input(r.clip, profile, rig_flags);
   if (!rig) return fail("render", rig.message());
   const bool native = rig->mapping.by_name();
@@ -397,11 +410,13 @@ int cmd_render(const Argv& argv) {
   MotionClip clip = profile_clip(*rig);
   if (model && std::abs(clip.fps - model->info.fps) > 1e-6) clip = resample(clip, model->info.fps);
 
-  frames = set.given("--frames") ? r.frames : model ? model->info.frames : 30;
+  frames = set.given("--frames") ? r.frames : model ? default_span_frames(model->info, model->info.fps) : 30;
   if (Status s = check_range("--frames", frames, 2, 100000); !s) return usage_error("render", s.message());
-  if (model && frames != model->info.frames)
-    return usage_error("render", "flag --frames: " + std::to_string(frames) + " differs from the model's f = " +
-                                     std::to_string(model->info.frames));
+  if (model && !covers_length(model->info, frames))
+    return usage_error("render", "flag --frames: " + std::to_string(frames) +
+                                     (model->info.min_frames > 0 ? " is outside the model's lengths [" + std::to_string(model->info.min_frames) +
+                                                                       ", " + std::to_string(model->info.frames) + "]"
+                                                                 : " differs from the model's f = " + std::to_string(model->info.frames)));
   if (clip.frame_count() < frames)
     return fail("render", r.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
                               std::to_string(frames));
@@ -420,7 +435,7 @@ int cmd_render(const Argv& argv) {
   input.keys.row(1) = window.row(frames - 1);
   input.first_frame = r.start;
   input.yaw_deg = facing_yaw_deg(profile, window);
-  const MethodInputs method_inputs{window, generated ? &*generated : nullptr};
+  const MethodInputs method_inputs{window, generated ? &*generated : nullptr, &profile};
   for (Method id : ids) {
     const MethodSource& source = source_of(id);
     if (source.needs_model && !model) return usage_error("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");

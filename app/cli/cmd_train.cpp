@@ -35,7 +35,11 @@ const char* kHelp =
     "flag given still overrides it. Writes the model with the best validation loss to --out after\n"
     "every improving epoch, a CSV log and a checkpoint every --checkpoint-every epochs and on\n"
     "Ctrl-C. --resume continues exactly where it stopped. When training ends, Algorithm 1 chooses\n"
-    "the ARTN+ index: on the training windows for the paper's recipe, else on the validation clip.";
+    "the ARTN+ index: on the training windows for the paper's recipe, else on the validation clip.\n"
+    "Inputs of any rig are mapped and retargeted onto the 22-joint profile as `generate` does\n"
+    "(--mapping, --units, --up). --min-frames M trains one model for every length M … F at --fps\n"
+    "(a time-to-arrival input; Algorithm 1 then runs per length). The general model (README \"The\n"
+    "general model\"): --fps 30 --frames 60 --min-frames 5 --split take, see tools/train_general.";
 
 // "0.8,1.25" → {0.8, 1.25}; errors name the bad item.
 Result<std::vector<double>> time_warps(const std::string& list) {
@@ -111,7 +115,7 @@ int cmd_train(const Argv& argv) {
   const RigFlags rig(set);
   set.text("--profile-from", profile_from, "M.safetensors|F.bvh",
            "the profile (joints, rest offsets) to train on: a model's, or a clip of the profile's own rig")
-      ->default_str("the first input clip of the cmu-aclstm-22 rig");
+      ->default_str("the first input clip of the cmu-aclstm-22 rig, else the shipped models'");
   set.text("--data", data_note, "TEXT", "what the clips are, stored in the model")->default_str("recognised from the input folders");
   set.text("--licence", licence, "TEXT", "the licence that follows from the data, stored in the model")
       ->default_str("recognised from the input folders");
@@ -195,6 +199,16 @@ int cmd_train(const Argv& argv) {
   Result<JointProfile> profile = Error{"no profile"};
   if (profile_from.empty()) {
     profile = profile_for_inputs(*paths, cmu_aclstm_22_names());
+    if (!profile) {
+      // No clip of the profile's own rig among the inputs (a folder of another rig): the shipped
+      // models' profile, so a folder of any rig trains with one command.
+      const auto shipped = shipped_model_path("martial", 30);
+      if (auto m = load_model(shipped)) {
+        std::printf("no input has the %s rig: the profile (joints, rest offsets) of %s\n",
+                    cmu_aclstm_22_names().name.c_str(), shipped.string().c_str());
+        profile = m->info.profile;
+      }
+    }
   } else if (std::filesystem::path(profile_from).extension() == ".safetensors") {
     auto m = load_model(profile_from);
     profile = m ? Result<JointProfile>(m->info.profile) : Result<JointProfile>(Error{"--profile-from: " + m.message()});

@@ -37,12 +37,22 @@ Result<RigClip> read_rig_clip(const std::filesystem::path& path, const JointProf
   return remap_rig_clip(std::move(rig), profile, options);
 }
 
+namespace {
+
+// Whether the model's view of `rig` at `fps` is resampled: only a usable rig at another rate
+// (relative difference above 1e-3, so a model of 120.00004 fps keeps a 120 fps clip's frames).
+bool resampled_at(const RigClip& rig, double fps) {
+  return rig.retarget && fps > 0 && std::abs(rig.clip.fps() - fps) > 1e-3 * fps;
+}
+
+}  // namespace
+
 MotionClip model_view(const RigClip& rig, double fps) {
   MotionClip out;
   out.source = rig.clip.source;
   out.fps = rig.clip.fps();
   out.positions = to_model(*rig.retarget, rig.positions);
-  if (fps > 0 && !rig.retarget->own_rig && std::abs(out.fps - fps) > 1e-6) out = resample(out, fps);
+  if (resampled_at(rig, fps)) out = resample(out, fps);
   return out;
 }
 
@@ -60,10 +70,9 @@ JointPositions display_positions(const RigClip& rig, const JointPositions& file_
 }
 
 int clip_frame_of(const RigClip& rig, int frame, double model_fps) {
-  // The model's view keeps the file's frames for its own rig (model_view) and for a rig it cannot
-  // use (nothing is resampled); else it is resampled to the model's rate.
-  const bool same_rate = !rig.retarget || rig.retarget->own_rig || !(model_fps > 0);
-  const double f = same_rate ? frame : frame * rig.clip.fps() / model_fps;
+  // The model's view keeps the file's frames at the model's own rate and for a rig it cannot use
+  // (nothing is resampled); else it is resampled to the model's rate (model_view).
+  const double f = resampled_at(rig, model_fps) ? frame * rig.clip.fps() / model_fps : frame;
   return std::clamp(static_cast<int>(std::lround(f)), 0, std::max(0, rig.clip.frame_count() - 1));
 }
 

@@ -42,7 +42,8 @@ Result<RigClip> read_rig_clip(const std::filesystem::path& path, const JointProf
 Result<RigClip> remap_rig_clip(RigClip rig, const JointProfile& profile, const RigClipOptions& options = {});
 
 // The clip as the model sees it (retarget present): the profile's joints in model cm, Y up,
-// resampled to `fps` (0 = the clip's rate); the model's own rig exactly as load_clips reads it.
+// resampled to `fps` when the clip's rate differs from it by more than 0.1 % (0 = the clip's
+// rate); the model's own rig at its own rate exactly as load_clips reads it.
 MotionClip model_view(const RigClip& rig, double fps);
 
 // The clip's own skeleton seen in the model's space without changing its lengths: file positions

@@ -285,7 +285,9 @@ class StudioGui : public ::testing::Test {
     env.erase(std::remove_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("XDG_PICTURES_DIR=", 0) == 0; }),
               env.end());
 
+    // martial-30 named, not the default (the general model): the minute switches f = 30 → 60 → 30.
     studio.pid = spawn({INBETWEEN_STUDIO_EXE, "--width", std::to_string(kWindowWidth), "--height", std::to_string(kWindowHeight),
+                        "--model", std::string(INBETWEEN_SOURCE_DIR) + "/assets/models/martial-30.safetensors",
                         "--report-state", report.string()},
                        env, log);
     ASSERT_GT(studio.pid, 0) << "cannot start " << INBETWEEN_STUDIO_EXE;
