@@ -1,7 +1,7 @@
-// Checks a studio screenshot against the layout file written with it: five panes (3 on top, 2
+// Checks a studio screenshot against the layout file written with it: six panes (3 on top, 3
 // below, none overlapping), each titled and showing a skeleton in its method's colour (ground truth
-// grey, INTER red, HERMITE amber, ARTN green, ARTN+ blue), and an error plot holding curves in the
-// four method colours. Prints what it found; exit 1 on failure.
+// grey, INTER red, SLERP purple, HERMITE amber, ARTN green, ARTN+ blue), and an error plot holding
+// curves in the method colours. Prints what it found; exit 1 on failure.
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
 
@@ -34,8 +34,8 @@ struct Rgb {
 
 // The panes in order and the colour each is drawn in (render/methods.hpp), in 0..255.
 constexpr inbetween::Method kPaneMethods[] = {inbetween::Method::kGroundTruth, inbetween::Method::kInter,
-                                              inbetween::Method::kHermite, inbetween::Method::kArtn,
-                                              inbetween::Method::kArtnPlus};
+                                              inbetween::Method::kSlerp,       inbetween::Method::kHermite,
+                                              inbetween::Method::kArtn,        inbetween::Method::kArtnPlus};
 Rgb rgb_of(inbetween::Method m) {
   const glm::vec4 c = inbetween::render::method_colour(m);
   return {int(std::lround(c.r * 255)), int(std::lround(c.g * 255)), int(std::lround(c.b * 255))};
@@ -81,13 +81,14 @@ int main(int argc, char** argv) {
   };
   bool ok = true;
   const auto& panes = layout->find("panes")->as_array();
-  constexpr size_t kPanes = 5;
+  constexpr size_t kPanes = 6;
   if (panes.size() != kPanes) std::printf("FAIL: %zu panes, expected %zu\n", panes.size(), kPanes), ok = false;
   Rgb colours[kPanes];
   const char* titles[kPanes];
   for (size_t i = 0; i < kPanes; ++i) colours[i] = rgb_of(kPaneMethods[i]), titles[i] = inbetween::method_name(kPaneMethods[i]);
-  const char* names[kPanes] = {"ground truth (grey)", "INTER (red)", "HERMITE (amber)", "ARTN (green)", "ARTN+ (blue)"};
-  // The layout: titles in order (ARTN+'s carries its index), 3 panes on top and 2 below, disjoint.
+  const char* names[kPanes] = {"ground truth (grey)", "INTER (red)", "SLERP (purple)", "HERMITE (amber)", "ARTN (green)",
+                               "ARTN+ (blue)"};
+  // The layout: titles in order (ARTN+'s carries its index), 3 panes on top and 3 below, disjoint.
   for (size_t i = 0; i < panes.size() && i < kPanes; ++i) {
     const std::string title = panes[i].find("title")->as_string();
     const std::string expected = titles[i];
@@ -98,8 +99,8 @@ int main(int argc, char** argv) {
   for (const auto& p : panes) rects.push_back(rect(p));
   if (rects.size() == kPanes) {
     const bool rows = rects[0].y == rects[1].y && rects[1].y == rects[2].y && rects[3].y == rects[4].y &&
-                      rects[3].y >= rects[0].y + rects[0].h;
-    std::printf("%s panes in rows of 3 and 2\n", rows ? "ok  " : "FAIL"), ok = ok && rows;
+                      rects[4].y == rects[5].y && rects[3].y >= rects[0].y + rects[0].h;
+    std::printf("%s panes in rows of 3 and 3\n", rows ? "ok  " : "FAIL"), ok = ok && rows;
   }
   for (size_t i = 0; i < rects.size(); ++i)
     for (size_t k = i + 1; k < rects.size(); ++k) {

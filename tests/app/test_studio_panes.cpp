@@ -19,11 +19,11 @@ namespace {
 const render::Viewport kArea{0, 0, 1280, 720};
 constexpr int kGapSlackPx = 4;  // a pane is its share of the area less the gaps between panes
 
-ViewInput five_tracks(int frame, bool onion) {
+ViewInput six_tracks(int frame, bool onion) {
   ViewInput in;
   in.parents = cmu_aclstm_22_names().parents;
   const int J = static_cast<int>(in.parents.size());
-  for (const char* label : {"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}) {
+  for (const char* label : {"Ground truth", "INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"}) {
     PaneTrack t{label, {0.5f, 0.5f, 0.5f, 1}, JointPositions::Zero(30, 3 * J)};
     for (int r = 0; r < 30; ++r) t.frames.row(r).setConstant(static_cast<float>(r));  // frame r sits at r cm
     in.tracks.push_back(t);
@@ -37,9 +37,9 @@ ViewInput five_tracks(int frame, bool onion) {
   return in;
 }
 
-// The same without ground truth (posed or edited keys): the four methods only.
+// The same without ground truth (posed or edited keys): the five methods only.
 ViewInput method_tracks_only() {
-  ViewInput in = five_tracks(3, false);
+  ViewInput in = six_tracks(3, false);
   in.tracks.erase(in.tracks.begin());
   in.has_ground_truth = false;
   in.ground_truth_note = "No ground truth: the keys are posed.";
@@ -78,8 +78,8 @@ std::vector<std::string> titles(const std::vector<render::Scene>& panes) {
 
 TEST(StudioPanes, CurrentFrameIsLiveAndTheRestIsStatic) {
   for (bool onion : {false, true}) {
-    const auto a = build_panes(five_tracks(7, onion)), b = build_panes(five_tracks(12, onion));
-    ASSERT_EQ(a.size(), 5u);
+    const auto a = build_panes(six_tracks(7, onion)), b = build_panes(six_tracks(12, onion));
+    ASSERT_EQ(a.size(), 6u);
     for (size_t p = 0; p < a.size(); ++p) {
       EXPECT_TRUE(a[p].cache_static);
       ASSERT_EQ(a[p].live.size(), 1u) << "pane " << p;
@@ -96,25 +96,27 @@ TEST(StudioPanes, CurrentFrameIsLiveAndTheRestIsStatic) {
   }
 }
 
-TEST(StudioPanes, MethodTracksAddHermiteBetweenInterAndArtn) {
+TEST(StudioPanes, MethodTracksPutSlerpAndHermiteBetweenInterAndArtn) {
   Transition t;
   t.inter = JointPositions::Constant(30, 66, 1.0f);
-  t.hermite = JointPositions::Constant(30, 66, 2.0f);
-  t.artn = JointPositions::Constant(30, 66, 3.0f);
-  t.artn_plus = JointPositions::Constant(30, 66, 4.0f);
+  t.slerp = JointPositions::Constant(30, 66, 2.0f);
+  t.hermite = JointPositions::Constant(30, 66, 3.0f);
+  t.artn = JointPositions::Constant(30, 66, 4.0f);
+  t.artn_plus = JointPositions::Constant(30, 66, 5.0f);
   const JointPositions gt = JointPositions::Zero(30, 66);
   for (bool with_gt : {true, false}) {
     const auto tracks = method_tracks(with_gt ? std::optional<JointPositions>(gt) : std::nullopt, t);
     const std::vector<std::string> expected =
-        with_gt ? std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}
-                : std::vector<std::string>{"INTER", "HERMITE", "ARTN", "ARTN+"};
+        with_gt ? std::vector<std::string>{"Ground truth", "INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"}
+                : std::vector<std::string>{"INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"};
     ASSERT_EQ(tracks.size(), expected.size());
     for (size_t i = 0; i < tracks.size(); ++i) {
       EXPECT_EQ(tracks[i].label, expected[i]);
       EXPECT_EQ(tracks[i].frames(0, 0), with_gt ? static_cast<float>(i) : static_cast<float>(i + 1)) << expected[i];
     }
-    const auto& hermite = tracks[with_gt ? 2 : 1];
+    const auto& hermite = tracks[with_gt ? 3 : 2];
     EXPECT_EQ(hermite.colour, render::method_colour(Method::kHermite));
+    EXPECT_EQ(tracks[with_gt ? 2 : 1].colour, render::method_colour(Method::kSlerp));
   }
 }
 
@@ -132,15 +134,31 @@ TEST(StudioPanes, FivePanesThreeOnTopAndTwoBelow) {
   EXPECT_NEAR(v[0].width, kArea.width / 3, kGapSlackPx);
   EXPECT_NEAR(v[3].width, kArea.width / 2, kGapSlackPx);
 
-  // build_panes lays the five tracks out the same, in order.
-  const auto panes = build_panes(five_tracks(5, false));
+  // build_panes lays the five methods out the same, in order, when there is no ground truth.
+  const ViewInput in = method_tracks_only();
+  const auto panes = build_panes(in);
   ASSERT_EQ(panes.size(), 5u);
   for (size_t p = 0; p < panes.size(); ++p) expect_same(panes[p].viewport, v[p]);
-  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}));
-  EXPECT_EQ(pane_count(five_tracks(5, false)), 5);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"}));
+  EXPECT_EQ(pane_count(in), 5);
 }
 
-TEST(StudioPanes, FourPanesTwoByTwoWithoutGroundTruth) {
+TEST(StudioPanes, SixPanesThreeOnTopAndThreeBelowWithGroundTruth) {
+  const auto v = pane_viewports(kArea, Layout::kPanes, 6);
+  ASSERT_EQ(v.size(), 6u);
+  expect_disjoint_inside(v, kArea);
+  for (int i : {1, 2}) EXPECT_EQ(v[i].y, v[0].y) << "top row";
+  for (int i : {4, 5}) EXPECT_EQ(v[i].y, v[3].y) << "bottom row";
+  for (const auto& p : v) EXPECT_NEAR(p.width, kArea.width / 3, kGapSlackPx);
+  const auto panes = build_panes(six_tracks(5, false));
+  ASSERT_EQ(panes.size(), 6u);
+  for (size_t p = 0; p < panes.size(); ++p) expect_same(panes[p].viewport, v[p]);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"}));
+  EXPECT_EQ(pane_count(six_tracks(5, false)), 6);
+}
+
+// Four panes (a layout of pane_viewports kept for four tracks) are two by two.
+TEST(StudioPanes, FourPanesTwoByTwo) {
   const auto v = pane_viewports(kArea, Layout::kPanes, 4);
   ASSERT_EQ(v.size(), 4u);
   expect_disjoint_inside(v, kArea);
@@ -151,36 +169,29 @@ TEST(StudioPanes, FourPanesTwoByTwoWithoutGroundTruth) {
   EXPECT_GT(v[2].y, v[0].y + v[0].height - 1);
   EXPECT_NEAR(v[0].width, kArea.width / 2, kGapSlackPx);
   EXPECT_NEAR(v[0].height, kArea.height / 2, kGapSlackPx);
-
-  const ViewInput in = method_tracks_only();
-  EXPECT_EQ(pane_count(in), 4);
-  const auto panes = build_panes(in);
-  ASSERT_EQ(panes.size(), 4u);
-  for (size_t p = 0; p < panes.size(); ++p) expect_same(panes[p].viewport, v[p]);
-  EXPECT_EQ(titles(panes), (std::vector<std::string>{"INTER", "HERMITE", "ARTN", "ARTN+"}));
 }
 
 TEST(StudioPanes, BeforeAResultEveryPaneIsLaidOutWithItsTitle) {
-  // Keys from a clip (ground truth) but nothing generated yet: the five panes, keys only.
-  ViewInput in = five_tracks(0, false);
+  // Keys from a clip (ground truth) but nothing generated yet: the six panes, keys only.
+  ViewInput in = six_tracks(0, false);
   in.tracks.clear();
   in.has_ground_truth = false;
   const auto panes = build_panes(in);
-  ASSERT_EQ(panes.size(), 5u);
-  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "HERMITE", "ARTN", "ARTN+"}));
+  ASSERT_EQ(panes.size(), 6u);
+  EXPECT_EQ(titles(panes), (std::vector<std::string>{"Ground truth", "INTER", "SLERP", "HERMITE", "ARTN", "ARTN+"}));
   for (const auto& p : panes) EXPECT_TRUE(p.live.empty());
   in.ground_truth_note = "No ground truth: the keys are posed.";
-  EXPECT_EQ(build_panes(in).size(), 4u);
+  EXPECT_EQ(build_panes(in).size(), 5u);
 }
 
 TEST(StudioPanes, OverlayIsOnePaneWithEveryTrack) {
-  ViewInput in = five_tracks(3, false);
+  ViewInput in = six_tracks(3, false);
   in.layout = Layout::kOverlay;
-  EXPECT_EQ(pane_viewports(kArea, Layout::kOverlay, 5).size(), 1u);
+  EXPECT_EQ(pane_viewports(kArea, Layout::kOverlay, 6).size(), 1u);
   EXPECT_EQ(pane_count(in), 1);
   const auto panes = build_panes(in);
   ASSERT_EQ(panes.size(), 1u);
-  EXPECT_EQ(panes[0].live.size(), 5u);
+  EXPECT_EQ(panes[0].live.size(), 6u);
   std::vector<std::string> labels;
   for (const auto& l : panes[0].overlay.labels) labels.push_back(l.text);
   EXPECT_NE(std::find(labels.begin(), labels.end(), "HERMITE"), labels.end());

@@ -309,40 +309,44 @@ TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   const Transition t = generator.generate(s.transition_keys());
   const JointPositions truth = *s.ground_truth();
   EXPECT_EQ((std::vector<Method>(kCurveMethodIds.begin(), kCurveMethodIds.end())),
-            (std::vector<Method>{Method::kInter, Method::kHermite, Method::kArtn, Method::kArtnPlus}));
+            (std::vector<Method>{Method::kInter, Method::kSlerp, Method::kHermite, Method::kArtn, Method::kArtnPlus}));
   for (ErrorSpace space : {ErrorSpace::kFeatures, ErrorSpace::kGlobal, ErrorSpace::kNormalized}) {
     SCOPED_TRACE(space_name(space));
     const ErrorCurves c = error_curves(t, truth, space, s.model()->info.normalizer);
     // Each curve is its own method's, in the requested space.
     const FeatureMatrix gt = in_space(truth, space, &s.model()->info.normalizer);
-    const JointPositions* methods[] = {&t.inter, &t.hermite, &t.artn, &t.artn_plus};
+    const JointPositions* methods[] = {&t.inter, &t.slerp, &t.hermite, &t.artn, &t.artn_plus};
     for (int m = 0; m < kCurveMethods; ++m) {
       const FeatureMatrix p = in_space(*methods[m], space, &s.model()->info.normalizer);
       ASSERT_EQ(c.per_frame[m].size(), 30) << method_key(kCurveMethodIds[m]);
       EXPECT_TRUE(c.per_frame[m].isApprox(frame_errors(p, gt))) << method_key(kCurveMethodIds[m]);
       EXPECT_FLOAT_EQ(c.eq1[m], eq1_error(p, gt)) << method_key(kCurveMethodIds[m]);
     }
-    // HERMITE is not INTER (it starts with the root's velocity g_2).
+    // HERMITE is not INTER (it starts with the root's velocity g_2), nor is SLERP.
+    EXPECT_GT((c.per_frame[2] - c.per_frame[0]).cwiseAbs().maxCoeff(), kPositionToleranceCm);
     EXPECT_GT((c.per_frame[1] - c.per_frame[0]).cwiseAbs().maxCoeff(), kPositionToleranceCm);
   }
   // In global positions HERMITE starts on x_1 and rests on x_f: no error at frame 1 nor at frame f.
   // (In feature spaces the root slot is a velocity, which the keys do not pin at x_f.)
   const ErrorCurves c = error_curves(t, truth, ErrorSpace::kGlobal, s.model()->info.normalizer);
+  EXPECT_NEAR(c.per_frame[2][0], 0, kPositionToleranceCm);
+  EXPECT_NEAR(c.per_frame[2][29], 0, kPositionToleranceCm);
+  EXPECT_GT(c.per_frame[2].segment(1, 28).maxCoeff(), kPositionToleranceCm);  // an error between the keys
+  // SLERP passes through the keys too (core/slerp.hpp: the keys bit for bit).
   EXPECT_NEAR(c.per_frame[1][0], 0, kPositionToleranceCm);
   EXPECT_NEAR(c.per_frame[1][29], 0, kPositionToleranceCm);
-  EXPECT_GT(c.per_frame[1].segment(1, 28).maxCoeff(), kPositionToleranceCm);  // an error between the keys
 
   // By hand: every method is the truth but HERMITE, 3 cm off in one coordinate of frame 11, so its
   // curve alone sets the plot's scale.
   constexpr float kOffCm = 3.0f;
   Transition exact;
-  exact.inter = exact.hermite = exact.artn = exact.artn_plus = truth;
+  exact.inter = exact.slerp = exact.hermite = exact.artn = exact.artn_plus = truth;
   exact.hermite(10, 4) += kOffCm;
   const ErrorCurves e = error_curves(exact, truth, ErrorSpace::kGlobal, s.model()->info.normalizer);
-  EXPECT_NEAR(e.per_frame[1][10], kOffCm, kPositionToleranceCm);
-  EXPECT_NEAR(e.eq1[1], kOffCm / 30, kPositionToleranceCm);
+  EXPECT_NEAR(e.per_frame[2][10], kOffCm, kPositionToleranceCm);
+  EXPECT_NEAR(e.eq1[2], kOffCm / 30, kPositionToleranceCm);
   EXPECT_NEAR(e.max_error, kOffCm, kPositionToleranceCm);
-  for (int m : {0, 2, 3}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << method_key(kCurveMethodIds[m]);
+  for (int m : {0, 1, 3, 4}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << method_key(kCurveMethodIds[m]);
 }
 
 TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {

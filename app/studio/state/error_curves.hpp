@@ -1,4 +1,4 @@
-// What the error panel shows: per-frame errors of INTER, HERMITE, ARTN and ARTN+ against the
+// What the error panel shows: per-frame errors of INTER, SLERP, HERMITE, ARTN and ARTN+ against the
 // ground truth and each method's Eq. 1 total, in one named space (core/data/metrics.hpp). Not for: plotting.
 #pragma once
 #include <array>
@@ -12,14 +12,14 @@
 namespace inbetween::studio {
 
 // The methods with a curve, in curve order (names in core/method.hpp, colours in render/methods.hpp).
-inline constexpr int kCurveMethods = 4;
-inline constexpr std::array<Method, kCurveMethods> kCurveMethodIds = {Method::kInter, Method::kHermite, Method::kArtn,
-                                                                      Method::kArtnPlus};
-inline constexpr int kArtnPlusCurve = 3;  // ARTN+ equals ARTN up to its index: the panel draws it apart
+inline constexpr int kCurveMethods = 5;
+inline constexpr std::array<Method, kCurveMethods> kCurveMethodIds = {Method::kInter, Method::kSlerp, Method::kHermite,
+                                                                      Method::kArtn, Method::kArtnPlus};
+inline constexpr int kArtnPlusCurve = 4;  // ARTN+ equals ARTN up to its index: the panel draws it apart
 
 struct ErrorCurves {
   ErrorSpace space = ErrorSpace::kFeatures;
-  std::array<Eigen::VectorXf, kCurveMethods> per_frame;  // [INTER, HERMITE, ARTN, ARTN+], each (f)
+  std::array<Eigen::VectorXf, kCurveMethods> per_frame;  // [INTER, SLERP, HERMITE, ARTN, ARTN+], each (f)
   std::array<float, kCurveMethods> eq1{};                // Eq. 1 over the whole transition, same order
   float max_error = 0;                                   // over all curves (plot scale)
   int index = 0;                                         // ARTN+ index (1-based)

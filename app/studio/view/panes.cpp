@@ -35,6 +35,7 @@ struct PaneMethod {
   JointPositions Transition::*frames;
 };
 constexpr PaneMethod kPaneMethods[] = {{Method::kInter, &Transition::inter},
+                                       {Method::kSlerp, &Transition::slerp},
                                        {Method::kHermite, &Transition::hermite},
                                        {Method::kArtn, &Transition::artn},
                                        {Method::kArtnPlus, &Transition::artn_plus}};

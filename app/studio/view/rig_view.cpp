@@ -32,6 +32,7 @@ RigView rig_view(const RigClip& rig, const ClipTransition& t, int frames) {
   v.truth = shown(t.truth);
   v.transition.inter = shown(t.inter);
   v.transition.hermite = shown(t.hermite);
+  if (t.slerp.rows() > 0) v.transition.slerp = shown(t.slerp);
   // Without the model (a rig it cannot use) ARTN and ARTN+ stay empty; the caller says why.
   if (t.has_model) {
     v.transition.artn = shown(t.artn);
