@@ -214,7 +214,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
           d.block<1, 3>(r, 3 * j) = (to_draw * p.block<1, 3>(r, 3 * j).transpose()).transpose();
       return d;
     };
-    for (const Joint& j : clip.skeleton.joints) out.input.parents.push_back(j.parent);
+    out.input.parents = drawn_parents(clip.skeleton, rig.positions, rig.space.unit.cm);
     const JointPositions truth = draw(t->truth);
     out.input.keys.resize(2, truth.cols());
     out.input.keys.row(0) = truth.row(0);

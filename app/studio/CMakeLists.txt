@@ -36,7 +36,7 @@ target_link_libraries(inbetween_studio_view PUBLIC inbetween::studio_state inbet
 inbetween_warnings(inbetween_studio_view)
 inbetween_optimization(inbetween_studio_view)
 
-set(STUDIO_DEFAULT_MODEL "${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors")
+set(STUDIO_DEFAULT_MODEL "${PROJECT_SOURCE_DIR}/assets/models/general.safetensors")
 
 # The studio's own tests live in tests/studio. tests/ is configured after app/, so they are added
 # at the end of the top-level directory, where inbetween_add_test exists (once, should tests/ add

@@ -69,6 +69,21 @@ JointPositions display_positions(const RigClip& rig, const JointPositions& file_
   return out;
 }
 
+std::vector<int> drawn_parents(const Skeleton& s, const JointPositions& positions, double cm_per_unit) {
+  std::vector<int> parents;
+  for (const Joint& j : s.joints) parents.push_back(j.parent);
+  if (s.joints.empty() || positions.rows() < 2) return parents;
+  const Eigen::MatrixXf root = positions.leftCols(3);
+  const bool still = ((root.rowwise() - root.row(0)).rowwise().norm().maxCoeff() * cm_per_unit) < 1e-3;
+  if (!still) return parents;
+  for (size_t k = 1; k < s.joints.size(); ++k) {
+    if (s.joints[k].parent != 0) continue;
+    const Eigen::VectorXf d = (positions.middleCols(3 * static_cast<Eigen::Index>(k), 3) - root).rowwise().norm();
+    if ((d.maxCoeff() - d.minCoeff()) * cm_per_unit > kReferenceTravelCm) parents[k] = -1;
+  }
+  return parents;
+}
+
 int clip_frame_of(const RigClip& rig, int frame, double model_fps) {
   // The model's view keeps the file's frames at the model's own rate and for a rig it cannot use
   // (nothing is resampled); else it is resampled to the model's rate (model_view).

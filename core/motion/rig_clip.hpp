@@ -51,6 +51,14 @@ MotionClip model_view(const RigClip& rig, double fps);
 // and up axis without a usable mapping). (frames, 3 × joints).
 JointPositions display_positions(const RigClip& rig, const JointPositions& file_positions);
 
+// The bones to draw for a clip's own skeleton: each joint's parent, except that a joint whose
+// parent is a reference node (the file's root, standing still for the whole clip, e.g. Bandai
+// Namco's joint_Root at the origin, MotionBuilder's Reference) while the joint's distance to it
+// changes by more than kReferenceTravelCm is drawn as a root itself: that "bone" is the body's
+// path across the room, not part of the body. positions: forward_kinematics (frames, 3 × joints).
+inline constexpr double kReferenceTravelCm = 20;
+std::vector<int> drawn_parents(const Skeleton& s, const JointPositions& positions, double cm_per_unit = 1);
+
 // The nearest file frame to frame `frame` of the model's view at `model_fps` (both 0-based): the
 // same frame for the model's own rig and for a rig the model cannot use.
 int clip_frame_of(const RigClip& rig, int frame, double model_fps);

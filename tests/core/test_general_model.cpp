@@ -297,5 +297,28 @@ TEST(AnyRigClips, SeeWhatGenerateSeesOnEveryRig) {
   EXPECT_NE(none.message().find("--profile-from"), std::string::npos) << none.message();
 }
 
+// A reference root standing still (Bandai Namco's joint_Root at the origin) is not a bone to the
+// walking hips: they are drawn as a root; a root that moves keeps its bones.
+TEST(DrawnParents, AStillReferenceRootIsNotABoneToTheTravellingBody) {
+  Skeleton s;
+  s.joints.resize(3);
+  s.joints[0].name = "joint_Root";
+  s.joints[1].name = "Hips", s.joints[1].parent = 0;
+  s.joints[2].name = "Spine", s.joints[2].parent = 1;
+  JointPositions p = JointPositions::Zero(4, 9);
+  for (int t = 0; t < 4; ++t) {
+    p.block<1, 3>(t, 3) << 30.0f * t, 90, 0;  // the hips walk 90 cm
+    p.block<1, 3>(t, 6) << 30.0f * t, 105, 0;
+  }
+  EXPECT_EQ(drawn_parents(s, p), (std::vector<int>{-1, -1, 1}));
+  EXPECT_EQ(drawn_parents(s, p, 0.1), (std::vector<int>{-1, 0, 1}));  // in mm: 9 cm of travel, a bone
+  JointPositions moving = p;
+  moving(2, 0) = 5;  // the root itself moves: an ordinary bone
+  EXPECT_EQ(drawn_parents(s, moving), (std::vector<int>{-1, 0, 1}));
+  JointPositions standing = p;
+  for (int t = 0; t < 4; ++t) standing.block<1, 6>(t, 3) = p.block<1, 6>(0, 3);  // still hips: a bone
+  EXPECT_EQ(drawn_parents(s, standing), (std::vector<int>{-1, 0, 1}));
+}
+
 }  // namespace
 }  // namespace inbetween

@@ -29,7 +29,7 @@ struct StudioFlags {
   flags::FlagSet set{"inbetween-studio", kAbout};
 
   StudioFlags() {
-    set.text("--model", o.model, "M", "model file")->default_str("assets/models/martial-30.safetensors");
+    set.text("--model", o.model, "M", "model file")->default_str("assets/models/general.safetensors");
     set.repeated("--clip", o.clips, "FILE", "BVH clip to load (repeatable); the first one gives the keys");
     set.whole("--start", start, 0, 1 << 30, "clip frame of the start key (0-based)")->default_str("0");
     set.whole("--end", end, 0, 1 << 30, "clip frame of the end key")->default_str("start + f - 1");

@@ -27,7 +27,7 @@ JointPositions rows_at(const JointPositions& p, int f) {
 
 RigView rig_view(const RigClip& rig, const ClipTransition& t, int frames) {
   RigView v;
-  for (const Joint& j : rig.clip.skeleton.joints) v.parents.push_back(j.parent);
+  v.parents = drawn_parents(rig.clip.skeleton, rig.positions, rig.space.unit.cm);
   auto shown = [&](const JointPositions& p) { return rows_at(display_positions(rig, p), std::max(frames, 2)); };
   v.truth = shown(t.truth);
   v.transition.inter = shown(t.inter);

@@ -52,8 +52,9 @@ void model_section(App& app) {
   if (!m.training_data.empty()) ImGui::TextWrapped("Trained on: %s", m.training_data.c_str());
   if (!m.licence.empty()) {
     const bool non_commercial = m.licence.find("NC") != std::string::npos;
-    if (non_commercial) ImGui::TextColored(kWarning, "Licence: %s", m.licence.c_str());
-    else ImGui::TextWrapped("Licence: %s", m.licence.c_str());
+    if (non_commercial) ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
+    ImGui::TextWrapped("Licence: %s", m.licence.c_str());
+    if (non_commercial) ImGui::PopStyleColor();
   }
   ImGui::TextDisabled("%d joints (%s)", m.profile.joint_count(), m.profile.name.c_str());
 }
