@@ -413,36 +413,47 @@ def cmd_check(args):
 
 # ------------------------------------------------------------------------------- timing
 
-def _paper_model(seed):
-    model = ARTN()  # D = 66, H = 512
+def _paper_model(seed, hidden=512):
+    model = ARTN(H=hidden, E=hidden)  # D = 66; the paper's H = E = 512
     model.reset_parameters(seed)
     return model
+
+
+def bench_lengths(frames, min_frames, steps):
+    """The lengths of the timed steps: f every step, or (--min-frames) steps spread evenly over
+    min_frames … frames, as bench/bench_train.cpp spreads them."""
+    if min_frames <= 0 or steps == 1:
+        return [frames] * steps
+    return [min_frames + round((frames - min_frames) * s / (steps - 1)) for s in range(steps)]
 
 
 def cmd_bench(args):
     torch.set_num_threads(args.threads)
     torch.manual_seed(args.seed)
-    model = _paper_model(args.seed)
+    model = _paper_model(args.seed, args.hidden)
     optimizer = torch.optim.Adam(model.parameters(), lr=LEARNING_RATE)
-    truth = torch.randn(args.frames, args.batch, model.D)
+    truth_all = torch.randn(args.frames, args.batch, model.D)
     target = torch.randn(args.batch, model.D)
-    mask = torch.rand(args.frames, args.batch) < TEACHER_FORCING_PROBABILITY
+    mask_all = torch.rand(args.frames, args.batch) < TEACHER_FORCING_PROBABILITY
 
-    def step():
+    def step(f):
+        truth, mask = truth_all[:f], mask_all[:f]
         optimizer.zero_grad(set_to_none=False)
         loss = sequence_loss(model(truth, target, mask), truth)
         loss.backward()
         optimizer.step()
 
+    lengths = bench_lengths(args.frames, args.min_frames, args.steps)
     for _ in range(args.warmup):
-        step()
+        step(args.frames)
     start = time.perf_counter()
-    for _ in range(args.steps):
-        step()
+    for f in lengths:
+        step(f)
     elapsed = time.perf_counter() - start
     step_s = elapsed / args.steps
     print(json.dumps({"samples_per_s": args.batch / step_s, "threads": args.threads,
-                      "frames": args.frames, "step_s": step_s}))
+                      "frames": args.frames, "min_frames": args.min_frames, "hidden": args.hidden,
+                      "step_s": step_s}))
     return 0
 
 
@@ -486,6 +497,9 @@ def main(argv):
             p.add_argument("--batch", type=int, default=32)
             p.add_argument("--steps", type=int, default=5)
             p.add_argument("--warmup", type=int, default=1)
+            p.add_argument("--hidden", type=int, default=512, help="H = E (the shipped general model: 256)")
+            p.add_argument("--min-frames", type=int, default=0,
+                           help="spread the timed steps' lengths over min … frames (0: frames only)")
         else:
             p.add_argument("--repeats", type=int, default=20)
     args = parser.parse_args(argv)
