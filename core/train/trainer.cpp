@@ -2,6 +2,7 @@
 // a run resumed from a checkpoint produces the same weights as an uninterrupted one.
 #include "core/train/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -279,14 +280,27 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     if (model.info.data_fingerprint != info.data_fingerprint)
       return Error{o.checkpoint.string() + ": checkpoint was made on other data or dataset options (fingerprint differs)"};
     if (state.options_json != info.training_config) {
-      // Epoch count and thread count may change on resume; nothing else may.
+      // Epoch count and thread count may change on resume; nothing else may. Every key of either
+      // side is compared: options written only when set (the recipe of a non-paper run,
+      // min_frames, mirroring, …) are absent on the other side when they were not set there.
       auto a = parse_json(state.options_json);
       auto b = parse_json(info.training_config);
-      if (a && b)
-        for (const auto& [key, value] : b->as_object())
-          if (key != "epochs" && key != "threads" && key != "patience" && a->find(key) && !(*a->find(key) == value))
-            return Error{o.checkpoint.string() + ": option " + key + " differs from the checkpoint (" +
-                         write_json(*a->find(key)) + " there, " + write_json(value) + " now)"};
+      if (!a || !b || !a->is_object() || !b->is_object())
+        return Error{o.checkpoint.string() + ": its training options cannot be read, so a resume cannot be checked"};
+      std::vector<std::string> keys;
+      for (const Json* side : {&*a, &*b})
+        for (const auto& [key, value] : side->as_object())
+          if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+      for (const std::string& key : keys) {
+        if (key == "epochs" || key == "threads" || key == "patience") continue;
+        if (key == "average_decay") continue;  // checked below, with the weight average's own message
+        const Json* there = a->find(key);
+        const Json* now = b->find(key);
+        if (there && now && *there == *now) continue;
+        return Error{o.checkpoint.string() + ": option " + key + " differs from the checkpoint (" +
+                     (there ? write_json(*there) : std::string("not set")) + " there, " +
+                     (now ? write_json(*now) : std::string("not set")) + " now)"};
+      }
     }
     model.info.training_config = info.training_config;
     model.info.training_command = info.training_command;

@@ -180,6 +180,19 @@ TEST(Train, ResumeRefusesChangedOptions) {
   expect_resume_refused(make_fixture("train-changed"), [](TrainOptions& o) { o.learning_rate = 0.5; }, "learning_rate");
 }
 
+// A recipe field changed in either direction, also where the checkpoint has no "recipe" key (the
+// paper's recipe is not written) or the run has none: refused, so a resumed run's model file never
+// describes another recipe than the one it trained with.
+TEST(Train, ResumeRefusesAChangedRecipeEitherWay) {
+  expect_resume_refused(make_fixture("train-recipe-on"), [](TrainOptions& o) { o.recipe.residual = true; }, "option recipe");
+  Fixture general = make_fixture("train-recipe-off");
+  general.options.recipe = Recipe::generalizing();
+  expect_resume_refused(general, [](TrainOptions& o) { o.recipe = Recipe::paper(); }, "not set now");
+  Fixture warped = make_fixture("train-recipe-field");
+  warped.options.recipe = Recipe::generalizing();
+  expect_resume_refused(warped, [](TrainOptions& o) { o.recipe.weight_decay = 0.25; }, "option recipe");
+}
+
 TEST(Train, DivergenceStopsAndKeepsLastGoodFiles) {
   Fixture fx = make_fixture("train-nan");
   fx.options.epochs = 1;
