@@ -162,3 +162,18 @@ foreach(f mocapbank_biovision_crlf pymo_walk_120fps cmu_cgspeed_mixed_eol cmu_am
                      render --model ${shipped_default_m30} --clip ${zoo}/${f}.bvh --start 10
                      --methods gt,inter,hermite,artn,artn+ --out ${scratch}/zoo-${f}.png)
 endforeach()
+
+# The general model (README "The general model"): lengths, the take split and SLERP, wrong input named.
+inbetween_cli_test(dataset_min_frames_above_frames 2 "--min-frames: 70 is outside \\[3, --frames = 60\\]"
+                   dataset --frames 60 --min-frames 70 ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(dataset_clip_list_needs_take_split 2 "a list of clips needs --split take"
+                   dataset --split file --test-clip 08.bvh,09.bvh ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(dataset_take_split_two_names_in_a_group 1 "two clips of take group martial are named"
+                   dataset --split take --test-clip martial/08.bvh,martial/07.bvh ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_length_outside_the_model 2 "flag --length: 61 frames is outside the lengths the model covers, \\[5, 60\\]"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 61 ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_length_of_a_fixed_model 2 "flag --length: 15 frames is outside the lengths the model covers, \\[30, 30\\]"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors --length 15 ${INBETWEEN_DATA_DIR}/martial)
+inbetween_cli_test(eval_general_has_slerp_and_the_field_metrics 0 "\\| NPSS \\(global quaternions\\) \\|"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
+                   --on test ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)

@@ -10,6 +10,10 @@
 #include <set>
 
 #include "core/data/any_rig_clips.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/transition.hpp"
+#include "core/slerp.hpp"
+#include "core/clip_transition.hpp"
 #include "core/data/dataset.hpp"
 #include "core/motion/synthetic.hpp"
 #include "core/train/sampled_sequences.hpp"
@@ -318,6 +322,32 @@ TEST(DrawnParents, AStillReferenceRootIsNotABoneToTheTravellingBody) {
   JointPositions standing = p;
   for (int t = 0; t < 4; ++t) standing.block<1, 6>(t, 3) = p.block<1, 6>(0, 3);  // still hips: a bone
   EXPECT_EQ(drawn_parents(s, standing), (std::vector<int>{-1, 0, 1}));
+}
+
+// SLERP reaches every consumer as itself: the generator's and the clip transition's SLERP are
+// core/slerp's, not another method's frames.
+TEST(SlerpMethod, TransitionsCarrySlerpItself) {
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/general.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  INBETWEEN_REQUIRE_DATA();
+  auto clips = load_any_rig_clips({test::data_dir() / "martial" / "03.bvh"}, model->info.profile);
+  ASSERT_TRUE(clips) << clips.message();
+  const MotionClip c = resample((*clips)[0], 30);
+  TransitionGenerator gen(*model);
+  const Transition t = gen.generate(keys_of(c.positions.middleRows(100, 31)));
+  EXPECT_EQ(t.slerp, slerp_profile_positions(model->info.profile, c.positions.row(100), c.positions.row(130), 31));
+  EXPECT_GT((t.slerp - t.artn_plus).cwiseAbs().maxCoeff(), 1.0f);
+
+  auto clip = read_bvh(test::data_dir() / "martial" / "03.bvh");
+  ASSERT_TRUE(clip);
+  const JointPositions all = forward_kinematics(*clip);
+  auto ct = clip_transition(*clip, all, nullptr, nullptr, nullptr, 200, 260);
+  ASSERT_TRUE(ct) << ct.message();
+  auto expected = slerp_positions(*clip, 200, 260);
+  ASSERT_TRUE(expected);
+  EXPECT_EQ(ct->slerp, *expected);
+  EXPECT_EQ(ct->slerp.row(0), all.row(200));
+  EXPECT_EQ(ct->slerp.row(60), all.row(260));
 }
 
 }  // namespace
