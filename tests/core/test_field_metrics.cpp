@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/data/field_metrics.hpp"
+#include "motion_fixtures.hpp"
 
 namespace inbetween {
 namespace {
@@ -95,18 +96,7 @@ TEST(FieldMetrics, NpssOfSinesOfDifferentFrequencies) {
   EXPECT_NEAR(value, 3.0, kMetricTol);
 }
 
-// The profile of test_slerp.cpp: hip with spine and two legs (coplanar bones, Kabsch of rank 2),
-// chest with neck and two collars (rank 3), one-child joints between, leaves at the ends.
-JointProfile test_profile() {
-  JointProfile p;
-  p.name = "test-11";
-  p.joint_names = {"hip", "spine", "chest", "neck", "head", "lcollar", "rcollar", "lleg", "lfoot", "rleg", "rfoot"};
-  p.parents = {-1, 0, 1, 2, 3, 2, 2, 0, 7, 0, 9};
-  p.rest_offsets_cm.resize(11, 3);
-  p.rest_offsets_cm << 0, 0, 0,  0, 10, 0,  0, 12, 1,  0, 6, 0,  0, 9, 0,  8, 3, -1,  -8, 3, -1,
-                       9, -4, 0,  0, -40, 2,  -9, -4, 0,  0, -40, 2;
-  return p;
-}
+JointProfile test_profile() { return test::eleven_joint_profile(); }
 
 // Rest positions of the profile turned by R about the origin and moved by `root`: (1, 3J).
 JointPositions posed_rest(const JointProfile& p, const Eigen::Matrix3d& R, const Eigen::Vector3d& root) {

@@ -33,6 +33,18 @@ MotionClip named_clip(const std::string& source, int frames) {
   return c;
 }
 
+// The synthetic walk of core/motion/synthetic.hpp as the profile's clip at 120 fps, and the
+// profile with its rest offsets.
+std::pair<MotionClip, JointProfile> synthetic_profile_clip(int frames) {
+  const Clip clip = synthetic_clip(frames);
+  JointProfile profile = *profile_from_skeleton(clip.skeleton, cmu_aclstm_22_names().joint_names, "cmu-aclstm-22");
+  MotionClip mc;
+  mc.source = "synthetic";
+  mc.fps = 120;
+  mc.positions = select_joints(forward_kinematics(clip), *map_profile(clip.skeleton, profile, "synthetic"));
+  return {mc, profile};
+}
+
 TEST(TakeSplit, GroupsAreNamesWithoutTheirTakeNumberElseTheFolder) {
   EXPECT_EQ(take_group("/d/bandai/dataset-2_walk_active_001.bvh"), "bandai/dataset-2_walk_active");
   EXPECT_EQ(take_group("/d/bandai/dataset-2_walk-turn-left_normal_17.bvh"), "bandai/dataset-2_walk-turn-left_normal");
@@ -122,12 +134,7 @@ TEST(Cuts, DrawnLengthsAndOffsetsStayInsideTheWindowAndRepeat) {
 // A cut of the whole window is the fixed-length sequence bit for bit (truth, c and INTER's
 // frames), so a time-to-arrival model at one length sees the fixed-length network's inputs.
 TEST(Cuts, AWholeWindowCutIsTheFixedLengthSequence) {
-  const Clip clip = synthetic_clip(400);
-  const JointProfile profile = *profile_from_skeleton(clip.skeleton, cmu_aclstm_22_names().joint_names, "cmu-aclstm-22");
-  MotionClip mc;
-  mc.source = "synthetic";
-  mc.fps = 120;
-  mc.positions = select_joints(forward_kinematics(clip), *map_profile(clip.skeleton, profile, "synthetic"));
+  const auto [mc, profile] = synthetic_profile_clip(400);
   DatasetOptions o;
   o.frames = 20;
   o.stride = 30;
@@ -223,12 +230,7 @@ TEST(ModelFile, OlderFilesHaveNoGeneralFields) {
 // time-to-arrival table that training moves, and an interrupted run resumes bit for bit.
 TEST(TrainVariableLength, ResumesExactlyAndLearnsTheTable) {
   auto fixture = [](const std::string& name) {
-    const Clip clip = synthetic_clip(900);
-    JointProfile profile = *profile_from_skeleton(clip.skeleton, cmu_aclstm_22_names().joint_names, "cmu-aclstm-22");
-    MotionClip mc;
-    mc.source = "synthetic";
-    mc.fps = 120;
-    mc.positions = select_joints(forward_kinematics(clip), *map_profile(clip.skeleton, profile, "synthetic"));
+    auto [mc, profile] = synthetic_profile_clip(900);
     DatasetOptions d;
     d.frames = 16;
     d.min_frames = 5;

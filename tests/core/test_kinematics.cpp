@@ -8,6 +8,7 @@
 
 #include "core/motion/bvh.hpp"
 #include "core/motion/kinematics.hpp"
+#include "motion_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {
@@ -17,17 +18,7 @@ constexpr double kExactTol_cm = 1e-5;       // float output; cos(90 deg) is 6e-1
 constexpr double kRotationTol = 1e-12;      // entries of a rotation matrix built from 90 deg
 constexpr double kBoneLengthTol_cm = 1e-4;  // real data: |p_child - p_parent| vs |OFFSET|
 
-Joint make_joint(const std::string& name, int parent, Eigen::Vector3d offset_cm,
-                 std::vector<Channel> channels, int first_channel, bool end_site = false) {
-  Joint j;
-  j.name = name;
-  j.parent = parent;
-  j.offset_cm = offset_cm;
-  j.channels = std::move(channels);
-  j.first_channel = first_channel;
-  j.end_site = end_site;
-  return j;
-}
+using test::make_joint;
 
 Eigen::Vector3d position(const std::vector<float>& positions, int joint) {
   const size_t i = 3 * static_cast<size_t>(joint);

@@ -12,6 +12,7 @@
 
 #include "core/motion/kinematics.hpp"
 #include "core/slerp.hpp"
+#include "motion_fixtures.hpp"
 
 namespace inbetween {
 namespace {
@@ -22,17 +23,7 @@ constexpr double kChannelTol_deg = 1e-9;    // channel values recomputed in doub
 constexpr double kPositionTol_cm = 1e-4;    // float positions of a skeleton ~100 cm across
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-Joint make_joint(const std::string& name, int parent, Eigen::Vector3d offset_cm, std::vector<Channel> channels,
-                 int first_channel, bool end_site = false) {
-  Joint j;
-  j.name = name;
-  j.parent = parent;
-  j.offset_cm = offset_cm;
-  j.channels = std::move(channels);
-  j.first_channel = first_channel;
-  j.end_site = end_site;
-  return j;
-}
+using test::make_joint;
 
 // root: Xposition Yposition Zposition Zrotation Xrotation Yrotation (columns 0–5, order ZXY);
 // spine: Xrotation Yrotation Zrotation (columns 6–8, order XYZ); arm: Zrotation (column 9).
@@ -184,19 +175,7 @@ TEST(Slerp, BadKeyFramesAreErrorsThatNameTheClip) {
   }
 }
 
-// A profile: hip (root) with spine and two legs (three coplanar child bones: Kabsch of rank 2),
-// spine → chest with neck and two collars (three independent bones: rank 3), one-child chains
-// below, leaves at the ends.
-JointProfile test_profile() {
-  JointProfile p;
-  p.name = "test-11";
-  p.joint_names = {"hip", "spine", "chest", "neck", "head", "lcollar", "rcollar", "lleg", "lfoot", "rleg", "rfoot"};
-  p.parents = {-1, 0, 1, 2, 3, 2, 2, 0, 7, 0, 9};
-  p.rest_offsets_cm.resize(11, 3);
-  p.rest_offsets_cm << 0, 0, 0,  0, 10, 0,  0, 12, 1,  0, 6, 0,  0, 9, 0,  8, 3, -1,  -8, 3, -1,
-                       9, -4, 0,  0, -40, 2,  -9, -4, 0,  0, -40, 2;
-  return p;
-}
+JointProfile test_profile() { return test::eleven_joint_profile(); }
 
 // Test-side forward kinematics of the profile with local rotations and a root position.
 Eigen::RowVectorXf pose(const JointProfile& p, const std::vector<Eigen::Quaterniond>& local, const Eigen::Vector3d& root) {
