@@ -71,7 +71,9 @@ int cmd_eval(const Argv& argv) {
 
   auto clips = read_rig_inputs(*paths, model->info.profile, rig);
   if (!clips) return fail("eval", clips.message());
-  if (auto s = check_named_clips(*clips, o); !s) return fail("eval", s.message());
+  // --all uses every window of the clips given: the model's named held-out clips need not be among them.
+  if (!all)
+    if (auto s = check_named_clips(*clips, o); !s) return fail("eval", s.message());
   const Dataset d = make_dataset(std::move(*clips), o);
   if (on == "validation" && d.validation.empty())
     return fail("eval", "--on validation: the model's split has no validation clip (trained with --validation-clips 0)");
