@@ -222,10 +222,12 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     const nn::ArtnShape& s = loaded->net.shape();
     const std::string where = "--init-from " + o.init_from.string() + ": ";
     if (s.feature_dim != shape.feature_dim || s.hidden != shape.hidden || s.encoder != shape.encoder ||
-        s.dec1 != shape.dec1 || s.dec2 != shape.dec2 || s.tta != shape.tta)
+        s.dec1 != shape.dec1 || s.dec2 != shape.dec2)
       return Error{where + "width " + std::to_string(s.hidden) + " differs from this run's " + std::to_string(shape.hidden) +
-                   " (pass the same --hidden)" + (s.tta != shape.tta ? std::string("; its time-to-arrival rows ") + std::to_string(s.tta) +
-                   " differ from this run's " + std::to_string(shape.tta) + " (the same --frames and --min-frames)" : std::string()) + ""};
+                   " (pass the same --hidden)"};
+    if (s.tta != shape.tta)
+      return Error{where + "its time-to-arrival table has " + std::to_string(s.tta) + " rows, this run's " +
+                   std::to_string(shape.tta) + " (pass the --frames and --min-frames it was trained with)"};
     if (loaded->info.profile.joint_names != profile_names.joint_names)
       return Error{where + "its profile " + loaded->info.profile.name + " is not this run's " + profile_names.name};
     // The recipe fixes what the weights mean (time warps and root pinning do not).
