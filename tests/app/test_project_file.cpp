@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/studio/state/project_file.hpp"
+#include "app/studio/state/studio_state.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/motion/synthetic.hpp"
 #include "tests/test_support.hpp"
@@ -103,6 +104,27 @@ TEST(ProjectFile, CorruptedBytesAndWrongContentAreSetAside) {
   auto missing = read_project_or_set_aside(dir / "none.json");
   EXPECT_FALSE(missing.is_ok());
   EXPECT_EQ(corrupt_copies(dir).size(), std::size(cases));
+}
+
+// An autosave that reads but cannot be applied (its model is gone) is set aside like a corrupt
+// one, bytes intact, so the next autosave cannot overwrite the work it holds (issue 32).
+TEST(ProjectFile, AnAutosaveThatCannotBeAppliedIsSetAside) {
+  const fs::path dir = test::scratch_dir("project-unappliable");
+  const fs::path path = dir / "autosave.json";
+  Project p = sample_project();
+  p.model = (dir / "moved-away.safetensors").string();
+  ASSERT_TRUE(save_project(path, p).is_ok());
+  const std::string whole = bytes_of(path);
+  StudioState state;
+  fs::path aside;
+  const Status s = restore_project_or_set_aside(state, path, &aside);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("moved-away.safetensors"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("kept as"), std::string::npos) << s.message();
+  EXPECT_FALSE(fs::exists(path));
+  ASSERT_EQ(corrupt_copies(dir).size(), 1u);
+  EXPECT_EQ(corrupt_copies(dir).front(), aside);
+  EXPECT_EQ(bytes_of(aside), whole);
 }
 
 TEST(ProjectFile, FailedSaveLeavesNoTemporaryAndKeepsTheOldFile) {

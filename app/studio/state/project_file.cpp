@@ -310,6 +310,17 @@ Result<Project> read_project_or_set_aside(const fs::path& path, fs::path* out_se
   return Error{p.message() + ". The file was kept as " + aside->string() + "; starting fresh."};
 }
 
+Status restore_project_or_set_aside(StudioState& state, const fs::path& path, fs::path* out_set_aside) {
+  auto p = read_project_or_set_aside(path, out_set_aside);
+  if (!p) return Error{p.message()};
+  const Status applied = apply_project(state, *p);
+  if (applied) return applied;
+  auto aside = set_aside_corrupt(path);
+  if (!aside) return Error{path.string() + ": " + applied.message() + "; " + aside.message()};
+  if (out_set_aside) *out_set_aside = *aside;
+  return Error{path.string() + ": " + applied.message() + ". The file was kept as " + aside->string() + "; starting fresh."};
+}
+
 Status apply_project(StudioState& state, const Project& p) {
   if (!p.model.empty() && (state.model() == nullptr || p.model != state.model_path())) {
     if (Status s = state.load_model(p.model); !s) return Error{"model: " + s.message()};

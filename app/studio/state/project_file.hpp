@@ -48,6 +48,13 @@ Result<Project> read_project_or_set_aside(const std::filesystem::path& path,
 // Renames `path` to its first free `<path>.corrupt-<YYYYmmdd-HHMMSS>[-N]` name; returns it.
 Result<std::filesystem::path> set_aside_corrupt(const std::filesystem::path& path);
 
+// The autosave's restore on start: read_project_or_set_aside, then apply_project; a project that
+// reads but cannot be applied (its model moved, a clip got shorter) is set aside too (renamed as
+// above, bytes intact), so the next autosave, a second later, cannot overwrite the work in it. The
+// error names the file, why, and where it went.
+Status restore_project_or_set_aside(StudioState& state, const std::filesystem::path& path,
+                                    std::filesystem::path* out_set_aside = nullptr);
+
 // Loads the model and clips the project names and restores keys, selection, playback and view.
 // Problems with single clips are reported in state.messages and skipped; a model that cannot be
 // loaded or keys that do not fit are errors (the state keeps what it had for those). The undo

@@ -68,11 +68,12 @@ Status start_session(App& app) {
   if (!app.options.project.empty()) {
     open_path(app, app.options.project);
   } else if (app.options.restore && !app.config_folder.empty() && fs::exists(autosave_file, ec)) {
-    // A corrupted autosave is kept aside (renamed) so the next autosave does not overwrite it.
-    auto p = read_project_or_set_aside(autosave_file);
-    if (!p) show_error(app, "Could not restore the last session: " + p.message());
-    else if (Status s = apply_project(app.state, *p); !s) show_error(app, "Could not restore the last session: " + s.message());
-    else app.status = "Restored the last session";
+    // An autosave that cannot be read or applied is kept aside (renamed) so the next autosave does
+    // not overwrite it.
+    if (Status s = restore_project_or_set_aside(app.state, autosave_file); !s)
+      show_error(app, "Could not restore the last session: " + s.message());
+    else
+      app.status = "Restored the last session";
     restore_camera(app);
   }
   if (Status s = apply_options(app.state, app.options); !s) show_error(app, s.message());
