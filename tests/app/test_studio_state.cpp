@@ -3,6 +3,10 @@
 // Fixtures are built here (a synthetic skeleton written to a temporary BVH, a small random model).
 #include <gtest/gtest.h>
 
+#include <thread>
+
+#include <atomic>
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -347,6 +351,25 @@ TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   EXPECT_NEAR(e.eq1[2], kOffCm / 30, kPositionToleranceCm);
   EXPECT_NEAR(e.max_error, kOffCm, kPositionToleranceCm);
   for (int m : {0, 1, 3, 4}) EXPECT_NEAR(e.eq1[m], 0, kPositionToleranceCm) << method_key(kCurveMethodIds[m]);
+}
+
+// Each stored result calls the worker's on_finished hook (the window posts an empty event there, so
+// its idle wait wakes and draws the exact result after a drag); a cleared hook is not called.
+TEST(GenerationWorker, EachResultCallsTheFinishedHook) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  std::atomic<int> calls{0};
+  w.set_on_finished([&] { ++calls; });
+  w.request({1, s.shared_model(), s.transition_keys()});
+  ASSERT_TRUE(w.wait_for(1, kWorkerTimeoutMs).has_value());
+  for (int k = 0; k < 200 && calls.load() < 1; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(calls.load(), 1);
+  w.set_on_finished({});
+  w.request({2, s.shared_model(), s.transition_keys()});
+  ASSERT_TRUE(w.wait_for(2, kWorkerTimeoutMs).has_value());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(calls.load(), 1);
 }
 
 TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {

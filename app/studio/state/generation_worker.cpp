@@ -44,6 +44,13 @@ std::optional<GenerationResult> GenerationWorker::wait_for(std::uint64_t revisio
   return out;
 }
 
+void GenerationWorker::set_on_finished(std::function<void()> on_finished) {
+  // Under the call's own lock: once this returns, the old callback is not running and will not
+  // run again (the window clears it before glfwTerminate).
+  std::lock_guard lock(callback_mutex_);
+  on_finished_ = std::move(on_finished);
+}
+
 bool GenerationWorker::busy() const {
   std::lock_guard lock(mutex_);
   return pending_.has_value() || running_;
@@ -101,6 +108,8 @@ void GenerationWorker::run() {
       running_ = false;
     }
     done_.notify_all();
+    std::lock_guard lock(callback_mutex_);
+    if (on_finished_) on_finished_();
   }
 }
 

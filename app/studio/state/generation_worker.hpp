@@ -4,6 +4,7 @@
 // Not for: deciding what to generate (StudioState) or drawing.
 #pragma once
 #include <condition_variable>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -63,6 +64,10 @@ class GenerationWorker {
   // benches and the screenshot flag; the UI never calls this).
   std::optional<GenerationResult> wait_for(std::uint64_t revision, int timeout_ms);
   bool busy() const;  // a request is pending or running
+  // Called on the worker's thread after each result is stored, so a UI sleeping in its event wait
+  // wakes and draws it (the window posts an empty event: issue 31, the exact result after a drag
+  // was not drawn until the next input). Empty = nothing is called.
+  void set_on_finished(std::function<void()> on_finished);
 
  private:
   void run();
@@ -72,6 +77,8 @@ class GenerationWorker {
   std::optional<GenerationResult> finished_;
   bool running_ = false;
   bool stop_ = false;
+  std::mutex callback_mutex_;  // held while on_finished_ runs or changes
+  std::function<void()> on_finished_;
   std::thread thread_;
 };
 

@@ -165,6 +165,8 @@ int main(int argc, char** argv) {
     glfwDestroyWindow(window), glfwTerminate();
     return 1;
   }
+  // A finished generation wakes the idle wait, so the exact result after a drag is drawn at once.
+  app->worker.set_on_finished([] { glfwPostEmptyEvent(); });
 
   // ---- loop ----
   int frame_number = 0, exit_code = 0;
@@ -307,6 +309,7 @@ int main(int argc, char** argv) {
 
   // ---- teardown (reverse order) ----
   if (!options.bench && options.screenshot.empty()) autosave(*app, true);
+  app->worker.set_on_finished({});  // no empty event posted after glfwTerminate
   renderer = Error{"released"};
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
