@@ -150,6 +150,34 @@ TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
   EXPECT_NE(refused.message().find("lShldr"), std::string::npos) << refused.message();
 }
 
+// Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:
+// the end key moves with the length but stays a whole pose (the rest pose the keys stand on), so
+// rotating, mirroring or saving it reads and writes 66 numbers (issue 32).
+TEST(StudioState, KeysOfAnUnusableRigStayWholePosesWhenTheModelsLengthChanges) {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");
+  const fs::path path = fixture().dir / "upper-body-long.bvh";
+  {
+    std::ofstream o(path);
+    o << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         " JOINT Head\n {\n  OFFSET 0 60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
+         "MOTION\nFrames: 100\nFrame Time: 0.0083333\n";
+    for (int t = 0; t < 100; ++t) o << t * 0.5 << " 90 0 0 0 0 0 0 0\n";
+  }
+  auto r = s.load_clip(path);
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  ASSERT_FALSE(s.clips()[*r].model_can_use());
+  ASSERT_TRUE(s.set_keys_from_clip(*r, 0, 29).is_ok());
+  auto longer = std::make_shared<Model>(*fixture().model);
+  longer->info.frames = 60;
+  longer->info.artn_plus_index = 0;
+  s.set_model(longer, "test-60.safetensors");
+  EXPECT_EQ(s.keys().end, 59);
+  EXPECT_EQ(s.keys().frames, 60);
+  EXPECT_EQ(s.keys().first.size(), s.profile().feature_dim());
+  EXPECT_EQ(s.keys().last.size(), s.profile().feature_dim());
+}
+
 // Another rig (Mixamo-style names, no buttocks or abdomen names the model knows) is retargeted to
 // the model's skeleton: it loads, with the profile's 22 joints and the hip where the file has it.
 TEST(StudioState, AClipOfAnotherRigIsRetargetedToTheModelsSkeleton) {

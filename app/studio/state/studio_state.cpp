@@ -86,8 +86,10 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
       const int n = clips_[keys_.clip].clip.frame_count();
       const int end = std::min(n - 1, keys_.start + f - 1);
       if (end != keys_.end && check_clip_range(keys_.clip, keys_.start, end)) {
-        const JointPositions& p = clips_[keys_.clip].clip.positions;
-        keys_.last = p.row(end);
+        // A rig the model cannot use has no model view (0 columns): its keys stand on the rest
+        // pose, which stays; only the span moves.
+        const ClipEntry& c = clips_[keys_.clip];
+        if (c.model_can_use()) keys_.last = c.clip.positions.row(end);
         keys_.end = end;
         keys_.frames = end - keys_.start + 1;
       }
