@@ -115,17 +115,23 @@ TEST(StudioState, OtherLengthWarnsAndBadRangesAreErrors) {
   EXPECT_EQ(s.keys().frames, 40);                           // failed commands change nothing
 }
 
+// A rig without legs (hips and a head only), `frames` frames walking 0.5 cm a frame along X: a
+// rig the model cannot use. Written to the fixture folder as `name`.
+fs::path write_upper_body_clip(const std::string& name, int frames) {
+  const fs::path path = fixture().dir / name;
+  std::ofstream o(path);
+  o << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+       " JOINT Head\n {\n  OFFSET 0 60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
+       "MOTION\nFrames: " << frames << "\nFrame Time: 0.0083333\n";
+  for (int t = 0; t < frames; ++t) o << t * 0.5 << " 90 0 0 0 0 0 0 0\n";
+  return path;
+}
+
 // A rig without legs cannot be used by the model: a clear error naming what is missing.
 TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
   StudioState s;
   s.set_model(fixture().model, "test.safetensors");
-  const fs::path path = fixture().dir / "upper-body.bvh";
-  {
-    std::ofstream o(path);
-    o << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         " JOINT Head\n {\n  OFFSET 0 60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
-         "MOTION\nFrames: 3\nFrame Time: 0.0083333\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n";
-  }
+  const fs::path path = write_upper_body_clip("upper-body.bvh", 3);
   auto r = s.load_clip(path);
   ASSERT_TRUE(r.is_ok()) << r.message();
   ASSERT_FALSE(s.messages.empty());
@@ -156,14 +162,7 @@ TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
 TEST(StudioState, KeysOfAnUnusableRigStayWholePosesWhenTheModelsLengthChanges) {
   StudioState s;
   s.set_model(fixture().model, "test.safetensors");
-  const fs::path path = fixture().dir / "upper-body-long.bvh";
-  {
-    std::ofstream o(path);
-    o << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         " JOINT Head\n {\n  OFFSET 0 60 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\n"
-         "MOTION\nFrames: 100\nFrame Time: 0.0083333\n";
-    for (int t = 0; t < 100; ++t) o << t * 0.5 << " 90 0 0 0 0 0 0 0\n";
-  }
+  const fs::path path = write_upper_body_clip("upper-body-long.bvh", 100);
   auto r = s.load_clip(path);
   ASSERT_TRUE(r.is_ok()) << r.message();
   ASSERT_FALSE(s.clips()[*r].model_can_use());
