@@ -25,7 +25,7 @@ inline std::filesystem::path bandai_dir() {
   if (const char* env = std::getenv("INBETWEEN_BANDAI_DIR")) return env;
   if (const char* cache = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(cache) / "inbetween/data/bandai-namco-2";
   const char* home = std::getenv("HOME");
-  return std::filesystem::path(home ? home : "/") / ".cache/inbetween/data/bandai-namco-2";
+  return std::filesystem::path(home ? home : "/tmp") / ".cache/inbetween/data/bandai-namco-2";
 }
 
 inline bool running_in_ci() {
