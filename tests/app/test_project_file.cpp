@@ -107,7 +107,7 @@ TEST(ProjectFile, CorruptedBytesAndWrongContentAreSetAside) {
 }
 
 // An autosave that reads but cannot be applied (its model is gone) is set aside like a corrupt
-// one, bytes intact, so the next autosave cannot overwrite the work it holds (issue 32).
+// one, bytes intact, so the next autosave cannot overwrite the work it holds.
 TEST(ProjectFile, AnAutosaveThatCannotBeAppliedIsSetAside) {
   const fs::path dir = test::scratch_dir("project-unappliable");
   const fs::path path = dir / "autosave.json";

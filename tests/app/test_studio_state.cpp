@@ -158,7 +158,7 @@ TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
 
 // Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:
 // the end key moves with the length but stays a whole pose (the rest pose the keys stand on), so
-// rotating, mirroring or saving it reads and writes 66 numbers (issue 32).
+// rotating, mirroring or saving it reads and writes 66 numbers.
 TEST(StudioState, KeysOfAnUnusableRigStayWholePosesWhenTheModelsLengthChanges) {
   StudioState s;
   s.set_model(fixture().model, "test.safetensors");

@@ -177,7 +177,7 @@ inbetween_cli_test(eval_length_of_a_fixed_model 2 "flag --length: 15 frames is o
 inbetween_cli_test(eval_general_has_slerp_and_the_field_metrics 0 "\\| NPSS \\(global quaternions\\) \\|"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
                    --on test ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
-# Only --end given near the clip's end: the default span (which would run past the clip) is not checked (issue 32).
+# Only --end given near the clip's end: the default span (which would run past the clip) is not checked.
 inbetween_cli_test(export_end_near_the_clips_end 0 "wrote .*frames 2740\\.\\.2749"
                    export --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
                    --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 2740 --end 2749 --method inter --out ${scratch}/end-near.bvh)

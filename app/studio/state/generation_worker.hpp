@@ -65,8 +65,8 @@ class GenerationWorker {
   std::optional<GenerationResult> wait_for(std::uint64_t revision, int timeout_ms);
   bool busy() const;  // a request is pending or running
   // Called on the worker's thread after each result is stored, so a UI sleeping in its event wait
-  // wakes and draws it (the window posts an empty event: issue 31, the exact result after a drag
-  // was not drawn until the next input). Empty = nothing is called.
+  // wakes and draws it (the window posts an empty event, so the exact result after a drag is drawn
+  // without waiting for the next input). Empty = nothing is called.
   void set_on_finished(std::function<void()> on_finished);
 
  private:
