@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/data/field_metrics.hpp"
+#include "core/motion/retarget.hpp"
 
 namespace inbetween {
 namespace {
@@ -67,23 +68,6 @@ double short_delta_deg(double from, double to) {
   return d - 360.0 * std::floor((d + 180.0) / 360.0);
 }
 
-// Euler angles (degrees) of R = R_axis0(a0) R_axis1(a1) R_axis2(a2) (three different axes, the
-// BVH order of joint_rotation), the solution nearest `previous`: Eigen's (a0, a1, a2) and the
-// other one, (a0 + 180°, 180° − a1, a2 + 180°), each angle moved by the multiple of 360° nearest
-// `previous`. At gimbal lock (a1 = ±90°) only a0 ± a2 is fixed; one of these two is taken.
-Eigen::Vector3d euler_nearest_deg(const Eigen::Matrix3d& R, const std::array<int, 3>& axis,
-                                  const Eigen::Vector3d& previous) {
-  const Eigen::Vector3d e = R.eulerAngles(axis[0], axis[1], axis[2]) * kDegPerRad;
-  const std::array<Eigen::Vector3d, 2> candidates = {e, Eigen::Vector3d(e[0] + 180.0, 180.0 - e[1], e[2] + 180.0)};
-  Eigen::Vector3d best = e;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (Eigen::Vector3d c : candidates) {
-    for (int i = 0; i < 3; ++i) c[i] += 360.0 * std::round((previous[i] - c[i]) / 360.0);
-    const double distance = (c - previous).squaredNorm();
-    if (distance < best_distance) best_distance = distance, best = c;
-  }
-  return best;
-}
 
 }  // namespace
 
@@ -126,7 +110,7 @@ Result<ChannelMatrix> slerp_channels(const Clip& clip, int first, int last) {
       if (r.distinct_axes()) {
         const Eigen::Matrix3d R = slerp_short(qa[j], qb[j], u).toRotationMatrix();
         const Eigen::Vector3d reference(previous[r.col[0]], previous[r.col[1]], previous[r.col[2]]);
-        const Eigen::Vector3d deg = euler_nearest_deg(R, r.axis, reference);
+        const Eigen::Vector3d deg = euler_nearest_degrees(R, r.axis, reference);
         for (int i = 0; i < 3; ++i) o[r.col[i]] = deg[i];
       } else {
         for (int i = 0; i < r.count; ++i) o[r.col[i]] = a[r.col[i]] + u * short_delta_deg(a[r.col[i]], b[r.col[i]]);

@@ -137,29 +137,6 @@ JointChannels channels_of(const Joint& j) {
   return c;
 }
 
-// Angles (degrees) in the joint's channel order for rotation `R`, the candidate nearest
-// `reference` (the interpolated channel values) after unwrapping each angle by 360°.
-Eigen::Vector3d euler_degrees(const Eigen::Matrix3d& R, const std::array<int, 3>& axis, const Eigen::Vector3d& reference) {
-  const Eigen::Vector3d e = R.eulerAngles(axis[0], axis[1], axis[2]);
-  const double pi = std::numbers::pi;
-  const std::array<Eigen::Vector3d, 3> candidates = {e, Eigen::Vector3d(e[0] + pi, pi - e[1], e[2] + pi),
-                                                     Eigen::Vector3d(e[0] + pi, -pi - e[1], e[2] + pi)};
-  auto rebuild = [&](const Eigen::Vector3d& a) {
-    return (Eigen::AngleAxisd(a[0], Eigen::Vector3d::Unit(axis[0])) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::Unit(axis[1])) *
-            Eigen::AngleAxisd(a[2], Eigen::Vector3d::Unit(axis[2])))
-        .toRotationMatrix();
-  };
-  Eigen::Vector3d best = e * kDegPerRad;
-  double best_dist = 1e300;
-  for (const Eigen::Vector3d& c : candidates) {
-    if ((rebuild(c) - R).cwiseAbs().maxCoeff() > kEulerCheck) continue;
-    Eigen::Vector3d deg = c * kDegPerRad;
-    for (int i = 0; i < 3; ++i) deg[i] += 360.0 * std::round((reference[i] - deg[i]) / 360.0);
-    const double dist = (deg - reference).squaredNorm();
-    if (dist < best_dist) best_dist = dist, best = deg;
-  }
-  return best;
-}
 
 // The rotation Q minimizing Σ w_i |Q a_i − b_i|² over unit directions (Kabsch); one pair gives
 // the smallest rotation from a to b.
@@ -294,11 +271,33 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
           o[c.position_col[axis]] = T[j][axis] - (s.joints[j].position_channels_add ? s.joints[j].offset_cm[axis] : 0.0);
       if (c.rotations != 3) continue;  // 1 or 2 rotation channels: their lerped angles stay
       const Eigen::Vector3d ref(o[c.rotation_col[0]], o[c.rotation_col[1]], o[c.rotation_col[2]]);
-      const Eigen::Vector3d deg = euler_degrees(R[j], c.rotation_axis, ref);
+      const Eigen::Vector3d deg = euler_nearest_degrees(R[j], c.rotation_axis, ref);
       for (int i = 0; i < 3; ++i) o[c.rotation_col[i]] = deg[i];
     }
   }
   return out;
+}
+
+Eigen::Vector3d euler_nearest_degrees(const Eigen::Matrix3d& R, const std::array<int, 3>& axis, const Eigen::Vector3d& reference) {
+  const Eigen::Vector3d e = R.eulerAngles(axis[0], axis[1], axis[2]);
+  const double pi = std::numbers::pi;
+  const std::array<Eigen::Vector3d, 3> candidates = {e, Eigen::Vector3d(e[0] + pi, pi - e[1], e[2] + pi),
+                                                     Eigen::Vector3d(e[0] + pi, -pi - e[1], e[2] + pi)};
+  auto rebuild = [&](const Eigen::Vector3d& a) {
+    return (Eigen::AngleAxisd(a[0], Eigen::Vector3d::Unit(axis[0])) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::Unit(axis[1])) *
+            Eigen::AngleAxisd(a[2], Eigen::Vector3d::Unit(axis[2])))
+        .toRotationMatrix();
+  };
+  Eigen::Vector3d best = e * kDegPerRad;
+  double best_dist = 1e300;
+  for (const Eigen::Vector3d& c : candidates) {
+    if ((rebuild(c) - R).cwiseAbs().maxCoeff() > kEulerCheck) continue;
+    Eigen::Vector3d deg = c * kDegPerRad;
+    for (int i = 0; i < 3; ++i) deg[i] += 360.0 * std::round((reference[i] - deg[i]) / 360.0);
+    const double dist = (deg - reference).squaredNorm();
+    if (dist < best_dist) best_dist = dist, best = deg;
+  }
+  return best;
 }
 
 double mean_target_distance(const Retarget& r, const JointPositions& positions, const JointPositions& targets) {

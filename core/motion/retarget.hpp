@@ -7,6 +7,7 @@
 
 #include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
+#include <array>
 #include <filesystem>
 
 #include "core/motion/motion_clip.hpp"
@@ -58,6 +59,13 @@ JointPositions from_model(const Retarget& r, const JointPositions& model_positio
 // rotations. Angles are unwrapped to the interpolated ones (no 360° jumps). A Retarget with an
 // empty profile (J = 0, targets (n, 0)) gives the slerped rotations alone.
 ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int end, const JointPositions& targets);
+
+// Euler angles (degrees) of rotation R in a joint's channel order (axis: the three rotation axes,
+// R = R_axis0 R_axis1 R_axis2), the solution nearest `reference` (degrees): each candidate that
+// rebuilds R, each angle moved by the multiple of 360° nearest the reference. Shared by the
+// retargeting fit (reference: the lerped channels) and SLERP (reference: the previous frame).
+Eigen::Vector3d euler_nearest_degrees(const Eigen::Matrix3d& R, const std::array<int, 3>& axis,
+                                      const Eigen::Vector3d& reference);
 
 // Mean distance (file units) between the mapped joints of `positions` ((n, 3 × clip joints)) and
 // `targets` ((n, 3J)), over frames and mapped joints.
