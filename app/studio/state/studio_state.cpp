@@ -2,6 +2,7 @@
 // studio_state.hpp).
 #include "app/studio/state/studio_state.hpp"
 
+#include "core/clip_transition.hpp"
 #include "core/motion/retarget.hpp"
 #include "core/motion/rig_clip.hpp"
 
@@ -66,9 +67,8 @@ KeyState demo_keys(const JointProfile& profile, int frames) {
 }
 
 int StudioState::default_frames() const {
-  const ModelInfo& m = model_->info;
-  if (m.min_frames == 0) return m.frames;
-  return std::clamp(static_cast<int>(std::lround(m.fps)) + 1, m.min_frames, m.frames);
+  // The keys count the model's frames (clips are viewed at its rate): core's default span at that rate.
+  return default_span_frames(model_->info, model_->info.fps);
 }
 
 void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
