@@ -221,6 +221,22 @@ int cmd_train(const Argv& argv) {
   if (!clips) return fail("train", clips.message());
   {
     auto [d_note, l_note] = describe_inputs(*paths);
+    // A fine-tune's weights carry what its start model saw: its data is added and a
+    // non-commercial licence of the start model stays (the new clips cannot lift it).
+    if (!init_from.empty()) {
+      auto start = load_model(init_from);
+      if (!start) return fail("train", "--init-from: " + start.message());
+      const std::string& sd = start->info.training_data;
+      const std::string& sl = start->info.licence;
+      d_note += "; started from the weights of " + std::filesystem::path(init_from).filename().string() +
+                (sd.empty() ? std::string(" (training data not recorded)") : " (" + sd + ")");
+      if (sl.empty())
+        l_note = "as the training clips' own licences and those of " + init_from + "'s data (not recorded)";
+      else if (sl.find("NC") != std::string::npos || sl.find("non-commercial") != std::string::npos)
+        l_note = sl + " (inherited from " + std::filesystem::path(init_from).filename().string() + ")";
+      else if (sl != l_note)
+        l_note += "; and of the start model: " + sl;
+    }
     o.training_data = set.given("--data") ? data_note : d_note;
     o.licence = set.given("--licence") ? licence : l_note;
   }
@@ -247,6 +263,8 @@ int cmd_train(const Argv& argv) {
               d.validation_or_test().size(), joined(clip_names(d, d.validation_or_test())).c_str(), d.test.size(),
               joined(clip_names(d, d.test)).c_str(), write_json(recipe_json(recipe)).c_str(), o.optimizer.c_str(),
               o.threads, o.threads == 1 ? "" : "s");
+
+  std::printf("training data: %s\nlicence: %s\n", o.training_data.c_str(), o.licence.c_str());
 
   const bool tty = isatty(fileno(stdout));
   TrainCallbacks cb;

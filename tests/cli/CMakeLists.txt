@@ -119,6 +119,18 @@ inbetween_cli_test(eval_has_hermite 0 "\\| space \\| INTER \\| SLERP \\| HERMITE
 inbetween_cli_test(eval_named_test_clip 0 "41 test animations \\(file, test clip 05.bvh split\\)"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/file-split/martial-30.safetensors
                    ${INBETWEEN_DATA_DIR}/martial --test-clip 05.bvh --stride 60)
+# A fine-tune keeps its start model's non-commercial licence and names its data.
+inbetween_cli_test(train_nc_start 0 "licence: CC BY-NC 4.0 \\(test start\\)"
+                   train ${INBETWEEN_DATA_DIR}/martial/04.bvh ${INBETWEEN_DATA_DIR}/martial/07.bvh
+                   --validation-clip 07.bvh --epochs 1 --hidden 8 --no-select --licence "CC BY-NC 4.0 (test start)"
+                   --data "test start clips" --out ${scratch}/nc-start.safetensors)
+inbetween_cli_test(train_fine_tune_keeps_licence 0
+                   "training data: .*started from the weights of nc-start.safetensors \\(test start clips\\)\nlicence: CC BY-NC 4.0 \\(test start\\) \\(inherited from nc-start.safetensors\\)"
+                   train ${INBETWEEN_DATA_DIR}/martial/04.bvh ${INBETWEEN_DATA_DIR}/martial/07.bvh
+                   --validation-clip 07.bvh --epochs 1 --hidden 8 --no-select
+                   --init-from ${scratch}/nc-start.safetensors --out ${scratch}/nc-fine-tune.safetensors)
+set_tests_properties(cli.train_nc_start PROPERTIES FIXTURES_SETUP nc_start)
+set_tests_properties(cli.train_fine_tune_keeps_licence PROPERTIES FIXTURES_REQUIRED nc_start)
 inbetween_cli_test(train_needs_held_out_windows nonzero "no validation windows"
                    train ${INBETWEEN_DATA_DIR}/martial/04.bvh --out ${scratch}/never.safetensors)
 
