@@ -109,7 +109,10 @@ Result<ChannelMatrix> slerp_channels(const Clip& clip, int first, int last) {
       const RotationChannels& r = rc[j];
       if (r.distinct_axes()) {
         const Eigen::Matrix3d R = slerp_short(qa[j], qb[j], u).toRotationMatrix();
-        const Eigen::Vector3d reference(previous[r.col[0]], previous[r.col[1]], previous[r.col[2]]);
+        // Row i − 1's angles moved on by one row of the keys' lerp: the nearest solution to it
+        // follows the keys' own angles where the rotation leaves a choice (gimbal lock).
+        Eigen::Vector3d reference;
+        for (int i = 0; i < 3; ++i) reference[i] = previous[r.col[i]] + (b[r.col[i]] - a[r.col[i]]) / (n - 1);
         const Eigen::Vector3d deg = euler_nearest_degrees(R, r.axis, reference);
         for (int i = 0; i < 3; ++i) o[r.col[i]] = deg[i];
       } else {

@@ -40,6 +40,7 @@ endfunction()
 set(CORE_TESTS
   core/test_bvh.cpp
   core/test_dataset.cpp
+  core/test_euler_continuity.cpp
   core/test_export.cpp
   core/test_features.cpp
   core/test_field_metrics.cpp

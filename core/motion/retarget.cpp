@@ -290,12 +290,25 @@ Eigen::Vector3d euler_nearest_degrees(const Eigen::Matrix3d& R, const std::array
   };
   Eigen::Vector3d best = e * kDegPerRad;
   double best_dist = 1e300;
-  for (const Eigen::Vector3d& c : candidates) {
-    if ((rebuild(c) - R).cwiseAbs().maxCoeff() > kEulerCheck) continue;
-    Eigen::Vector3d deg = c * kDegPerRad;
+  auto consider = [&](const Eigen::Vector3d& deg_in) {
+    if ((rebuild(deg_in / kDegPerRad) - R).cwiseAbs().maxCoeff() > kEulerCheck) return;
+    Eigen::Vector3d deg = deg_in;
     for (int i = 0; i < 3; ++i) deg[i] += 360.0 * std::round((reference[i] - deg[i]) / 360.0);
     const double dist = (deg - reference).squaredNorm();
     if (dist < best_dist) best_dist = dist, best = deg;
+  };
+  for (const Eigen::Vector3d& c : candidates) consider(c * kDegPerRad);
+  // Gimbal lock (middle angle ±90°): the middle rotation turns axis 2 onto σ·axis 0, so R depends
+  // on a0 + σ·a2 only and every split of that sum is a solution. Take the split nearest the
+  // reference (move both angles by half the difference), so curves do not jump between frames.
+  const double sigma = (Eigen::AngleAxisd(e[1], Eigen::Vector3d::Unit(axis[1])) * Eigen::Vector3d::Unit(axis[2]))
+                           .dot(Eigen::Vector3d::Unit(axis[0]));
+  if (std::abs(sigma) > 1 - 1e-9) {
+    const double s = sigma > 0 ? 1.0 : -1.0;
+    const double sum = (e[0] + s * e[2]) * kDegPerRad;
+    double d = sum - (reference[0] + s * reference[2]);
+    d -= 360.0 * std::round(d / 360.0);
+    consider(Eigen::Vector3d(reference[0] + d / 2, e[1] * kDegPerRad, reference[2] + s * d / 2));
   }
   return best;
 }

@@ -62,7 +62,8 @@ ChannelMatrix fit_channels(const Clip& clip, const Retarget& r, int start, int e
 
 // Euler angles (degrees) of rotation R in a joint's channel order (axis: the three rotation axes,
 // R = R_axis0 R_axis1 R_axis2), the solution nearest `reference` (degrees): each candidate that
-// rebuilds R, each angle moved by the multiple of 360° nearest the reference. Shared by the
+// rebuilds R, each angle moved by the multiple of 360° nearest the reference; at gimbal lock
+// (middle angle ±90°, only a0 ± a2 fixed) the split nearest the reference. Shared by the
 // retargeting fit (reference: the lerped channels) and SLERP (reference: the previous frame).
 Eigen::Vector3d euler_nearest_degrees(const Eigen::Matrix3d& R, const std::array<int, 3>& axis,
                                       const Eigen::Vector3d& reference);
