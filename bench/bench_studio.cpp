@@ -4,9 +4,11 @@
 // inbetween-studio --bench (it measures itself in its own frame loop); idle CPU is read from
 // outside, from /proc/<pid>/stat of the studio and of its Xvfb, after the studio was paused with a
 // real Space key press (xdotool), so any build of the studio can be measured the same way.
-// Usage: bench_studio [--studio PATH] [--model M.safetensors] [--idle-only] [--idle-seconds S]
+// Usage: bench_studio [--studio PATH] [--model M.safetensors] [--clip F.bvh --start S --end E]
+//                     [--idle-only] [--idle-seconds S]
 //        (default studio: ../app/studio/inbetween-studio from this binary; default model: the
-//        studio's own, martial-30; --model assets/models/martial-60.safetensors measures f = 60).
+//        studio's own; --clip/--start/--end set the keys, in the clip's frames; default martial
+//        clip 03 from frame 200 and the studio's default span).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -119,25 +121,31 @@ int main(int argc, char** argv) {
   fs::path studio = fs::absolute(fs::path(argv[0])).parent_path() / ".." / "app" / "studio" / "inbetween-studio";
   bool idle_only = false;
   int idle_seconds = 10;
-  std::string model;
+  std::string model, start = "200", end;
+  bool clip_given = false;
+  fs::path clip = fs::path(INBETWEEN_TEST_DATA_DIR) / "martial" / "03.bvh";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--studio" && i + 1 < argc) studio = argv[++i];
     else if (a == "--model" && i + 1 < argc) model = fs::absolute(argv[++i]).string();
+    else if (a == "--clip" && i + 1 < argc) clip = fs::absolute(argv[++i]), clip_given = true;
+    else if (a == "--start" && i + 1 < argc) start = argv[++i];
+    else if (a == "--end" && i + 1 < argc) end = argv[++i];
     else if (a == "--idle-only") idle_only = true;
     else if (a == "--idle-seconds" && i + 1 < argc) idle_seconds = std::max(1, std::atoi(argv[++i]));
-    else return std::fprintf(stderr, "usage: bench_studio [--studio PATH] [--model M.safetensors] [--idle-only] [--idle-seconds S]\n"), 2;
+    else return std::fprintf(stderr, "usage: bench_studio [--studio PATH] [--model M.safetensors] [--clip F.bvh --start S --end E] [--idle-only] "
+                                "[--idle-seconds S]\n"), 2;
   }
   if (!fs::exists(studio)) return std::fprintf(stderr, "bench_studio: %s not found (--studio PATH)\n", studio.c_str()), 1;
   if (!model.empty() && !fs::exists(model)) return std::fprintf(stderr, "bench_studio: --model: %s not found\n", model.c_str()), 1;
-  const fs::path clip = fs::path(INBETWEEN_TEST_DATA_DIR) / "martial" / "03.bvh";
+  if (clip_given && !fs::exists(clip)) return std::fprintf(stderr, "bench_studio: --clip: %s not found\n", clip.c_str()), 1;
   std::printf("bench_studio on %s\n", inbetween::nn::cpu_model_name().c_str());
   if (!idle_only) {
     const fs::path home = fs::temp_directory_path() / "bench-studio-home";
     fs::create_directories(home);
     std::string command = "HOME='" + home.string() + "' XDG_CONFIG_HOME='" + home.string() +
                           "' xvfb-run -a -s '-screen 0 1280x720x24' '" + studio.string() + "' --bench --width 1280 --height 720";
-    if (fs::exists(clip)) command += " --clip '" + clip.string() + "' --start 200";
+    if (fs::exists(clip)) command += " --clip '" + clip.string() + "' --start " + start + (end.empty() ? "" : " --end " + end);
     if (!model.empty()) command += " --model '" + model + "'";
     std::printf("bench_studio: %s\n", command.c_str());
     FILE* pipe = popen(command.c_str(), "r");
