@@ -23,7 +23,8 @@ const char* kHelp =
     "Writes the transition between clip frames N and E (0-based keys; default E = N + the model's\n"
     "duration in the clip's frames, or --frames F = E − N + 1) as BVH motion on the clip's own\n"
     "skeleton: the same joints, OFFSETs, channel orders and frame time, the keys N and E bit for\n"
-    "bit. ARTN and ARTN+ (default artnplus, --model default: the shipped martial-30) are generated\n"
+    "bit. ARTN and ARTN+ (default artnplus, --model default: the shipped general model, every length\n"
+    "0.13–1.97 s at any clip rate, default span 1 s; CC BY-NC, README \"The general model\") are generated\n"
     "on the model's profile and fitted back as rotations; INTER and HERMITE are fitted to their\n"
     "positions on every mapped joint (without a usable mapping: rotations slerped between the keys).\n"
     "Joints outside the profile (fingers, eyes) slerp their rotations between the keys.\n"
@@ -40,7 +41,7 @@ const char* kHelp =
 
 int cmd_export(const Argv& argv) {
   FlagSet set("inbetween export", kHelp);
-  std::string clip_path, out, csv, model_path = shipped_model_path("martial", 30).string(), method_text = "artnplus";
+  std::string clip_path, out, csv, model_path = shipped_general_model_path().string(), method_text = "artnplus";
   int start = 0, end = 0, frames = 0;
   bool splice = false, match_velocity = false;
   set.text("--clip", clip_path, "FILE.bvh", "the clip whose frames are the keys (required)");
@@ -49,7 +50,7 @@ int cmd_export(const Argv& argv) {
   set.whole("--frames", frames, 3, 1 << 30, "or the transition's length in clip frames, E − N + 1");
   set.text("--out", out, "OUT.bvh", "the BVH file to write (required)");
   method_flag(set, "--method", method_text, "the method whose frames are exported");
-  set.text("--model", model_path, "M.safetensors", "the model of ARTN and ARTN+")->default_str("the shipped martial-30");
+  set.text("--model", model_path, "M.safetensors", "the model of ARTN and ARTN+")->default_str("the shipped general model");
   set.toggle("--splice", splice, "write the whole clip with the transition in place");
   set.toggle("--match-velocity", match_velocity, "with --splice: continuous velocity at both keys");
   set.text("--csv", csv, "OUT.csv", "also write FK of the transition's frames");
@@ -71,8 +72,11 @@ int cmd_export(const Argv& argv) {
     // The span: --frames, else the model's default (default_span_frames), kept inside the clip
     // when --frames is not given.
     if (!set.given("--frames")) frames = std::min(default_span_frames(model->info, clip.fps()), n - start);
-    if (Status s = check_range("--frames", frames, 3, n - start); !s)
-      return usage_error("export", s.message() + " (frames " + std::to_string(start) + " … " + std::to_string(n - 1) + " are left)");
+    if (Status s = check_range("--frames", frames, 3, n - start); !s) {
+      const std::string why = set.given("--frames") ? "" : " (the model's default span at the clip's " + fps_text(clip.fps()) + " fps)";
+      return usage_error("export", s.message() + why + ": frames " + std::to_string(start) + " … " + std::to_string(n - 1) +
+                                       " are left; choose the span with --end E (the end key's frame) or --frames F = E − N + 1, F ≥ 3");
+    }
     end = start + frames - 1;
   }
   if (Status s = check_range("--end", end, start + 2, n - 1); !s)

@@ -1,6 +1,7 @@
 // Shared helpers of the `inbetween` subcommands (see common.hpp).
 #include "app/cli/common.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/io/json.hpp"
@@ -16,6 +17,18 @@ std::filesystem::path shipped_model_path(const std::string& style, int frames) {
   const char* env = std::getenv("INBETWEEN_MODELS");
   const std::filesystem::path dir = env ? env : INBETWEEN_MODELS_DIR;
   return dir / (style + "-" + std::to_string(frames) + ".safetensors");
+}
+
+std::filesystem::path shipped_general_model_path() {
+  const char* env = std::getenv("INBETWEEN_MODELS");
+  const std::filesystem::path dir = env ? env : INBETWEEN_MODELS_DIR;
+  return dir / "general.safetensors";
+}
+
+std::string fps_text(double fps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", fps);
+  return buf;
 }
 
 std::optional<int> parse_flags(FlagSet& set, const Argv& argv, const char* command) {

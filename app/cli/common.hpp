@@ -25,6 +25,10 @@ std::filesystem::path default_data_dir();
 // The shipped model for a style and f: assets/models/<style>-<f>.safetensors ($INBETWEEN_MODELS
 // overrides the folder).
 std::filesystem::path shipped_model_path(const std::string& style, int frames);
+// The shipped general model (every length 5–60 frames at 30 fps, the studio's default).
+std::filesystem::path shipped_general_model_path();
+// A frame rate as printed in messages: 30, 120, 29.97.
+std::string fps_text(double fps);
 
 // Parses a command's flags. nullopt: go on. Otherwise the exit code: 0 after printing --help on
 // stdout, 2 after printing "inbetween <command>: <error naming the flag>" on stderr.

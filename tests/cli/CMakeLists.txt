@@ -159,6 +159,13 @@ inbetween_cli_test(export_foreign_rig 0 "wrote .*zoo-export.bvh: artnplus, frame
                    export --model ${shipped_default_m30} --clip ${zoo}/rokoko_dance_100fps.bvh --start 400 --out ${scratch}/zoo-export.bvh)
 inbetween_cli_test(export_splice_native 0 "spliced into the whole clip \\(2750 frames, 57 joints\\).*jump at the keys: largest per-joint velocity change [0-9.]+ cm/frame at the keys, [0-9.]+ cm/frame elsewhere in the clip \\(outside the transition\\)\n"
                    export --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 1200 --splice --method inter --out ${scratch}/spliced.bvh)
+# A 5 fps clip (12 frames, hip → spine → head, no mapping the model can use): the default span is
+# the general model's 1 s, 6 frames; a span that does not fit says how to choose one.
+file(WRITE ${scratch}/five-fps.bvh "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT spine\n  {\n    OFFSET 0 20 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    JOINT head\n    {\n      OFFSET 0 30 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n      End Site\n      {\n        OFFSET 0 10 0\n      }\n    }\n  }\n}\nMOTION\nFrames: 12\nFrame Time: 0.2\n0 90 0 0 0 0 0 0 0 0 0 0\n0 91 0 0 3 0 5 0 0 0 0 2\n0 92 0 0 6 0 10 0 0 0 0 4\n0 93 0 0 9 0 15 0 0 0 0 6\n0 94 0 0 12 0 20 0 0 0 0 8\n0 95 0 0 15 0 25 0 0 0 0 10\n0 96 0 0 18 0 30 0 0 0 0 12\n0 97 0 0 21 0 35 0 0 0 0 14\n0 98 0 0 24 0 40 0 0 0 0 16\n0 99 0 0 27 0 45 0 0 0 0 18\n0 100 0 0 30 0 50 0 0 0 0 20\n0 101 0 0 33 0 55 0 0 0 0 22\n")
+inbetween_cli_test(export_low_fps_default_span_is_a_second 0 "wrote .*five-fps-out.bvh: inter, frames 0\\.\\.5 "
+                   export --clip ${scratch}/five-fps.bvh --start 0 --method inter --out ${scratch}/five-fps-out.bvh)
+inbetween_cli_test(export_span_too_long_says_how_to_choose 2 "--frames: 20 is out of range \\[3, 12\\]: frames 0 … 11 are left; choose the span with --end E"
+                   export --clip ${scratch}/five-fps.bvh --start 0 --frames 20 --method inter --out ${scratch}/five-fps-out.bvh)
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
 inbetween_cli_test(export_bad_method nonzero "--method: 'best' is not one of" export --clip x.bvh --out o.bvh --method best)
 inbetween_cli_test(export_end_and_frames nonzero "give --end or --frames, not both" export --clip x.bvh --out o.bvh --end 9 --frames 5)
