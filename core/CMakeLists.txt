@@ -12,6 +12,7 @@ set(CORE_SOURCES
     data/field_metrics.cpp
     data/half_precision.cpp
     data/metrics.cpp
+    data/motion_quality.cpp
     data/network_inputs.cpp
     data/recipe.cpp
     hermite.cpp

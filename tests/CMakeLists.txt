@@ -50,6 +50,7 @@ set(CORE_TESTS
   core/test_json.cpp
   core/test_kinematics.cpp
   core/test_metrics.cpp
+  core/test_motion_quality.cpp
   core/test_nn_artn.cpp
   core/test_nn_gradcheck.cpp
   core/test_nn_kernels.cpp

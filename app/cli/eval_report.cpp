@@ -91,6 +91,33 @@ std::string eval_markdown(const Model& m, const Evaluation& ev, const std::strin
     for (int k = 0; k < kMethodCount; ++k) o << " " << fmt(v[k], 4) << " |";
     o << "\n";
   }
+  // Motion quality (docs/metrics.md "Motion quality"): what an animator sees, ground truth last.
+  o << "\n| motion quality | ";
+  for (Method mm : kMethods) o << method_name(mm) << " | ";
+  o << "ground truth |\n|---|";
+  for (int k = 0; k <= kMethodCount; ++k) o << "---:|";
+  o << "\n";
+  using Field = double MotionQuality::*;
+  const std::pair<const char*, Field> rows[] = {
+      {"velocity change at x_1 (cm/frame)", &MotionQuality::start_dv},
+      {"velocity change at x_f (cm/frame)", &MotionQuality::end_dv},
+      {"velocity change at the ARTN+ index (cm/frame)", &MotionQuality::switch_dv},
+      {"foot skate (cm per planted frame)", &MotionQuality::skate_cm},
+      {"bone-length deviation (cm)", &MotionQuality::bone_cm},
+      {"jerk (cm/frame³)", &MotionQuality::jerk}};
+  for (auto [name, field] : rows) {
+    o << "| " << name << " |";
+    for (int k = 0; k < kMethodCount; ++k) o << " " << fmt(ev.quality[k].*field, 3) << " |";
+    o << " " << fmt(ev.truth_quality.*field, 3) << " |\n";
+  }
+  for (auto [name, v] : {std::pair{"x_1 jump / the clip's p95 velocity change", ev.start_dv_ratio},
+                         {"x_f jump / the clip's p95 velocity change", ev.end_dv_ratio},
+                         {"switch / the clip's p95 velocity change", ev.switch_dv_ratio}}) {
+    o << "| " << name << " |";
+    for (int k = 0; k < kMethodCount; ++k) o << " " << fmt(v[k], 3) << " |";
+    o << " " << (v == ev.switch_dv_ratio ? fmt(ev.truth_switch_dv_ratio, 3) : std::string("–")) << " |\n";
+  }
+  o << "(key velocities over the " << ev.quality_neighbours << " animations with a clip frame before x_1 and after x_f)\n";
   if (paper) o << "paper numbers: Tables 2 and 3 of Rocha, Freire, Delgado (unnormalized feature space)\n";
   return o.str();
 }
@@ -123,6 +150,31 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
     Json row = Json::object();
     for (int k = 0; k < kMethodCount; ++k) row.set(method_key(kMethods[k]), v[k]);
     j.set(key, row);
+  }
+  {
+    auto quality = [](const MotionQuality& q) {
+      Json r = Json::object();
+      r.set("start_dv", q.start_dv);
+      r.set("end_dv", q.end_dv);
+      r.set("switch_dv", q.switch_dv);
+      r.set("skate_cm", q.skate_cm);
+      r.set("bone_cm", q.bone_cm);
+      r.set("jerk", q.jerk);
+      return r;
+    };
+    Json mq = Json::object();
+    for (int k = 0; k < kMethodCount; ++k) {
+      Json r = quality(ev.quality[k]);
+      r.set("start_dv_ratio", ev.start_dv_ratio[k]);
+      r.set("end_dv_ratio", ev.end_dv_ratio[k]);
+      r.set("switch_dv_ratio", ev.switch_dv_ratio[k]);
+      mq.set(method_key(kMethods[k]), r);
+    }
+    Json truth = quality(ev.truth_quality);
+    truth.set("switch_dv_ratio", ev.truth_switch_dv_ratio);
+    mq.set("gt", truth);
+    mq.set("animations_with_neighbours", static_cast<double>(ev.quality_neighbours));
+    j.set("motion_quality", mq);
   }
   j.set("min_frames", shortest_frames(m.info));
   j.set("fps", m.info.fps);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/data/field_metrics.hpp"
+#include "core/data/motion_quality.hpp"
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/slerp.hpp"
@@ -48,6 +49,8 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
   const int f = d.options.frames;
   position_statistics(d, d.train.empty() ? windows : d.train, ev.position_mean, ev.position_std);
   std::vector<JointQuaternions> npss_truth;
+  std::vector<double> clip_p95(d.clips.size(), -1.0);  // per clip, computed on first use
+  const std::vector<int> feet = foot_joints(m.info.profile);
   std::vector<JointQuaternions> npss_pred[kMethodCount];
   ev.frames = f;
   const int stored = artn_plus_index_for(m.info, f);  // per length for a variable-length model
@@ -96,6 +99,38 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         npss_pred[k].push_back(q);
       }
     }
+    // Motion quality (motion_quality.hpp): the clip's frames around the window, turned and
+    // mirrored as the window is, give the velocity at the keys.
+    {
+      const MotionClip& clip = d.clips[a.window.clip];
+      if (clip_p95[a.window.clip] < 0) clip_p95[a.window.clip] = velocity_change_p95(clip.positions);
+      a.clip_dv_p95 = clip_p95[a.window.clip];
+      a.has_neighbours = a.window.start >= 1 && a.window.start + f < clip.frame_count();
+      JointPositions around;
+      if (a.has_neighbours) {
+        Window w = a.window;
+        --w.start;
+        around = window_positions(d.clips, w, f + 2, d.options.mirror_map);
+      }
+      const std::vector<std::vector<bool>> contacts = foot_contacts(truth_pos, feet, clip.fps);
+      auto measure = [&](const JointPositions& p) {
+        MotionQuality q;
+        if (a.has_neighbours && f >= 3) {
+          JointPositions with = around;
+          with.middleRows(1, f) = p;
+          q.start_dv = max_velocity_change_at(with, 1);
+          q.end_dv = max_velocity_change_at(with, f);
+        }
+        const int row = ev.index - 1;  // the switch frame, 0-based
+        if (row >= 1 && row + 1 < f) q.switch_dv = max_velocity_change_at(p, row);
+        q.skate_cm = foot_skate_cm(p, feet, contacts);
+        q.bone_cm = bone_length_deviation_cm(m.info.profile, p);
+        q.jerk = mean_jerk(p);
+        return q;
+      };
+      for (int k = 0; k < kMethodCount; ++k) a.quality[k] = measure(motions[k]);
+      a.truth_quality = measure(truth_pos);
+    }
     ev.animations.push_back(std::move(a));
   });
   const double n = std::max<size_t>(1, ev.animations.size());
@@ -109,6 +144,29 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
       ev.l2p[k] += a.l2p[k] / n;
       ev.l2q[k] += a.l2q[k] / n;
     }
+  // Motion quality: means over animations (the key velocities over those with neighbours).
+  for (const auto& a : ev.animations) ev.quality_neighbours += a.has_neighbours ? 1 : 0;
+  const double nq = std::max<size_t>(1, ev.quality_neighbours);
+  auto add = [&](MotionQuality& sum, const MotionQuality& q, bool neighbours) {
+    if (neighbours) sum.start_dv += q.start_dv / nq, sum.end_dv += q.end_dv / nq;
+    sum.switch_dv += q.switch_dv / n;
+    sum.skate_cm += q.skate_cm / n;
+    sum.bone_cm += q.bone_cm / n;
+    sum.jerk += q.jerk / n;
+  };
+  for (const auto& a : ev.animations) {
+    const double scale = a.clip_dv_p95 > 0 ? a.clip_dv_p95 : 1.0;
+    for (int k = 0; k < kMethodCount; ++k) {
+      add(ev.quality[k], a.quality[k], a.has_neighbours);
+      if (a.has_neighbours) {
+        ev.start_dv_ratio[k] += a.quality[k].start_dv / scale / nq;
+        ev.end_dv_ratio[k] += a.quality[k].end_dv / scale / nq;
+      }
+      ev.switch_dv_ratio[k] += a.quality[k].switch_dv / scale / n;
+    }
+    add(ev.truth_quality, a.truth_quality, a.has_neighbours);
+    ev.truth_switch_dv_ratio += a.truth_quality.switch_dv / scale / n;
+  }
   for (int k = 0; k < kMethodCount; ++k) ev.npss[k] = npss_truth.empty() ? 0.0 : npss(npss_pred[k], npss_truth);
   return ev;
 }

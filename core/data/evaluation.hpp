@@ -31,6 +31,18 @@ constexpr int method_index(Method m) {
   return -1;
 }
 
+// Motion quality of one motion (motion_quality.hpp, docs/metrics.md "Motion quality"), cm-based.
+// The velocity changes are max over joints (cm/frame); start_dv and end_dv need the clip's frames
+// just before x_1 and just after x_f (has_neighbours).
+struct MotionQuality {
+  double start_dv = 0;   // |(p_2 − x_1) − (x_1 − x_0)|, the jump at the start key when spliced
+  double end_dv = 0;     // |(x_{f+1} − x_f) − (x_f − p_{f−1})|, the jump at the end key
+  double switch_dv = 0;  // the velocity change at the ARTN+ index (frame index, 1-based)
+  double skate_cm = 0;   // foot travel while the truth's foot is planted, cm per contact frame
+  double bone_cm = 0;    // bone-length deviation
+  double jerk = 0;       // mean |third difference|, cm/frame³
+};
+
 // One test animation: errors[space][method] over the whole transition and over index … f.
 struct AnimationErrors {
   Window window;
@@ -41,6 +53,12 @@ struct AnimationErrors {
   // The field's metrics (field_metrics.hpp, docs/metrics.md) over the transition frames 2 … f − 1:
   // L2P (global positions z-scored by Evaluation::position_mean/std) and L2Q (global quaternions).
   double l2p[kMethodCount] = {}, l2q[kMethodCount] = {};
+  // Motion quality per method, and of the ground truth itself (its own jumps and skate, the floor
+  // of what any method can reach); clip_dv_p95: the 95th percentile of the whole clip's
+  // frame-to-frame velocity change (cm/frame), the scale the velocity changes are read against.
+  MotionQuality quality[kMethodCount], truth_quality;
+  bool has_neighbours = false;
+  double clip_dv_p95 = 0;
   // Per-frame error e_t (the paper's Figures 5–6), [space][method](f).
   std::array<std::array<Eigen::VectorXf, kMethodCount>, kSpaceCount> curve;
 };
@@ -55,6 +73,13 @@ struct Evaluation {
   double mpjpe_cm[kMethodCount] = {};
   double l2p[kMethodCount] = {}, l2q[kMethodCount] = {};
   double npss[kMethodCount] = {};  // pooled over every animation (field_metrics.hpp npss)
+  // Motion quality averaged over animations (start_dv and end_dv over those with neighbours,
+  // quality_neighbours of them); *_ratio: each animation's velocity change over its clip's
+  // clip_dv_p95, averaged (≤ 1: no larger than the clip's own usual velocity changes).
+  MotionQuality quality[kMethodCount], truth_quality;
+  double start_dv_ratio[kMethodCount] = {}, end_dv_ratio[kMethodCount] = {}, switch_dv_ratio[kMethodCount] = {};
+  double truth_switch_dv_ratio = 0;
+  size_t quality_neighbours = 0;
   // L2P's statistics: per-coordinate mean and std (3J, cm) of the global positions of the
   // dataset's training windows, each moved so its first frame's root is at the origin of the
   // floor plane (so they do not depend on where in the room a take was captured).
