@@ -4,6 +4,7 @@
 set(CORE_SOURCES
     artn_plus.cpp
     clip_export.cpp
+    clip_keys.cpp
     clip_transition.cpp
     data/any_rig_clips.cpp
     data/dataset.cpp

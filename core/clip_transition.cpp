@@ -71,27 +71,6 @@ JointPositions on_clip_lengths(const Retarget& r, const JointPositions& keys_pos
 
 }  // namespace
 
-int model_span_frames(double clip_fps, const ModelInfo& model) {
-  return std::max(1, static_cast<int>(std::lround((model.frames - 1) * clip_fps / model.fps)));
-}
-
-ModelLength model_length_for_span(const ModelInfo& model, double clip_fps, int n) {
-  ModelLength l;
-  const double seconds = (n - 1) / clip_fps;
-  const int wanted = static_cast<int>(std::lround(seconds * model.fps)) + 1;
-  l.frames = std::clamp(wanted, shortest_frames(model), model.frames);
-  // Key span over the clip frames the model's f frames span (rounded, so a model of 120.00004 fps
-  // on a 120 fps clip plays at 1×).
-  l.time_stretch = (n - 1) / std::max(1.0, std::round((l.frames - 1) * clip_fps / model.fps));
-  return l;
-}
-
-int default_span_frames(const ModelInfo& model, double clip_fps) {
-  if (model.min_frames == 0) return model_span_frames(clip_fps, model) + 1;
-  const double lo = (shortest_frames(model) - 1) / model.fps, hi = (model.frames - 1) / model.fps;
-  return static_cast<int>(std::lround(std::clamp(1.0, lo, hi) * clip_fps)) + 1;
-}
-
 Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
                                        TransitionGenerator* generator, const ModelInfo* model, int start, int end,
                                        int index) {
@@ -122,23 +101,12 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   }
   if (!retarget || !generator || !model) return t;
 
-  // The model's f frames spread evenly over the key span; its g_2 is the root's move over one
-  // model frame of that span, read from the clip between frames.
-  const ModelLength length = model_length_for_span(*model, clip.fps(), n);
-  const int f = length.frames;
-  const double step = static_cast<double>(n - 1) / (f - 1);  // clip frames per model frame
-  t.time_stretch = length.time_stretch;
-  JointPositions around(3, positions.cols());
-  around.row(0) = positions.row(start);
-  around.row(1) = row_at(positions, start + step);
-  around.row(2) = positions.row(end);
-  const JointPositions m = to_model(*retarget, around);
-  TransitionKeys mk;
-  mk.first = m.row(0);
-  mk.last = m.row(2);
-  mk.root_velocity = (m.block<1, 3>(1, 0) - m.block<1, 3>(0, 0)).transpose();
-  mk.frames = f;
-  const Transition generated = generator->generate(mk, index);
+  // The network's keys from the one route (clip_keys.hpp): f from the span, g_2 over one model frame.
+  auto ck = clip_keys(clip, positions, *retarget, *model, start, end);
+  if (!ck) return ck.error();
+  t.time_stretch = ck->length.time_stretch;
+  t.network_keys = ck->keys;
+  const Transition generated = generator->generate(t.network_keys, index);
   t.has_model = true;
   t.index = generated.index;
   const double cm = retarget->space.unit.cm;  // the fit's error in cm of the clip's own units

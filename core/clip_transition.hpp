@@ -1,38 +1,20 @@
 // Transitions on a clip's own skeleton, whatever its rig: the keys are two frames of the clip
 // (start and end, 0-based), INTER and HERMITE run on every joint of the clip directly, ARTN and
-// ARTN+ run on the model's profile through retargeting (retarget.hpp) and come back as channel
-// values on the clip's skeleton. Shared by `generate`, `render`, `export` and the studio.
+// ARTN+ run on the model's profile through retargeting (retarget.hpp) from the keys of the one
+// route (clip_keys.hpp) and come back as channel values on the clip's skeleton. Shared by
+// `generate`, `render`, `export` and the studio.
 // Not for: the paper's evaluation on profile windows (transition.hpp, evaluation.hpp).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "core/clip_keys.hpp"  // the one route from key frames to the network's keys
 #include "core/motion/kinematics.hpp"
 #include "core/motion/retarget.hpp"
 #include "core/transition.hpp"
 
 namespace inbetween {
-
-// Clip frames the model's f frames span at the model's rate: round((f − 1) · clip fps / model fps).
-// 29 for f = 30 on a 120 fps clip (the model's own rate), 7 on a 30 fps clip.
-int model_span_frames(double clip_fps, const ModelInfo& model);
-
-// The one route from a clip's key span to the network's length (README "The general model"):
-// keys n clip frames apart (n = end − start + 1, keys included) at clip_fps last (n − 1)/clip_fps
-// seconds; the model generates f = round((n − 1) · model fps / clip fps) + 1 frames at its own
-// rate, the same duration, when it covers f (covers_length). A fixed-length model, or a span
-// outside a variable-length model's range, gets the nearest length it has and the motion is
-// stretched in time: time_stretch = (n − 1) / round((f − 1) · clip fps / model fps) ≠ 1.
-struct ModelLength {
-  int frames = 0;           // f, the network's transition length
-  double time_stretch = 1;  // 1 = played at the clip's own pace
-};
-ModelLength model_length_for_span(const ModelInfo& model, double clip_fps, int n);
-
-// The studio's, `generate`'s and `export`'s default key span in clip frames (keys included): a
-// variable-length model's 1 s at the clip's rate (inside its range), a fixed model's f at its rate.
-int default_span_frames(const ModelInfo& model, double clip_fps);
 
 struct ClipTransition {
   int start = 0, end = 0;  // key frames of the clip (0-based); n = end − start + 1 rows below
@@ -45,6 +27,8 @@ struct ClipTransition {
   // (n, channels) the learned methods as BVH channel values on the clip's skeleton.
   ChannelMatrix artn_channels, artn_plus_channels;
   bool has_model = false;
+  // The network's inputs (clip_keys: x_1, g_2, x_f on the profile, model cm; frames = f), when has_model.
+  TransitionKeys network_keys;
   int index = 0;            // ARTN+ index used (1-based, of the model's f frames)
   double time_stretch = 1;  // key span / the model's span (1 = the clip's own pace; model_length_for_span)
   // How far the fitted motion's mapped joints are from the generated directions laid out with

@@ -39,6 +39,7 @@ endfunction()
 
 set(CORE_TESTS
   core/test_bvh.cpp
+  core/test_clip_keys.cpp
   core/test_dataset.cpp
   core/test_export.cpp
   core/test_features.cpp
