@@ -40,7 +40,7 @@ Result<ClipKeys> clip_keys(const Clip& clip, const JointPositions& positions, co
   out.length = model_length_for_span(model, clip.fps(), n);
   const int f = out.length.frames;
   // Row k at clip row start + k · step (step: clip frames per model frame), linear between the
-  // two clip frames around it; w = 0 (a model at the clip's rate) gives the clip's row exactly.
+  // two clip frames around it; on a clip frame (a model at the clip's rate) the clip's row itself.
   const double step = static_cast<double>(n - 1) / (f - 1);
   JointPositions sampled(f, positions.cols());
   for (int k = 0; k < f; ++k) {
@@ -48,7 +48,10 @@ Result<ClipKeys> clip_keys(const Clip& clip, const JointPositions& positions, co
     const int lo = std::clamp(static_cast<int>(std::floor(row)), start, end);
     const int hi = std::min(lo + 1, end);
     const float w = static_cast<float>(row - lo);
-    sampled.row(k) = (1 - w) * positions.row(lo) + w * positions.row(hi);
+    if (w == 0)
+      sampled.row(k) = positions.row(lo);
+    else
+      sampled.row(k) = (1 - w) * positions.row(lo) + w * positions.row(hi);
   }
   sampled.row(0) = positions.row(start);
   sampled.row(f - 1) = positions.row(end);

@@ -2,6 +2,7 @@
 #include "render/figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -79,9 +80,15 @@ SkeletonDraw keys_draw(const FigureInput& input, const Track& track, bool ghosts
   return d;
 }
 
+// The clip frame number shown for row t of `rows` (FigureInput::last_frame).
+int clip_frame_at(const FigureInput& input, int t, int rows) {
+  if (input.last_frame < 0 || rows < 2) return input.first_frame + t;
+  return input.first_frame + static_cast<int>(std::lround(static_cast<double>(t) * (input.last_frame - input.first_frame) / (rows - 1)));
+}
+
 std::string frame_label(const FigureInput& input, int t, int frame_count) {
   char text[64];
-  std::snprintf(text, sizeof text, "frame %d  t=%d/%d", input.first_frame + t, t + 1, frame_count);
+  std::snprintf(text, sizeof text, "frame %d  t=%d/%d", clip_frame_at(input, t, frame_count), t + 1, frame_count);
   return text;
 }
 
@@ -198,7 +205,7 @@ Figure strip_figure(const FigureInput& input, const std::vector<int>& frames, in
       const Track& track = input.tracks[static_cast<size_t>(k)];
       pane.skeletons.push_back(single_pose(track, input.parents, t, 1.0f, is_key(input, track, t)));
       char text[32];
-      std::snprintf(text, sizeof text, "%d", input.first_frame + t);
+      std::snprintf(text, sizeof text, "%d", clip_frame_at(input, t, static_cast<int>(track.frames.rows())));
       pane.overlay.labels.push_back({text, {6.0f, 6.0f}, kLabelColour, fitting_scale(text, tile_width), Anchor::kTopLeft});
       if (column == 0 && tracks > 1)
         pane.overlay.labels.push_back({input.tracks[static_cast<size_t>(k)].label,
@@ -250,7 +257,7 @@ Figure panel_figure(const FigureInput& input, const std::vector<int>& frames, co
         if (options.onion.highlight_keys) pane.skeletons.push_back(keys_draw(input, track, false));
         char text[64];
         std::snprintf(text, sizeof text, "frames %d-%d, every %d", input.first_frame,
-                      input.first_frame + frame_count - 1, std::max(1, options.onion.every));
+                      clip_frame_at(input, frame_count - 1, frame_count), std::max(1, options.onion.every));
         if (c == 0) add_pane_label(pane, text);
       } else {
         if (options.key_ghosts) pane.skeletons.push_back(keys_draw(input, track, true));

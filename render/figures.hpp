@@ -33,6 +33,9 @@ struct FigureInput {
   // like ARTN, shows its own last frame as a ghost). Empty = the first track's first and last rows.
   JointPositions keys;
   int first_frame = 0;        // clip frame number of row 0, for labels
+  // Clip frame number of row F − 1 when the rows are not the clip's frames (the model's f frames
+  // over a span of a clip at another rate: row t labels the nearest clip frame); −1 = first_frame + F − 1.
+  int last_frame = -1;
   std::optional<float> yaw_deg;  // camera yaw; unset = 30 degrees
   float pitch_deg = 12.0f;
 };

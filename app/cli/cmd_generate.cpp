@@ -9,6 +9,7 @@
 #include "app/cli/common.hpp"
 #include "app/cli/rig_input.hpp"
 #include "core/clip_export.hpp"
+#include "core/clip_keys.hpp"
 #include "core/clip_transition.hpp"
 #include "core/hermite.hpp"
 #include "core/transition.hpp"
@@ -139,8 +140,10 @@ int cmd_generate(const Argv& argv) {
     return fail("generate", g.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than f = " +
                                 std::to_string(f));
   if (Status s = check_index(set, g.index, f); !s) return usage_error("generate", s.message());
-  const JointPositions window = clip.positions.middleRows(g.start, f);
-  const TransitionKeys keys = keys_of(window);
+  // The keys of the one route (core/clip_keys.hpp); at the model's own rate x_f = frame N + f − 1.
+  auto ck = clip_keys(*rig, model->info, g.start, g.start + f - 1);
+  if (!ck) return fail("generate", ck.message());
+  const TransitionKeys& keys = ck->keys;
   TransitionGenerator gen(*model);
   const Transition t = gen.generate(keys, g.index);
   const JointPositions hermite = method == Method::kHermite ? interpolate_hermite(keys) : JointPositions();

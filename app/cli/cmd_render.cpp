@@ -42,8 +42,10 @@ const char* kHelp =
     "profile by default, any other rig on its own skeleton, every joint (--skeleton clip; fingers\n"
     "included, in cm with Y up whatever the file's units and axes), with ARTN and ARTN+ retargeted\n"
     "through the model's profile and back (docs/retargeting.md); --skeleton profile shows what the\n"
-    "model sees instead. On another rig F counts the clip's frames and defaults to the model's\n"
-    "duration (f = 30 at 120 fps spans 8 frames of a 30 fps clip). It writes:\n"
+    "model sees instead. N and F count the clip's own frames on every rig; with --model F defaults\n"
+    "to the model's duration (f = 30 at 120 fps spans 8 frames of a 30 fps clip) and the profile\n"
+    "shows the model's f frames over the span, with the keys every command and the studio give the\n"
+    "network (core/clip_keys.hpp). It writes:\n"
     "  --mode panel     (default) one column per method: an onion-skin row (every K-th frame,\n"
     "                   keys highlighted) and one row per --at frame (default: the middle one)\n"
     "  --mode pose      every method overlaid at frame --at (default N)\n"
@@ -54,7 +56,7 @@ const char* kHelp =
     "Methods (colours of the paper's figures): gt = ground truth (grey), inter = INTER (red),\n"
     "hermite = HERMITE (amber; cubic Hermite from x_1, g_2 and x_f, see core/hermite.hpp);\n"
     "with --model also artn = ARTN (green) and artnplus = ARTN+ (blue; also spelt artn+),\n"
-    "generated from the clip's keys (F = the model's f). Default methods: gt,inter, or\n"
+    "generated from the clip's keys. Default methods: gt,inter, or\n"
     "gt,inter,artn,artnplus with --model (name hermite in --methods to add it).";
 
 // The command's flags, declared once in cmd_render(); 0 = not given where the default depends
@@ -126,18 +128,20 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-// --at: clip frame numbers inside [start, start + frames - 1], as transition indices.
-Result<std::vector<int>> parse_at(const std::string& at, int start, int frames, int fallback) {
+// --at: clip frame numbers inside [first, last] (the keys' frames), as indices of the `rows` rows
+// drawn over that span (the model's f on the profile of a clip at another rate: the nearest row).
+Result<std::vector<int>> parse_at(const std::string& at, int first, int last, int rows, int fallback) {
   if (at.empty()) return std::vector<int>{fallback};
   std::vector<int> out;
   for (const std::string& item : split_list(at)) {
     char* end = nullptr;
     const long n = std::strtol(item.c_str(), &end, 10);
     if (*end != '\0') return Error{"flag --at: '" + item + "' is not a frame number"};
-    if (n < start || n > start + frames - 1)
-      return Error{"flag --at: frame " + item + " is outside the transition " + std::to_string(start) + ".." +
-                   std::to_string(start + frames - 1)};
-    out.push_back(static_cast<int>(n - start));
+    if (n < first || n > last)
+      return Error{"flag --at: frame " + item + " is outside the transition " + std::to_string(first) + ".." +
+                   std::to_string(last)};
+    const double row = last > first ? static_cast<double>(n - first) * (rows - 1) / (last - first) : 0;
+    out.push_back(static_cast<int>(std::lround(row)));
   }
   if (out.empty()) return Error{"flag --at: no frame numbers given"};
   return out;
@@ -162,7 +166,9 @@ float facing_yaw_deg(const JointProfile& profile, const JointPositions& window) 
 // camera) or, for a foreign rig, on the model's profile after retargeting.
 struct DrawnClip {
   FigureInput input;
-  int frames = 0;
+  int frames = 0;          // rows drawn: the clip's n frames, or the model's f on the profile
+  int last_frame = 0;      // clip frame of x_f (input.first_frame is x_1's)
+  int network_frames = 0;  // f when the network ran on the profile, else 0
   double fps = 0;
 };
 
@@ -195,6 +201,8 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   }
   DrawnClip out;
   out.input.first_frame = first;
+  out.input.last_frame = last;  // labels: the clip's frames also under the model's f rows
+  out.last_frame = last;
   if (own_skeleton) {
     std::optional<TransitionGenerator> gen;
     if (retarget && needs_model) gen.emplace(*model);
@@ -243,18 +251,13 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     }
     return out;
   }
-  // The profile, retargeted: the clip sampled at the model's f frame times over the key span (f
-  // from the one route of core/clip_transition.hpp, model_length_for_span).
-  const int f = model_length_for_span(model->info, clip.fps(), last - first + 1).frames;
-  JointPositions sampled(f, rig.positions.cols());
-  for (int k = 0; k < f; ++k) {
-    const double row = first + static_cast<double>(k) * (last - first) / (f - 1);
-    const int lo = static_cast<int>(std::floor(row)), hi = std::min(lo + 1, last);
-    const float w = static_cast<float>(row - lo);
-    sampled.row(k) = (1 - w) * rig.positions.row(lo) + w * rig.positions.row(hi);
-  }
-  const JointPositions window = to_model(*retarget, sampled);
-  const Transition generated = TransitionGenerator(*model).generate(keys_of(window));
+  // The profile, retargeted: the clip at the model's f frame times over the key span and its keys,
+  // from the one route (core/clip_keys.hpp) that generate, export and the studio take too.
+  auto keys = clip_keys(clip, rig.positions, *retarget, model->info, first, last);
+  if (!keys) return keys.error();
+  const JointPositions& window = keys->window;
+  const int f = keys->length.frames;
+  const Transition generated = TransitionGenerator(*model).generate(keys->keys);
   out.input.parents = model->info.profile.parents;
   out.input.keys.resize(2, window.cols());
   out.input.keys.row(0) = window.row(0);
@@ -263,6 +266,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   const MethodInputs method_inputs{window, &generated, &model->info.profile};
   for (Method id : ids) out.input.tracks.push_back({method_name(id), render::method_colour(id), source_of(id).frames(method_inputs)});
   out.frames = f;
+  out.network_frames = f;
   out.fps = clip.fps() * (f - 1) / std::max(1, last - first);
   return out;
 }
@@ -399,54 +403,47 @@ int cmd_render(const Argv& argv) {
   int frames = 0;
   double clip_fps = rig->clip.fps();
   std::string source_name = rig->clip.source;
-  if (skeleton == "clip" || !native) {
-    // The clip's own skeleton (every joint), or the profile retargeted from a foreign rig.
+  int last_frame = 0, network_frames = 0;
+  if (skeleton == "clip" || !native || model) {
+    // The clip's own skeleton (every joint), or the profile as the model sees it (any rig).
     auto drawn = clip_render_tracks(*rig, model ? &*model : nullptr, skeleton == "clip", ids, set, r);
     if (!drawn) return fail("render", drawn.message());
     frames = drawn->frames;
+    last_frame = drawn->last_frame;
+    network_frames = drawn->network_frames;
     clip_fps = drawn->fps;
     input = std::move(drawn->input);
   } else {
-  MotionClip clip = profile_clip(*rig);
-  if (model && std::abs(clip.fps - model->info.fps) > 1e-6) clip = resample(clip, model->info.fps);
-
-  frames = set.given("--frames") ? r.frames : model ? default_span_frames(model->info, model->info.fps) : 30;
-  if (Status s = check_range("--frames", frames, 2, 100000); !s) return usage_error("render", s.message());
-  if (model && !covers_length(model->info, frames))
-    return usage_error("render", "flag --frames: " + std::to_string(frames) +
-                                     (model->info.min_frames > 0 ? " is outside the model's lengths [" + std::to_string(model->info.min_frames) +
-                                                                       ", " + std::to_string(model->info.frames) + "]"
-                                                                 : " differs from the model's f = " + std::to_string(model->info.frames)));
-  if (clip.frame_count() < frames)
-    return fail("render", r.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
-                              std::to_string(frames));
-  if (Status s = check_range("--start", r.start, 0, clip.frame_count() - frames); !s)
-    return usage_error("render", s.message() + " (" + r.clip + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
-                                     std::to_string(frames) + ")");
-  clip_fps = clip.fps;
-
-  const JointPositions window = clip.positions.middleRows(r.start, frames);
-  std::optional<Transition> generated;
-  if (model) generated = TransitionGenerator(*model).generate(keys_of(window));
-
-  input.parents = profile.parents;
-  input.keys.resize(2, window.cols());  // x_1 and x_f, highlighted in every column
-  input.keys.row(0) = window.row(0);
-  input.keys.row(1) = window.row(frames - 1);
-  input.first_frame = r.start;
-  input.yaw_deg = facing_yaw_deg(profile, window);
-  const MethodInputs method_inputs{window, generated ? &*generated : nullptr, &profile};
-  for (Method id : ids) {
-    const MethodSource& source = source_of(id);
-    if (source.needs_model && !model) return usage_error("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");
-    input.tracks.push_back({method_name(id), render::method_colour(id), source.frames(method_inputs)});
-  }
+    // The model's own rig without a model: the profile's joints of clip frames N … N + F − 1.
+    const MotionClip clip = profile_clip(*rig);
+    frames = set.given("--frames") ? r.frames : 30;
+    if (Status s = check_range("--frames", frames, 2, 100000); !s) return usage_error("render", s.message());
+    if (clip.frame_count() < frames)
+      return fail("render", r.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
+                                std::to_string(frames));
+    if (Status s = check_range("--start", r.start, 0, clip.frame_count() - frames); !s)
+      return usage_error("render", s.message() + " (" + r.clip + " has " + std::to_string(clip.frame_count()) + " frames, --frames " +
+                                       std::to_string(frames) + ")");
+    last_frame = r.start + frames - 1;
+    const JointPositions window = clip.positions.middleRows(r.start, frames);
+    input.parents = profile.parents;
+    input.keys.resize(2, window.cols());  // x_1 and x_f, highlighted in every column
+    input.keys.row(0) = window.row(0);
+    input.keys.row(1) = window.row(frames - 1);
+    input.first_frame = r.start;
+    input.yaw_deg = facing_yaw_deg(profile, window);
+    const MethodInputs method_inputs{window, nullptr, &profile};
+    for (Method id : ids) {
+      const MethodSource& source = source_of(id);
+      if (source.needs_model) return usage_error("render", std::string("flag --methods: ") + method_key(id) + " needs --model M.safetensors");
+      input.tracks.push_back({method_name(id), render::method_colour(id), source.frames(method_inputs)});
+    }
   }
   input.pitch_deg = static_cast<float>(r.pitch);
   if (set.given("--yaw")) input.yaw_deg = static_cast<float>(r.yaw);
   const double fps = set.given("--fps") ? r.fps : clip_fps;
 
-  auto at = parse_at(r.at, input.first_frame, frames, mode == "pose" ? 0 : frames / 2);
+  auto at = parse_at(r.at, input.first_frame, last_frame, frames, mode == "pose" ? 0 : frames / 2);
   if (!at) return usage_error("render", at.message());
   const int* width = set.given("--width") ? &r.width : nullptr;
   const int* height = set.given("--height") ? &r.height : nullptr;
@@ -524,8 +521,10 @@ int cmd_render(const Argv& argv) {
   if (Status s = render::write_png(*image, out); !s) return fail("render", s.message());
   std::string keys;
   for (Method id : ids) keys += (keys.empty() ? "" : ",") + std::string(method_key(id));
-  std::printf("wrote %s: %s, %dx%d, frames %d..%d of %s, methods %s\n", out.c_str(), mode.c_str(), image->width,
-              image->height, input.first_frame, input.first_frame + frames - 1, source_name.c_str(), keys.c_str());
+  std::string network;
+  if (network_frames > 0) network = ", the network's f = " + std::to_string(network_frames);
+  std::printf("wrote %s: %s, %dx%d, frames %d..%d of %s, methods %s%s\n", out.c_str(), mode.c_str(), image->width,
+              image->height, input.first_frame, last_frame, source_name.c_str(), keys.c_str(), network.c_str());
   return 0;
 }
 

@@ -143,6 +143,15 @@ inbetween_cli_test(generate_foreign_end_range nonzero "--end: 800 is out of rang
                    generate --model ${shipped_default_m30} --clip ${zoo}/momask_template22_m.bvh --start 700 --end 800)
 inbetween_cli_test(render_foreign_rig 0 "wrote .*zoo-render.png: panel.*frames 300..329"
                    render --model ${shipped_default_m30} --clip ${zoo}/pymo_walk_120fps.bvh --start 300 --out ${scratch}/zoo-render.png)
+# N and F count the clip's own frames whatever the rates: the profile of a 30 fps rig with the
+# 120 fps model spans frames 100..107 (f = 30 model frames), an acLSTM clip at 120 fps with the
+# 30 fps general model 1 s = frames 400..520 (f = 31); the keys are core/clip_keys.hpp's.
+inbetween_cli_test(render_profile_of_a_30fps_rig 0 "wrote .*zoo-profile.png: panel.*frames 100..107 of .*the network's f = 30\n"
+                   render --model ${shipped_default_m30} --clip ${zoo}/mocapbank_biovision_crlf.bvh --start 100
+                   --skeleton profile --out ${scratch}/zoo-profile.png)
+inbetween_cli_test(render_own_rig_at_another_rate 0 "wrote .*general-render.png: panel.*frames 400..520 of .*the network's f = 31\n"
+                   render --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors
+                   --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 400 --out ${scratch}/general-render.png)
 inbetween_cli_test(export_foreign_rig 0 "wrote .*zoo-export.bvh: artnplus, frames 400..424 of .*rokoko_dance_100fps.bvh \\(25 frames, 73 joints\\).*generated directions"
                    export --model ${shipped_default_m30} --clip ${zoo}/rokoko_dance_100fps.bvh --start 400 --out ${scratch}/zoo-export.bvh)
 inbetween_cli_test(export_splice_native 0 "spliced into the whole clip \\(2750 frames, 57 joints\\).*jump at the keys: largest per-joint velocity change [0-9.]+ cm/frame at the keys, [0-9.]+ cm/frame elsewhere in the clip \\(outside the transition\\)\n"
