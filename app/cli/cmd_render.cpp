@@ -66,6 +66,9 @@ struct RenderFlags {
   int start = 0, frames = 0, every = 5, width = 0, height = 0, columns = 10;
   double yaw = 0, pitch = 12, fps = 0;
   bool no_onion = false;
+  // --mode pose without --frames: the span is at most the clip's frames left from --start (a
+  // pose needs one frame; a short file or a clip's last frames still draw). 0 = no limit.
+  int pose_frames = 0;
 };
 
 // What every method column is made from.
@@ -185,7 +188,8 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   const int span = model ? default_span_frames(model->info, clip.fps()) : 30;
   // Ground truth alone draws any clip, even a single pose (a T-pose file); a transition needs 3 frames.
   const bool truth_only = ids.size() == 1 && ids[0] == Method::kGroundTruth;
-  const int n = set.given("--frames") ? r.frames : std::min(span, truth_only ? clip.frame_count() : span);
+  int n = set.given("--frames") ? r.frames : std::min(span, truth_only ? clip.frame_count() : span);
+  if (!set.given("--frames") && r.pose_frames > 0) n = std::min(n, r.pose_frames);
   if (Status s = check_range("--frames", n, truth_only ? 1 : 3, 100000); !s) return Error{s.message()};
   if (clip.frame_count() < n)
     return Error{clip.source + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " + std::to_string(n)};
@@ -395,9 +399,22 @@ int cmd_render(const Argv& argv) {
   if (!rig) return fail("render", rig.message());
   const bool native = rig->mapping.by_name();
   const std::string skeleton = set.given("--skeleton") ? r.skeleton : native ? "profile" : "clip";
-  auto ids_or = method_list(set.given("--methods") ? r.methods : model ? "gt,inter,artn,artnplus" : "gt,inter");
+  // A pose needs one frame: without --frames, pose mode draws the frames the clip has from --start
+  // on; with fewer than the 3 a transition needs, the ground truth alone (unless --methods asks
+  // for more, which is refused with the reason).
+  const int frames_left = rig->clip.frame_count() - r.start;
+  const bool short_pose = mode == "pose" && !set.given("--frames") && frames_left >= 1 && frames_left < 3;
+  if (mode == "pose" && !set.given("--frames") && frames_left >= 1) r.pose_frames = frames_left;
+  auto ids_or = method_list(set.given("--methods") ? r.methods
+                            : short_pose           ? "gt"
+                            : model                ? "gt,inter,artn,artnplus"
+                                                   : "gt,inter");
   if (!ids_or) return usage_error("render", ids_or.message());
   const std::vector<Method>& ids = *ids_or;
+  if (short_pose && !(ids.size() == 1 && ids[0] == Method::kGroundTruth))
+    return usage_error("render", "flag --methods: " + r.clip + " has " + std::to_string(frames_left) +
+                                     (frames_left == 1 ? " frame" : " frames") + " from --start " + std::to_string(r.start) +
+                                     ", too few for a transition (3); --mode pose draws it with --methods gt");
 
   FigureInput input;
   int frames = 0;
@@ -417,7 +434,9 @@ int cmd_render(const Argv& argv) {
     // The model's own rig without a model: the profile's joints of clip frames N … N + F − 1.
     const MotionClip clip = profile_clip(*rig);
     frames = set.given("--frames") ? r.frames : 30;
-    if (Status s = check_range("--frames", frames, 2, 100000); !s) return usage_error("render", s.message());
+    if (!set.given("--frames") && r.pose_frames > 0) frames = std::min(frames, r.pose_frames);
+    const bool truth_only = ids.size() == 1 && ids[0] == Method::kGroundTruth;
+    if (Status s = check_range("--frames", frames, truth_only ? 1 : 2, 100000); !s) return usage_error("render", s.message());
     if (clip.frame_count() < frames)
       return fail("render", r.clip + " has " + std::to_string(clip.frame_count()) + " frames, fewer than --frames " +
                                 std::to_string(frames));

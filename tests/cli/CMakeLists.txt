@@ -175,6 +175,15 @@ inbetween_cli_test(export_low_fps_default_span_is_a_second 0 "wrote .*five-fps-o
                    export --clip ${scratch}/five-fps.bvh --start 0 --method inter --out ${scratch}/five-fps-out.bvh)
 inbetween_cli_test(export_span_too_long_says_how_to_choose 2 "--frames: 20 is out of range \\[3, 12\\]: frames 0 … 11 are left; choose the span with --end E"
                    export --clip ${scratch}/five-fps.bvh --start 0 --frames 20 --method inter --out ${scratch}/five-fps-out.bvh)
+# A pose needs one frame: render --mode pose draws a 2-frame pose file (ground truth alone) and a
+# 12-frame clip without being told --frames.
+file(WRITE ${scratch}/two-frame-pose.bvh "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT spine\n  {\n    OFFSET 0 20 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 30 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.0333333\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 10 0 0\n")
+inbetween_cli_test(render_pose_of_a_two_frame_file 0 "wrote .*pose2.png: pose, 720x720, frames 0\\.\\.1 of .*two-frame-pose.bvh, methods gt\n"
+                   render --mode pose --clip ${scratch}/two-frame-pose.bvh --out ${scratch}/pose2.png)
+inbetween_cli_test(render_pose_of_a_short_clip 0 "wrote .*pose12.png: pose, .*frames 0\\.\\.11 of .*five-fps.bvh, methods gt,inter"
+                   render --mode pose --clip ${scratch}/five-fps.bvh --out ${scratch}/pose12.png)
+inbetween_cli_test(render_pose_two_frames_names_the_methods 2 "has 2 frames from --start 0, too few for a transition \\(3\\); --mode pose draws it with --methods gt"
+                   render --mode pose --clip ${scratch}/two-frame-pose.bvh --methods gt,inter --out ${scratch}/pose2.png)
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
 inbetween_cli_test(export_bad_method nonzero "--method: 'best' is not one of" export --clip x.bvh --out o.bvh --method best)
 inbetween_cli_test(export_end_and_frames nonzero "give --end or --frames, not both" export --clip x.bvh --out o.bvh --end 9 --frames 5)
