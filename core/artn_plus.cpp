@@ -9,6 +9,23 @@
 #include "core/transition.hpp"
 
 namespace inbetween {
+namespace {
+
+int best_blend(const std::array<double, kBlendCount>& error) {
+  int best = 0;
+  for (int b = 1; b < kBlendCount; ++b)
+    if (error[b] < error[best]) best = b;
+  return best;
+}
+
+std::string handover_text(double blend) {
+  if (blend <= 0) return "hard (the paper's switch)";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "blended over %.0f %% of the frames after the index", 100 * blend);
+  return buf;
+}
+
+}  // namespace
 
 FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::vector<Window>& windows,
                                   ErrorSpace space) {
@@ -17,6 +34,7 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
   FrameSelection sel;
   sel.space = space;
   sel.average_error.assign(f - lo + 1, 0.0);
+  sel.blend_error.assign(f - lo + 1, std::array<double, kBlendCount>{});
   // One ARTN pass per animation (line 3 for every trans at once); the tails are cheap.
   for_each_artn_window(m, d, windows, [&](size_t, const JointPositions& truth_pos, const TransitionKeys& keys,
                                           const JointPositions& artn) {
@@ -24,10 +42,16 @@ FrameSelection select_frame_index(const Model& m, const Dataset& d, const std::v
     for (int trans = lo; trans <= f; ++trans) {  // lines 1, 4, 5
       const JointPositions plus = artn_plus_from_artn(artn, keys.last, trans);
       sel.average_error[trans - lo] += eq1_error(in_space(plus, space, &m.info.normalizer), truth);
+      for (int b = 0; b < kBlendCount; ++b) {
+        const JointPositions blended = artn_plus_from_artn(artn, keys.last, trans, kBlendCandidates[b]);
+        sel.blend_error[trans - lo][b] += eq1_error(in_space(blended, space, &m.info.normalizer), truth);
+      }
     }
   });
   sel.animations = static_cast<int>(windows.size());
   for (double& e : sel.average_error) e /= std::max<size_t>(1, windows.size());  // line 8
+  for (auto& row : sel.blend_error)
+    for (double& e : row) e /= std::max<size_t>(1, windows.size());
   int best = 0;
   for (int k = 1; k < static_cast<int>(sel.average_error.size()); ++k)
     if (sel.average_error[k] < sel.average_error[best]) best = k;  // line 12
@@ -71,28 +95,33 @@ Result<FrameSelection> select_and_store_index(const std::filesystem::path& model
     double seconds = 0;
     std::string table;
     Dataset dl = d;
+    std::array<double, kBlendCount> blend_sum{};
     for (int f : selection_lengths(m->info.min_frames, m->info.frames)) {
       dl.options.frames = f;
       last = select_frame_index(*m, dl, windows, space);
       seconds += last.seconds;
       m->info.artn_plus_indices.emplace_back(f, last.index);
+      for (int b = 0; b < kBlendCount; ++b) blend_sum[b] += last.blend_error[last.index - f / 2][b];
       table += (table.empty() ? "" : ", ") + std::to_string(f) + ": " + std::to_string(last.index);
     }
     m->info.artn_plus_index = last.index;
+    m->info.artn_plus_blend = paper ? 0.0 : kBlendCandidates[best_blend(blend_sum)];
     last.seconds = seconds;
     if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
     if (say)
       say("ARTN+ index per length (f: index) " + table + " (Algorithm 1 over " + std::to_string(last.animations) + " " + on +
-          " animations each, " + space_name(space) + ", " + std::to_string(seconds).substr(0, 5) + " s)");
+          " animations each, " + space_name(space) + ", " + std::to_string(seconds).substr(0, 5) + " s); hand-over " +
+          handover_text(m->info.artn_plus_blend));
     return last;
   }
   const FrameSelection sel = select_frame_index(*m, d, windows, space);
   m->info.artn_plus_index = sel.index;
+  m->info.artn_plus_blend = paper ? 0.0 : kBlendCandidates[best_blend(sel.blend_error[sel.index - d.options.frames / 2])];
   if (auto s = save_model(model_path, *m); !s) return Error{s.message()};
   char buf[256];
   std::snprintf(buf, sizeof buf, "ARTN+ index %d of f = %d (Algorithm 1 over %d %s animations, %s, %.2f s)",
                 sel.index, d.options.frames, sel.animations, on, space_name(sel.space), sel.seconds);
-  if (say) say(buf);
+  if (say) say(buf + std::string("; hand-over ") + handover_text(m->info.artn_plus_blend));
   return sel;
 }
 

@@ -3,6 +3,7 @@
 // interpolated tails for every candidate index are cheap. Not for: generation (transition.hpp).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -15,9 +16,17 @@
 
 namespace inbetween {
 
+// The hand-over blends select_and_store_index chooses among (ModelInfo::artn_plus_blend,
+// transition.hpp artn_plus_from_artn): fractions of the frames after the index; never 0, the
+// paper's hard switch, which only the paper's recipe keeps.
+inline constexpr double kBlendCandidates[] = {0.25, 0.5, 0.75, 1.0};
+inline constexpr int kBlendCount = 4;
+
 struct FrameSelection {
   int index = 0;                      // 1-based, f/2 ≤ index ≤ f
-  std::vector<double> average_error;  // per candidate trans = f/2 + k, in `space`
+  std::vector<double> average_error;  // per candidate trans = f/2 + k, in `space` (hard switch)
+  // Per candidate trans, the average error of each kBlendCandidates hand-over at that index.
+  std::vector<std::array<double, kBlendCount>> blend_error;
   ErrorSpace space = ErrorSpace::kNormalized;
   double seconds = 0;                 // wall time of the selection
   int animations = 0;

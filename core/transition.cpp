@@ -21,11 +21,23 @@ TransitionKeys keys_of(const JointPositions& w) {
 }
 
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
-                                   int index) {
+                                   int index, double blend) {
   const int f = static_cast<int>(artn.rows());
-  assert(index >= 1 && index <= f);
+  assert(index >= 1 && index <= f && blend >= 0 && blend <= 1);
   JointPositions out = artn;
-  if (index < f) out.bottomRows(f - index + 1) = interpolate_linear(artn.row(index - 1), last, f - index + 1);
+  if (index >= f) return out;
+  const JointPositions tail = interpolate_linear(artn.row(index - 1), last, f - index + 1);
+  const double window = blend * (f - index);  // W frames after the index
+  if (window <= 0) {
+    out.bottomRows(f - index + 1) = tail;
+    return out;
+  }
+  for (int k = 0; k <= f - index; ++k) {  // row index − 1 + k, t = index + k (1-based)
+    const double u = std::min(1.0, k / window);
+    const float s = static_cast<float>(u * u * (3 - 2 * u));
+    out.row(index - 1 + k) = (1 - s) * artn.row(index - 1 + k) + s * tail.row(k);
+  }
+  out.row(f - 1) = last;  // exactly, whatever the rounding of s
   return out;
 }
 
@@ -101,7 +113,7 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
     index = stored > 0 ? stored : keys.frames;
   }
   t.index = std::clamp(index, 2, keys.frames);
-  t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index);
+  t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index, model_.info.artn_plus_blend);
   return t;
 }
 

@@ -35,8 +35,13 @@ struct Transition {
 // are ARTN's, frames index+1 … f interpolate linearly from ARTN's frame `index` to x_f. (Algorithm 2
 // line 2 says "with i_1 and i_f"; §4 and Algorithm 1 interpolate from î_index, which we follow.)
 // The interpolation runs on global positions, so x_f is reached exactly, root included.
+// blend > 0 (ModelInfo::artn_plus_blend) hands over smoothly instead: with the tail's linear frames
+// l_t (ARTN's frame `index` to x_f) and W = blend · (f − index) frames, frame t ≥ index is
+// (1 − s) · artn_t + s · l_t, s = smoothstep((t − index) / W) clamped to 1, so position and
+// velocity are continuous at the index (s = s' = 0 there) and x_f is still reached exactly
+// (W ≤ f − index). blend = 0 is the hard switch above, bit for bit.
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
-                                   int index);
+                                   int index, double blend = 0);
 
 // Bends the path of a motion (f, 3J) so that its last frame's root is `last`'s root (x_f) while
 // x_1 and x_2 = x_1 + g_2 stay: frame t (1-based) moves by (t − 2)/(f − 2) of the root's miss at

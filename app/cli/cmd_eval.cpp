@@ -42,6 +42,7 @@ int cmd_eval(const Argv& argv) {
   set.text("--model", model_path, "M.safetensors", "the model to evaluate");
   const DatasetFlags dataset(set, DatasetOptions{});
   const RigFlags rig(set);
+  const HandoverFlag handover(set);
   set.choice("--on", on, {"test", "validation"}, "which held-out clip of the model's split");
   set.toggle("--all", all, "every window of the given clips instead of the model's split");
   set.text("--report", report, "OUTDIR", "write tables.md, the CSVs and the figures there");
@@ -55,6 +56,7 @@ int cmd_eval(const Argv& argv) {
   if (model_path.empty()) return usage_error("eval", "--model is required");
   auto model = load_model(model_path);
   if (!model) return fail("eval", model.message());
+  handover.apply(*model);
   auto paths = input_paths(inputs);
   if (!paths) return usage_error("eval", paths.message());
 

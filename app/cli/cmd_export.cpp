@@ -55,12 +55,14 @@ int cmd_export(const Argv& argv) {
   set.toggle("--match-velocity", match_velocity, "with --splice: continuous velocity at both keys");
   set.text("--csv", csv, "OUT.csv", "also write FK of the transition's frames");
   const RigFlags rig_flags(set);
+  const HandoverFlag handover(set);
   if (auto exit = parse_flags(set, argv, "export")) return *exit;
   if (clip_path.empty()) return usage_error("export", "--clip is required (a .bvh file)");
   if (out.empty()) return usage_error("export", "--out OUT.bvh is required");
   if (set.given("--end") && set.given("--frames")) return usage_error("export", "give --end or --frames, not both");
   auto model = load_model(model_path);
   if (!model) return fail("export", model.message());
+  handover.apply(*model);
   auto rig = read_rig_input(clip_path, model->info.profile, rig_flags);
   if (!rig) return fail("export", rig.message());
   const Clip& clip = rig->clip;

@@ -113,6 +113,7 @@ int cmd_generate(const Argv& argv) {
              "profile: the model's 22 joints; clip: the clip's own skeleton")
       ->default_str("profile for the model's own rig, else clip");
   const RigFlags rig_flags(set);
+  const HandoverFlag handover(set);
   if (auto exit = parse_flags(set, argv, "generate")) return *exit;
   if (set.given("--model") && (set.given("--style") || set.given("--frames")))
     return usage_error("generate", "give either --model or --style/--frames (the model fixes both)");
@@ -121,6 +122,7 @@ int cmd_generate(const Argv& argv) {
   const Method method = method_named(g.method);
   auto model = load_model(model_path);
   if (!model) return fail("generate", model.message());
+  handover.apply(*model);
   auto rig = read_rig_input(g.clip, model->info.profile, rig_flags);
   if (!rig) return fail("generate", rig.message());
   const std::string skeleton = set.given("--skeleton") ? g.skeleton : rig->mapping.by_name() ? "profile" : "clip";

@@ -379,6 +379,7 @@ int cmd_render(const Argv& argv) {
   set.choice("--skeleton", r.skeleton, {"profile", "clip"}, "profile: the model's joints; clip: the clip's own skeleton")
       ->default_str("profile for the model's own rig, else clip");
   const RigFlags rig_flags(set);
+  const HandoverFlag handover(set);
   if (auto exit = parse_flags(set, argv, "render")) return *exit;
   if (r.clip.empty()) return usage_error("render", "--clip is required (a .bvh file; see --help)");
   const std::string& mode = r.mode;
@@ -388,6 +389,7 @@ int cmd_render(const Argv& argv) {
   if (!r.model.empty()) {
     auto loaded = load_model(r.model);
     if (!loaded) return fail("render", loaded.message());
+    handover.apply(*loaded);
     model.emplace(std::move(*loaded));
   }
   // Without a model, the profile's rest offsets come from the clip when it has the profile's rig

@@ -140,6 +140,17 @@ Method method_named(const std::string& text) {
   return *m;
 }
 
+HandoverFlag::HandoverFlag(FlagSet& set) {
+  set.choice("--handover", mode, {"hard", "blend"},
+             "ARTN+'s switch to the interpolation: hard (the paper's) or blend (smooth, the model's window)")
+      ->default_str("the model's");
+}
+
+void HandoverFlag::apply(Model& m) const {
+  if (mode == "hard") m.info.artn_plus_blend = 0;
+  if (mode == "blend" && m.info.artn_plus_blend <= 0) m.info.artn_plus_blend = kDefaultBlend;
+}
+
 Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::string>& inputs) {
   if (inputs.empty()) return Error{"no input: give one or more folders or .bvh files"};
   return std::vector<std::filesystem::path>(inputs.begin(), inputs.end());

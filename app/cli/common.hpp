@@ -80,4 +80,14 @@ Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::st
 
 const char* split_name(SplitMode s);
 
+// --handover hard|blend: ARTN+'s switch from the network to the interpolation (core/transition.hpp
+// artn_plus_from_artn). Default: the model's (its stored artn_plus_blend; 0 = hard). hard: the
+// paper's switch; blend: the model's blend, or kDefaultBlend for a model that stores none.
+struct HandoverFlag {
+  static constexpr double kDefaultBlend = 0.5;
+  explicit HandoverFlag(FlagSet& set);
+  void apply(Model& m) const;
+  std::string mode;  // "" = the model's
+};
+
 }  // namespace inbetween::cli

@@ -68,7 +68,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         case Method::kHermite: motions[k] = interpolate_hermite(keys); break;
         case Method::kSlerp: motions[k] = slerp_profile_positions(m.info.profile, keys.first, keys.last, f); break;
         case Method::kArtn: motions[k] = artn; break;
-        case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index); break;
+        case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index, m.info.artn_plus_blend); break;
         case Method::kGroundTruth: motions[k] = truth_pos; break;  // not in kMethods
       }
     }

@@ -172,6 +172,7 @@ Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype) {
     for (auto [f, index] : i.artn_plus_indices) table.set(std::to_string(f), index);
     md["artn_plus_indices"] = write_json(table);
   }
+  if (i.artn_plus_blend > 0) md["artn_plus_blend"] = write_json(Json(i.artn_plus_blend));
   if (!i.training_data.empty()) md["training_data"] = i.training_data;
   if (!i.licence.empty()) md["licence"] = i.licence;
   return d;
@@ -278,6 +279,11 @@ Result<Model> model_from_tensors(const TensorDict& d, const std::string& source)
       i.artn_plus_indices.emplace_back(static_cast<int>(f), static_cast<int>(value.as_number()));
     }
     std::sort(i.artn_plus_indices.begin(), i.artn_plus_indices.end());
+  }
+  if (d.metadata.count("artn_plus_blend")) {
+    auto v = r.number("artn_plus_blend", 0, 1);
+    if (!v) return v.error();
+    i.artn_plus_blend = *v;
   }
   i.training_data = r.str("training_data").is_ok() ? *r.str("training_data") : "";
   i.licence = r.str("licence").is_ok() ? *r.str("licence") : "";

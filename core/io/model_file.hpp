@@ -36,6 +36,11 @@ struct ModelInfo {
   // Algorithm 1 per length for a variable-length model: (f, index) pairs sorted by f, each index
   // in [f/2, f] (metadata "artn_plus_indices"); artn_plus_index_for() reads it.
   std::vector<std::pair<int, int>> artn_plus_indices;
+  // ARTN+'s hand-over from the network to the interpolation (transition.hpp artn_plus_from_artn):
+  // the fraction of the frames after the index over which it blends in (smoothstep), chosen on the
+  // validation windows by select_and_store_index; 0 = the paper's hard switch (metadata
+  // "artn_plus_blend"; absent in older files, which keep the hard switch).
+  double artn_plus_blend = 0;
   // What the weights were trained on and the licence that follows from it (metadata
   // "training_data", "licence"; empty = not recorded, e.g. older files).
   std::string training_data, licence;

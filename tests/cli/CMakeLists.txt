@@ -184,6 +184,8 @@ inbetween_cli_test(render_pose_of_a_short_clip 0 "wrote .*pose12.png: pose, .*fr
                    render --mode pose --clip ${scratch}/five-fps.bvh --out ${scratch}/pose12.png)
 inbetween_cli_test(render_pose_two_frames_names_the_methods 2 "has 2 frames from --start 0, too few for a transition \\(3\\); --mode pose draws it with --methods gt"
                    render --mode pose --clip ${scratch}/two-frame-pose.bvh --methods gt,inter --out ${scratch}/pose2.png)
+inbetween_cli_test(eval_bad_handover 2 "flag --handover: 'soft' is not one of hard, blend"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --handover soft)
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
 inbetween_cli_test(export_bad_method nonzero "--method: 'best' is not one of" export --clip x.bvh --out o.bvh --method best)
 inbetween_cli_test(export_end_and_frames nonzero "give --end or --frames, not both" export --clip x.bvh --out o.bvh --end 9 --frames 5)

@@ -192,6 +192,7 @@ TEST(ModelFile, GeneralFieldsReadBackAndIndexFollowsTheLength) {
   m.info.normalizer.std = Eigen::RowVectorXf::Ones(66);
   m.info.training_data = "Bandai Namco Research Motion Dataset 2";
   m.info.licence = "CC BY-NC 4.0";
+  m.info.artn_plus_blend = 0.75;
   m.net.init(3);
   m.net.params().matrix(m.net.ids().lstm_tta).setConstant(0.25f);
   const auto path = test::scratch_dir("general-model-file") / "m.safetensors";
@@ -202,6 +203,7 @@ TEST(ModelFile, GeneralFieldsReadBackAndIndexFollowsTheLength) {
   EXPECT_EQ(back->info.artn_plus_indices, m.info.artn_plus_indices);
   EXPECT_EQ(back->info.training_data, m.info.training_data);
   EXPECT_EQ(back->info.licence, m.info.licence);
+  EXPECT_EQ(back->info.artn_plus_blend, 0.75);
   EXPECT_EQ(back->net.shape().tta, 59);
   EXPECT_EQ(back->net.params().values(), m.net.params().values());
   // A variable-length model needs its table; indices must fit their lengths.
@@ -221,7 +223,8 @@ TEST(ModelFile, OlderFilesHaveNoGeneralFields) {
   EXPECT_EQ(artn_plus_index_for(m->info, 30), m->info.artn_plus_index);
   auto d = model_to_tensors(*m);
   ASSERT_TRUE(d);
-  for (const char* key : {"min_frames", "artn_plus_indices", "training_data", "licence"})
+  EXPECT_EQ(m->info.artn_plus_blend, 0.0);  // the paper's hard switch
+  for (const char* key : {"min_frames", "artn_plus_indices", "artn_plus_blend", "training_data", "licence"})
     EXPECT_EQ(d->metadata.count(key), 0u) << key;
   EXPECT_EQ(d->metadata.at("shape").find("tta"), std::string::npos);
 }

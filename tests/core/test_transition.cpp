@@ -25,6 +25,33 @@ TEST(ArtnPlus, TailInterpolatesFromIndexFrameToTargetByHand) {
   EXPECT_EQ(artn_plus_from_artn(artn, last, 5), artn);  // index = f: pure ARTN
 }
 
+// The blended hand-over by hand: ARTN moves +1 cm/frame along X through frame 5 (index), then
+// the hard switch heads for x_f = (5, 0, 0) at 0 cm/frame — a velocity change of 1 cm/frame at
+// the index. Blending over the whole tail (W = f − index = 4 frames): frame index + k is
+// (1 − s) ARTN + s · linear with s = smoothstep(k / 4): k = 2 gives s = 0.5.
+TEST(ArtnPlus, BlendedHandOverIsSmoothAndKeepsTheKeys) {
+  constexpr int f = 9, index = 5;
+  JointPositions artn(f, 3);
+  for (int t = 0; t < f; ++t) artn.row(t) << static_cast<float>(t), 0, 0;  // 0 … 8 cm
+  Eigen::RowVectorXf last(3);
+  last << 4, 0, 0;  // the tail from ARTN's frame 5 (x = 4) stays at 4
+  const JointPositions hard = artn_plus_from_artn(artn, last, index);
+  const JointPositions blended = artn_plus_from_artn(artn, last, index, 1.0);
+  EXPECT_EQ(artn_plus_from_artn(artn, last, index, 0.0), hard);  // blend 0 is the hard switch
+  EXPECT_EQ(blended.topRows(index), artn.topRows(index));        // frames 1 … index are ARTN's
+  EXPECT_EQ(blended.row(f - 1), last);                           // x_f exactly
+  EXPECT_NEAR(blended(index - 1 + 2, 0), 0.5f * 6 + 0.5f * 4, kExactTol);  // s = 0.5 at k = 2
+  // Velocity change at the index (row index − 1): hard |(4 − 4) − (4 − 3)| = 1; blended: the
+  // next frame is (1 − s(1/4)) · 5 + s(1/4) · 4 = 5 − 0.15625, so |0.84375 − 1| = 0.15625.
+  auto dv = [&](const JointPositions& p) { return std::abs((p(index, 0) - p(index - 1, 0)) - (p(index - 1, 0) - p(index - 2, 0))); };
+  EXPECT_NEAR(dv(hard), 1.0f, kExactTol);
+  EXPECT_NEAR(dv(blended), 0.15625f, kExactTol);
+  // A window shorter than the tail: blend 0.5 reaches the linear frames after W = 2 frames.
+  const JointPositions half = artn_plus_from_artn(artn, last, index, 0.5);
+  EXPECT_EQ(half.row(index - 1 + 2), hard.row(index - 1 + 2));
+  EXPECT_EQ(half.row(f - 1), last);
+}
+
 TEST(Transition, KeysOfWindow) {
   JointPositions w(3, 6);
   w << 0, 0, 0, 0, 1, 0, 2, 0, 1, 2, 1, 1, 5, 5, 5, 5, 6, 5;
