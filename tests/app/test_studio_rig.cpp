@@ -12,6 +12,8 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/view/rig_view.hpp"
+#include "core/clip_keys.hpp"
+#include "core/clip_transition.hpp"
 #include "core/motion/bvh.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/io/text_file.hpp"
@@ -48,8 +50,8 @@ TEST(StudioRig, ClipKeysComeBackOnEveryJointOfTheFile) {
   GenerationWorker worker;
   GenerationRequest r{s.revision(), s.shared_model(), s.transition_keys(), false};
   r.rig = s.clips()[*ci].rig;
-  r.clip_start = s.file_frame(*ci, s.keys().start);
-  r.clip_end = s.file_frame(*ci, s.keys().end);
+  r.clip_start = s.keys().start;
+  r.clip_end = s.keys().end;
   worker.request(r);
   auto result = worker.wait_for(s.revision(), kWorkerTimeoutMs);
   ASSERT_TRUE(result.has_value());
@@ -68,6 +70,69 @@ TEST(StudioRig, ClipKeysComeBackOnEveryJointOfTheFile) {
     EXPECT_LT((v.truth.block<1, 3>(f, 3 * hip) - s.clips()[*ci].clip.positions.block<1, 3>(100 + f, 0)).norm(), 1e-3f) << f;
   // ARTN+ reaches the end key on the file's skeleton too (the key rows are the clip's).
   EXPECT_LT((v.transition.artn_plus.bottomRows<1>() - v.truth.bottomRows<1>()).cwiseAbs().maxCoeff(), 1e-3f);
+}
+
+// The one route from file frames to the network (core/clip_keys.hpp): for the same clip and key
+// frames the studio's keys (the profile panes), the worker's and Export's clip_transition and
+// `render`'s clip_keys give the network the same numbers, bit for bit — on a 120 fps acLSTM clip
+// and a 30 fps Bandai Namco take, each with the 120 fps fixed-length and the 30 fps general model.
+TEST(StudioRig, EveryRouteGivesTheNetworkTheSameKeysBitForBit) {
+  INBETWEEN_REQUIRE_DATA();
+  const fs::path bandai = test::bandai_dir() / "dataset-2_walk_normal_001.bvh";
+  if (!fs::exists(bandai)) {
+    if (test::running_in_ci()) FAIL() << "CI=true but the unpacked Bandai Namco takes are missing: " << bandai;
+    GTEST_SKIP() << bandai << " not found (tools/unpack_bandai unpacks the takes)";
+  }
+  const fs::path models = fs::path(INBETWEEN_SOURCE_DIR) / "assets/models";
+  struct Case {
+    fs::path clip, model;
+    int start, end;  // file frames; end −1 = the default span
+  };
+  const Case cases[] = {
+      {test::data_dir() / "martial/03.bvh", models / "martial-30.safetensors", 100, -1},
+      {test::data_dir() / "martial/03.bvh", models / "general.safetensors", 101, -1},
+      {test::data_dir() / "martial/03.bvh", models / "general.safetensors", 101, 150},
+      {bandai, models / "martial-30.safetensors", 100, -1},
+      {bandai, models / "martial-30.safetensors", 100, 121},
+      {bandai, models / "general.safetensors", 100, 123},
+  };
+  GenerationWorker worker;
+  for (const Case& c : cases) {
+    const std::string name = c.clip.filename().string() + " with " + c.model.filename().string();
+    StudioState s;
+    ASSERT_TRUE(s.load_model(c.model).is_ok()) << name;
+    auto ci = s.load_clip(c.clip);
+    ASSERT_TRUE(ci.is_ok()) << name << ": " << ci.message();
+    ASSERT_TRUE(s.set_keys_from_clip(*ci, c.start, c.end).is_ok()) << name;
+    const KeyState& k = s.keys();
+    ASSERT_EQ(k.start, c.start) << name;  // the file's own frames
+    const RigClip& rig = *s.clips()[*ci].rig;
+    ASSERT_TRUE(rig.retarget.has_value()) << name;
+    const ModelInfo& info = s.model()->info;
+
+    auto rendered = clip_keys(rig, info, k.start, k.end);  // what `render` hands the network
+    ASSERT_TRUE(rendered.is_ok()) << name << ": " << rendered.message();
+    TransitionGenerator gen(*s.model());
+    auto exported = clip_transition(rig.clip, rig.positions, &*rig.retarget, &gen, &info, k.start, k.end);
+    ASSERT_TRUE(exported.is_ok()) << name << ": " << exported.message();
+    ASSERT_TRUE(exported->has_model) << name;
+    GenerationRequest r{s.revision(), s.shared_model(), s.transition_keys(), false};
+    r.rig = s.clips()[*ci].rig;
+    r.clip_start = k.start, r.clip_end = k.end;
+    worker.request(r);
+    auto result = worker.wait_for(s.revision(), kWorkerTimeoutMs);
+    ASSERT_TRUE(result.has_value() && result->own.has_value()) << name;
+
+    const TransitionKeys studio = s.transition_keys();
+    for (const TransitionKeys* other : {&rendered->keys, &exported->network_keys, &result->own->network_keys}) {
+      EXPECT_EQ(studio.frames, other->frames) << name;
+      EXPECT_TRUE(studio.first == other->first) << name;
+      EXPECT_TRUE(studio.last == other->last) << name;
+      EXPECT_TRUE(studio.root_velocity == other->root_velocity) << name;
+    }
+    ASSERT_TRUE(s.ground_truth().has_value()) << name;
+    EXPECT_TRUE(*s.ground_truth() == rendered->window) << name;
+  }
 }
 
 TEST(StudioRig, TheMappingPanelRemapsAJointAndTheProjectKeepsIt) {
@@ -119,7 +184,7 @@ TEST(StudioRig, ExportWritesTheFilesOwnSkeletonWithTheKeysBitForBit) {
   auto ci = s.load_clip(clip);
   ASSERT_TRUE(ci.is_ok()) << ci.message();
   ASSERT_TRUE(s.set_keys_from_clip(*ci, 40).is_ok());
-  const int start = s.file_frame(*ci, s.keys().start), end = s.file_frame(*ci, s.keys().end);
+  const int start = s.keys().start, end = s.keys().end;
   const fs::path dir = test::scratch_dir("studio-rig-export");
   const Clip source = s.clips()[*ci].rig->clip;
 
@@ -201,8 +266,8 @@ TEST(StudioRig, EveryZooFileLoadsAndPlaysOnItsOwnSkeleton) {
     ASSERT_TRUE(s.set_keys_from_clip(*ci, 0, std::min(n - 1, s.model()->info.frames - 1)).is_ok()) << name;
     GenerationRequest r(s.revision(), s.shared_model(), s.transition_keys());
     r.rig = e.rig;
-    r.clip_start = s.file_frame(*ci, s.keys().start);
-    r.clip_end = s.file_frame(*ci, s.keys().end);
+    r.clip_start = s.keys().start;
+    r.clip_end = s.keys().end;
     if (r.clip_end < r.clip_start + 2) continue;  // fewer than three file frames under the model's span
     worker.request(r);
     auto result = worker.wait_for(s.revision(), kWorkerTimeoutMs);

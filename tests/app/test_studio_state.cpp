@@ -22,6 +22,7 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/state/export.hpp"
+#include "core/clip_keys.hpp"
 #include "core/motion/bvh.hpp"
 #include "core/data/dataset.hpp"
 #include "core/motion/kinematics.hpp"
@@ -104,15 +105,107 @@ TEST(StudioState, KeysFromClipUseStartPlusFAndFirstTwoFramesForVelocity) {
   EXPECT_TRUE(s.length_warning().empty());
 }
 
+// A span the fixed-length model does not cover runs at its f, stretched in time (the one route,
+// core/clip_keys.hpp), with a warning saying so.
 TEST(StudioState, OtherLengthWarnsAndBadRangesAreErrors) {
   StudioState s = state_with_clip();
   ASSERT_TRUE(s.set_keys_from_clip(0, 10, 49).is_ok());
-  EXPECT_EQ(s.keys().frames, 40);
-  EXPECT_NE(s.length_warning().find("f = 30"), std::string::npos);
+  EXPECT_EQ(s.keys().end, 49);
+  EXPECT_EQ(s.keys().frames, 30);
+  EXPECT_NE(s.length_warning().find("f = 30, stretched in time 1.34x"), std::string::npos) << s.length_warning();
   EXPECT_FALSE(s.set_keys_from_clip(0, 100, 200).is_ok());  // past the last frame
   EXPECT_FALSE(s.set_keys_from_clip(0, 10, 11).is_ok());    // fewer than 3 frames
   EXPECT_FALSE(s.set_keys_from_clip(3, 0).is_ok());         // no such clip
-  EXPECT_EQ(s.keys().frames, 40);                           // failed commands change nothing
+  EXPECT_EQ(s.keys().end, 49);                              // failed commands change nothing
+}
+
+// A file at another rate than the model's: what the user reads and types counts the file's own
+// frames (clip table, start and end, Export's names); the network's keys are clip_keys' of them.
+TEST(StudioState, AFileAtAnotherRateKeepsItsOwnFrameNumbers) {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");  // 120 fps, f = 30
+  const fs::path path = fixture().dir / "thirty-fps.bvh";
+  ASSERT_TRUE(write_bvh(synthetic_clip(200, 30.0), path).is_ok());
+  auto ci = s.load_clip(path);
+  ASSERT_TRUE(ci.is_ok()) << ci.message();
+  const ClipEntry& c = s.clips()[*ci];
+  EXPECT_EQ(c.clip.frame_count(), 200);  // not the 797 frames of a view resampled to 120 fps
+  EXPECT_NEAR(c.clip.fps, 30.0, 1e-6);
+  EXPECT_EQ(s.default_span(*ci), 8);  // f = 30 at 120 fps: 29/120 s, 7 frames apart at 30 fps
+  ASSERT_TRUE(s.set_keys_from_clip(*ci, 150).is_ok());
+  EXPECT_EQ(s.keys().start, 150);
+  EXPECT_EQ(s.keys().end, 157);
+  EXPECT_EQ(s.keys().frames, 30);
+  EXPECT_TRUE(s.length_warning().empty()) << s.length_warning();
+  EXPECT_EQ(s.clip_frame_at(0), 150);
+  EXPECT_EQ(s.clip_frame_at(29), 157);
+  ExportChoice e;
+  e.method = Method::kInter;
+  EXPECT_EQ(export_file_name(s, e), "thirty-fps-inter-150-157.bvh");
+  // The keys are the one route's of those file frames, bit for bit.
+  auto ck = clip_keys(*c.rig, s.model()->info, 150, 157);
+  ASSERT_TRUE(ck.is_ok()) << ck.message();
+  EXPECT_TRUE(s.keys().first == ck->keys.first);
+  EXPECT_TRUE(s.keys().last == ck->keys.last);
+  EXPECT_TRUE(s.keys().root_velocity == ck->keys.root_velocity);
+  ASSERT_TRUE(s.ground_truth().has_value());
+  EXPECT_TRUE(*s.ground_truth() == ck->window);
+  // The last start frame is the file's: frames 0 … 199.
+  EXPECT_FALSE(s.set_keys_from_clip(*ci, 195).is_ok());
+  EXPECT_TRUE(s.set_keys_from_clip(*ci, 190, 199).is_ok());
+  // A project saved now holds file frames; it opens at them.
+  const Json j = project_to_json(project_of(s));
+  EXPECT_EQ(j.find("version")->as_number(), 2);
+  EXPECT_EQ(j.find("keys")->find("source")->find("start")->as_number(), 190);
+  auto p = project_from_json(j, "p.json");
+  ASSERT_TRUE(p.is_ok()) << p.message();
+  StudioState t;
+  t.set_model(fixture().model, "test.safetensors");
+  ASSERT_TRUE(apply_project(t, *p).is_ok());
+  EXPECT_EQ(t.keys().start, 190);
+  EXPECT_EQ(t.keys().end, 199);
+  EXPECT_FALSE(t.end_follows_model);
+}
+
+// Version 1 project files counted the model's view of a file at the model's rate (a 30 fps file
+// seen at 120 fps: 4 view frames a file frame): they open at the same moments in file frames, and
+// an end that followed the model's length (start + f − 1 there) still follows it.
+TEST(ProjectFile, AVersionOneProjectsModelViewFramesOpenAsFileFrames) {
+  StudioState s;
+  s.set_model(fixture().model, "test.safetensors");
+  const fs::path path = fixture().dir / "thirty-fps-v1.bvh";
+  ASSERT_TRUE(write_bvh(synthetic_clip(200, 30.0), path).is_ok());
+  ASSERT_TRUE(s.load_clip(path).is_ok());
+  ASSERT_TRUE(s.set_keys_from_clip(0, 150).is_ok());
+  const KeyState now = s.keys();
+  auto as_version_one = [&](int view_start, int view_end) {
+    Json j = project_to_json(project_of(s));
+    j.set("version", 1);
+    Json keys = *j.find("keys");
+    Json src = *keys.find("source");
+    src.set("start", view_start);
+    src.set("end", view_end);
+    keys.set("source", src);
+    keys.set("frames", view_end - view_start + 1);
+    j.set("keys", keys);
+    auto p = project_from_json(j, "old.json");
+    EXPECT_TRUE(p.is_ok()) << p.message();
+    EXPECT_EQ(p->version, 1);
+    return *p;
+  };
+  StudioState t;
+  t.set_model(fixture().model, "test.safetensors");
+  ASSERT_TRUE(apply_project(t, as_version_one(600, 629)).is_ok());  // view 600 … 629 = f frames
+  EXPECT_EQ(t.keys().start, 150);
+  EXPECT_EQ(t.keys().end, 157);
+  EXPECT_TRUE(t.end_follows_model);
+  EXPECT_TRUE(t.keys() == now);  // the keys of the one route, bit for bit
+  StudioState u;
+  u.set_model(fixture().model, "test.safetensors");
+  ASSERT_TRUE(apply_project(u, as_version_one(600, 642)).is_ok());  // an end the user chose
+  EXPECT_EQ(u.keys().start, 150);
+  EXPECT_EQ(u.keys().end, 161);  // 642 / 4 = 160.5, the nearest file frame
+  EXPECT_FALSE(u.end_follows_model);
 }
 
 // A rig without legs (hips and a head only), `frames` frames walking 0.5 cm a frame along X: a

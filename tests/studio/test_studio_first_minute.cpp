@@ -102,7 +102,7 @@ TEST(ModelSwitch, NearTheClipsEndTheEndKeyStopsAtTheLastFrame) {
   ASSERT_TRUE(s.set_keys_from_clip(0, kClipFrames - 40).is_ok());
   s.set_model(fixture().model_60, "m60.safetensors");
   EXPECT_EQ(s.keys().end, kClipFrames - 1);
-  EXPECT_EQ(s.keys().frames, 40);
+  EXPECT_EQ(s.keys().frames, 60);  // the one route: the fixed model's f over the 40-frame span, stretched
   EXPECT_FALSE(s.length_warning().empty());  // 40 frames on a model for 60: said, not hidden
 }
 
@@ -112,7 +112,7 @@ TEST(ModelSwitch, AChosenEndFrameStaysAndPosedKeysTakeTheNewLength) {
   s.end_follows_model = false;
   s.set_model(fixture().model_60, "m60.safetensors");
   EXPECT_EQ(s.keys().end, 49);
-  EXPECT_EQ(s.keys().frames, 40);
+  EXPECT_EQ(s.keys().frames, 60);  // the new model's f over file frames 10 … 49
 
   StudioState posed;
   posed.set_model(fixture().model_30, "m30.safetensors");

@@ -8,8 +8,8 @@ namespace inbetween::studio {
 std::string export_file_name(const StudioState& s, const ExportChoice& c) {
   const KeyState& k = s.keys();
   if (k.clip < 0) return "transition.bvh";
-  return s.clips()[k.clip].path.stem().string() + "-" + method_key(c.method) + "-" + std::to_string(s.file_frame(k.clip, k.start)) +
-         "-" + std::to_string(s.file_frame(k.clip, k.end)) + ".bvh";
+  return s.clips()[k.clip].path.stem().string() + "-" + method_key(c.method) + "-" + std::to_string(k.start) +
+         "-" + std::to_string(k.end) + ".bvh";
 }
 
 std::string export_unavailable_reason(const StudioState& s) {
@@ -32,7 +32,7 @@ Result<std::string> export_transition(const StudioState& s, const ExportChoice& 
   std::optional<TransitionGenerator> generator;
   if (learned && rig.retarget) generator.emplace(*s.model());
   auto t = clip_transition(rig.clip, rig.positions, rig.retarget ? &*rig.retarget : nullptr, generator ? &*generator : nullptr,
-                           &s.model()->info, s.file_frame(k.clip, k.start), s.file_frame(k.clip, k.end));
+                           &s.model()->info, k.start, k.end);
   if (!t) return t.error();
   ExportOptions options;
   options.splice = c.splice;

@@ -13,7 +13,8 @@ const char* kAbout =
     "                        [--width W] [--height H]\n"
     "                        [--screenshot OUT.png] [--exit-after-frames N]\n"
     "                        [--edit-joint JOINT:AXIS:DEG] [--bench] [--report-state OUT.json]\n\n"
-    "Opens the authoring studio: keys from a clip (x_1 = frame N, x_f = N + f - 1) or posed by hand,\n"
+    "Opens the authoring studio: keys from a clip's own frames (x_1 = frame N, x_f = frame --end, by\n"
+    "default N + the model's duration in the clip's frames) or posed by hand,\n"
     "INTER / HERMITE / ARTN / ARTN+ generated live, panes sharing one camera (ground truth and the\n"
     "four methods) and per-frame error curves.\n"
     "With no flags it restores the last session (autosave) or opens the demo keys on the bundled model.\n"
@@ -32,7 +33,7 @@ struct StudioFlags {
     set.text("--model", o.model, "M", "model file")->default_str("assets/models/general.safetensors");
     set.repeated("--clip", o.clips, "FILE", "BVH clip to load (repeatable); the first one gives the keys");
     set.whole("--start", start, 0, 1 << 30, "clip frame of the start key (0-based)")->default_str("0");
-    set.whole("--end", end, 0, 1 << 30, "clip frame of the end key")->default_str("start + f - 1");
+    set.whole("--end", end, 0, 1 << 30, "clip frame of the end key")->default_str("start + the model's duration in the file's frames");
     set.text("--project", o.project, "P", "open this project file");
     set.toggle("--no-restore", no_restore, "start fresh, ignoring the autosave");
     set.choice("--layout", o.layout, {"panes", "overlay"}, "one pane per method, or all in one");

@@ -175,9 +175,10 @@ Result<Project> project_from_json(const Json& j, const std::string& source) {
   if (format && format->as_string() != kProjectFormat)
     r.fail("format", "'" + format->as_string() + "' is not " + kProjectFormat);
   const int version = r.integer(j, "version", "version", 1, 1000, 0);
-  if (r.ok() && version != kProjectVersion)
-    r.fail("version", std::to_string(version) + " is not supported (this studio reads version " +
+  if (r.ok() && (version < 1 || version > kProjectVersion))
+    r.fail("version", std::to_string(version) + " is not supported (this studio reads versions 1 to " +
                           std::to_string(kProjectVersion) + ")");
+  p.version = version;
   if (const Json* m = r.member(j, "model", Json::Type::kString, "model")) p.model = m->as_string();
   if (const Json* clips = r.member(j, "clips", Json::Type::kArray, "clips")) {
     for (size_t i = 0; i < clips->as_array().size(); ++i) {
@@ -336,22 +337,36 @@ Status apply_project(StudioState& state, const Project& p) {
     else state.report("clips[" + std::to_string(i) + "]: " + loaded.message());
   }
   KeyState keys = p.keys;
+  bool follows = false;  // the end key followed the model's length
   if (keys.clip >= 0) {
     if (index_of[keys.clip] < 0) {
       state.report("keys.source: clip " + p.clips[keys.clip].string() + " could not be loaded; keeping the key poses without ground truth");
       keys.clip = -1, keys.edited = true;
     } else {
       keys.clip = index_of[keys.clip];
+      const ClipEntry& c = state.clips()[keys.clip];
+      if (p.version == 1) {
+        // Version 1 counted the model's view at the model's rate (end = start + f − 1 when it
+        // followed the model): the same moments in the file's own frames.
+        follows = keys.end == keys.start + state.default_frames() - 1;
+        const int start = clip_frame_of(*c.rig, keys.start, state.model()->info.fps);
+        const int end = clip_frame_of(*c.rig, keys.end, state.model()->info.fps);
+        keys.end = follows ? std::min(c.clip.frame_count() - 1, start + state.default_span(keys.clip) - 1) : end;
+        keys.start = start;
+      } else {
+        follows = keys.end == keys.start + state.default_span(keys.clip) - 1;
+      }
     }
   }
   if (Status s = state.restore_keys(keys); !s) return s;
   state.selection = p.selection;
   if (state.selection.joint >= state.profile().joint_count()) state.selection.joint = -1;
   state.playback = p.playback;
-  state.playback.frame = std::min(state.playback.frame, keys.frames - 1);
+  state.playback.frame = std::min(state.playback.frame, state.keys().frames - 1);
   state.view = p.view;
-  // A saved end frame other than start + f − 1 was the user's choice: keep it when models change.
-  state.end_follows_model = keys.clip < 0 || keys.end == keys.start + state.default_frames() - 1;
+  // A saved end frame other than start + the model's duration was the user's choice: keep it
+  // when models change.
+  state.end_follows_model = keys.clip < 0 || follows;
   // The opened work is where undo stops: undoing past it would swap in whatever was open before.
   state.clear_history();
   return Status::ok();

@@ -14,9 +14,13 @@
 namespace inbetween::studio {
 
 inline constexpr const char* kProjectFormat = "inbetween-studio-project";
-inline constexpr int kProjectVersion = 1;
+// 2: keys.source start and end are the file's own frames (0-based). 1: they counted the model's
+// view of the file, resampled to the project model's rate for a usable rig at another rate; such
+// files are converted on load (apply_project).
+inline constexpr int kProjectVersion = 2;
 
 struct Project {
+  int version = kProjectVersion;  // the version read (1 or 2); files are written as kProjectVersion
   std::filesystem::path model;
   std::vector<std::filesystem::path> clips;
   // Per clip (same order): the joints the user mapped in the mapping panel (profile joint → file
@@ -56,6 +60,8 @@ Status restore_project_or_set_aside(StudioState& state, const std::filesystem::p
                                     std::filesystem::path* out_set_aside = nullptr);
 
 // Loads the model and clips the project names and restores keys, selection, playback and view.
+// A version 1 project's key frames (the model's view at its rate) become the nearest file frames
+// (clip_frame_of); an end key that followed the model's length still follows it.
 // Problems with single clips are reported in state.messages and skipped; a model that cannot be
 // loaded or keys that do not fit are errors (the state keeps what it had for those). The undo
 // history starts empty at the opened work.

@@ -2,12 +2,14 @@
 // studio_state.hpp).
 #include "app/studio/state/studio_state.hpp"
 
+#include "core/clip_keys.hpp"
 #include "core/clip_transition.hpp"
 #include "core/motion/retarget.hpp"
 #include "core/motion/rig_clip.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace inbetween::studio {
 
@@ -67,8 +69,13 @@ KeyState demo_keys(const JointProfile& profile, int frames) {
 }
 
 int StudioState::default_frames() const {
-  // The keys count the model's frames (clips are viewed at its rate): core's default span at that rate.
+  // Posed keys count the model's frames: core's default span at the model's own rate.
   return default_span_frames(model_->info, model_->info.fps);
+}
+
+int StudioState::default_span(int clip) const {
+  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return default_frames();
+  return default_span_frames(model_->info, clips_[clip].clip.fps);
 }
 
 void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
@@ -82,17 +89,12 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
     // The same skeleton with another f: keys that follow the model's length take the new one.
     // Part of loading the model, not an undo step (as loading a model of another skeleton is not).
     const int f = default_frames();
-    if (keys_.clip >= 0 && !keys_.edited && end_follows_model) {
+    if (keys_.clip >= 0 && !keys_.edited) {
+      // Clip keys at the same file frames (the end follows the model's duration when it does),
+      // through the new model's route: its f and g_2 over one of its frames.
       const int n = clips_[keys_.clip].clip.frame_count();
-      const int end = std::min(n - 1, keys_.start + f - 1);
-      if (end != keys_.end && check_clip_range(keys_.clip, keys_.start, end)) {
-        // A rig the model cannot use has no model view (0 columns): its keys stand on the rest
-        // pose, which stays; only the span moves.
-        const ClipEntry& c = clips_[keys_.clip];
-        if (c.model_can_use()) keys_.last = c.clip.positions.row(end);
-        keys_.end = end;
-        keys_.frames = end - keys_.start + 1;
-      }
+      const int end = end_follows_model ? std::min(n - 1, keys_.start + default_span(keys_.clip) - 1) : keys_.end;
+      if (auto k = clip_key_state(keys_.clip, keys_.start, end)) keys_ = *k;
     } else if (keys_.clip < 0 && keys_.frames == old_frames && f != old_frames) {
       keys_.frames = std::clamp(f, kMinFrames, kMaxFrames);
     }
@@ -111,7 +113,7 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
       continue;
     }
     if (i == old_key_clip) new_key_clip = static_cast<int>(kept.size());
-    MotionClip view = model_view(*rig, model_->info.fps);  // (another profile: rigs it cannot use are dropped)
+    MotionClip view = model_view(*rig, 0);  // the file's frames (another profile: rigs it cannot use are dropped)
     kept.push_back({clips_[i].path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
                     clips_[i].user_mapping});
   }
@@ -122,7 +124,7 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
     const KeyState k = keys_;
     keys_.clip = new_key_clip;
     const int n = clips_[new_key_clip].clip.frame_count();
-    const int end = end_follows_model ? std::min(n - 1, k.start + default_frames() - 1) : k.end;
+    const int end = end_follows_model ? std::min(n - 1, k.start + default_span(new_key_clip) - 1) : k.end;
     if (!set_keys_from_clip(new_key_clip, k.start, end)) keys_ = demo_keys(profile(), default_frames());
     history_.clear();
   } else {
@@ -141,15 +143,16 @@ Result<int> StudioState::load_clip(const std::filesystem::path& path, const User
   if (!model_) return Error{"no model loaded: open a model before loading clips"};
   for (int i = 0; i < static_cast<int>(clips_.size()); ++i)
     if (clips_[i].path == path) return i;
-  // Any rig: the model's own as read, another retargeted to the model's skeleton and rate
-  // (core/motion/rig_clip.hpp; the panes show the file's own skeleton, the model sees its view).
+  // Any rig: the model's own as read, another retargeted to the model's skeleton, at the file's
+  // own frames (core/motion/rig_clip.hpp; the panes show the file's own skeleton; the network's
+  // keys come from the file's frames through core/clip_keys.hpp).
   RigClipOptions o;
   o.user = user && !user->joints.empty() ? user : nullptr;
   auto rig = read_rig_clip(path, profile(), o);
   if (!rig) return rig.error();
   MotionClip view;
   if (rig->retarget) {
-    view = model_view(*rig, model_->info.fps);
+    view = model_view(*rig, 0);
   } else {
     // The file's frames, nothing the model could read: INTER and HERMITE on its own skeleton.
     view.source = path.string();
@@ -174,11 +177,6 @@ std::string pose_only_message(const ClipEntry& c) {
          ". It is a pose: Inspector > Pose > Copy pose puts it on a key.";
 }
 
-int StudioState::file_frame(int clip, int frame) const {
-  if (clip < 0 || clip >= static_cast<int>(clips_.size())) return frame;
-  return clip_frame_of(*clips_[clip].rig, frame, model_ ? model_->info.fps : 0);
-}
-
 Status StudioState::remap_clip(int clip, UserMapping user) {
   if (clip < 0 || clip >= static_cast<int>(clips_.size())) return Error{"clip " + std::to_string(clip) + " does not exist"};
   ClipEntry& e = clips_[clip];
@@ -190,19 +188,15 @@ Status StudioState::remap_clip(int clip, UserMapping user) {
   // A rig the model can use stays usable (a pick that breaks it is refused); one it cannot use
   // takes every pick, so it can be fixed joint by joint.
   if (!rig->retarget && e.model_can_use()) return Error{"the model could not use it any more: " + mapping_error(rig->mapping, profile(), name)};
-  const bool was_usable = e.model_can_use();
   MotionClip view;
   if (rig->retarget) {
-    view = model_view(*rig, model_->info.fps);
+    view = model_view(*rig, 0);
   } else {
     view = e.clip;  // still the file's frames only
     report(mapping_error(rig->mapping, profile(), name));
   }
-  // Keys from this clip follow the new mapping at the same moments of the clip (a rig that was
-  // not usable counted the file's frames; the model's view counts its own).
-  const double to_view = was_usable ? 1.0 : view.fps / e.clip.fps;
-  const int start = static_cast<int>(std::lround(keys_.start * to_view));
-  const int end = std::min(view.frame_count() - 1, static_cast<int>(std::lround(keys_.end * to_view)));
+  // Keys from this clip follow the new mapping at the same file frames.
+  const int start = keys_.start, end = keys_.end;
   e.clip = std::move(view);
   e.rig = std::make_shared<const RigClip>(std::move(*rig));
   e.user_mapping = std::move(user);
@@ -266,29 +260,33 @@ void StudioState::edit(const char* label, Edit&& apply) {
   if (!drag_open_) history_.push(std::move(before), label);
 }
 
+Result<KeyState> StudioState::clip_key_state(int clip, int start, int end) const {
+  if (Status s = check_clip_range(clip, start, end); !s) return Error{s.message()};
+  const ClipEntry& c = clips_[clip];
+  KeyState k;
+  k.clip = clip, k.start = start, k.end = end, k.edited = false;
+  if (!c.model_can_use()) {
+    // Nothing for the model: the keys stand on its rest pose for the network's length of the
+    // span; the panes show the file's frames.
+    k.first = k.last = rest_pose(profile(), Eigen::Vector3f::Zero());
+    k.frames = model_length_for_span(model_->info, c.clip.fps, end - start + 1).frames;
+    return k;
+  }
+  auto ck = clip_keys(*c.rig, model_->info, start, end);
+  if (!ck) return ck.error();
+  k.first = ck->keys.first;
+  k.last = ck->keys.last;
+  k.root_velocity = ck->keys.root_velocity;
+  k.frames = ck->keys.frames;
+  return k;
+}
+
 Status StudioState::set_keys_from_clip(int clip, int start, int end) {
   if (!model_) return Error{"no model loaded"};
-  if (end < 0) end = start + default_frames() - 1;
-  if (Status s = check_clip_range(clip, start, end); !s) return s;
-  const JointPositions& p = clips_[clip].clip.positions;
-  if (!clips_[clip].model_can_use()) {
-    // Nothing for the model: the keys stand on its rest pose; the panes show the file's frames.
-    const KeyPose rest = rest_pose(profile(), Eigen::Vector3f::Zero());
-    edit("keys from clip", [&](KeyState& k) {
-      k.first = rest, k.last = rest;
-      k.root_velocity.setZero();
-      k.frames = end - start + 1;
-      k.clip = clip, k.start = start, k.end = end, k.edited = false;
-    });
-    return Status::ok();
-  }
-  edit("keys from clip", [&](KeyState& k) {
-    k.first = p.row(start);
-    k.last = p.row(end);
-    k.root_velocity = (p.row(start + 1).segment<3>(0) - p.row(start).segment<3>(0)).transpose();
-    k.frames = end - start + 1;
-    k.clip = clip, k.start = start, k.end = end, k.edited = false;
-  });
+  if (end < 0) end = start + default_span(clip) - 1;
+  auto k = clip_key_state(clip, start, end);
+  if (!k) return k.error();
+  edit("keys from clip", [&](KeyState& keys) { keys = *k; });
   return Status::ok();
 }
 
@@ -376,7 +374,7 @@ Status StudioState::set_frames(int frames) {
   if (frames < kMinFrames || frames > kMaxFrames)
     return Error{"frames: " + std::to_string(frames) + " is outside " + std::to_string(kMinFrames) + ".." +
                  std::to_string(kMaxFrames)};
-  if (keys_.clip >= 0 && !keys_.edited) return set_end_frame(keys_.start + frames - 1);
+  if (keys_.clip >= 0 && !keys_.edited) return set_end_frame(keys_.start + frames - 1);  // file frames
   edit("transition length", [&](KeyState& k) { k.frames = frames; });
   return Status::ok();
 }
@@ -388,11 +386,18 @@ Status StudioState::restore_keys(const KeyState& k) {
   if (k.last.size() != d) return Error{"keys.last: " + std::to_string(k.last.size()) + " numbers, the model needs " + std::to_string(d)};
   if (!k.first.allFinite() || !k.last.allFinite() || !k.root_velocity.allFinite()) return Error{"keys: a number is not finite"};
   if (k.frames < kMinFrames || k.frames > kMaxFrames) return Error{"keys.frames: " + std::to_string(k.frames) + " is out of range"};
+  KeyState restored = k;
   if (k.clip >= 0) {
     if (Status s = check_clip_range(k.clip, k.start, k.end); !s) return Error{"keys.source: " + s.message()};
-    if (k.end - k.start + 1 != k.frames) return Error{"keys.frames: does not match keys.source start..end"};
+    // Unedited clip keys are the clip's frames: taken again through the one route, so they are
+    // what the network gets from those frames today (whatever numbers the file holds).
+    if (!k.edited) {
+      auto from_clip = clip_key_state(k.clip, k.start, k.end);
+      if (!from_clip) return Error{"keys.source: " + from_clip.message()};
+      restored = *from_clip;
+    }
   }
-  edit("restore keys", [&](KeyState& s) { s = k; });
+  edit("restore keys", [&](KeyState& s) { s = restored; });
   ++framing_revision_;
   return Status::ok();
 }
@@ -446,13 +451,35 @@ std::string StudioState::ground_truth_missing_reason() const {
 std::optional<JointPositions> StudioState::ground_truth() const {
   if (!ground_truth_missing_reason().empty()) return std::nullopt;
   if (keys_.clip >= static_cast<int>(clips_.size())) return std::nullopt;
-  const JointPositions& p = clips_[keys_.clip].clip.positions;
-  if (keys_.end >= p.rows() || p.cols() == 0) return std::nullopt;  // a rig the model cannot use: own skeleton only
-  return JointPositions(p.middleRows(keys_.start, keys_.frames));
+  const ClipEntry& c = clips_[keys_.clip];
+  if (!c.model_can_use()) return std::nullopt;  // a rig the model cannot use: own skeleton only
+  auto ck = clip_keys(*c.rig, model_->info, keys_.start, keys_.end);
+  if (!ck) return std::nullopt;
+  return std::move(ck->window);
+}
+
+int StudioState::clip_frame_at(int t) const {
+  if (keys_.clip < 0 || keys_.frames < 2) return keys_.start + t;
+  return keys_.start + static_cast<int>(std::lround(static_cast<double>(t) * (keys_.end - keys_.start) / (keys_.frames - 1)));
 }
 
 std::string StudioState::length_warning() const {
-  if (!model_ || covers_length(model_->info, keys_.frames)) return {};
+  if (!model_) return {};
+  if (keys_.clip >= 0 && !keys_.edited && keys_.clip < static_cast<int>(clips_.size())) {
+    // Clip keys: the span's own length, when the model has to stretch it in time.
+    const double fps = clips_[keys_.clip].clip.fps;
+    const int n = keys_.end - keys_.start + 1;
+    const ModelLength l = model_length_for_span(model_->info, fps, n);
+    if (std::abs(l.time_stretch - 1) < 1e-9) return {};
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "The keys are %d file frames apart (%.2f s at %.0f fps); the model covers %.2f to %.2f s. ARTN "
+                  "runs at its nearest length, f = %d, stretched in time %.2fx, and may be less reliable.",
+                  n - 1, (n - 1) / fps, fps, (shortest_frames(model_->info) - 1) / model_->info.fps,
+                  (model_->info.frames - 1) / model_->info.fps, l.frames, l.time_stretch);
+    return text;
+  }
+  if (covers_length(model_->info, keys_.frames)) return {};
   if (model_->info.min_frames > 0)
     return "The transition has " + std::to_string(keys_.frames) + " frames; the model covers " +
            std::to_string(model_->info.min_frames) + " to " + std::to_string(model_->info.frames) +

@@ -27,11 +27,12 @@ const char* key_name(KeyId k);  // "start key", "end key"
 // The undoable part: what the generator needs plus where it came from.
 struct KeyState {
   KeyPose first, last;                                      // x_1, x_f (3J) cm
-  Eigen::Vector3f root_velocity = Eigen::Vector3f::Zero();  // g_2 (cm per frame)
-  int frames = 30;                                          // f of the transition, ≥ 3
+  Eigen::Vector3f root_velocity = Eigen::Vector3f::Zero();  // g_2 (cm per model frame)
+  int frames = 30;     // f, the network's transition length in the model's frames, ≥ 3
   int clip = -1;       // clip the keys came from (ground truth), or -1 (posed / demo)
-  int start = 0;       // clip frame of x_1 (0-based)
-  int end = 0;         // clip frame of x_f; frames = end − start + 1
+  int start = 0;       // file frame of x_1 (0-based, the file's own frames and rate)
+  int end = 0;         // file frame of x_f; clip keys: first, last, root_velocity and frames are
+                       // clip_keys(start, end) (core/clip_keys.hpp), f = the span's model length
   bool edited = false; // posed since they came from the clip: the clip is no ground truth any more
   friend bool operator==(const KeyState& a, const KeyState& b) {
     return a.first.size() == b.first.size() && a.last.size() == b.last.size() && a.first == b.first &&
@@ -42,7 +43,9 @@ struct KeyState {
 
 struct ClipEntry {
   std::filesystem::path path;
-  MotionClip clip;  // what the model sees: profile joints, model cm, Y up, the model's rate
+  // What the model sees of each file frame: profile joints, model cm, Y up, at the file's own
+  // frames and rate (one row per file frame; the network's keys come from clip_keys).
+  MotionClip clip;
   // The file's own skeleton (every joint, End Sites included), its FK, mapping onto the profile,
   // units and retargeting (core/motion/rig_clip.hpp). Shared with the generation worker; never null.
   std::shared_ptr<const RigClip> rig;
@@ -88,9 +91,10 @@ class StudioState {
  public:
   // ---- model ----
   // Loads a model file; clips are re-read with its profile (those that do not fit are dropped
-  // with a message) and keys whose joint count differs become the demo keys. Keys that follow
-  // the model's length take the new model's f: clip keys while `end_follows_model` (end =
-  // start + f − 1, clamped to the clip), posed keys whose length was the old model's f.
+  // with a message) and keys whose joint count differs become the demo keys. Clip keys are taken
+  // again through the new model (its f and g_2) at the same file frames, the end at start +
+  // default_span − 1 (clamped to the clip) while `end_follows_model`; posed keys whose length was
+  // the old model's f take the new one.
   Status load_model(const std::filesystem::path& path);
   // Takes an already loaded model (tests, the default model).
   void set_model(std::shared_ptr<const Model> model, std::filesystem::path path);
@@ -98,9 +102,12 @@ class StudioState {
   std::shared_ptr<const Model> shared_model() const { return model_; }
   const std::filesystem::path& model_path() const { return model_path_; }
   const JointProfile& profile() const { return model_->info.profile; }
-  // The keys' default length in the model's frames (keys included): a fixed-length model's f; a
+  // Posed keys' default length in the model's frames (keys included): a fixed-length model's f; a
   // variable-length model's 1 s at its rate, inside the lengths it covers (ModelInfo::min_frames).
   int default_frames() const;
+  // Clip keys' default span in the file frames of clip `clip` (keys included): the same duration
+  // at the file's rate (core's default_span_frames); default_frames() for no clip.
+  int default_span(int clip) const;
 
   // ---- clips ----
   // Reads a BVH and maps it on the model's profile; a rig the model cannot use loads too (see
@@ -116,12 +123,10 @@ class StudioState {
   Status set_clip_mapping(int clip, int profile_joint, int file_joint);
   // Back to the automatic mapping for clip `clip`.
   Status reset_clip_mapping(int clip);
-  // The clip frame (0-based, of the file) of frame `frame` of what the model sees.
-  int file_frame(int clip, int frame) const;
 
   // ---- keys (undoable) ----
-  // Keys from clip frames: x_1 = frame `start`, x_f = frame `end` (−1 = start + f − 1 with the
-  // model's f), g_2 from frames start and start + 1.
+  // Keys from the file's frames `start` and `end` (0-based; −1 = start + default_span(clip) − 1)
+  // through the one route (core/clip_keys.hpp): x_1, x_f, g_2 over one model frame, f.
   Status set_keys_from_clip(int clip, int start, int end = -1);
   Status set_end_frame(int end);
   // The demo pair posed on the model's own skeleton (no mocap).
@@ -135,7 +140,9 @@ class StudioState {
   void mirror(KeyId key);
   void reset_to_rest(KeyId key);
   void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);  // ignored unless finite
-  Status set_frames(int frames);  // posed keys only: the transition length f
+  // Posed keys: the transition length f; unedited clip keys: the span in file frames (end =
+  // start + frames − 1).
+  Status set_frames(int frames);
   // Replaces the whole key state (project restore); validated against the model and clips.
   Status restore_keys(const KeyState& keys);
 
@@ -151,8 +158,11 @@ class StudioState {
   const KeyState& keys() const { return keys_; }
   const KeyPose& pose(KeyId k) const { return k == KeyId::kFirst ? keys_.first : keys_.last; }
   TransitionKeys transition_keys() const;
-  // The clip window x_1 … x_f when the keys come from a clip unedited, else nothing.
+  // The clip as the network sees it when the keys come from a clip unedited ((f, 3J): clip_keys'
+  // window, the file at the model's f frame times over start … end), else nothing.
   std::optional<JointPositions> ground_truth() const;
+  // The file frame (nearest) shown at transition frame t (0-based, of f) of clip keys.
+  int clip_frame_at(int t) const;
   // Why there is no ground truth ("keys are posed, not from a clip", ...); empty when there is.
   std::string ground_truth_missing_reason() const;
   // Non-empty when f differs from the length the model was trained for.
@@ -172,8 +182,9 @@ class StudioState {
   Selection selection;
   Playback playback;
   ViewSettings view;
-  // Clip keys: the end key follows the start at start + f − 1 with the model's f, also when the
-  // model changes (the "End = start + f − 1" box); false once the user picks an end frame.
+  // Clip keys: the end key follows the start at start + default_span − 1 (the model's duration in
+  // the file's frames), also when the model changes (the "End = start + …" box); false once the
+  // user picks an end frame.
   bool end_follows_model = true;
 
   // Messages for the status bar / error popup (newest last).
@@ -185,6 +196,8 @@ class StudioState {
   void edit(const char* label, Edit&& apply);
   KeyPose& mutable_pose(KeyId k) { return k == KeyId::kFirst ? keys_.first : keys_.last; }
   Status check_clip_range(int clip, int start, int end) const;
+  // Unedited keys at file frames start … end of `clip` (checked), not applied.
+  Result<KeyState> clip_key_state(int clip, int start, int end) const;
 
   std::shared_ptr<const Model> model_;
   std::filesystem::path model_path_;

@@ -126,8 +126,8 @@ void update_generation(App& app) {
     // Clip keys: also on the clip's own skeleton (the panes draw every joint of the file).
     if (s.keys().clip >= 0 && !s.keys().edited && !s.dragging()) {
       r.rig = s.clips()[s.keys().clip].rig;
-      r.clip_start = s.file_frame(s.keys().clip, s.keys().start);
-      r.clip_end = s.file_frame(s.keys().clip, s.keys().end);
+      r.clip_start = s.keys().start;
+      r.clip_end = s.keys().end;
     }
     app.worker.request(std::move(r));
     app.requested_revision = s.revision();
@@ -165,7 +165,7 @@ void open_path(App& app, const fs::path& path) {
       return;
     }
     if (app.state.keys().clip < 0 && !app.state.keys().edited)
-      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.default_frames() - 1));
+      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.default_span(*index) - 1));
     app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
   } else if (ext == ".safetensors") {
     if (Status s = app.state.load_model(path); !s) return show_error(app, "Could not load the model:\n" + s.message());

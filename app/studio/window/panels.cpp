@@ -85,7 +85,7 @@ void clips_section(App& app) {
         } else {
           const int start = selected ? s.keys().start : 0;
           if (Status st = s.set_keys_from_clip(i, std::min(start, c.clip.frame_count() - kMinFrames),
-                                               std::min(c.clip.frame_count() - 1, start + s.default_frames() - 1));
+                                               std::min(c.clip.frame_count() - 1, start + s.default_span(i) - 1));
               !st)
             app.error_popup = st.message();
         }
@@ -122,7 +122,7 @@ void clips_section(App& app) {
 void start_frame_field(App& app, int clip_frames) {
   StudioState& s = app.state;
   const KeyState& k = s.keys();
-  const int f = s.default_frames();
+  const int f = s.default_span(k.clip);  // file frames
   auto apply = [&](int start) {
     int end = s.end_follows_model ? start + f - 1 : std::max(k.end, start + kMinFrames - 1);
     if (s.end_follows_model) end = std::min(end, clip_frames - 1);
@@ -159,15 +159,17 @@ void keys_section(App& app) {
   const KeyState& k = s.keys();
   const int f = s.default_frames();
   if (k.clip >= 0) {
+    // Every number here counts the file's own frames at its own rate.
     const ClipEntry& c = s.clips()[k.clip];
     const int n = c.clip.frame_count();
+    const int span = s.default_span(k.clip);
     ImGui::Text("Keys from %s%s (frames 0..%d)", c.path.filename().string().c_str(), k.edited ? " (edited)" : "", n - 1);
     ImGui::TextUnformatted("Start frame");
     start_frame_field(app, n);
-    const std::string follows = s.model()->info.min_frames > 0 ? "End = start + " + std::to_string(f - 1) + " (1 s)"
-                                                                : std::string("End = start + f - 1");
+    const std::string follows = "End = start + " + std::to_string(span - 1) +
+                                (s.model()->info.min_frames > 0 ? " (1 s)" : " (the model's duration)");
     if (ImGui::Checkbox(follows.c_str(), &s.end_follows_model) && s.end_follows_model)
-      if (Status st = s.set_keys_from_clip(k.clip, k.start, std::min(n - 1, k.start + f - 1)); !st)
+      if (Status st = s.set_keys_from_clip(k.clip, k.start, std::min(n - 1, k.start + span - 1)); !st)
         set_status(app, st.message(), true);
     note_control(app, "keys.end_follows");
     if (!s.end_follows_model) {
@@ -177,19 +179,21 @@ void keys_section(App& app) {
         if (Status st = s.set_end_frame(end); !st) set_status(app, st.message(), true);
       undoable_item(s, "end frame");
     } else {
-      ImGui::TextDisabled("End frame %d (f = %d)", k.end, f);
+      ImGui::TextDisabled("End frame %d", k.end);
     }
-    // The length itself, typed or dragged (frames of the model's rate, keys included).
-    int length = k.frames;
+    // The span itself, typed or dragged (the file's frames, keys included); posed keys have only
+    // the network's length f.
+    int length = k.edited ? k.frames : k.end - k.start + 1;
     ImGui::SetNextItemWidth(-1);
-    const int longest = std::max(kMinFrames, std::min(n - k.start, kMaxFrames));
-    if (ImGui::SliderInt("##length", &length, kMinFrames, longest, "length %d frames")) {
+    const int longest = k.edited ? kMaxFrames : std::max(kMinFrames, std::min(n - k.start, kMaxFrames));
+    if (ImGui::SliderInt("##length", &length, kMinFrames, longest, k.edited ? "f = %d model frames" : "length %d frames")) {
       s.end_follows_model = false;
       if (Status st = s.set_frames(length); !st) set_status(app, "Length: " + st.message(), true);
     }
     note_control(app, "keys.length");
     undoable_item(s, "transition length");
-    ImGui::TextDisabled("%.2f s at %.0f fps", (k.frames - 1) / s.model()->info.fps, s.model()->info.fps);
+    if (!k.edited)
+      ImGui::TextDisabled("%.2f s at %.0f fps; network f = %d", (length - 1) / c.clip.fps, c.clip.fps, k.frames);
   } else {
     ImGui::TextWrapped("Keys posed by hand (%d frames). Load a clip and pick a start frame for ground truth.", k.frames);
     int frames = k.frames;
@@ -497,7 +501,7 @@ void draw_timeline(App& app) {
   const ImVec2 bar_min = ImGui::GetCursorScreenPos();
   const float bar_w = ImGui::GetContentRegionAvail().x;
   char fmt[64];
-  if (s.keys().clip >= 0) std::snprintf(fmt, sizeof fmt, "frame %%d / %d  (clip %d)", frames, s.keys().start + pb.frame);
+  if (s.keys().clip >= 0) std::snprintf(fmt, sizeof fmt, "frame %%d / %d  (file frame %d)", frames, s.clip_frame_at(pb.frame));
   else std::snprintf(fmt, sizeof fmt, "frame %%d / %d", frames);
   if (ImGui::SliderInt("##frame", &shown, 1, frames, fmt)) pb.frame = shown - 1, pb.playing = false;
   note_control(app, "timeline.frame");

@@ -21,8 +21,8 @@ void draw_export_window(App& app) {
   if (!why.empty()) text_warning(why);
   else {
     const KeyState& k = s.keys();
-    ImGui::TextWrapped("Frames %d..%d of %s, on its own skeleton (%zu joints).", s.file_frame(k.clip, k.start),
-                       s.file_frame(k.clip, k.end), s.clips()[k.clip].path.filename().string().c_str(),
+    ImGui::TextWrapped("Frames %d..%d of %s, on its own skeleton (%zu joints).", k.start,
+                       k.end, s.clips()[k.clip].path.filename().string().c_str(),
                        s.clips()[k.clip].rig->clip.skeleton.joints.size());
   }
   ExportChoice& c = app.export_choice;
