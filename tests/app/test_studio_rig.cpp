@@ -109,6 +109,7 @@ TEST(StudioRig, EveryRouteGivesTheNetworkTheSameKeysBitForBit) {
     const RigClip& rig = *s.clips()[*ci].rig;
     ASSERT_TRUE(rig.retarget.has_value()) << name;
     const ModelInfo& info = s.model()->info;
+    EXPECT_EQ(s.clips()[*ci].clip.frame_count(), rig.clip.frame_count()) << name;  // the clip table's count
 
     auto rendered = clip_keys(rig, info, k.start, k.end);  // what `render` hands the network
     ASSERT_TRUE(rendered.is_ok()) << name << ": " << rendered.message();
