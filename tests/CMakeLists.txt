@@ -41,6 +41,7 @@ set(CORE_TESTS
   core/test_bvh.cpp
   core/test_clip_keys.cpp
   core/test_dataset.cpp
+  core/test_euler_continuity.cpp
   core/test_export.cpp
   core/test_features.cpp
   core/test_field_metrics.cpp
@@ -50,6 +51,7 @@ set(CORE_TESTS
   core/test_json.cpp
   core/test_kinematics.cpp
   core/test_metrics.cpp
+  core/test_motion_quality.cpp
   core/test_nn_artn.cpp
   core/test_nn_gradcheck.cpp
   core/test_nn_kernels.cpp
