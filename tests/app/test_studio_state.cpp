@@ -37,6 +37,8 @@ namespace {
 constexpr float kBoneToleranceCm = 1e-3f;   // FK edits keep every bone length to float precision
 constexpr float kPositionToleranceCm = 1e-3f;
 constexpr int kWorkerTimeoutMs = 20000;
+constexpr float kCarryToleranceCm = 0.05f;   // posed keys carried onto another skeleton
+constexpr float kCarryToleranceDeg = 1.0f;
 
 struct Fixture {
   fs::path dir;
@@ -154,6 +156,141 @@ TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
   ASSERT_FALSE(refused.is_ok());
   EXPECT_NE(refused.message().find("needs the model"), std::string::npos) << refused.message();
   EXPECT_NE(refused.message().find("lShldr"), std::string::npos) << refused.message();
+}
+
+namespace {
+
+// A small untrained model on `profile` (the fixture's shape).
+std::shared_ptr<const Model> model_on(const JointProfile& profile) {
+  auto m = std::make_shared<Model>(*fixture().model);
+  m->info.profile = profile;
+  const int d = profile.feature_dim();
+  m->info.normalizer.mean = Eigen::RowVectorXf::Zero(d);
+  m->info.normalizer.std = Eigen::RowVectorXf::Ones(d);
+  nn::ArtnShape shape;
+  shape.feature_dim = d;
+  shape.hidden = 32, shape.encoder = 32, shape.dec1 = 16, shape.dec2 = 16;
+  m->net = nn::Artn<float>(shape);
+  m->net.init(3);
+  return m;
+}
+
+// Another skeleton the synthetic clip maps onto: the 22 joints without collars and buttocks.
+std::shared_ptr<const Model> model_without_collars() {
+  std::vector<std::string> names;
+  for (const std::string& n : cmu_aclstm_22_names().joint_names)
+    if (n.find("Collar") == std::string::npos && n.find("Buttock") == std::string::npos) names.push_back(n);
+  auto p = profile_from_skeleton(synthetic_skeleton(), names, "synthetic-18");
+  EXPECT_TRUE(p.is_ok()) << (p ? "" : p.message());
+  return model_on(*p);
+}
+
+// Another skeleton no clip of the fixture fits: the 22 joints and a tail, which they lack.
+std::shared_ptr<const Model> model_with_tail() {
+  Skeleton sk = synthetic_skeleton();
+  Joint tail;
+  tail.name = "tail";
+  tail.parent = 0;
+  tail.offset_cm = Eigen::Vector3d(0, -6, -14);
+  tail.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+  tail.first_channel = sk.channel_count();
+  sk.joints.push_back(tail);
+  std::vector<std::string> names = cmu_aclstm_22_names().joint_names;
+  names.push_back("tail");
+  auto p = profile_from_skeleton(sk, names, "synthetic-tail");
+  EXPECT_TRUE(p.is_ok()) << (p ? "" : p.message());
+  return model_on(*p);
+}
+
+bool keeps_bone_lengths_of(const JointProfile& p, const KeyPose& pose) {
+  for (int j = 1; j < p.joint_count(); ++j)
+    if (std::abs(bone_length(p, pose, j) - p.rest_offsets_cm.row(j).norm()) > 1e-2f) return false;
+  return true;
+}
+
+}  // namespace
+
+// Posed keys on a model of another skeleton: retargeted onto its bones (not replaced by the demo
+// keys); the switch is one undo step that brings back the previous model and the keys exactly.
+TEST(ModelSwitch, PosedKeysAreCarriedOverAndTheSwitchIsOneUndoStep) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  s.move_root(KeyId::kLast, {15, 0, 0});
+  const KeyState posed = s.keys();
+  const std::size_t steps = s.history().undo_count();
+  const auto other = model_without_collars();
+  s.set_model(other, "other.safetensors");
+  EXPECT_EQ(s.model(), other.get());
+  EXPECT_EQ(s.history().undo_count(), steps + 1);  // one step, the history before it kept
+  EXPECT_EQ(s.history().undo_label(), "switch model");
+  const KeyState carried = s.keys();
+  ASSERT_EQ(carried.first.size(), other->info.profile.feature_dim());
+  EXPECT_TRUE(keeps_bone_lengths_of(s.profile(), carried.last));
+  // The same pose on the new bones: the root scaled by the bodies' height ratio k (the same k
+  // for both keys and the velocity, near 1 for one body), each bone both skeletons share turned
+  // the same way.
+  const JointProfile& a = fixture().model->info.profile;
+  const float k = joint_position(carried.first, 0).norm() / joint_position(posed.first, 0).norm();
+  EXPECT_NEAR(k, 1.0f, 0.1f);
+  EXPECT_LT((joint_position(carried.last, 0) - k * joint_position(posed.last, 0)).norm(), kCarryToleranceCm);
+  EXPECT_LT((carried.root_velocity - k * posed.root_velocity).norm(), kCarryToleranceCm);
+  for (const auto& [child, parent] : {std::pair{"lHand", "lForeArm"}, {"rFoot", "rShin"}, {"head", "neck"}}) {
+    const JointProfile& b = s.profile();
+    const Eigen::Vector3f was = joint_position(posed.last, joint(a, child)) - joint_position(posed.last, joint(a, parent));
+    const Eigen::Vector3f now = joint_position(carried.last, joint(b, child)) - joint_position(carried.last, joint(b, parent));
+    EXPECT_GT(was.normalized().dot(now.normalized()), std::cos(kCarryToleranceDeg * 3.14159265f / 180)) << child;
+  }
+  EXPECT_TRUE(carried.edited);
+  ASSERT_EQ(s.clips().size(), 1u);
+  EXPECT_TRUE(s.clips()[0].model_can_use());
+  EXPECT_EQ(s.clips()[0].clip.positions.cols(), other->info.profile.feature_dim());
+
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model.get());
+  EXPECT_EQ(s.model_path(), "test.safetensors");
+  EXPECT_TRUE(s.keys() == posed);
+  EXPECT_EQ(s.clips()[0].clip.positions.cols(), 66);
+  ASSERT_TRUE(s.undo());  // the edit before the switch is still there
+  EXPECT_FALSE(s.keys().edited);
+  ASSERT_TRUE(s.redo());
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.model(), other.get());
+  EXPECT_TRUE(s.keys() == carried);
+}
+
+// A model no loaded clip fits: the clips stay (unusable, as a partial rig), clip keys stand on
+// the new rest pose, posed keys that cannot be carried over give way to the demo keys with a
+// message; undo brings back the previous model, the usable clips and the keys.
+TEST(ModelSwitch, ClipsTheNewModelCannotUseStayAndUndoBringsThemBack) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 20).is_ok());
+  const KeyState from_clip = s.keys();
+  const auto tail = model_with_tail();
+  s.messages.clear();
+  s.set_model(tail, "tail.safetensors");
+  ASSERT_EQ(s.clips().size(), 1u);
+  EXPECT_FALSE(s.clips()[0].model_can_use());
+  EXPECT_EQ(s.clips()[0].clip.frame_count(), 120);  // the file's frames
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_NE(s.messages.front().find("synthetic.bvh"), std::string::npos) << s.messages.front();
+  EXPECT_NE(s.messages.front().find("tail"), std::string::npos) << s.messages.front();
+  EXPECT_EQ(s.keys().clip, 0);
+  EXPECT_EQ(s.keys().first.size(), tail->info.profile.feature_dim());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model.get());
+  EXPECT_TRUE(s.clips()[0].model_can_use());
+  EXPECT_TRUE(s.keys() == from_clip);
+  EXPECT_TRUE(s.ground_truth().has_value());
+
+  s.move_root(KeyId::kFirst, {0, 0, 5});
+  const KeyState posed = s.keys();
+  s.messages.clear();
+  s.set_model(tail, "tail.safetensors");
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_NE(s.messages.back().find("posed keys could not be moved"), std::string::npos) << s.messages.back();
+  EXPECT_NE(s.messages.back().find("Undo"), std::string::npos) << s.messages.back();
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.keys() == posed);
 }
 
 // Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:

@@ -1,6 +1,6 @@
-// Undo/redo of key edits as snapshots of the small key state (two poses, a velocity, a source):
-// every edit pushes the state before it; a drag pushes once when it ends. Not for: clips or the
-// model (loading those is not an edit of the keys).
+// Undo/redo as snapshots of the small edit state (two poses, a velocity, a source, and the model
+// they were made for): every edit pushes the state before it; a drag pushes once when it ends.
+// Not for: loading clips (a clip is added, nothing is replaced) or view settings.
 #pragma once
 #include <cstddef>
 #include <string>

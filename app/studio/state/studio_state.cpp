@@ -71,16 +71,90 @@ int StudioState::default_frames() const {
   return default_span_frames(model_->info, model_->info.fps);
 }
 
+Result<KeyState> carry_keys_over(const KeyState& keys, const JointProfile& from, const JointProfile& to) {
+  const int d = from.feature_dim();
+  if (keys.first.size() != d || keys.last.size() != d)
+    return Error{"the keys have " + std::to_string(keys.first.size()) + " numbers, not the " + std::to_string(d) + " of " + from.name};
+  // The previous skeleton as a rig: its joints with their rest offsets (cm), rotation channels at
+  // zero (the rest pose, which map_rig reads left from right on) and the keys as its two frames.
+  RigClip rig;
+  rig.clip.source = "the posed keys (" + from.name + ")";
+  int channel = 0;
+  for (int j = 0; j < from.joint_count(); ++j) {
+    Joint joint;
+    joint.name = from.joint_names[j];
+    joint.parent = from.parents[j];
+    joint.offset_cm = from.rest_offsets_cm.row(j).transpose().cast<double>();
+    if (j == 0) joint.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition};
+    joint.channels.insert(joint.channels.end(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
+    joint.first_channel = channel;
+    channel += static_cast<int>(joint.channels.size());
+    rig.clip.skeleton.joints.push_back(std::move(joint));
+  }
+  rig.clip.channels = ChannelMatrix::Zero(2, channel);
+  rig.positions.resize(2, d);
+  rig.positions.row(0) = keys.first;
+  rig.positions.row(1) = keys.last;
+  RigClipOptions o;
+  o.units = "cm", o.up = "Y";  // what KeyPose is
+  auto mapped = remap_rig_clip(std::move(rig), to, o);
+  if (!mapped) return mapped.error();
+  if (!mapped->retarget) return Error{mapping_error(mapped->mapping, to, from.name)};
+  const JointPositions moved = to_model(*mapped->retarget, mapped->positions);
+  KeyState out = keys;
+  out.first = moved.row(0);
+  out.last = moved.row(1);
+  out.root_velocity = keys.root_velocity * mapped->retarget->scale;
+  out.edited = keys.clip >= 0 || keys.edited;
+  return out;
+}
+
+void StudioState::adopt_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
+  const bool same = model_ && same_joints(model_->info.profile, model->info.profile);
+  model_ = std::move(model);
+  model_path_ = std::move(path);
+  if (same) return;
+  for (ClipEntry& c : clips_) {
+    const bool was_usable = c.model_can_use();
+    RigClipOptions o;
+    o.user = c.user_mapping.joints.empty() ? nullptr : &c.user_mapping;
+    auto rig = remap_rig_clip(*c.rig, profile(), o);
+    if (!rig) {
+      // Only the rig's space can fail here (nothing is read): kept unusable, with the reason.
+      RigClip unusable = *c.rig;
+      unusable.mapping = map_rig(unusable.clip, profile(), cmu_aclstm_22_aliases(), o.user);
+      unusable.mapping.problems.push_back(rig.message());
+      unusable.retarget.reset();
+      rig = std::move(unusable);
+    }
+    const std::string name = c.path.filename().string();
+    if (rig->retarget) {
+      c.clip = model_view(*rig, model_->info.fps);
+    } else {
+      // As load_clip keeps a rig the model cannot use: the file's frames, nothing for the model.
+      c.clip.source = c.path.string();
+      c.clip.fps = rig->clip.fps();
+      c.clip.positions = JointPositions(rig->clip.frame_count(), 0);
+      if (was_usable)
+        report(name + ": the model cannot use this rig: " + mapping_error(rig->mapping, profile(), name) +
+               ". It stays loaded and plays on its own skeleton with INTER and HERMITE (Inspector > Mapping fixes it).");
+    }
+    c.rig = std::make_shared<const RigClip>(std::move(*rig));
+  }
+}
+
 void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem::path path) {
   const bool had = model_ != nullptr;
   const bool same = had && same_joints(model_->info.profile, model->info.profile);
   const int old_frames = had ? default_frames() : 0;
-  model_ = std::move(model);
-  model_path_ = std::move(path);
+  // One undo step: what changes below (keys taken again from the clip, carried over) is part of it.
+  end_drag();
+  if (had) begin_drag("switch model");
+  const std::shared_ptr<const Model> old_model = model_;
+  adopt_model(std::move(model), std::move(path));
   ++revision_, ++framing_revision_;
   if (same) {
     // The same skeleton with another f: keys that follow the model's length take the new one.
-    // Part of loading the model, not an undo step (as loading a model of another skeleton is not).
     const int f = default_frames();
     if (keys_.clip >= 0 && !keys_.edited && end_follows_model) {
       const int n = clips_[keys_.clip].clip.frame_count();
@@ -96,38 +170,34 @@ void StudioState::set_model(std::shared_ptr<const Model> model, std::filesystem:
     } else if (keys_.clip < 0 && keys_.frames == old_frames && f != old_frames) {
       keys_.frames = std::clamp(f, kMinFrames, kMaxFrames);
     }
-    return;
-  }
-  // Another skeleton: re-read the clips with the new profile, reset keys that no longer fit.
-  std::vector<ClipEntry> kept;
-  int old_key_clip = keys_.clip, new_key_clip = -1;
-  for (int i = 0; i < static_cast<int>(clips_.size()); ++i) {
-    RigClipOptions o;
-    o.user = clips_[i].user_mapping.joints.empty() ? nullptr : &clips_[i].user_mapping;
-    auto rig = remap_rig_clip(*clips_[i].rig, profile(), o);
-    if (!rig || !rig->retarget) {
-      report("dropped clip " + clips_[i].path.string() + " (does not fit the new model): " +
-             (rig ? mapping_error(rig->mapping, profile(), clips_[i].path.string()) : rig.message()));
-      continue;
-    }
-    if (i == old_key_clip) new_key_clip = static_cast<int>(kept.size());
-    MotionClip view = model_view(*rig, model_->info.fps);  // (another profile: rigs it cannot use are dropped)
-    kept.push_back({clips_[i].path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
-                    clips_[i].user_mapping});
-  }
-  clips_ = std::move(kept);
-  history_.clear();
-  if (had && old_key_clip >= 0 && new_key_clip >= 0 && !keys_.edited &&
-      keys_.end < clips_[new_key_clip].clip.frame_count()) {
+  } else if (had && keys_.clip >= 0 && !keys_.edited) {
+    // Another skeleton, keys from a clip: taken again from the same frames of the clip as the new
+    // profile sees it (the rest pose when the new model cannot use the rig).
     const KeyState k = keys_;
-    keys_.clip = new_key_clip;
-    const int n = clips_[new_key_clip].clip.frame_count();
-    const int end = end_follows_model ? std::min(n - 1, k.start + default_frames() - 1) : k.end;
-    if (!set_keys_from_clip(new_key_clip, k.start, end)) keys_ = demo_keys(profile(), default_frames());
-    history_.clear();
+    const int n = clips_[k.clip].clip.frame_count();
+    const int end = std::min(n - 1, end_follows_model ? k.start + default_frames() - 1 : k.end);
+    if (Status st = set_keys_from_clip(k.clip, k.start, end); !st) {
+      report("The keys could not be taken again from " + clips_[k.clip].path.filename().string() + ": " + st.message() +
+             ". The demo keys stand in; Edit > Undo brings back the previous model and its keys.");
+      keys_ = demo_keys(profile(), default_frames());
+    }
+  } else if (had) {
+    // Another skeleton, posed keys: retargeted onto it (the same pose on the new bones).
+    auto carried = carry_keys_over(keys_, old_model->info.profile, profile());
+    if (carried) {
+      const bool followed = carried->clip < 0 && carried->frames == old_frames;
+      keys_ = std::move(*carried);
+      if (followed) keys_.frames = std::clamp(default_frames(), kMinFrames, kMaxFrames);
+      if (keys_.clip >= 0 && !check_clip_range(keys_.clip, keys_.start, keys_.end)) keys_.clip = -1;
+    } else {
+      report("The posed keys could not be moved onto " + profile().name + ": " + carried.message() +
+             ". The demo keys stand in; Edit > Undo brings back the previous model with your keys.");
+      keys_ = demo_keys(profile(), default_frames());
+    }
   } else {
     keys_ = demo_keys(profile(), default_frames());
   }
+  end_drag();
 }
 
 Status StudioState::load_model(const std::filesystem::path& path) {
@@ -263,7 +333,7 @@ void StudioState::edit(const char* label, Edit&& apply) {
   if (keys_ == before) return;
   ++revision_;
   if (!same_source(before, keys_)) ++framing_revision_;
-  if (!drag_open_) history_.push(std::move(before), label);
+  if (!drag_open_) history_.push({std::move(before), model_, model_path_}, label);
 }
 
 Status StudioState::set_keys_from_clip(int clip, int start, int end) {
@@ -400,31 +470,41 @@ Status StudioState::restore_keys(const KeyState& k) {
 void StudioState::begin_drag(std::string label) {
   if (drag_open_) return;
   drag_open_ = true;
-  drag_before_ = keys_;
+  drag_before_ = edit_state();
   drag_label_ = std::move(label);
 }
 
 void StudioState::end_drag() {
   if (!drag_open_) return;
   drag_open_ = false;
-  if (!(keys_ == drag_before_)) history_.push(std::move(drag_before_), drag_label_);
+  if (!(keys_ == drag_before_.keys) || model_ != drag_before_.model) history_.push(std::move(drag_before_), drag_label_);
+  drag_before_ = {};  // does not keep a model alive
+}
+
+void StudioState::restore_edit_state(EditState state) {
+  const KeyState before = keys_;
+  if (state.model != model_) {
+    adopt_model(std::move(state.model), std::move(state.model_path));
+    ++framing_revision_;
+  }
+  keys_ = std::move(state.keys);
+  ++revision_;
+  if (!same_source(before, keys_)) ++framing_revision_;
 }
 
 bool StudioState::undo() {
   end_drag();
-  const KeyState before = keys_;
-  if (!history_.undo(keys_)) return false;
-  ++revision_;
-  if (!same_source(before, keys_)) ++framing_revision_;
+  EditState state = edit_state();
+  if (!history_.undo(state)) return false;
+  restore_edit_state(std::move(state));
   return true;
 }
 
 bool StudioState::redo() {
   end_drag();
-  const KeyState before = keys_;
-  if (!history_.redo(keys_)) return false;
-  ++revision_;
-  if (!same_source(before, keys_)) ++framing_revision_;
+  EditState state = edit_state();
+  if (!history_.redo(state)) return false;
+  restore_edit_state(std::move(state));
   return true;
 }
 

@@ -40,6 +40,14 @@ struct KeyState {
   }
 };
 
+// One undo step's state: the keys and the model they were made for, so undoing a model switch
+// brings back the previous model (clips are mapped onto its profile again) with its keys.
+struct EditState {
+  KeyState keys;
+  std::shared_ptr<const Model> model;
+  std::filesystem::path model_path;
+};
+
 struct ClipEntry {
   std::filesystem::path path;
   MotionClip clip;  // what the model sees: profile joints, model cm, Y up, the model's rate
@@ -86,11 +94,14 @@ std::string pose_only_message(const ClipEntry& c);
 
 class StudioState {
  public:
-  // ---- model ----
-  // Loads a model file; clips are re-read with its profile (those that do not fit are dropped
-  // with a message) and keys whose joint count differs become the demo keys. Keys that follow
-  // the model's length take the new model's f: clip keys while `end_follows_model` (end =
-  // start + f − 1, clamped to the clip), posed keys whose length was the old model's f.
+  // ---- model (a switch is one undo step) ----
+  // Loads a model file. Keys that follow the model's length take the new model's f: clip keys
+  // while `end_follows_model` (end = start + f − 1, clamped to the clip), posed keys whose length
+  // was the old model's f. A model of another skeleton maps every clip onto its profile again;
+  // a clip it cannot use stays loaded as unusable (ClipEntry::model_can_use), with a message.
+  // Clip keys are taken again from the same frames; posed keys are retargeted onto the new
+  // skeleton (carry_keys_over) or, when that is not possible, replaced by the demo keys with a
+  // message. Undo returns the previous model and its keys.
   Status load_model(const std::filesystem::path& path);
   // Takes an already loaded model (tests, the default model).
   void set_model(std::shared_ptr<const Model> model, std::filesystem::path path);
@@ -146,7 +157,7 @@ class StudioState {
 
   bool undo();
   bool redo();
-  const History<KeyState>& history() const { return history_; }
+  const History<EditState>& history() const { return history_; }
 
   const KeyState& keys() const { return keys_; }
   const KeyPose& pose(KeyId k) const { return k == KeyId::kFirst ? keys_.first : keys_.last; }
@@ -185,19 +196,32 @@ class StudioState {
   void edit(const char* label, Edit&& apply);
   KeyPose& mutable_pose(KeyId k) { return k == KeyId::kFirst ? keys_.first : keys_.last; }
   Status check_clip_range(int clip, int start, int end) const;
+  EditState edit_state() const { return {keys_, model_, model_path_}; }
+  // Makes `model` the current one without touching the keys; another profile maps every clip
+  // onto it again (unusable ones keep the file's frames).
+  void adopt_model(std::shared_ptr<const Model> model, std::filesystem::path path);
+  // Undo or redo: the model of `state` (when it differs) and its keys.
+  void restore_edit_state(EditState state);
 
   std::shared_ptr<const Model> model_;
   std::filesystem::path model_path_;
   std::vector<ClipEntry> clips_;
   KeyState keys_;
-  History<KeyState> history_;
+  History<EditState> history_;
   bool drag_open_ = false;
-  KeyState drag_before_;
+  EditState drag_before_;
   Status remap_clip(int clip, UserMapping user);
   std::string drag_label_;
   std::uint64_t revision_ = 1;
   std::uint64_t framing_revision_ = 1;
 };
+
+// Posed keys moved onto another skeleton: both key poses as a two-frame clip of `from`'s joints,
+// mapped onto `to` like any rig (names, aliases, structure; rig_mapping.hpp) and retargeted
+// (retarget.hpp: `to`'s bone lengths along the posed directions, the root scaled by the bodies'
+// heights); the root velocity scales with the heights too. Errors say why the mapping is not
+// usable. The result is posed keys (clip −1, edited).
+Result<KeyState> carry_keys_over(const KeyState& keys, const JointProfile& from, const JointProfile& to);
 
 // The demo key pair on a profile: a relaxed stance and, `frames` − 1 frames later, a step forward
 // with one arm raised; root velocity towards the end key.
