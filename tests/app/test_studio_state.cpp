@@ -293,6 +293,37 @@ TEST(ModelSwitch, ClipsTheNewModelCannotUseStayAndUndoBringsThemBack) {
   EXPECT_TRUE(s.keys() == posed);
 }
 
+// A mapping pick that the keys cannot follow is refused as a whole: the mapping, the clip and
+// the keys stay as they were. (A 240 fps rig the model cannot use counts its own frames; once
+// usable it is seen at the model's 30 fps, where keys over 11 file frames span 2 frames, fewer
+// than a transition's 3.)
+TEST(Mapping, APickTheKeysCannotFollowChangesNothing) {
+  auto slow = std::make_shared<Model>(*fixture().model);
+  slow->info.fps = 30;
+  StudioState s;
+  s.set_model(slow, "slow.safetensors");
+  const fs::path path = fixture().dir / "synthetic-240.bvh";
+  ASSERT_TRUE(write_bvh(synthetic_clip(40, 240.0), path).is_ok());
+  // The user's mapping file names a joint the file does not have: the model cannot use the rig.
+  UserMapping wrong;
+  wrong.source = "wrong.json";
+  wrong.joints = {{"lShldr", "nope"}};
+  auto r = s.load_clip(path, &wrong);
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  ASSERT_FALSE(s.clips()[*r].model_can_use()) << "the test needs a rig the model cannot use";
+  ASSERT_TRUE(s.set_keys_from_clip(*r, 0, 10).is_ok());
+  const KeyState keys = s.keys();
+  const UserMapping before = s.clips()[*r].user_mapping;
+  const int shoulder = s.clips()[*r].rig->clip.skeleton.find("lShldr");
+  const Status st = s.set_clip_mapping(*r, joint(s.profile(), "lShldr"), shoulder);
+  ASSERT_FALSE(st.is_ok());
+  EXPECT_NE(st.message().find("lShldr"), std::string::npos) << st.message();
+  EXPECT_EQ(s.clips()[*r].user_mapping.joints, before.joints);
+  EXPECT_FALSE(s.clips()[*r].model_can_use());
+  EXPECT_EQ(s.clips()[*r].clip.frame_count(), 40);
+  EXPECT_TRUE(s.keys() == keys);
+}
+
 // Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:
 // the end key moves with the length but stays a whole pose (the rest pose the keys stand on), so
 // rotating, mirroring or saving it reads and writes 66 numbers.

@@ -266,20 +266,27 @@ Status StudioState::remap_clip(int clip, UserMapping user) {
     view = model_view(*rig, model_->info.fps);
   } else {
     view = e.clip;  // still the file's frames only
-    report(mapping_error(rig->mapping, profile(), name));
   }
   // Keys from this clip follow the new mapping at the same moments of the clip (a rig that was
   // not usable counted the file's frames; the model's view counts its own).
   const double to_view = was_usable ? 1.0 : view.fps / e.clip.fps;
   const int start = static_cast<int>(std::lround(keys_.start * to_view));
   const int end = std::min(view.frame_count() - 1, static_cast<int>(std::lround(keys_.end * to_view)));
+  // All or nothing: the entry changes first (the keys are taken from its new view), and comes
+  // back as it was when the keys cannot follow.
+  ClipEntry before = e;
   e.clip = std::move(view);
+  const bool usable = rig->retarget.has_value();
   e.rig = std::make_shared<const RigClip>(std::move(*rig));
   e.user_mapping = std::move(user);
   ++revision_;
   if (keys_.clip == clip && !keys_.edited) {
-    if (Status s = set_keys_from_clip(clip, start, end); !s) return s;
+    if (Status s = set_keys_from_clip(clip, start, end); !s) {
+      clips_[clip] = std::move(before);
+      return Error{"the keys cannot follow it: " + s.message()};
+    }
   }
+  if (!usable) report(mapping_error(clips_[clip].rig->mapping, profile(), name));
   return Status::ok();
 }
 
