@@ -6,6 +6,8 @@
 #include <thread>
 
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 
 #include <chrono>
 #include <cstdlib>
@@ -499,6 +501,65 @@ TEST(GenerationWorker, LatestRequestWinsAndResultsCarryTheirRevision) {
   ASSERT_EQ(c.per_frame[0].size(), 30);
   EXPECT_NEAR(c.per_frame[0][0], 0, kPositionToleranceCm);
   EXPECT_NEAR(c.per_frame[0][29], 0, kPositionToleranceCm);
+}
+
+// An exception inside a request (here std::bad_alloc: a transition of 2·10⁹ frames is 500 GB)
+// is that request's result; the worker keeps running and serves the next request.
+TEST(GenerationWorker, AnExceptionInARequestIsItsResultAndTheNextRequestIsServed) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  TransitionKeys huge = s.transition_keys();
+  huge.frames = 2'000'000'000;
+  w.request({1, s.shared_model(), huge});
+  auto failed = w.wait_for(1, kWorkerTimeoutMs);
+  ASSERT_TRUE(failed.has_value());
+  EXPECT_EQ(failed->revision, 1u);
+  EXPECT_NE(failed->error.find("generation failed"), std::string::npos) << failed->error;
+  EXPECT_EQ(failed->transition.inter.rows(), 0);
+  w.request({2, s.shared_model(), s.transition_keys()});
+  auto next = w.wait_for(2, kWorkerTimeoutMs);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_TRUE(next->error.empty()) << next->error;
+  EXPECT_EQ(next->transition.artn.rows(), 30);
+}
+
+// Requests made while one runs replace each other: only the newest of them is generated. The
+// finished hook holds the worker after the first result until four more requests are in.
+TEST(GenerationWorker, RequestsSupersededWhileOneRunsAreDropped) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  std::mutex m;
+  std::condition_variable cv;
+  bool first_done = false, released = false;
+  std::atomic<int> calls{0};
+  w.set_on_finished([&] {
+    std::unique_lock lock(m);
+    if (++calls == 1) {
+      first_done = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return released; });
+    }
+  });
+  w.request({1, s.shared_model(), s.transition_keys()});
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::milliseconds(kWorkerTimeoutMs), [&] { return first_done; }));
+  }
+  for (std::uint64_t r = 2; r <= 5; ++r) w.request({r, s.shared_model(), s.transition_keys()});
+  {
+    std::lock_guard lock(m);
+    released = true;
+  }
+  cv.notify_all();
+  auto last = w.wait_for(5, kWorkerTimeoutMs);
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(last->revision, 5u);
+  for (int k = 0; k < 100 && w.busy(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(calls.load(), 2);  // revisions 1 and 5; 2, 3 and 4 never ran
+  w.set_on_finished({});
 }
 
 TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {

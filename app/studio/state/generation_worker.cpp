@@ -3,10 +3,25 @@
 #include "app/studio/state/generation_worker.hpp"
 
 #include <chrono>
+#include <exception>
+#include <string>
 
 #include "core/nn/threads.hpp"
 
 namespace inbetween::studio {
+
+namespace {
+
+GenerationResult fail(const GenerationRequest& r, std::string message) {
+  GenerationResult out;
+  out.revision = r.revision;
+  out.model = r.model;
+  out.preview = r.preview;
+  out.error = std::move(message);
+  return out;
+}
+
+}  // namespace
 
 GenerationWorker::GenerationWorker() : thread_([this] { run(); }) {}
 
@@ -72,35 +87,45 @@ void GenerationWorker::run() {
       pending_.reset();
       running_ = true;
     }
-    if (r.model != model) {
-      exact.reset();
-      preview.reset();
-      model = r.model;
-      if (model) {
-        exact = std::make_unique<TransitionGenerator>(*model);
-        preview = std::make_unique<TransitionGenerator>(*model, nn::InferencePrecision::kHalf);
-      }
-    }
     GenerationResult out;
-    out.revision = r.revision;
-    out.model = model;
-    out.preview = r.preview;
-    TransitionGenerator* generator = r.preview ? preview.get() : exact.get();
-    if (generator && r.keys.first.size() == model->info.profile.feature_dim() &&
-        r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
-      const auto t0 = std::chrono::steady_clock::now();
-      out.transition = generator->generate(r.keys);
-      out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    try {
+      if (r.model != model) {
+        exact.reset();
+        preview.reset();
+        model = r.model;
+        if (model) {
+          exact = std::make_unique<TransitionGenerator>(*model);
+          preview = std::make_unique<TransitionGenerator>(*model, nn::InferencePrecision::kHalf);
+        }
+      }
+      out.revision = r.revision;
+      out.model = model;
+      out.preview = r.preview;
+      TransitionGenerator* generator = r.preview ? preview.get() : exact.get();
+      if (generator && r.keys.first.size() == model->info.profile.feature_dim() &&
+          r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
+        const auto t0 = std::chrono::steady_clock::now();
+        out.transition = generator->generate(r.keys);
+        out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      }
+      if (r.rig && !r.preview) {
+        out.rig = r.rig;
+        const Retarget* retarget = r.rig->retarget ? &*r.rig->retarget : nullptr;
+        auto own = clip_transition(r.rig->clip, r.rig->positions, retarget, retarget ? exact.get() : nullptr,
+                                   model ? &model->info : nullptr, r.clip_start, r.clip_end);
+        if (own)
+          out.own = std::move(*own);
+        else
+          out.own_error = own.message();
+      }
+    } catch (const std::exception& e) {
+      out = fail(r, std::string("generation failed: ") + e.what());
+    } catch (...) {
+      out = fail(r, "generation failed (an exception that is not a std::exception)");
     }
-    if (r.rig && !r.preview) {
-      out.rig = r.rig;
-      const Retarget* retarget = r.rig->retarget ? &*r.rig->retarget : nullptr;
-      auto own = clip_transition(r.rig->clip, r.rig->positions, retarget, retarget ? exact.get() : nullptr,
-                                 model ? &model->info : nullptr, r.clip_start, r.clip_end);
-      if (own)
-        out.own = std::move(*own);
-      else
-        out.own_error = own.message();
+    if (!out.error.empty()) {
+      // A generator that threw midway may hold half-sized buffers: built anew for the next request.
+      exact.reset(), preview.reset(), model.reset();
     }
     {
       std::lock_guard lock(mutex_);

@@ -1,6 +1,8 @@
 // Generates INTER, HERMITE, ARTN and ARTN+ off the UI thread: one std::thread with its own
 // TransitionGenerator, a latest-request-wins slot (a newer request replaces a pending one) and
-// results tagged with the revision they were requested for. The UI polls without blocking.
+// results tagged with the revision they were requested for. The UI polls without blocking. An
+// exception inside a request becomes that request's result (GenerationResult::error), never the
+// end of the thread or the program.
 // Not for: deciding what to generate (StudioState) or drawing.
 #pragma once
 #include <condition_variable>
@@ -47,6 +49,10 @@ struct GenerationResult {
   std::shared_ptr<const RigClip> rig;
   std::optional<ClipTransition> own;
   std::string own_error;
+  // Non-empty when the request failed (an exception inside generation, e.g. std::bad_alloc for a
+  // very long transition): what it said. Nothing else is set then; the worker goes on serving
+  // requests, and the UI keeps showing its last good result.
+  std::string error;
 };
 
 class GenerationWorker {
@@ -56,7 +62,8 @@ class GenerationWorker {
   GenerationWorker(const GenerationWorker&) = delete;
   GenerationWorker& operator=(const GenerationWorker&) = delete;
 
-  // Queues a request; a pending one not yet started is dropped. Never blocks on generation.
+  // Queues a request; a pending one not yet started is dropped (it gets no result and no
+  // on_finished call). Never blocks on generation.
   void request(GenerationRequest request);
   // The newest finished result not yet taken, if any. Never blocks on generation.
   std::optional<GenerationResult> poll();
