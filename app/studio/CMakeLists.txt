@@ -11,6 +11,7 @@ set(STUDIO_STATE_SOURCES
     state/error_curves.cpp
     state/export.cpp
     state/generation_worker.cpp
+    state/model_summary.cpp
     state/options.cpp
     state/picking.cpp
     state/pose_edit.cpp

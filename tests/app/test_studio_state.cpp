@@ -18,6 +18,7 @@
 #include "app/studio/state/config.hpp"
 #include "app/studio/state/error_curves.hpp"
 #include "app/studio/state/generation_worker.hpp"
+#include "app/studio/state/model_summary.hpp"
 #include "core/nn/packed_gemm.hpp"
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/picking.hpp"
@@ -473,6 +474,26 @@ TEST(History, EveryEditUndoesAndRedoesAndADragIsOneStep) {
   const auto r = s.revision();
   s.undo();
   EXPECT_GT(s.revision(), r);  // undo is a change the worker must see
+}
+
+// Model info says where the weights came from: a fine-tuned model that kept its starting
+// weights names the file it started from instead of reading "0 epochs" as untrained.
+TEST(ModelSummary, WeightsOriginNamesTheStartOfAFineTunedModel) {
+  ModelInfo m;
+  m.epochs = 50, m.best_epoch = 45;
+  EXPECT_EQ(weights_origin(m), "50 epochs (weights of epoch 45)");
+  m.training_config = "{\"epochs\":400,\"init_from\":\"both30.safetensors\",\"frames\":60}";
+  EXPECT_EQ(fine_tuned_from(m), "both30.safetensors");
+  m.epochs = 12, m.best_epoch = 9;
+  EXPECT_EQ(weights_origin(m), "fine-tuned from both30.safetensors for 12 epochs (weights of epoch 9)");
+  m.epochs = 0, m.best_epoch = 0;
+  const std::string kept = weights_origin(m);
+  EXPECT_NE(kept.find("the weights of both30.safetensors"), std::string::npos) << kept;
+  EXPECT_EQ(kept.find("0 epochs"), std::string::npos) << kept;
+  m.training_config = "{\"epochs\":400}";
+  EXPECT_EQ(weights_origin(m), "untrained (0 epochs)");
+  m.training_config = "not json";
+  EXPECT_EQ(fine_tuned_from(m), "");
 }
 
 TEST(Picking, NearestJointOnTheRay) {
