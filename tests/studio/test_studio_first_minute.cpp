@@ -274,6 +274,30 @@ TEST(Screenshots, PicturesFolderFollowsXdg) {
   EXPECT_NE(bad.message().find("screenshot_folder"), std::string::npos);
 }
 
+// Saves start in the documents folder, never the data folder: ~/Documents when it exists, else
+// HOME; the last export and project folders persist in settings.json.
+TEST(SaveFolders, DocumentsOrHomeAndTheLastFoldersPersist) {
+  const fs::path home = fixture().dir / "home-docs";
+  fs::create_directories(home / ".config");
+  ::setenv("HOME", home.c_str(), 1);
+  ::unsetenv("XDG_CONFIG_HOME");
+  EXPECT_EQ(documents_dir(), home);
+  fs::create_directories(home / "Documents");
+  EXPECT_EQ(documents_dir(), home / "Documents");
+  Settings chosen;
+  chosen.export_folder = "/tmp/exports";
+  chosen.project_folder = "/tmp/projects";
+  ASSERT_TRUE(save_settings(fixture().dir / "settings-folders.json", chosen).is_ok());
+  auto back = read_settings(fixture().dir / "settings-folders.json");
+  ASSERT_TRUE(back.is_ok()) << back.message();
+  EXPECT_EQ(back->export_folder, chosen.export_folder);
+  EXPECT_EQ(back->project_folder, chosen.project_folder);
+  ASSERT_TRUE(write_text_file_atomic(fixture().dir / "bad-folder.json", "{\"export_folder\": 3}").is_ok());
+  auto bad = read_settings(fixture().dir / "bad-folder.json");
+  ASSERT_FALSE(bad.is_ok());
+  EXPECT_NE(bad.message().find("export_folder"), std::string::npos) << bad.message();
+}
+
 // INTER matches the keys' positions, so its error is 0 at frames 1 and f in global positions; the
 // features also hold the root velocity g_t, where INTER's straight line differs from the clip:
 // that difference, and only it, is INTER's feature error at frame 1 (what the error panel says).

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <utility>
 
 #include "app/studio/state/project_file.hpp"
 #include "core/io/json.hpp"
@@ -58,6 +59,18 @@ fs::path pictures_dir() {
   return fs::path(home) / "Pictures";
 }
 
+fs::path documents_dir() {
+  const char* home = std::getenv("HOME");
+  if (!home || !*home) return fs::current_path();
+  std::error_code ec;
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const fs::path config_home = xdg && *xdg ? fs::path(xdg) : fs::path(home) / ".config";
+  if (auto text = read_text_file(config_home / "user-dirs.dirs"))
+    if (fs::path p = user_dir_from(*text, "XDG_DOCUMENTS_DIR", home); !p.empty() && fs::is_directory(p, ec)) return p;
+  if (fs::is_directory(fs::path(home) / "Documents", ec)) return fs::path(home) / "Documents";
+  return fs::path(home);
+}
+
 fs::path screenshot_folder(const Settings& s) {
   if (!s.screenshot_folder.empty()) return s.screenshot_folder;
   if (fs::path p = pictures_dir(); !p.empty()) return p;
@@ -77,6 +90,8 @@ Status save_settings(const fs::path& file, const Settings& s) {
   Json j = Json::object();
   j.set("format", "inbetween-studio-settings");
   j.set("screenshot_folder", s.screenshot_folder.string());
+  if (!s.export_folder.empty()) j.set("export_folder", s.export_folder.string());
+  if (!s.project_folder.empty()) j.set("project_folder", s.project_folder.string());
   return write_text_file_atomic(file, write_json_pretty(j) + "\n");
 }
 
@@ -93,6 +108,11 @@ Result<Settings> read_settings(const fs::path& file) {
     if (!f->is_string()) return Error{file.string() + ": screenshot_folder: expected a string"};
     s.screenshot_folder = f->as_string();
   }
+  for (auto [key, folder] : {std::pair{"export_folder", &s.export_folder}, {"project_folder", &s.project_folder}})
+    if (const Json* f = j->find(key)) {
+      if (!f->is_string()) return Error{file.string() + ": " + key + ": expected a string"};
+      *folder = f->as_string();
+    }
   return s;
 }
 

@@ -27,6 +27,10 @@ struct RecentFiles {
 // The user's pictures folder as XDG names it: $XDG_PICTURES_DIR, else XDG_PICTURES_DIR in
 // user-dirs.dirs of the config home, else ~/Pictures. Empty when HOME is not set either.
 std::filesystem::path pictures_dir();
+// Where saved work goes by default: XDG_DOCUMENTS_DIR of user-dirs.dirs when that folder exists,
+// else ~/Documents when it exists, else HOME; the current folder when HOME is not set. Never the
+// data folder: a save there would write into the dataset.
+std::filesystem::path documents_dir();
 // One entry of a user-dirs.dirs text (`XDG_PICTURES_DIR="$HOME/Pictures"` lines; $HOME expanded);
 // empty when the key is missing or its value is not an absolute path.
 std::filesystem::path user_dir_from(const std::string& user_dirs_text, const std::string& key, const std::string& home);
@@ -34,6 +38,8 @@ std::filesystem::path user_dir_from(const std::string& user_dirs_text, const std
 // What the user set in the studio's settings window (settings.json in the config folder).
 struct Settings {
   std::filesystem::path screenshot_folder;  // where F12 writes; empty = pictures_dir()
+  std::filesystem::path export_folder;      // where the last export went; empty = documents_dir()
+  std::filesystem::path project_folder;     // where the last project was saved; empty = documents_dir()
 };
 Status save_settings(const std::filesystem::path& file, const Settings& s);
 // A missing file is the defaults; a malformed one is an error naming the field.
