@@ -76,6 +76,32 @@ std::vector<std::string> titles(const std::vector<render::Scene>& panes) {
   return out;
 }
 
+// The framed motion stays clear of each pane's title band and frame label: no title is drawn
+// over a head. A body 170 cm tall walking 60 cm, every joint of every frame projected.
+TEST(StudioPanes, FramingKeepsTheBodyBelowTheTitlesAndAboveTheFrameLabel) {
+  constexpr float kEdgeTolerancePx = 1;
+  ViewInput in = six_tracks(0, false);
+  const int J = static_cast<int>(in.parents.size());
+  for (PaneTrack& t : in.tracks)
+    for (int r = 0; r < 30; ++r)
+      for (int j = 0; j < J; ++j) t.frames.block<1, 3>(r, 3 * j) << 2.0f * r, 170.0f * j / (J - 1), 0;
+  in.first = in.tracks[0].frames.row(0);
+  in.last = in.tracks[0].frames.row(29);
+  for (const render::Viewport pane : {render::Viewport{0, 0, 420, 280}, render::Viewport{0, 0, 190, 140}}) {
+    const render::OrbitCamera camera = frame_camera(in, pane, 30, 12);
+    float top = 1e9f, bottom = -1e9f;
+    for (const PaneTrack& t : in.tracks)
+      for (int r = 0; r < 30; ++r)
+        for (int j = 0; j < J; ++j) {
+          const glm::vec3 q = render::project_to_pixels(camera, pane, {t.frames(r, 3 * j), t.frames(r, 3 * j + 1), t.frames(r, 3 * j + 2)});
+          top = std::min(top, q.y), bottom = std::max(bottom, q.y);
+        }
+    EXPECT_GE(top, kTitleRoomPx - kEdgeTolerancePx) << pane.width << "x" << pane.height;
+    EXPECT_LE(bottom, pane.height - kFrameLabelRoomPx + kEdgeTolerancePx) << pane.width << "x" << pane.height;
+    EXPECT_GT(bottom - top, 0.5f * (pane.height - kTitleRoomPx - kFrameLabelRoomPx)) << "the body is framed, not lost";
+  }
+}
+
 TEST(StudioPanes, CurrentFrameIsLiveAndTheRestIsStatic) {
   for (bool onion : {false, true}) {
     const auto a = build_panes(six_tracks(7, onion)), b = build_panes(six_tracks(12, onion));

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   in.frame = state.keys().frames / 2;
   in.area = {0, 0, o.width, o.height};
   const auto panes = pane_viewports(in.area, in.layout, pane_count(in));
-  in.camera = frame_camera(in, panes.front().aspect(), 30, 12);
+  in.camera = frame_camera(in, panes.front(), 30, 12);
 
   if (Status s = renderer->begin_frame(o.width, o.height, {0.93f, 0.93f, 0.92f}); !s) return fail(s.message());
   for (const auto& pane : build_panes(in)) renderer->draw(pane);

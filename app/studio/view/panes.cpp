@@ -97,7 +97,7 @@ std::vector<render::Viewport> pane_viewports(const render::Viewport& a, Layout l
   return out;
 }
 
-render::OrbitCamera frame_camera(const ViewInput& in, float aspect, float yaw_deg, float pitch_deg) {
+render::OrbitCamera frame_camera(const ViewInput& in, const render::Viewport& pane, float yaw_deg, float pitch_deg) {
   render::FigureInput fig;
   fig.parents = in.parents;
   for (const auto& t : in.tracks) fig.tracks.push_back({t.label, t.colour, t.frames});
@@ -106,7 +106,16 @@ render::OrbitCamera frame_camera(const ViewInput& in, float aspect, float yaw_de
   fig.tracks.push_back({"keys", {0, 0, 0, 1}, keys});
   fig.yaw_deg = yaw_deg;
   fig.pitch_deg = pitch_deg;
-  return render::frame_tracks(fig, aspect);
+  const float h = static_cast<float>(pane.height);
+  const float room = h - kTitleRoomPx - kFrameLabelRoomPx;
+  if (room < 0.5f * h) return render::frame_tracks(fig, pane.aspect());  // a tiny pane: all of it
+  // Framed for the room between the labels (its aspect), then seen from further away by
+  // h / room so that room is what the motion fills, and moved down by half the difference of the
+  // two labels' heights so it sits in the middle of the room.
+  render::OrbitCamera c = render::frame_tracks(fig, static_cast<float>(pane.width) / room);
+  c.distance_cm *= h / room;
+  c.pan(0, 0.5f * (kTitleRoomPx - kFrameLabelRoomPx), h);
+  return c;
 }
 
 std::vector<render::Scene> build_panes(const ViewInput& in) {
@@ -179,8 +188,16 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     add_keys(s, slot.colour, kKeyGhostOpacity);
     if (slot.track) add_track(s, *slot.track, in.frame);
     std::string title = slot.title;
-    if (slot.track && slot.title == method_name(Method::kArtnPlus) && in.artn_plus_index > 0)
-      title += "  (index " + std::to_string(in.artn_plus_index) + ")";
+    if (slot.track && slot.title == method_name(Method::kArtnPlus) && in.artn_plus_index > 0) {
+      // The longest form that fits the pane (a narrow window has narrow panes).
+      const float room = static_cast<float>(s.viewport.width) - 16;
+      const std::string index = std::to_string(in.artn_plus_index);
+      for (const std::string& t : {title + "  (index " + index + ")", title + " (" + index + ")", title})
+        if (kGlyphPx * static_cast<float>(t.size()) <= room || t == title) {
+          title = t;
+          break;
+        }
+    }
     const float centre = static_cast<float>(s.viewport.width) / 2;
     s.overlay.labels.push_back({title, {centre, 10.0f}, slot.colour, 2, render::Anchor::kTopCentre});
     std::string note;

@@ -55,8 +55,11 @@ int pane_count(const ViewInput& in);
 // spans the whole width; both rows have the same height, so a body has the same size in every pane.
 std::vector<render::Viewport> pane_viewports(const render::Viewport& area, Layout layout, int panes);
 
-// A camera looking at every frame of every track (or the keys) from `yaw_deg`/`pitch_deg`.
-render::OrbitCamera frame_camera(const ViewInput& input, float aspect, float yaw_deg, float pitch_deg);
+// A camera looking at every frame of every track (or the keys) from `yaw_deg`/`pitch_deg`, in
+// panes like `pane`: the motion fills the room between the pane's title band and its frame
+// label (kTitleRoomPx above, kFrameLabelRoomPx below), so no title is drawn over a head.
+inline constexpr float kTitleRoomPx = 40, kFrameLabelRoomPx = 26;
+render::OrbitCamera frame_camera(const ViewInput& input, const render::Viewport& pane, float yaw_deg, float pitch_deg);
 
 // The scenes to draw, one per pane (each clipped to its viewport).
 std::vector<render::Scene> build_panes(const ViewInput& input);

@@ -51,7 +51,7 @@ ViewInput view_input(App& app) {
   in.frame = std::clamp(s.playback.frame, 0, s.keys().frames - 1);
   if (app.reframe && current) {
     const auto panes = pane_viewports(in.area, in.layout, pane_count(in));
-    app.camera = frame_camera(in, panes.front().aspect(), app.camera.yaw_deg, app.camera.pitch_deg);
+    app.camera = frame_camera(in, panes.front(), app.camera.yaw_deg, app.camera.pitch_deg);
     app.reframe = false;
   }
   in.camera = app.camera;
