@@ -224,14 +224,20 @@ TEST(JointAngles, ALeafOfTheProfileSaysWhyItCannotTurn) {
 
 TEST(DockLayout, PanelsFollowTheWindowAndNeverCoverTheMenuBar) {
   for (auto [w, h] : {std::pair{1280.0f, 720.0f}, {1600.0f, 900.0f}, {900.0f, 600.0f}}) {
-    const DockLayout d = dock_layout(w, h, 19, DockSizes{});
+    constexpr float kStatusBarPx = 19;
+    const DockLayout d = dock_layout(w, h, 19, DockSizes{}, kStatusBarPx);
     SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    // The status bar spans the window's foot; every panel ends above it.
+    EXPECT_NEAR(d.status_bar.x, 0, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.width, w, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.height, kStatusBarPx, kLayoutTolerancePx);
     EXPECT_NEAR(d.inspector.y, 19, kLayoutTolerancePx);
-    EXPECT_NEAR(d.inspector.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.inspector.bottom(), d.status_bar.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.x, d.inspector.right(), kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.right(), w, kLayoutTolerancePx);
     EXPECT_NEAR(d.errors.right(), w, kLayoutTolerancePx);
-    EXPECT_NEAR(d.errors.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.errors.bottom(), d.status_bar.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.bottom(), d.errors.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.panes.y, 19, kLayoutTolerancePx);
     EXPECT_NEAR(d.panes.bottom(), d.timeline.y, kLayoutTolerancePx);

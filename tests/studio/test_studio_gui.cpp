@@ -523,7 +523,8 @@ TEST_F(StudioGui, FirstMinute) {
     {
       click("menu.File");
       click("menu.File.Load clip...");
-      wait_for("the file browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      s = wait_for("the file browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      EXPECT_EQ(str(member(s, "browser"), "title"), "Load clip");
       type_into_until("browser.path", martial.string(), "the browser shows the martial folder", [&](const Json& j) {
         return fs::path(str(member(j, "browser"), "folder")).lexically_normal() == martial;
       });
@@ -534,6 +535,16 @@ TEST_F(StudioGui, FirstMinute) {
         return str(member(j, "keys"), "clip") == "03.bvh" && !flag(member(j, "browser"), "open");
       });
       EXPECT_EQ(num(member(s, "keys"), "frames"), 30);
+      // The status bar along the window's foot says so, whatever the Inspector scrolls to.
+      EXPECT_NE(str(s, "status").find("Loaded 03.bvh"), std::string::npos) << str(s, "status");
+      const Rect bar = control(s, "window.StatusBar"), text = control(s, "status.text");
+      EXPECT_NEAR(bar.bottom(), kWindowHeight, 1);
+      EXPECT_NEAR(bar.width, kWindowWidth, 1);
+      EXPECT_GE(text.y, bar.y - 0.5);
+      EXPECT_LE(text.bottom(), kWindowHeight + 0.5);
+      EXPECT_LE(control(s, "window.Inspector").bottom(), bar.y + 0.5) << "the Inspector covers the status bar";
+      EXPECT_LE(control(s, "window.Errors").bottom(), bar.y + 0.5) << "the Errors panel covers the status bar";
+      screenshot("loaded-03-status-bar");
     }
 
     // ---- load a clip by drag and drop (XDND from a file manager) ----
@@ -554,8 +565,27 @@ TEST_F(StudioGui, FirstMinute) {
           if (c.is_string() && c.as_string() == "04.bvh") return true;
         return false;
       });
-      EXPECT_EQ(str(member(s, "keys"), "clip"), "03.bvh");  // a second clip does not replace the keys
+      // A loaded clip is the active one: its first frames are the keys.
+      EXPECT_EQ(str(member(s, "keys"), "clip"), "04.bvh");
+      EXPECT_EQ(num(member(s, "keys"), "start"), 0);
+      EXPECT_NE(str(s, "status").find("Loaded 04.bvh"), std::string::npos) << str(s, "status");
       screenshot("dropped-04");
+
+      // More clips than the table shows: its header row stays while the rows scroll.
+      std::string uris;
+      for (const char* name : {"05.bvh", "06.bvh", "07.bvh", "04.bvh"}) uris += "file://" + (martial / name).string() + "\r\n";
+      const std::string more = studio::test::xdnd_drop(display, std::stoul(window_id), wx + panes.cx(), wy + panes.cy(), uris);
+      ASSERT_TRUE(more.empty()) << more;
+      s = settled("05, 06 and 07 dropped in, 04 active again", [](const Json& j) {
+        return member(j, "clips").as_array().size() == 5 && str(member(j, "keys"), "clip") == "04.bvh";
+      });
+      const Rect table = control(s, "clips.table"), header = control(s, "clips.header");
+      move(table.cx(), static_cast<int>(table.bottom()) - 10);
+      for (int i = 0; i < 3; ++i) xdo({"click", "5", "sleep", "0.1"});  // the wheel, down
+      s = settled("the clips table scrolled");
+      const Rect header_after = control(s, "clips.header");
+      EXPECT_NEAR(header_after.y, header.y, 1) << "the clips table's header scrolled away";
+      screenshot("clips-table-scrolled");
     }
 
     // ---- 4. a new start frame: the camera follows, every body is inside its pane ----
@@ -595,6 +625,26 @@ TEST_F(StudioGui, FirstMinute) {
       expect_bodies_inside_panes(s, screenshot(std::string("model-") + file));
     }
 
+    // ---- Help: every shortcut, and what the model is (each window closed by its X) ----
+    {
+      auto close_window = [&](const std::string& name) {
+        const Rect w = control(state(), "window." + name);
+        click_at(static_cast<int>(w.right()) - 12, static_cast<int>(w.y) + 9);
+        settled(name + " closed", [&](const Json& j) { return member(j, "controls").find("window." + name) == nullptr; });
+      };
+      click("menu.Help");
+      click("menu.Help.Keyboard shortcuts");
+      s = settled("the shortcuts window", [](const Json& j) { return member(j, "controls").find("window.Shortcuts") != nullptr; });
+      EXPECT_NE(member(s, "controls").find("shortcut.Ctrl+Shift+Z"), nullptr);
+      screenshot("help-shortcuts");
+      close_window("Shortcuts");
+      click("menu.Help");
+      click("menu.Help.About");
+      settled("the About window", [](const Json& j) { return member(j, "controls").find("window.About") != nullptr; });
+      screenshot("help-about");
+      close_window("About");
+    }
+
     // ---- 5. the layout follows the window: resize to the whole 1600x900 screen ----
     {
       xdo({"windowsize", window_id, std::to_string(kScreenWidth), std::to_string(kScreenHeight)});
@@ -604,11 +654,14 @@ TEST_F(StudioGui, FirstMinute) {
       const Rect inspector = control(s, "window.Inspector"), timeline = control(s, "window.Timeline"),
                  errors = control(s, "window.Errors");
       const Rect panes = rect_of(member(member(s, "layout"), "panes"));
-      EXPECT_NEAR(inspector.bottom(), kScreenHeight, 1);
+      const Rect bar = rect_of(member(member(s, "layout"), "status_bar"));
+      EXPECT_NEAR(bar.bottom(), kScreenHeight, 1);
+      EXPECT_NEAR(bar.width, kScreenWidth, 1);
+      EXPECT_NEAR(inspector.bottom(), bar.y, 1);
       EXPECT_NEAR(timeline.x, inspector.right(), 1);
       EXPECT_NEAR(timeline.right(), kScreenWidth, 1) << "the Timeline kept its old width";
       EXPECT_NEAR(errors.right(), kScreenWidth, 1) << "the Errors panel kept its old width";
-      EXPECT_NEAR(errors.bottom(), kScreenHeight, 1) << "the Errors panel kept its old place";
+      EXPECT_NEAR(errors.bottom(), bar.y, 1) << "the Errors panel kept its old place";
       EXPECT_NEAR(timeline.bottom(), errors.y, 1);
       EXPECT_NEAR(panes.bottom(), timeline.y, 1);
       EXPECT_NEAR(panes.right(), kScreenWidth, 1);
@@ -641,7 +694,9 @@ TEST_F(StudioGui, FirstMinute) {
       screenshot("joint-rotated");
     }
     const Project rotated = document(s);
-    EXPECT_FALSE(rotated.keys.last.isApprox(before_rotate.keys.last)) << "the gizmo drag did not move the end key";
+    // The click picks the nearer key's joint (here, with 04.bvh's keys, the start key's).
+    EXPECT_FALSE(rotated.keys.first.isApprox(before_rotate.keys.first) && rotated.keys.last.isApprox(before_rotate.keys.last))
+        << "the gizmo drag did not move a key";
 
     // ---- undo, redo ----
     key("ctrl+z");
@@ -657,7 +712,10 @@ TEST_F(StudioGui, FirstMinute) {
     {
       click("menu.File");
       click("menu.File.Save project as...");
-      wait_for("the save browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      s = wait_for("the save browser opens", [](const Json& j) { return flag(member(j, "browser"), "open"); });
+      // Saving starts in the documents folder (this HOME has none: HOME itself), not in the data.
+      EXPECT_EQ(str(member(s, "browser"), "title"), "Save project as");
+      EXPECT_EQ(fs::path(str(member(s, "browser"), "folder")), home);
       type_into_until("browser.path", (work / "projects").string(), "the projects folder",
                       [&](const Json& j) { return fs::path(str(member(j, "browser"), "folder")) == work / "projects"; });
       type_into("browser.file_name", "first-minute.json");

@@ -5,10 +5,12 @@
 
 namespace inbetween::studio {
 
-DockLayout dock_layout(float w, float h, float menu_h, const DockSizes& sizes) {
-  w = std::max(w, 1.0f), h = std::max(h, menu_h + 1.0f);
+DockLayout dock_layout(float w, float h, float menu_h, const DockSizes& sizes, float status_h) {
+  w = std::max(w, 1.0f), h = std::max(h, menu_h + status_h + 1.0f);
   DockLayout d;
   d.menu_bar = {0, 0, w, menu_h};
+  d.status_bar = {0, h - status_h, w, status_h};
+  h -= status_h;  // the panels end where the status bar starts
   const float below = h - menu_h;
   const float inspector_w = std::clamp(sizes.inspector_width, std::min(kMinInspectorWidth, w * 0.5f),
                                        std::max(std::min(kMinInspectorWidth, w * 0.5f), w - kMinPaneAreaPx));

@@ -1,5 +1,6 @@
-// Where the studio's docked panels sit in the window: the menu bar on top, the Inspector down
-// the left side below it, Timeline and Errors along the bottom right, and the panes in the rest.
+// Where the studio's docked panels sit in the window: the menu bar on top, the status bar along
+// the bottom, the Inspector down the left side between them, Timeline and Errors above the
+// status bar on the right, and the panes in the rest.
 // Recomputed every frame from the window's size, so the panels follow a resize and never cover
 // the menu bar. Plain arithmetic in window pixels (top-left origin). Not for: drawing.
 #pragma once
@@ -24,11 +25,13 @@ inline constexpr float kMinErrorsHeight = 110;
 inline constexpr float kMinPaneAreaPx = 120;  // the panes keep at least this width and height
 
 struct DockLayout {
-  PanelRect menu_bar, inspector, timeline, errors, panes;
+  PanelRect menu_bar, inspector, timeline, errors, panes, status_bar;
 };
 
-// `menu_bar_height` is the main menu bar's height this frame. Sizes are clamped so the panes keep
-// kMinPaneAreaPx in both directions when the window allows it.
-DockLayout dock_layout(float display_width, float display_height, float menu_bar_height, const DockSizes& sizes);
+// `menu_bar_height` is the main menu bar's height this frame, `status_bar_height` the status
+// bar's (one line of text). Sizes are clamped so the panes keep kMinPaneAreaPx in both
+// directions when the window allows it.
+DockLayout dock_layout(float display_width, float display_height, float menu_bar_height, const DockSizes& sizes,
+                       float status_bar_height = 0);
 
 }  // namespace inbetween::studio

@@ -62,6 +62,7 @@ Status start_session(App& app) {
     app.recent.add_model(model);
   }
   app.browser.folder = fs::exists(INBETWEEN_DEFAULT_DATA_DIR) ? fs::path(INBETWEEN_DEFAULT_DATA_DIR).lexically_normal() : fs::current_path();
+  app.browser.open_folder = app.browser.folder;
 
   const fs::path autosave_file = app.config_folder / "autosave.json";
   std::error_code ec;
@@ -133,7 +134,16 @@ void update_generation(App& app) {
     app.requested_revision = s.revision();
     app.requested_preview = s.dragging();
   }
-  if (auto r = app.worker.poll()) {
+  if (auto r = app.worker.poll(); r && !r->error.empty()) {
+    // Nothing to show for these keys: say why, keep the last good result on screen.
+    app.failed_revision = r->revision;
+    app.status = "Could not generate this transition (" + std::to_string(s.keys().frames) + " frames): " + r->error +
+                 ". The panes keep the last result.";
+    app.status_is_warning = true;
+  } else if (r) {
+    // A good result after a failure: the failure's message no longer describes the panes.
+    if (app.failed_revision != 0 && app.status.rfind("Could not generate", 0) == 0) app.status.clear(), app.status_is_warning = false;
+    app.failed_revision = 0;
     app.result = std::move(*r);
     app.own_view.reset();
     if (app.result->own && app.result->rig)
@@ -164,13 +174,21 @@ void open_path(App& app, const fs::path& path) {
       app.status = "Loaded " + pose_only_message(e);
       return;
     }
-    if (app.state.keys().clip < 0 && !app.state.keys().edited)
-      (void)app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.default_frames() - 1));
-    app.status = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
+    // The loaded clip is the active one: the keys come from its first frames (one undo step).
+    const std::string loaded = "Loaded " + path.filename().string() + " (" + std::to_string(c.frame_count()) + " frames)";
+    if (Status st = app.state.set_keys_from_clip(*index, 0, std::min(c.frame_count() - 1, app.state.default_frames() - 1)); !st) {
+      app.status = loaded + "; its keys could not be set: " + st.message();
+      app.status_is_warning = true;
+      return;
+    }
+    app.status = loaded;
+    app.status_is_warning = false;
   } else if (ext == ".safetensors") {
+    const std::string previous = app.state.model_path().filename().string();
     if (Status s = app.state.load_model(path); !s) return show_error(app, "Could not load the model:\n" + s.message());
     app.recent.add_model(path);
-    app.status = "Model " + path.filename().string();
+    app.status = "Model " + path.filename().string() + " (Ctrl+Z returns to " + previous + " and its keys)";
+    app.status_is_warning = false;
   } else if (ext == ".json") {
     auto p = read_project(path);
     if (!p) return show_error(app, "Could not open the project:\n" + p.message());

@@ -22,6 +22,8 @@
 namespace inbetween::studio {
 
 enum class BrowseFor { kNone, kClip, kModel, kProjectOpen, kProjectSave, kExport };
+// The browser's window title: what it does ("Load clip", "Save project as", "Export transition").
+const char* browser_title(BrowseFor purpose);
 
 // Which files the browser lists besides folders.
 enum class BrowseFilter { kForPurpose = 0, kAllSupported = 1, kEverything = 2 };
@@ -29,6 +31,9 @@ enum class BrowseFilter { kForPurpose = 0, kAllSupported = 1, kEverything = 2 };
 struct FileBrowser {
   BrowseFor purpose = BrowseFor::kNone;
   std::filesystem::path folder;
+  // Where opening files (clips, models, projects) last was: the data folder at first. Saving
+  // starts elsewhere (open_browser): a save must not land in the dataset by default.
+  std::filesystem::path open_folder;
   char path_text[1024] = "";              // the path field: a folder to go to or a file to open
   std::filesystem::path path_shown;       // the folder path_text was last filled from
   char file_name[256] = "project.json";   // for saving
@@ -70,6 +75,9 @@ struct App {
   // `result`'s transition on the file's own skeleton as the panes draw it (made once per result,
   // not per frame); empty when the result has none.
   std::optional<RigView> own_view;
+  // The keys' revision whose generation failed (the status bar says why); the panes keep
+  // `result`, the last good one, marked as not of the current keys.
+  std::uint64_t failed_revision = 0;
   std::uint64_t requested_revision = 0;
   bool requested_preview = false;  // the last request was an fp16 preview (a drag was open)
   std::optional<ErrorCurves> curves;       // of `result` against the ground truth
@@ -93,12 +101,14 @@ struct App {
   };
   std::vector<KeyPress> key_presses;
   std::string error_popup;                 // shown as a modal until dismissed
-  std::string status;                      // one line at the bottom
+  std::string status;                      // the status bar along the window's foot
   bool status_is_warning = false;          // a field was wrong: the status line is drawn in amber
   bool want_screenshot = false;
   std::string last_screenshot;             // where F12 wrote last
   Settings settings;
   bool show_settings = false;
+  bool show_shortcuts = false;  // Help > Keyboard shortcuts
+  bool show_about = false;      // Help > About
   bool show_export = false;     // the Export window (method, spliced or alone, CSV)
   ExportChoice export_choice;
   std::string last_export_summary;  // every line export_transition printed, shown in the Export window

@@ -40,10 +40,41 @@ void go_to_folder(FileBrowser& b, const fs::path& folder) {
   b.problem.clear();
 }
 
+// A folder that is there, or nothing.
+fs::path existing(const fs::path& folder) {
+  std::error_code ec;
+  return !folder.empty() && fs::is_directory(folder, ec) ? folder : fs::path();
+}
+
 }  // namespace
+
+const char* browser_title(BrowseFor purpose) {
+  switch (purpose) {
+    case BrowseFor::kClip: return "Load clip";
+    case BrowseFor::kModel: return "Open model";
+    case BrowseFor::kProjectOpen: return "Open project";
+    case BrowseFor::kProjectSave: return "Save project as";
+    case BrowseFor::kExport: return "Export transition";
+    case BrowseFor::kNone: break;
+  }
+  return "File browser";
+}
 
 void open_browser(App& app, BrowseFor purpose) {
   FileBrowser& b = app.browser;
+  // Opening starts where opening last was; an export where the last export went, a project
+  // where it (or the last project) was saved; else the documents folder.
+  const fs::path documents = documents_dir();
+  if (purpose == BrowseFor::kExport) {
+    const fs::path last = existing(app.settings.export_folder);
+    b.folder = !last.empty() ? last : documents;
+  } else if (purpose == BrowseFor::kProjectSave) {
+    fs::path last = existing(app.project_path.parent_path());
+    if (last.empty()) last = existing(app.settings.project_folder);
+    b.folder = !last.empty() ? last : documents;
+  } else if (!b.open_folder.empty()) {
+    b.folder = b.open_folder;
+  }
   b.purpose = purpose;
   b.highlighted = -1;
   b.problem.clear();
@@ -59,7 +90,7 @@ void draw_file_browser(App& app) {
   if (b.purpose == BrowseFor::kNone) return;
   const bool exporting = b.purpose == BrowseFor::kExport;
   const bool saving = b.purpose == BrowseFor::kProjectSave || exporting;
-  const char* title = b.purpose == BrowseFor::kClip          ? "Load a BVH clip"
+  const char* what = b.purpose == BrowseFor::kClip          ? "Load a BVH clip"
                       : b.purpose == BrowseFor::kModel       ? "Open a model (.safetensors)"
                       : b.purpose == BrowseFor::kProjectOpen ? "Open a project (.json)"
                       : exporting                            ? "Export the transition as (.bvh)"
@@ -67,14 +98,15 @@ void draw_file_browser(App& app) {
   ImGui::SetNextWindowSize({560, 460}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, {0.5f, 0.5f});
   bool open = true;
-  if (!ImGui::Begin(kBrowser, &open)) {
+  const std::string window_title = std::string(browser_title(b.purpose)) + kBrowser;
+  if (!ImGui::Begin(window_title.c_str(), &open)) {
     ImGui::End();
     if (!open) b.purpose = BrowseFor::kNone;
     return;
   }
-  note_window(app, kBrowser);
+  note_window(app, "Browser");
   const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-  ImGui::TextUnformatted(title);
+  ImGui::TextUnformatted(what);
   std::optional<fs::path> enter, chosen;
 
   // The path field: a folder goes there, a file opens (or is the save target); Enter applies.
@@ -205,7 +237,15 @@ void draw_file_browser(App& app) {
   }
   ImGui::End();
   if (enter) go_to_folder(b, *enter);
+  if (!saving) b.open_folder = b.folder;
   if (chosen) {
+    if (saving) {
+      // The next save of this kind starts here (kept in settings.json).
+      (exporting ? app.settings.export_folder : app.settings.project_folder) = chosen->parent_path();
+      if (!app.config_folder.empty())
+        if (Status w = save_settings(app.config_folder / "settings.json", app.settings); !w)
+          app.state.report("Settings: " + w.message());
+    }
     if (exporting) export_to(app, *chosen);
     else if (saving) save_project_to(app, *chosen);
     else open_path(app, *chosen);

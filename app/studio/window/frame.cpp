@@ -146,6 +146,7 @@ Json state_report(const App& app, const std::vector<render::Scene>& panes, float
   Json browser = Json::object();
   browser.set("open", app.browser.purpose != BrowseFor::kNone);
   browser.set("folder", app.browser.folder.string());
+  browser.set("title", app.browser.purpose != BrowseFor::kNone ? browser_title(app.browser.purpose) : "");
   j.set("browser", browser);
 
   Json layout = Json::object();
@@ -154,6 +155,7 @@ Json state_report(const App& app, const std::vector<render::Scene>& panes, float
   layout.set("timeline", panel_json(app.layout.timeline));
   layout.set("errors", panel_json(app.layout.errors));
   layout.set("panes", panel_json(app.layout.panes));
+  layout.set("status_bar", panel_json(app.layout.status_bar));
   j.set("layout", layout);
   Json controls = Json::object();
   for (const auto& [name, r] : app.controls) controls.set(name, rect_json(r.x, r.y, r.width, r.height));

@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
     ImGui::NewFrame();
     app->controls.clear();
     running = draw_menu_bar(*app);
-    app->layout = dock_layout(io.DisplaySize.x, io.DisplaySize.y, app->layout.menu_bar.height, app->dock);
+    app->layout = dock_layout(io.DisplaySize.x, io.DisplaySize.y, app->layout.menu_bar.height, app->dock, ImGui::GetFrameHeight());
     const float fb_scale = io.DisplayFramebufferScale.x;
     const PanelRect& area = app->layout.panes;
     app->pane_area = {static_cast<int>(area.x * fb_scale), static_cast<int>(area.y * fb_scale),
@@ -219,6 +219,8 @@ int main(int argc, char** argv) {
     draw_settings(*app);
     draw_export_window(*app);
     draw_messages(*app);
+    draw_status_bar(*app);
+    draw_help_windows(*app);
     handle_shortcuts(*app);
     handle_viewport_input(*app);
     app->key_presses.clear();
@@ -276,7 +278,8 @@ int main(int argc, char** argv) {
 
     // What opened or closed this frame: give it the frames it takes to settle on screen.
     const std::string opened = app->open_menu + "|" + std::to_string(static_cast<int>(app->browser.purpose)) + "|" +
-                               std::to_string(app->show_settings) + "|" + std::to_string(app->error_popup.empty());
+                               std::to_string(app->show_settings) + "|" + std::to_string(app->show_shortcuts) + "|" +
+                               std::to_string(app->show_about) + "|" + std::to_string(app->error_popup.empty());
     if (opened != last_opened) settle_frames = std::max(settle_frames, kOpeningFrames), last_opened = opened;
 
     // What the next iteration must not sleep through.

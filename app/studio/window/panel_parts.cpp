@@ -39,4 +39,35 @@ std::string lower(std::string s) {
   return s;
 }
 
+std::string fit_to_width(const std::string& text, float room) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= room) return text;
+  // Bisection over byte lengths, then back to a character boundary (UTF-8 continuation bytes
+  // are 10xxxxxx).
+  size_t lo = 0, hi = text.size();
+  while (lo < hi) {
+    const size_t mid = (lo + hi + 1) / 2;
+    if (ImGui::CalcTextSize((text.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
+    else hi = mid - 1;
+  }
+  while (lo > 0 && (static_cast<unsigned char>(text[lo]) & 0xC0) == 0x80) --lo;
+  return text.substr(0, lo) + "...";
+}
+
+bool fitted_text(const std::string& text, float room, const ImVec4* colour) {
+  if (room < 0) room = ImGui::GetContentRegionAvail().x;
+  const std::string shown = fit_to_width(text, room);
+  if (colour) ImGui::PushStyleColor(ImGuiCol_Text, *colour);
+  ImGui::TextUnformatted(shown.c_str());
+  if (colour) ImGui::PopStyleColor();
+  const bool cut = shown != text;
+  if (cut && ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+  return cut;
+}
+
 }  // namespace inbetween::studio

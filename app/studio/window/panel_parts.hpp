@@ -14,7 +14,9 @@ namespace inbetween::studio {
 inline constexpr const char* kInspector = "Inspector";
 inline constexpr const char* kTimeline = "Timeline";
 inline constexpr const char* kErrors = "Errors";
-inline constexpr const char* kBrowser = "Open file";
+// The file browser's ImGui ID: its title says what it does ("Export the transition###..."), the
+// ID stays one window.
+inline constexpr const char* kBrowser = "###file-browser";
 inline const ImVec4 kWarning{0.80f, 0.40f, 0.0f, 1.0f};
 
 // A method's colour (render/methods.hpp) as ImGui's.
@@ -28,5 +30,11 @@ bool begin_docked(const char* name, const PanelRect& r, ImVec2& size_after, ImGu
 // Records the current window's rectangle for --report-state.
 void note_window(App& app, const char* name);
 std::string lower(std::string s);
+// `text` as far as it fits in `room` px ("..." where it is cut; room < 0: what is left of the
+// line), on one line; when cut, hovering it shows the whole text. True when it was cut.
+bool fitted_text(const std::string& text, float room = -1, const ImVec4* colour = nullptr);
+// The longest start of `text` (whole UTF-8 characters) that fits `room` px with "..." after it;
+// `text` itself when it fits.
+std::string fit_to_width(const std::string& text, float room);
 
 }  // namespace inbetween::studio

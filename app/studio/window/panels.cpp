@@ -9,7 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "app/studio/state/model_summary.hpp"
 #include "app/studio/view/panes.hpp"
 #include "app/studio/window/panel_parts.hpp"
 #include "render/methods.hpp"
@@ -39,16 +43,17 @@ void model_section(App& app) {
     ImGui::EndCombo();
   }
   note_control(app, "inspector.model");
+  const std::string origin = weights_origin(m);
   if (m.min_frames > 0)
-    ImGui::TextWrapped("Style %s, any length of %d to %d frames at %.0f fps (%.2f to %.2f s), %d epochs (weights of epoch "
-                       "%d), ARTN+ index %d at f = %d%s",
+    ImGui::TextWrapped("Style %s, any length of %d to %d frames at %.0f fps (%.2f to %.2f s), %s, ARTN+ index %d at f = %d%s",
                        m.style.c_str(), m.min_frames, m.frames, m.fps, (m.min_frames - 1) / m.fps, (m.frames - 1) / m.fps,
-                       m.epochs, m.best_epoch, artn_plus_index_for(m, s.keys().frames), s.keys().frames,
+                       origin.c_str(), artn_plus_index_for(m, s.keys().frames), s.keys().frames,
                        m.artn_plus_indices.empty() ? " (not selected)" : "");
   else
-    ImGui::TextWrapped("Style %s, f = %d frames at %.0f fps, %d epochs (weights of epoch %d), ARTN+ index %d%s",
-                       m.style.c_str(), m.frames, m.fps, m.epochs, m.best_epoch,
-                       m.artn_plus_index > 0 ? m.artn_plus_index : m.frames, m.artn_plus_index > 0 ? "" : " (not selected)");
+    ImGui::TextWrapped("Style %s, f = %d frames at %.0f fps, %s, ARTN+ index %d%s", m.style.c_str(), m.frames, m.fps,
+                       origin.c_str(), m.artn_plus_index > 0 ? m.artn_plus_index : m.frames,
+                       m.artn_plus_index > 0 ? "" : " (not selected)");
+  note_control(app, "inspector.model_info");
   if (!m.training_data.empty()) ImGui::TextWrapped("Trained on: %s", m.training_data.c_str());
   if (!m.licence.empty()) {
     const bool non_commercial = m.licence.find("NC") != std::string::npos;
@@ -67,11 +72,13 @@ void clips_section(App& app) {
   ImGui::TextDisabled("or drop .bvh files here");
   if (ImGui::BeginTable("clips", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
                         ImVec2(0, 84))) {
+    ImGui::TableSetupScrollFreeze(0, 1);  // the header row stays while the rows scroll
     ImGui::TableSetupColumn("clip");
     ImGui::TableSetupColumn("frames", ImGuiTableColumnFlags_WidthFixed, 48);
     ImGui::TableSetupColumn("fps", ImGuiTableColumnFlags_WidthFixed, 30);
     ImGui::TableSetupColumn("joints", ImGuiTableColumnFlags_WidthFixed, 40);
     ImGui::TableHeadersRow();
+    note_control(app, "clips.header");
     for (int i = 0; i < static_cast<int>(s.clips().size()); ++i) {
       const ClipEntry& c = s.clips()[i];
       ImGui::TableNextRow();
@@ -106,6 +113,7 @@ void clips_section(App& app) {
         ImGui::SetTooltip("%s", mapping_error(c.rig->mapping, s.profile(), c.path.filename().string()).c_str());
     }
     ImGui::EndTable();
+    note_control(app, "clips.table");
   }
   if (s.keys().clip >= 0 && !s.clips()[s.keys().clip].model_can_use())
     text_warning("The model cannot use this rig: INTER and HERMITE only. " +
@@ -161,7 +169,9 @@ void keys_section(App& app) {
   if (k.clip >= 0) {
     const ClipEntry& c = s.clips()[k.clip];
     const int n = c.clip.frame_count();
-    ImGui::Text("Keys from %s%s (frames 0..%d)", c.path.filename().string().c_str(), k.edited ? " (edited)" : "", n - 1);
+    fitted_text("Keys from " + c.path.filename().string() + (k.edited ? " (edited)" : "") + " (frames 0.." +
+                std::to_string(n - 1) + ")");
+    note_control(app, "keys.from");
     ImGui::TextUnformatted("Start frame");
     start_frame_field(app, n);
     const std::string follows = s.model()->info.min_frames > 0 ? "End = start + " + std::to_string(f - 1) + " (1 s)"
@@ -315,6 +325,7 @@ void pose_section(App& app) {
         if (ImGui::Selectable(s.clips()[i].path.filename().string().c_str(), i == app.copy_clip)) app.copy_clip = i;
       ImGui::EndCombo();
     }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.path.string().c_str());
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70);
     ImGui::DragInt("##copyframe", &app.copy_frame, 1, 0, c.clip.frame_count() - 1);
@@ -428,11 +439,17 @@ bool draw_menu_bar(App& app) {
     if (menu_item(app, "View", "Frame the motion", "F")) frame_the_motion(app);
     ImGui::EndMenu();
   }
+  if (begin_menu(app, "Help")) {
+    if (menu_item(app, "Help", "Keyboard shortcuts", nullptr, app.show_shortcuts)) app.show_shortcuts = !app.show_shortcuts;
+    if (menu_item(app, "Help", "About", nullptr, app.show_about)) app.show_about = !app.show_about;
+    ImGui::EndMenu();
+  }
   // The status, right-aligned in the room the menus leave (shortened rather than cut off).
   const bool stale = app.worker.busy() || !app.result || app.result->revision != app.state.revision();
+  const bool failed = !app.worker.busy() && app.failed_revision == app.state.revision();
   const float pad = ImGui::GetStyle().ItemSpacing.x * 2;
   const float room = ImGui::GetWindowWidth() - ImGui::GetCursorPosX() - pad;
-  const std::string status = status_that_fits(app, stale, room);
+  const std::string status = failed ? std::string("generation failed (see the status bar)") : status_that_fits(app, stale, room);
   const float width = ImGui::CalcTextSize(status.c_str()).x;
   if (width <= room) {
     ImGui::SameLine(ImGui::GetWindowWidth() - width - pad);
@@ -458,9 +475,6 @@ void draw_inspector(App& app) {
   ImGui::Separator();
   if (ImGui::Button("Export transition...")) app.show_export = true;
   note_control(app, "inspector.export");
-  ImGui::Separator();
-  if (app.status_is_warning) text_warning(app.status);
-  else ImGui::TextWrapped("%s", app.status.c_str());
   ImGui::End();
 }
 
@@ -496,10 +510,25 @@ void draw_timeline(App& app) {
   int shown = pb.frame + 1;
   const ImVec2 bar_min = ImGui::GetCursorScreenPos();
   const float bar_w = ImGui::GetContentRegionAvail().x;
-  char fmt[64];
-  if (s.keys().clip >= 0) std::snprintf(fmt, sizeof fmt, "frame %%d / %d  (clip %d)", frames, s.keys().start + pb.frame);
-  else std::snprintf(fmt, sizeof fmt, "frame %%d / %d", frames);
-  if (ImGui::SliderInt("##frame", &shown, 1, frames, fmt)) pb.frame = shown - 1, pb.playing = false;
+  // The label, shortened until it fits the bar (a narrow window leaves it little room): each
+  // candidate is the slider's format ("%d" = the frame shown) and the text it gives now.
+  std::string fmt;
+  {
+    const std::string f = std::to_string(frames), now = std::to_string(shown);
+    std::vector<std::pair<std::string, std::string>> candidates;
+    if (s.keys().clip >= 0) {
+      const std::string clip = "  (clip " + std::to_string(s.keys().start + pb.frame) + ")";
+      candidates.push_back({"frame %d / " + f + clip, "frame " + now + " / " + f + clip});
+    }
+    candidates.push_back({"frame %d / " + f, "frame " + now + " / " + f});
+    candidates.push_back({"%d/" + f, now + "/" + f});
+    const float room = bar_w - 2 * ImGui::GetStyle().FramePadding.x;
+    for (const auto& [format, text] : candidates) {
+      fmt = format;
+      if (ImGui::CalcTextSize(text.c_str()).x <= room) break;
+    }
+  }
+  if (ImGui::SliderInt("##frame", &shown, 1, frames, fmt.c_str())) pb.frame = shown - 1, pb.playing = false;
   note_control(app, "timeline.frame");
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float h = ImGui::GetFrameHeight();
@@ -547,9 +576,9 @@ void draw_settings(App& app) {
 }
 
 void draw_messages(App& app) {
-  // What the state reported (clips dropped on a model change, rigs the model cannot use, a pose
+  // What the state reported (clips a new model cannot use, rigs the model cannot use, a pose
   // loaded from the command line, project entries that could not be loaded) goes to the status
-  // line at the foot of the Inspector, newest last.
+  // bar at the window's foot, newest last.
   if (!app.state.messages.empty()) {
     std::string text;
     for (const std::string& m : app.state.messages) text += (text.empty() ? "" : "\n") + m;
@@ -569,6 +598,123 @@ void draw_messages(App& app) {
     }
     note_control(app, "problem.ok");
     ImGui::EndPopup();
+  }
+}
+
+const std::vector<Shortcut>& shortcuts() {
+  // Keep in step with handle_shortcuts below, handle_viewport_input (viewport.cpp) and the file
+  // browser's keys (file_browser.cpp).
+  static const std::vector<Shortcut> list = {
+      {"Anywhere", "Ctrl+Z", "Undo (key edits and model switches)"},
+      {"Anywhere", "Ctrl+Shift+Z", "Redo"},
+      {"Anywhere", "Ctrl+S", "Save the project (asks for a file the first time)"},
+      {"Anywhere", "Ctrl+E", "Export the transition..."},
+      {"Anywhere", "F12", "Screenshot to the screenshot folder (also while typing)"},
+      {"Anywhere", "F or Home", "Frame the motion (the camera follows the keys again)"},
+      {"Anywhere", "Space", "Play / pause"},
+      {"Anywhere", "Left / Right", "One frame back / forward"},
+      {"Anywhere", "Escape", "Deselect the joint"},
+      {"Anywhere", "Drop files", ".bvh clips, a .safetensors model or a .json project open"},
+      {"Panes", "Click a joint", "Select it (the panes show its key)"},
+      {"Panes", "Left drag", "Orbit the camera"},
+      {"Panes", "Right or middle drag", "Pan the camera"},
+      {"Panes", "Wheel", "Zoom"},
+      {"Panes", "Drag a ring", "Turn the selected joint about that axis"},
+      {"Panes", "Drag the arrow's tip", "Set the root velocity"},
+      {"Fields", "Ctrl+click a slider", "Type a value"},
+      {"File browser", "Up / Down", "Pick an entry"},
+      {"File browser", "Enter or double-click", "Open the file or folder"},
+      {"File browser", "Backspace", "Up one folder"},
+  };
+  return list;
+}
+
+void draw_status_bar(App& app) {
+  const PanelRect& r = app.layout.status_bar;
+  if (r.height <= 0) return;
+  ImGui::SetNextWindowPos({r.x, r.y}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({r.width, r.height}, ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8, (r.height - ImGui::GetTextLineHeight()) * 0.5f});
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoScrollWithMouse;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, {1, 1});  // one line: lower than ImGui's 32 px minimum
+  const bool open = ImGui::Begin("##status-bar", nullptr, flags);
+  ImGui::PopStyleVar(4);
+  if (open) {
+    note_window(app, "StatusBar");
+    // One line: several messages are joined, newest last, and the tooltip shows each on its own line.
+    std::string line = app.status.empty() ? std::string("Ready") : app.status;
+    for (size_t at = line.find('\n'); at != std::string::npos; at = line.find('\n', at)) line.replace(at, 1, "  |  ");
+    const bool cut = fitted_text(line, -1, app.status_is_warning ? &kWarning : nullptr);
+    note_control(app, "status.text");
+    if (!cut && app.status.find('\n') != std::string::npos && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", app.status.c_str());
+  }
+  ImGui::End();
+}
+
+void draw_help_windows(App& app) {
+  const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+  if (app.show_shortcuts) {
+    ImGui::SetNextWindowSize({560, 0}, ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
+    if (ImGui::Begin("Keyboard shortcuts", &app.show_shortcuts, ImGuiWindowFlags_NoCollapse)) {
+      note_window(app, "Shortcuts");
+      ImGui::TextDisabled("Keys act when no text field has the keyboard (F12 always).");
+      if (ImGui::BeginTable("shortcuts", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+        ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthFixed, 90);
+        ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 150);
+        ImGui::TableSetupColumn("does");
+        ImGui::TableHeadersRow();
+        for (const Shortcut& k : shortcuts()) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextDisabled("%s", k.where);
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(k.keys);
+          note_control(app, std::string("shortcut.") + k.keys);
+          ImGui::TableNextColumn();
+          ImGui::TextWrapped("%s", k.action);
+        }
+        ImGui::EndTable();
+      }
+    }
+    ImGui::End();
+  }
+  if (app.show_about) {
+    const ModelInfo& m = app.state.model()->info;
+    ImGui::SetNextWindowSize({560, 0}, ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
+    if (ImGui::Begin("About Inbetween Studio", &app.show_about, ImGuiWindowFlags_NoCollapse)) {
+      note_window(app, "About");
+      ImGui::Text("Inbetween Studio %s", library_version());
+      ImGui::TextWrapped("Transitions of 3D human motion between two key poses: INTER, HERMITE, ARTN and ARTN+.");
+      ImGui::Separator();
+      ImGui::TextUnformatted("Model file");
+      ImGui::Indent();
+      ImGui::TextWrapped("%s", app.state.model_path().string().c_str());
+      ImGui::TextWrapped("Style %s, %s; written by version %s", m.style.c_str(), weights_origin(m).c_str(), m.code_version.c_str());
+      ImGui::Unindent();
+      ImGui::TextUnformatted("Trained on");
+      ImGui::Indent();
+      ImGui::TextWrapped("%s", m.training_data.empty() ? "(not recorded in the model file)" : m.training_data.c_str());
+      ImGui::Unindent();
+      ImGui::TextUnformatted("Licence of the weights");
+      ImGui::Indent();
+      if (m.licence.find("NC") != std::string::npos) text_warning(m.licence);
+      else ImGui::TextWrapped("%s", m.licence.empty() ? "(not recorded in the model file)" : m.licence.c_str());
+      ImGui::Unindent();
+      if (!m.training_command.empty()) {
+        ImGui::TextUnformatted("Training command");
+        ImGui::Indent();
+        ImGui::TextWrapped("%s", m.training_command.c_str());
+        ImGui::Unindent();
+      }
+    }
+    ImGui::End();
   }
 }
 

@@ -3,6 +3,8 @@
 // messages. Inspector, Timeline and Errors are docked where app.layout puts them each frame.
 // Not for: the viewport (viewport.hpp) or the frame loop (main.cpp).
 #pragma once
+#include <vector>
+
 #include "app/studio/window/app.hpp"
 
 namespace inbetween::studio {
@@ -15,6 +17,20 @@ void draw_error_panel(App& app);
 void draw_file_browser(App& app);
 void draw_settings(App& app);
 void draw_messages(App& app);
+// The status bar along the window's foot (app.layout.status_bar): the status line, newest
+// message last, cut with "..." where it does not fit and whole in a tooltip.
+void draw_status_bar(App& app);
+// Help > Keyboard shortcuts and Help > About.
+void draw_help_windows(App& app);
+
+// Every key and mouse action the studio handles (handle_shortcuts, handle_viewport_input, the
+// file browser), as Help > Keyboard shortcuts lists them.
+struct Shortcut {
+  const char* where;  // "Anywhere", "Panes", "File browser"
+  const char* keys;   // "Ctrl+Z"
+  const char* action;
+};
+const std::vector<Shortcut>& shortcuts();
 // The Export window (File > Export transition..., Ctrl+E): method, spliced or alone, CSV, then
 // the file browser (rig_panels.cpp).
 void draw_export_window(App& app);
@@ -24,7 +40,8 @@ void mapping_section(App& app);
 // Ctrl+Z, Ctrl+Shift+Z, Ctrl+S, Ctrl+E (export), F12, F / Home (frame the motion) when ImGui does not want the keyboard.
 void handle_shortcuts(App& app);
 
-// Opens the file browser for `purpose` (menus, buttons, Ctrl+S).
+// Opens the file browser for `purpose` (menus, buttons, Ctrl+S): opening where opening last
+// was, saving where that kind of file was last saved (else the documents folder).
 void open_browser(App& app, BrowseFor purpose);
 
 // Shared by the panels: wrapped amber text, and the status line (amber when `warning`).

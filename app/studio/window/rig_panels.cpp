@@ -106,6 +106,9 @@ void mapping_section(App& app) {
         if (!joints[f].end_site && ImGui::Selectable(joints[f].name.c_str(), f == j)) pick_joint = k, pick_file = f;
       ImGui::EndCombo();
     }
+    // The combo cuts long names ("mixamorig:RightShoulder"): the whole name on hover.
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(shown.c_str()).x > ImGui::GetItemRectSize().x - ImGui::GetFrameHeight())
+      ImGui::SetTooltip("%s", shown.c_str());
     note_control(app, "mapping.joint." + p.joint_names[k]);
     ImGui::TableNextColumn();
     ImGui::TextDisabled("%s", mapped_by_name(how));
