@@ -1,7 +1,8 @@
 // The studio's document and its commands, apart from any window: the model, the loaded clips,
 // the keys (two key poses as joint positions plus the root velocity), selection, playback and
-// view settings. Every key edit is undoable; every change bumps `revision()` so the generation
-// worker and the panes know what is stale. Not for: drawing, input or threads (window/, worker).
+// view settings. Every key edit and every model switch is undoable; every change bumps
+// `revision()` so the generation worker and the panes know what is stale. Not for: drawing,
+// input or threads (window/, worker).
 #pragma once
 #include <cstdint>
 #include <filesystem>
