@@ -95,6 +95,15 @@ TEST(ModelSwitch, AnotherFMovesTheEndKeyWhileItFollowsTheStart) {
   s.set_model(fixture().model_30, "m30.safetensors");
   EXPECT_EQ(s.keys().end, 129);
   EXPECT_EQ(s.keys().frames, 30);
+  // Each switch is one undo step: undo brings back the 60-frame model and its end key.
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model_60.get());
+  EXPECT_EQ(s.model_path(), "m60.safetensors");
+  EXPECT_EQ(s.keys().end, 159);
+  EXPECT_EQ(s.keys().frames, 60);
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.model(), fixture().model_30.get());
+  EXPECT_EQ(s.keys().end, 129);
 }
 
 TEST(ModelSwitch, NearTheClipsEndTheEndKeyStopsAtTheLastFrame) {
