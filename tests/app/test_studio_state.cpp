@@ -6,6 +6,8 @@
 #include <thread>
 
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 
 #include <chrono>
 #include <cstdlib>
@@ -16,6 +18,7 @@
 #include "app/studio/state/config.hpp"
 #include "app/studio/state/error_curves.hpp"
 #include "app/studio/state/generation_worker.hpp"
+#include "app/studio/state/model_summary.hpp"
 #include "core/nn/packed_gemm.hpp"
 #include "app/studio/state/options.hpp"
 #include "app/studio/state/picking.hpp"
@@ -38,6 +41,8 @@ namespace {
 constexpr float kBoneToleranceCm = 1e-3f;   // FK edits keep every bone length to float precision
 constexpr float kPositionToleranceCm = 1e-3f;
 constexpr int kWorkerTimeoutMs = 20000;
+constexpr float kCarryToleranceCm = 0.05f;   // posed keys carried onto another skeleton
+constexpr float kCarryToleranceDeg = 1.0f;
 
 struct Fixture {
   fs::path dir;
@@ -249,6 +254,172 @@ TEST(StudioState, ARigTheModelCannotUseLoadsWithAMessageNamingWhatIsMissing) {
   EXPECT_NE(refused.message().find("lShldr"), std::string::npos) << refused.message();
 }
 
+namespace {
+
+// A small untrained model on `profile` (the fixture's shape).
+std::shared_ptr<const Model> model_on(const JointProfile& profile) {
+  auto m = std::make_shared<Model>(*fixture().model);
+  m->info.profile = profile;
+  const int d = profile.feature_dim();
+  m->info.normalizer.mean = Eigen::RowVectorXf::Zero(d);
+  m->info.normalizer.std = Eigen::RowVectorXf::Ones(d);
+  nn::ArtnShape shape;
+  shape.feature_dim = d;
+  shape.hidden = 32, shape.encoder = 32, shape.dec1 = 16, shape.dec2 = 16;
+  m->net = nn::Artn<float>(shape);
+  m->net.init(3);
+  return m;
+}
+
+// Another skeleton the synthetic clip maps onto: the 22 joints without collars and buttocks.
+std::shared_ptr<const Model> model_without_collars() {
+  std::vector<std::string> names;
+  for (const std::string& n : cmu_aclstm_22_names().joint_names)
+    if (n.find("Collar") == std::string::npos && n.find("Buttock") == std::string::npos) names.push_back(n);
+  auto p = profile_from_skeleton(synthetic_skeleton(), names, "synthetic-18");
+  EXPECT_TRUE(p.is_ok()) << (p ? "" : p.message());
+  return model_on(*p);
+}
+
+// Another skeleton no clip of the fixture fits: the 22 joints and a tail, which they lack.
+std::shared_ptr<const Model> model_with_tail() {
+  Skeleton sk = synthetic_skeleton();
+  Joint tail;
+  tail.name = "tail";
+  tail.parent = 0;
+  tail.offset_cm = Eigen::Vector3d(0, -6, -14);
+  tail.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+  tail.first_channel = sk.channel_count();
+  sk.joints.push_back(tail);
+  std::vector<std::string> names = cmu_aclstm_22_names().joint_names;
+  names.push_back("tail");
+  auto p = profile_from_skeleton(sk, names, "synthetic-tail");
+  EXPECT_TRUE(p.is_ok()) << (p ? "" : p.message());
+  return model_on(*p);
+}
+
+bool keeps_bone_lengths_of(const JointProfile& p, const KeyPose& pose) {
+  for (int j = 1; j < p.joint_count(); ++j)
+    if (std::abs(bone_length(p, pose, j) - p.rest_offsets_cm.row(j).norm()) > 1e-2f) return false;
+  return true;
+}
+
+}  // namespace
+
+// Posed keys on a model of another skeleton: retargeted onto its bones (not replaced by the demo
+// keys); the switch is one undo step that brings back the previous model and the keys exactly.
+TEST(ModelSwitch, PosedKeysAreCarriedOverAndTheSwitchIsOneUndoStep) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  s.move_root(KeyId::kLast, {15, 0, 0});
+  const KeyState posed = s.keys();
+  const std::size_t steps = s.history().undo_count();
+  const auto other = model_without_collars();
+  s.set_model(other, "other.safetensors");
+  EXPECT_EQ(s.model(), other.get());
+  EXPECT_EQ(s.history().undo_count(), steps + 1);  // one step, the history before it kept
+  EXPECT_EQ(s.history().undo_label(), "switch model");
+  const KeyState carried = s.keys();
+  ASSERT_EQ(carried.first.size(), other->info.profile.feature_dim());
+  EXPECT_TRUE(keeps_bone_lengths_of(s.profile(), carried.last));
+  // The same pose on the new bones: the root scaled by the bodies' height ratio k (the same k
+  // for both keys and the velocity, near 1 for one body), each bone both skeletons share turned
+  // the same way.
+  const JointProfile& a = fixture().model->info.profile;
+  const float k = joint_position(carried.first, 0).norm() / joint_position(posed.first, 0).norm();
+  EXPECT_NEAR(k, 1.0f, 0.1f);
+  EXPECT_LT((joint_position(carried.last, 0) - k * joint_position(posed.last, 0)).norm(), kCarryToleranceCm);
+  EXPECT_LT((carried.root_velocity - k * posed.root_velocity).norm(), kCarryToleranceCm);
+  for (const auto& [child, parent] : {std::pair{"lHand", "lForeArm"}, {"rFoot", "rShin"}, {"head", "neck"}}) {
+    const JointProfile& b = s.profile();
+    const Eigen::Vector3f was = joint_position(posed.last, joint(a, child)) - joint_position(posed.last, joint(a, parent));
+    const Eigen::Vector3f now = joint_position(carried.last, joint(b, child)) - joint_position(carried.last, joint(b, parent));
+    EXPECT_GT(was.normalized().dot(now.normalized()), std::cos(kCarryToleranceDeg * 3.14159265f / 180)) << child;
+  }
+  EXPECT_TRUE(carried.edited);
+  ASSERT_EQ(s.clips().size(), 1u);
+  EXPECT_TRUE(s.clips()[0].model_can_use());
+  EXPECT_EQ(s.clips()[0].clip.positions.cols(), other->info.profile.feature_dim());
+
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model.get());
+  EXPECT_EQ(s.model_path(), "test.safetensors");
+  EXPECT_TRUE(s.keys() == posed);
+  EXPECT_EQ(s.clips()[0].clip.positions.cols(), 66);
+  ASSERT_TRUE(s.undo());  // the edit before the switch is still there
+  EXPECT_FALSE(s.keys().edited);
+  ASSERT_TRUE(s.redo());
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.model(), other.get());
+  EXPECT_TRUE(s.keys() == carried);
+}
+
+// A model no loaded clip fits: the clips stay (unusable, as a partial rig), clip keys stand on
+// the new rest pose, posed keys that cannot be carried over give way to the demo keys with a
+// message; undo brings back the previous model, the usable clips and the keys.
+TEST(ModelSwitch, ClipsTheNewModelCannotUseStayAndUndoBringsThemBack) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 20).is_ok());
+  const KeyState from_clip = s.keys();
+  const auto tail = model_with_tail();
+  s.messages.clear();
+  s.set_model(tail, "tail.safetensors");
+  ASSERT_EQ(s.clips().size(), 1u);
+  EXPECT_FALSE(s.clips()[0].model_can_use());
+  EXPECT_EQ(s.clips()[0].clip.frame_count(), 120);  // the file's frames
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_NE(s.messages.front().find("synthetic.bvh"), std::string::npos) << s.messages.front();
+  EXPECT_NE(s.messages.front().find("tail"), std::string::npos) << s.messages.front();
+  EXPECT_EQ(s.keys().clip, 0);
+  EXPECT_EQ(s.keys().first.size(), tail->info.profile.feature_dim());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model.get());
+  EXPECT_TRUE(s.clips()[0].model_can_use());
+  EXPECT_TRUE(s.keys() == from_clip);
+  EXPECT_TRUE(s.ground_truth().has_value());
+
+  s.move_root(KeyId::kFirst, {0, 0, 5});
+  const KeyState posed = s.keys();
+  s.messages.clear();
+  s.set_model(tail, "tail.safetensors");
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_NE(s.messages.back().find("posed keys could not be moved"), std::string::npos) << s.messages.back();
+  EXPECT_NE(s.messages.back().find("Undo"), std::string::npos) << s.messages.back();
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.keys() == posed);
+}
+
+// A mapping pick that the keys cannot follow is refused as a whole: the mapping, the clip and
+// the keys stay as they were. (A 240 fps rig the model cannot use counts its own frames; once
+// usable it is seen at the model's 30 fps, where keys over 11 file frames span 2 frames, fewer
+// than a transition's 3.)
+TEST(Mapping, APickTheKeysCannotFollowChangesNothing) {
+  auto slow = std::make_shared<Model>(*fixture().model);
+  slow->info.fps = 30;
+  StudioState s;
+  s.set_model(slow, "slow.safetensors");
+  const fs::path path = fixture().dir / "synthetic-240.bvh";
+  ASSERT_TRUE(write_bvh(synthetic_clip(40, 240.0), path).is_ok());
+  // The user's mapping file names a joint the file does not have: the model cannot use the rig.
+  UserMapping wrong;
+  wrong.source = "wrong.json";
+  wrong.joints = {{"lShldr", "nope"}};
+  auto r = s.load_clip(path, &wrong);
+  ASSERT_TRUE(r.is_ok()) << r.message();
+  ASSERT_FALSE(s.clips()[*r].model_can_use()) << "the test needs a rig the model cannot use";
+  ASSERT_TRUE(s.set_keys_from_clip(*r, 0, 10).is_ok());
+  const KeyState keys = s.keys();
+  const UserMapping before = s.clips()[*r].user_mapping;
+  const int shoulder = s.clips()[*r].rig->clip.skeleton.find("lShldr");
+  const Status st = s.set_clip_mapping(*r, joint(s.profile(), "lShldr"), shoulder);
+  ASSERT_FALSE(st.is_ok());
+  EXPECT_NE(st.message().find("lShldr"), std::string::npos) << st.message();
+  EXPECT_EQ(s.clips()[*r].user_mapping.joints, before.joints);
+  EXPECT_FALSE(s.clips()[*r].model_can_use());
+  EXPECT_EQ(s.clips()[*r].clip.frame_count(), 40);
+  EXPECT_TRUE(s.keys() == keys);
+}
+
 // Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:
 // the end key moves with the length but stays a whole pose (the rest pose the keys stand on), so
 // rotating, mirroring or saving it reads and writes 66 numbers.
@@ -398,6 +569,26 @@ TEST(History, EveryEditUndoesAndRedoesAndADragIsOneStep) {
   EXPECT_GT(s.revision(), r);  // undo is a change the worker must see
 }
 
+// Model info says where the weights came from: a fine-tuned model that kept its starting
+// weights names the file it started from instead of reading "0 epochs" as untrained.
+TEST(ModelSummary, WeightsOriginNamesTheStartOfAFineTunedModel) {
+  ModelInfo m;
+  m.epochs = 50, m.best_epoch = 45;
+  EXPECT_EQ(weights_origin(m), "50 epochs (weights of epoch 45)");
+  m.training_config = "{\"epochs\":400,\"init_from\":\"both30.safetensors\",\"frames\":60}";
+  EXPECT_EQ(fine_tuned_from(m), "both30.safetensors");
+  m.epochs = 12, m.best_epoch = 9;
+  EXPECT_EQ(weights_origin(m), "fine-tuned from both30.safetensors for 12 epochs (weights of epoch 9)");
+  m.epochs = 0, m.best_epoch = 0;
+  const std::string kept = weights_origin(m);
+  EXPECT_NE(kept.find("the weights of both30.safetensors"), std::string::npos) << kept;
+  EXPECT_EQ(kept.find("0 epochs"), std::string::npos) << kept;
+  m.training_config = "{\"epochs\":400}";
+  EXPECT_EQ(weights_origin(m), "untrained (0 epochs)");
+  m.training_config = "not json";
+  EXPECT_EQ(fine_tuned_from(m), "");
+}
+
 TEST(Picking, NearestJointOnTheRay) {
   KeyPose pose(6);
   pose << 0, 0, 0, 0, 0, -50;
@@ -424,6 +615,65 @@ TEST(GenerationWorker, LatestRequestWinsAndResultsCarryTheirRevision) {
   ASSERT_EQ(c.per_frame[0].size(), 30);
   EXPECT_NEAR(c.per_frame[0][0], 0, kPositionToleranceCm);
   EXPECT_NEAR(c.per_frame[0][29], 0, kPositionToleranceCm);
+}
+
+// An exception inside a request (here std::bad_alloc: a transition of 2·10⁹ frames is 500 GB)
+// is that request's result; the worker keeps running and serves the next request.
+TEST(GenerationWorker, AnExceptionInARequestIsItsResultAndTheNextRequestIsServed) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  TransitionKeys huge = s.transition_keys();
+  huge.frames = 2'000'000'000;
+  w.request({1, s.shared_model(), huge});
+  auto failed = w.wait_for(1, kWorkerTimeoutMs);
+  ASSERT_TRUE(failed.has_value());
+  EXPECT_EQ(failed->revision, 1u);
+  EXPECT_NE(failed->error.find("generation failed"), std::string::npos) << failed->error;
+  EXPECT_EQ(failed->transition.inter.rows(), 0);
+  w.request({2, s.shared_model(), s.transition_keys()});
+  auto next = w.wait_for(2, kWorkerTimeoutMs);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_TRUE(next->error.empty()) << next->error;
+  EXPECT_EQ(next->transition.artn.rows(), 30);
+}
+
+// Requests made while one runs replace each other: only the newest of them is generated. The
+// finished hook holds the worker after the first result until four more requests are in.
+TEST(GenerationWorker, RequestsSupersededWhileOneRunsAreDropped) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  GenerationWorker w;
+  std::mutex m;
+  std::condition_variable cv;
+  bool first_done = false, released = false;
+  std::atomic<int> calls{0};
+  w.set_on_finished([&] {
+    std::unique_lock lock(m);
+    if (++calls == 1) {
+      first_done = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return released; });
+    }
+  });
+  w.request({1, s.shared_model(), s.transition_keys()});
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::milliseconds(kWorkerTimeoutMs), [&] { return first_done; }));
+  }
+  for (std::uint64_t r = 2; r <= 5; ++r) w.request({r, s.shared_model(), s.transition_keys()});
+  {
+    std::lock_guard lock(m);
+    released = true;
+  }
+  cv.notify_all();
+  auto last = w.wait_for(5, kWorkerTimeoutMs);
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(last->revision, 5u);
+  for (int k = 0; k < 100 && w.busy(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(calls.load(), 2);  // revisions 1 and 5; 2, 3 and 4 never ran
+  w.set_on_finished({});
 }
 
 TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {

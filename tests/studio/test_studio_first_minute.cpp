@@ -95,6 +95,15 @@ TEST(ModelSwitch, AnotherFMovesTheEndKeyWhileItFollowsTheStart) {
   s.set_model(fixture().model_30, "m30.safetensors");
   EXPECT_EQ(s.keys().end, 129);
   EXPECT_EQ(s.keys().frames, 30);
+  // Each switch is one undo step: undo brings back the 60-frame model and its end key.
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.model(), fixture().model_60.get());
+  EXPECT_EQ(s.model_path(), "m60.safetensors");
+  EXPECT_EQ(s.keys().end, 159);
+  EXPECT_EQ(s.keys().frames, 60);
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.model(), fixture().model_30.get());
+  EXPECT_EQ(s.keys().end, 129);
 }
 
 TEST(ModelSwitch, NearTheClipsEndTheEndKeyStopsAtTheLastFrame) {
@@ -224,14 +233,20 @@ TEST(JointAngles, ALeafOfTheProfileSaysWhyItCannotTurn) {
 
 TEST(DockLayout, PanelsFollowTheWindowAndNeverCoverTheMenuBar) {
   for (auto [w, h] : {std::pair{1280.0f, 720.0f}, {1600.0f, 900.0f}, {900.0f, 600.0f}}) {
-    const DockLayout d = dock_layout(w, h, 19, DockSizes{});
+    constexpr float kStatusBarPx = 19;
+    const DockLayout d = dock_layout(w, h, 19, DockSizes{}, kStatusBarPx);
     SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    // The status bar spans the window's foot; every panel ends above it.
+    EXPECT_NEAR(d.status_bar.x, 0, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.width, w, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.status_bar.height, kStatusBarPx, kLayoutTolerancePx);
     EXPECT_NEAR(d.inspector.y, 19, kLayoutTolerancePx);
-    EXPECT_NEAR(d.inspector.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.inspector.bottom(), d.status_bar.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.x, d.inspector.right(), kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.right(), w, kLayoutTolerancePx);
     EXPECT_NEAR(d.errors.right(), w, kLayoutTolerancePx);
-    EXPECT_NEAR(d.errors.bottom(), h, kLayoutTolerancePx);
+    EXPECT_NEAR(d.errors.bottom(), d.status_bar.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.timeline.bottom(), d.errors.y, kLayoutTolerancePx);
     EXPECT_NEAR(d.panes.y, 19, kLayoutTolerancePx);
     EXPECT_NEAR(d.panes.bottom(), d.timeline.y, kLayoutTolerancePx);
@@ -272,6 +287,30 @@ TEST(Screenshots, PicturesFolderFollowsXdg) {
   auto bad = read_settings(fixture().dir / "bad.json");
   ASSERT_FALSE(bad.is_ok());
   EXPECT_NE(bad.message().find("screenshot_folder"), std::string::npos);
+}
+
+// Saves start in the documents folder, never the data folder: ~/Documents when it exists, else
+// HOME; the last export and project folders persist in settings.json.
+TEST(SaveFolders, DocumentsOrHomeAndTheLastFoldersPersist) {
+  const fs::path home = fixture().dir / "home-docs";
+  fs::create_directories(home / ".config");
+  ::setenv("HOME", home.c_str(), 1);
+  ::unsetenv("XDG_CONFIG_HOME");
+  EXPECT_EQ(documents_dir(), home);
+  fs::create_directories(home / "Documents");
+  EXPECT_EQ(documents_dir(), home / "Documents");
+  Settings chosen;
+  chosen.export_folder = "/tmp/exports";
+  chosen.project_folder = "/tmp/projects";
+  ASSERT_TRUE(save_settings(fixture().dir / "settings-folders.json", chosen).is_ok());
+  auto back = read_settings(fixture().dir / "settings-folders.json");
+  ASSERT_TRUE(back.is_ok()) << back.message();
+  EXPECT_EQ(back->export_folder, chosen.export_folder);
+  EXPECT_EQ(back->project_folder, chosen.project_folder);
+  ASSERT_TRUE(write_text_file_atomic(fixture().dir / "bad-folder.json", "{\"export_folder\": 3}").is_ok());
+  auto bad = read_settings(fixture().dir / "bad-folder.json");
+  ASSERT_FALSE(bad.is_ok());
+  EXPECT_NE(bad.message().find("export_folder"), std::string::npos) << bad.message();
 }
 
 // INTER matches the keys' positions, so its error is 0 at frames 1 and f in global positions; the

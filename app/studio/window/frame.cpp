@@ -51,7 +51,7 @@ ViewInput view_input(App& app) {
   in.frame = std::clamp(s.playback.frame, 0, s.keys().frames - 1);
   if (app.reframe && current) {
     const auto panes = pane_viewports(in.area, in.layout, pane_count(in));
-    app.camera = frame_camera(in, panes.front().aspect(), app.camera.yaw_deg, app.camera.pitch_deg);
+    app.camera = frame_camera(in, panes.front(), app.camera.yaw_deg, app.camera.pitch_deg);
     app.reframe = false;
   }
   in.camera = app.camera;
@@ -146,6 +146,7 @@ Json state_report(const App& app, const std::vector<render::Scene>& panes, float
   Json browser = Json::object();
   browser.set("open", app.browser.purpose != BrowseFor::kNone);
   browser.set("folder", app.browser.folder.string());
+  browser.set("title", app.browser.purpose != BrowseFor::kNone ? browser_title(app.browser.purpose) : "");
   j.set("browser", browser);
 
   Json layout = Json::object();
@@ -154,6 +155,7 @@ Json state_report(const App& app, const std::vector<render::Scene>& panes, float
   layout.set("timeline", panel_json(app.layout.timeline));
   layout.set("errors", panel_json(app.layout.errors));
   layout.set("panes", panel_json(app.layout.panes));
+  layout.set("status_bar", panel_json(app.layout.status_bar));
   j.set("layout", layout);
   Json controls = Json::object();
   for (const auto& [name, r] : app.controls) controls.set(name, rect_json(r.x, r.y, r.width, r.height));
