@@ -31,6 +31,7 @@ set(CORE_SOURCES
     motion/rig_mapping.cpp
     motion/rig_names.cpp
     motion/rig_space.cpp
+    motion/sides.cpp
     motion/synthetic.cpp
     nn/artn.cpp
     nn/artn_params.cpp

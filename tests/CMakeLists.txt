@@ -61,6 +61,7 @@ set(CORE_TESTS
   core/test_recipe.cpp
   core/test_rig.cpp
   core/test_safetensors.cpp
+  core/test_sides.cpp
   core/test_slerp.cpp
   core/test_text_file.cpp
   core/test_train.cpp

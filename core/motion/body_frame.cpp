@@ -2,9 +2,10 @@
 #include "core/motion/body_frame.hpp"
 
 #include <cassert>
-#include <cctype>
 #include <cmath>
 #include <string>
+
+#include "core/motion/sides.hpp"
 
 namespace inbetween {
 
@@ -19,44 +20,7 @@ JointPositions turn(const JointPositions& p, const VerticalTurn& r) {
   return out;
 }
 
-namespace {
-
-int find_joint(const JointProfile& p, const std::string& name) {
-  for (int j = 0; j < p.joint_count(); ++j)
-    if (p.joint_names[j] == name) return j;
-  return -1;
-}
-
-// The name with its side swapped, or "" when the name carries no side.
-std::string swapped_side(const std::string& n) {
-  for (auto [a, b] : {std::pair{"Right", "Left"}, {"Left", "Right"}, {"right", "left"}, {"left", "right"}}) {
-    const std::string sa = a;
-    if (const size_t at = n.find(sa); at != std::string::npos) return n.substr(0, at) + b + n.substr(at + sa.size());
-  }
-  // One-letter prefixes of the acLSTM and many other rigs: rHand / lHand, R_Hand / L_Hand.
-  if (n.size() >= 2 && (n[0] == 'r' || n[0] == 'l') && std::isupper(static_cast<unsigned char>(n[1])))
-    return std::string(1, n[0] == 'r' ? 'l' : 'r') + n.substr(1);
-  if (n.size() >= 2 && (n[0] == 'R' || n[0] == 'L') && (n[1] == '_' || n[1] == '.'))
-    return std::string(1, n[0] == 'R' ? 'L' : 'R') + n.substr(1);
-  return "";
-}
-
-}  // namespace
-
-AcrossPairs across_pairs(const JointProfile& p) {
-  AcrossPairs out;
-  for (auto [r, l] : {std::pair{"rThigh", "lThigh"}, {"rShldr", "lShldr"}, {"RightUpLeg", "LeftUpLeg"},
-                      {"RightArm", "LeftArm"}}) {
-    const int jr = find_joint(p, r), jl = find_joint(p, l);
-    if (jr >= 0 && jl >= 0) out.right_left.push_back({jr, jl});
-  }
-  if (out.right_left.empty())
-    for (auto [r, l] : {std::pair{"rButtock", "lButtock"}, {"rCollar", "lCollar"}}) {
-      const int jr = find_joint(p, r), jl = find_joint(p, l);
-      if (jr >= 0 && jl >= 0) out.right_left.push_back({jr, jl});
-    }
-  return out;
-}
+AcrossPairs across_pairs(const JointProfile& p) { return {body_across_pairs(p)}; }
 
 VerticalTurn facing_turn(const Eigen::Ref<const Eigen::RowVectorXf>& pose, const AcrossPairs& pairs) {
   double ax = 0, az = 0;
@@ -71,19 +35,12 @@ VerticalTurn facing_turn(const Eigen::Ref<const Eigen::RowVectorXf>& pose, const
 }
 
 Result<std::vector<int>> mirror_map(const JointProfile& p) {
-  std::vector<int> m(p.joint_count());
-  for (int j = 0; j < p.joint_count(); ++j) {
-    const std::string other = swapped_side(p.joint_names[j]);
-    if (other.empty()) {
-      m[j] = j;
-      continue;
-    }
-    const int k = find_joint(p, other);
-    if (k < 0)
-      return Error{"profile " + p.name + ": joint " + p.joint_names[j] + " has no mirror partner " + other};
-    m[j] = k;
+  SidePartners sides = side_partners(p);
+  if (!sides.unpaired.empty()) {
+    const std::string& name = p.joint_names[sides.unpaired.front()];
+    return Error{"profile " + p.name + ": joint " + name + " has no mirror partner " + mirrored_name(name)};
   }
-  return m;
+  return std::move(sides.partner);
 }
 
 JointPositions mirror_positions(const JointPositions& p, const std::vector<int>& mirror) {

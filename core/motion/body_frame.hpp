@@ -21,8 +21,8 @@ struct VerticalTurn {
 // Rows of (frames, 3J) positions (or one (3J) pose, or a velocity with J = 1) turned.
 JointPositions turn(const JointPositions& p, const VerticalTurn& r);
 
-// Profile joints that span the body from right to left: thighs and shoulders (or buttocks and
-// collars) by name. Empty pairs when the profile has none of them.
+// Profile joints that span the body from right to left (sides.hpp body_across_pairs: thighs and
+// upper arms, else buttocks and collars). Empty pairs when the profile has none of them.
 struct AcrossPairs {
   std::vector<std::pair<int, int>> right_left;  // (right joint, left joint) indices
 };
@@ -35,7 +35,8 @@ inline constexpr float kMinAcrossCm = 1e-3f;
 VerticalTurn facing_turn(const Eigen::Ref<const Eigen::RowVectorXf>& pose, const AcrossPairs& pairs);
 
 // mirror[j] = the joint whose left/right name is j's swapped ("rHand" ↔ "lHand", "RightArm" ↔
-// "LeftArm"); joints without a side map to themselves. Errors name a joint whose partner is missing.
+// "LeftArm"; sides.hpp side_partners); joints without a side map to themselves. Errors name a
+// joint whose partner is missing.
 Result<std::vector<int>> mirror_map(const JointProfile& p);
 
 // Left/right mirror of positions (frames, 3J): x → −x (reflection through the YZ plane) and

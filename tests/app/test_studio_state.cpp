@@ -22,6 +22,7 @@
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
 #include "app/studio/state/export.hpp"
+#include "core/motion/body_frame.hpp"
 #include "core/motion/bvh.hpp"
 #include "core/data/dataset.hpp"
 #include "core/motion/kinematics.hpp"
@@ -271,6 +272,25 @@ TEST(PoseEdit, MirrorSwapsLeftAndRightAndTwiceIsIdentity) {
   EXPECT_LT(max_bone_length_change_cm(p, mirrored, raised), kBoneToleranceCm);
   s.mirror(KeyId::kFirst);
   EXPECT_TRUE(s.keys().first.isApprox(raised, 1e-5f));
+}
+
+// The studio's Mirror swaps the partners of core's one side table (the mirroring augmentation's)
+// and reflects across the body's left as the model's facing turn sees it (the same across pairs).
+TEST(PoseEdit, MirrorUsesTheSideTableAndAcrossPairsOfTheAugmentation) {
+  const JointProfile& p = fixture().model->info.profile;
+  ASSERT_EQ(p.name, "cmu-aclstm-22");
+  auto map = mirror_map(p);
+  ASSERT_TRUE(map) << map.message();
+  EXPECT_EQ(mirror_partners(p), *map);
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
+  // The upper body twisted 40° against the hips: the buttocks alone no longer say where the
+  // body faces.
+  s.rotate_joint(KeyId::kFirst, joint(p, "chest"), Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f::UnitY())));
+  const KeyPose pose = s.keys().first;
+  // The facing turn puts the across vector on +X: so it puts the studio's body left there.
+  const VerticalTurn face = facing_turn(pose, across_pairs(p));
+  EXPECT_GT(face.apply(body_left(p, pose)).x(), 1 - 1e-5f);
 }
 
 TEST(PoseEdit, RestPoseIsFkOfRestOffsets) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/motion/sides.hpp"
+
 namespace inbetween::studio {
 
 bool is_in_subtree(const JointProfile& profile, int joint, int ancestor) {
@@ -36,33 +38,14 @@ KeyPose rest_pose(const JointProfile& profile, const Eigen::Vector3f& root_cm) {
   return pose;
 }
 
-std::vector<int> mirror_partners(const JointProfile& profile) {
-  std::vector<int> partner(profile.joint_count());
-  for (int j = 0; j < profile.joint_count(); ++j) {
-    partner[j] = j;
-    std::string name = profile.joint_names[j];
-    if (name.size() < 2 || (name[0] != 'r' && name[0] != 'l')) continue;
-    name[0] = name[0] == 'r' ? 'l' : 'r';
-    auto it = std::find(profile.joint_names.begin(), profile.joint_names.end(), name);
-    if (it != profile.joint_names.end()) partner[j] = static_cast<int>(it - profile.joint_names.begin());
-  }
-  return partner;
-}
+std::vector<int> mirror_partners(const JointProfile& profile) { return side_partners(profile).partner; }
 
 Eigen::Vector3f body_left(const JointProfile& profile, const KeyPose& pose) {
-  auto find = [&](const char* name) {
-    auto it = std::find(profile.joint_names.begin(), profile.joint_names.end(), name);
-    return it == profile.joint_names.end() ? -1 : static_cast<int>(it - profile.joint_names.begin());
-  };
-  const char* pairs[][2] = {{"rButtock", "lButtock"}, {"rThigh", "lThigh"}, {"rShldr", "lShldr"}};
-  for (auto& pair : pairs) {
-    const int r = find(pair[0]), l = find(pair[1]);
-    if (r < 0 || l < 0) continue;
-    Eigen::Vector3f left = joint_position(pose, l) - joint_position(pose, r);
-    left.y() = 0;
-    if (left.norm() > 1e-3f) return left.normalized();
-  }
-  return Eigen::Vector3f::UnitX();
+  constexpr float kMinAcrossCm = 1e-3f;  // a shorter horizontal across vector has no direction
+  Eigen::Vector3f left = Eigen::Vector3f::Zero();
+  for (const auto& [r, l] : body_across_pairs(profile)) left += joint_position(pose, l) - joint_position(pose, r);
+  left.y() = 0;
+  return left.norm() > kMinAcrossCm ? Eigen::Vector3f(left.normalized()) : Eigen::Vector3f::UnitX();
 }
 
 void mirror_pose(const JointProfile& profile, KeyPose& pose) {

@@ -33,11 +33,13 @@ void translate_pose(KeyPose& pose, const Eigen::Vector3f& delta_cm);
 // FK of the rest offsets with the root at `root_cm`.
 KeyPose rest_pose(const JointProfile& profile, const Eigen::Vector3f& root_cm);
 
-// The index of each joint's mirror partner by name (rX <-> lX); a joint without one maps to itself.
+// The index of each joint's mirror partner (core/motion/sides.hpp side_partners: rX <-> lX,
+// RightX <-> LeftX); a joint without one maps to itself.
 std::vector<int> mirror_partners(const JointProfile& profile);
 
-// The body's left direction in the horizontal plane (from rButtock to lButtock, else rShldr to
-// lShldr, else +X), unit length.
+// The body's left direction in the horizontal plane: the sum of left − right over the body's
+// across pairs (core/motion/sides.hpp body_across_pairs: thighs and upper arms, the pairs the
+// model's facing turn uses), else +X; unit length.
 Eigen::Vector3f body_left(const JointProfile& profile, const KeyPose& pose);
 
 // Mirror left/right: reflect through the vertical plane through the root whose normal is the body's
