@@ -30,6 +30,7 @@ set(CORE_SOURCES
     motion/rig_clip.cpp
     motion/rig_mapping.cpp
     motion/rig_names.cpp
+    motion/rig_plausibility.cpp
     motion/rig_space.cpp
     motion/sides.cpp
     motion/synthetic.cpp

@@ -21,7 +21,9 @@ const char* kHelp =
     "frames, frame time, fps and duration, the reader's warnings, a guess of the length unit (from\n"
     "the body's height along its bones) and of the up axis (from head − hip over the motion), and\n"
     "the mapping onto the model's joint profile (cmu-aclstm-22): which file joint is each profile\n"
-    "joint and how it was found (name, alias, structure, user, virtual), and what is missing.\n"
+    "joint and how it was found (name, alias, structure, user, virtual), what is missing, and\n"
+    "what looks odd (a limb bone of unusual length for the body's height, left and right of\n"
+    "different lengths: a warning, or a problem when clearly wrong).\n"
     "--json prints one JSON array (one object per file) instead of text.\n"
     "--positions OUT.csv (one file only) writes forward kinematics of every joint, End Sites\n"
     "included, for every frame, in the file's own units and axes: a header\n"
@@ -106,6 +108,9 @@ Json describe(const std::string& path, const RigInput& in, const JointProfile& p
   Json problems = Json::array();
   for (const auto& p : in.mapping.problems) problems.push_back(p);
   mapping.set("problems", std::move(problems));
+  Json mapping_warnings = Json::array();
+  for (const auto& w : in.mapping.warnings) mapping_warnings.push_back(w);
+  mapping.set("warnings", std::move(mapping_warnings));
   j.set("mapping", std::move(mapping));
   j.set("joints", std::move(list));
   return j;
@@ -149,6 +154,7 @@ void print_text(const Json& j) {
   std::string missing;
   for (const Json& x : m.find("missing")->as_array()) missing += (missing.empty() ? "" : ", ") + x.as_string();
   std::printf("  missing: %s\n", missing.empty() ? "none" : missing.c_str());
+  for (const Json& w : m.find("warnings")->as_array()) std::printf("  mapping warning: %s\n", w.as_string().c_str());
   for (const Json& p : m.find("problems")->as_array()) std::printf("  problem: %s\n", p.as_string().c_str());
 }
 

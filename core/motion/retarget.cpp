@@ -33,6 +33,28 @@ Eigen::Vector3f point(const JointPositions& m, Eigen::Index row, int joint) {
   return m.block<1, 3>(row, 3 * joint).transpose();
 }
 
+// The rotation Q minimizing Σ w_i |Q a_i − b_i|² over unit directions (Kabsch); one pair gives
+// the smallest rotation from a to b.
+Eigen::Matrix3d best_rotation(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
+                              const std::vector<double>& weight) {
+  if (from.size() == 1) return Eigen::Quaterniond::FromTwoVectors(from[0], to[0]).toRotationMatrix();
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < from.size(); ++i) H += weight[i] * from[i].normalized() * to[i].normalized().transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.singularValues()[1] < kDegenerateTwist * svd.singularValues()[0]) {
+    // The directions are (nearly) parallel (PyMO's two collars start where the head bone does,
+    // all pointing up): they fix no turn about their common axis, and Kabsch would pick one at
+    // random (a 180° flip). Take the smallest swing of their weighted mean instead, which keeps
+    // the interpolated twist.
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < from.size(); ++i) a += weight[i] * from[i].normalized(), b += weight[i] * to[i].normalized();
+    return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+  }
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+  return svd.matrixV() * D * svd.matrixU().transpose();
+}
+
 }  // namespace
 
 Result<Retarget> make_retarget(const Clip& clip, const JointProfile& profile, const RigMapping& mapping,
@@ -64,20 +86,49 @@ JointPositions to_model(const Retarget& r, const JointPositions& clip_positions)
     return out;
   }
   std::vector<Eigen::Vector3f> x(J);
+  std::vector<bool> from_neighbours(J);
   for (Eigen::Index f = 0; f < clip_positions.rows(); ++f) {
     for (int k = 0; k < J; ++k)
       if (const int j = r.mapping.skeleton_joint[k]; j >= 0) x[k] = r.scale * (r.axes * point(clip_positions, f, j));
-    // Virtual joints: their child's position minus the model's rest offset child → joint, turned
-    // by the smallest rotation taking the rest parent → child bone onto the clip's.
+    // Virtual joints, and mapped ones that sit on their parent (a zero OFFSET: CMU cgspeed's
+    // LHipJoint, LeftShoulder), whose bone has no direction, are placed from their neighbours:
+    // their child's position minus the model's rest offset child → joint, turned as the parent
+    // turns from the rest pose (the best-fitting rotation of the parent's bones to its nearest
+    // placed descendants) and then by the smallest swing that lays the rest parent → child bone
+    // onto the clip's. The parent's turn keeps the placement the same whichever way the body
+    // faces; the swing keeps the joint beside the clip's own parent → child line.
     for (int k = 0; k < J; ++k) {
-      if (r.mapping.skeleton_joint[k] >= 0) continue;
+      const int parent = p.parents[k];
+      from_neighbours[k] = parent >= 0 && (r.mapping.skeleton_joint[k] < 0 || (x[k] - x[parent]).norm() < kMinBoneCm);
+    }
+    for (int k = 0; k < J; ++k) {
+      if (!from_neighbours[k]) continue;
+      const int parent = p.parents[k];
       int child = -1;
       for (int c = 0; c < J; ++c)
         if (p.parents[c] == k && r.mapping.skeleton_joint[c] >= 0) child = c;
-      const int parent = p.parents[k];
-      const Eigen::Vector3f rest_bone = (rest.row(child) - rest.row(parent)).transpose();
+      if (child < 0) continue;  // a mapped leaf on its parent: its bone takes the rest offset below
+      std::vector<Eigen::Vector3d> rest_dirs, clip_dirs;
+      std::vector<double> weights;
+      std::vector<int> below = {parent};
+      for (size_t i = 0; i < below.size(); ++i)
+        for (int c = 0; c < J; ++c) {
+          if (p.parents[c] != below[i]) continue;
+          if (from_neighbours[c]) {
+            below.push_back(c);  // no direction of its own: look through it to its children
+            continue;
+          }
+          const Eigen::Vector3f rest_dir = (rest.row(c) - rest.row(parent)).transpose(), clip_dir = x[c] - x[parent];
+          if (rest_dir.norm() < kMinBoneCm || clip_dir.norm() < kMinBoneCm) continue;
+          rest_dirs.push_back(rest_dir.cast<double>());
+          clip_dirs.push_back(clip_dir.cast<double>());
+          weights.push_back(rest_dir.norm());
+        }
+      Eigen::Matrix3f turn = Eigen::Matrix3f::Identity();
+      if (rest_dirs.size() >= 2) turn = best_rotation(rest_dirs, clip_dirs, weights).cast<float>();
+      const Eigen::Vector3f rest_bone = turn * (rest.row(child) - rest.row(parent)).transpose();
       const Eigen::Vector3f bone = x[child] - x[parent];
-      const Eigen::Quaternionf swing = Eigen::Quaternionf::FromTwoVectors(rest_bone, bone);
+      const Eigen::Matrix3f swing = Eigen::Quaternionf::FromTwoVectors(rest_bone, bone).toRotationMatrix() * turn;
       x[k] = x[child] - swing * (rest.row(child) - rest.row(k)).transpose();
     }
     // The model's bone lengths along the clip's directions, root first.
@@ -137,28 +188,6 @@ JointChannels channels_of(const Joint& j) {
   return c;
 }
 
-
-// The rotation Q minimizing Σ w_i |Q a_i − b_i|² over unit directions (Kabsch); one pair gives
-// the smallest rotation from a to b.
-Eigen::Matrix3d best_rotation(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
-                              const std::vector<double>& weight) {
-  if (from.size() == 1) return Eigen::Quaterniond::FromTwoVectors(from[0], to[0]).toRotationMatrix();
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < from.size(); ++i) H += weight[i] * from[i].normalized() * to[i].normalized().transpose();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (svd.singularValues()[1] < kDegenerateTwist * svd.singularValues()[0]) {
-    // The directions are (nearly) parallel (PyMO's two collars start where the head bone does,
-    // all pointing up): they fix no turn about their common axis, and Kabsch would pick one at
-    // random (a 180° flip). Take the smallest swing of their weighted mean instead, which keeps
-    // the interpolated twist.
-    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < from.size(); ++i) a += weight[i] * from[i].normalized(), b += weight[i] * to[i].normalized();
-    return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
-  }
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-  return svd.matrixV() * D * svd.matrixU().transpose();
-}
 
 }  // namespace
 

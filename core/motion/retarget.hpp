@@ -38,8 +38,9 @@ Result<Retarget> make_retarget(const Clip& clip, const JointProfile& profile, co
                                const RigSpace& space);
 
 // (frames, 3 × clip joints) file positions → (frames, 3J) model positions: axes turned to Y up,
-// scaled by `scale`, virtual joints placed (the model's rest offset from the mapped child, swung
-// with the parent→child bone), then every bone set to the model's length along its direction,
+// scaled by `scale`, virtual joints and mapped joints that sit on their parent (a zero OFFSET)
+// placed (the model's rest offset from the mapped child, swung with the parent→child bone), then
+// every bone set to the model's length along its direction,
 // from the root down (the root keeps its scaled position). The model's own rig: the profile's
 // joints, unchanged.
 JointPositions to_model(const Retarget& r, const JointPositions& clip_positions);

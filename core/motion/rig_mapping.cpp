@@ -10,6 +10,7 @@
 #include "core/io/json.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/motion/rig_names.hpp"
+#include "core/motion/rig_plausibility.hpp"
 
 namespace inbetween {
 
@@ -108,8 +109,6 @@ bool may_be_virtual(const JointProfile& profile, int k) {
 
 namespace {
 
-constexpr double kZeroBoneFraction = 1e-3;  // a bone shorter than this × the rig's size is a point
-
 // The hierarchy with the queries the rules need.
 class Tree {
  public:
@@ -122,7 +121,6 @@ class Tree {
         depth_[j] = depth_[p] + 1;
       }
     }
-    for (const auto& j : s.joints) size_ += j.offset_cm.norm();
   }
   int size() const { return static_cast<int>(s_.joints.size()); }
   bool end_site(int j) const { return s_.joints[j].end_site; }
@@ -131,7 +129,6 @@ class Tree {
   int parent(int j) const { return s_.joints[j].parent; }
   const std::vector<int>& children(int j) const { return children_[j]; }
   double bone(int j) const { return s_.joints[j].offset_cm.norm(); }
-  double rig_size() const { return size_; }  // sum of all bone lengths (file units)
   // j strictly below `ancestor`.
   bool below(int j, int ancestor) const {
     if (j < 0 || ancestor < 0) return false;
@@ -185,7 +182,6 @@ class Tree {
   std::vector<std::vector<int>> children_;
   std::vector<int> depth_;
   std::vector<JointWords> words_;
-  double size_ = 0;
 };
 
 // The first alias (in order) any joint of `side` carries, among joints that pass `ok`; of several
@@ -217,12 +213,12 @@ struct Limbs {
 
 // Two consecutive bones of the chain with the largest summed length: returns i so that chain[i]
 // → chain[i+1] → chain[i+2] are upper limb, lower limb and the end joint (hip–knee–ankle,
-// shoulder–elbow–wrist); -1 when the chain is too short.
+// shoulder–elbow–wrist; the end joint may be an End Site, the wrist of an arm that has no hand
+// joint); -1 when the chain is too short.
 int longest_two_bones(const Tree& t, const std::vector<int>& chain) {
   int best = -1;
   double best_len = -1;
   for (size_t i = 0; i + 2 < chain.size(); ++i) {
-    if (t.end_site(chain[i + 2])) continue;
     const double len = t.bone(chain[i + 1]) + t.bone(chain[i + 2]);
     if (len > best_len) best_len = len, best = static_cast<int>(i);
   }
@@ -341,7 +337,27 @@ struct Roles {
   }
 };
 
-Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
+// The End Site that stands for a missing end joint below `j` (a hand below the forearm of a rig
+// whose arms end in End Sites, a foot below the shin): j's children are all End Sites; of
+// several, the farthest. -1 when j has a child with channels or no child.
+int end_site_below(const Tree& t, int j) {
+  if (j < 0) return -1;
+  int best = -1;
+  for (int c : t.children(j)) {
+    if (!t.end_site(c)) return -1;
+    if (best < 0 || t.bone(c) > t.bone(best)) best = c;
+  }
+  return best;
+}
+
+// Sum of bone lengths from `ancestor` down to `j` (file units); -1 when j is not below it.
+double path_length(const Tree& t, int ancestor, int j) {
+  double len = 0;
+  for (; j >= 0 && j != ancestor; j = t.parent(j)) len += t.bone(j);
+  return j == ancestor ? len : -1;
+}
+
+Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, double neck_fraction) {
   Roles r;
   auto A = [&](const char* base) { return aliases.find(base); };
   auto any = [](int) { return true; };
@@ -352,37 +368,63 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
     return Found{j, alias ? MappedBy::kAlias : otherwise};
   };
   const Side sides[2] = {Side::kRight, Side::kLeft};
+  // The name pass: forearm and thigh by alias, the joints below them by alias below them; an End
+  // Site stands for a hand or foot no name gives.
   Limbs limbs;
+  Limbs how;  // MappedBy per role, as int
+  auto set = [&](int* role, int* role_how, int j, MappedBy m) {
+    *role = j;
+    *role_how = j < 0 ? static_cast<int>(MappedBy::kMissing) : static_cast<int>(m);
+  };
   for (int s = 0; s < 2; ++s) {
-    limbs.forearm[s] = find_alias(t, sides[s], A("forearm"), any);
+    set(&limbs.forearm[s], &how.forearm[s], find_alias(t, sides[s], A("forearm"), any), MappedBy::kAlias);
     const int fa = limbs.forearm[s];
-    limbs.hand[s] = find_alias(t, sides[s], A("hand"), [&](int j) { return t.below(j, fa); });
-    limbs.thigh[s] = find_alias(t, sides[s], A("thigh"), any);
+    set(&limbs.hand[s], &how.hand[s], find_alias(t, sides[s], A("hand"), [&](int j) { return t.below(j, fa); }), MappedBy::kAlias);
+    if (limbs.hand[s] < 0) set(&limbs.hand[s], &how.hand[s], end_site_below(t, fa), MappedBy::kStructure);
+    set(&limbs.thigh[s], &how.thigh[s], find_alias(t, sides[s], A("thigh"), any), MappedBy::kAlias);
     const int th = limbs.thigh[s];
-    limbs.shin[s] = find_alias(t, sides[s], A("shin"), [&](int j) { return t.below(j, th); });
+    set(&limbs.shin[s], &how.shin[s], find_alias(t, sides[s], A("shin"), [&](int j) { return t.below(j, th); }), MappedBy::kAlias);
     const int sh = limbs.shin[s];
-    limbs.foot[s] = find_alias(t, sides[s], A("foot"), [&](int j) { return t.below(j, sh); });
+    set(&limbs.foot[s], &how.foot[s], find_alias(t, sides[s], A("foot"), [&](int j) { return t.below(j, sh); }), MappedBy::kAlias);
+    if (limbs.foot[s] < 0) set(&limbs.foot[s], &how.foot[s], end_site_below(t, sh), MappedBy::kStructure);
   }
-  MappedBy limb_how = MappedBy::kAlias;
-  int struct_hip = -1, struct_chest = -1;
+  // The structural fallback, per limb: a limb the names did not find whole takes the structure's
+  // joints for the roles the names left empty.
   if (!limbs.complete() && clip.frame_count() > 0) {
     JointPositions frame0(1, 3 * t.size());
     forward_kinematics_frame(clip.skeleton, clip.channels.row(0).data(), frame0.data());
-    Limbs s = structural_limbs(t, frame0, &struct_hip, &struct_chest);
-    if (s.complete()) limbs = s, limb_how = MappedBy::kStructure;
+    int struct_hip = -1, struct_chest = -1;
+    const Limbs st = structural_limbs(t, frame0, &struct_hip, &struct_chest);
+    auto fill = [&](int* role, int* role_how, int found) {
+      if (*role < 0 && found >= 0) set(role, role_how, found, MappedBy::kStructure);
+    };
+    for (int s = 0; s < 2; ++s) {
+      if (limbs.forearm[s] < 0 || limbs.hand[s] < 0) {
+        fill(&limbs.shldr[s], &how.shldr[s], st.shldr[s]);
+        fill(&limbs.forearm[s], &how.forearm[s], st.forearm[s]);
+        fill(&limbs.hand[s], &how.hand[s], st.hand[s]);
+      }
+      if (limbs.thigh[s] < 0 || limbs.shin[s] < 0 || limbs.foot[s] < 0) {
+        fill(&limbs.thigh[s], &how.thigh[s], st.thigh[s]);
+        fill(&limbs.shin[s], &how.shin[s], st.shin[s]);
+        fill(&limbs.foot[s], &how.foot[s], st.foot[s]);
+      }
+    }
   }
+  auto found = [](int j, int m) { return Found{j, j < 0 ? MappedBy::kMissing : static_cast<MappedBy>(m)}; };
   for (int s = 0; s < 2; ++s) {
-    r.forearm[s] = {limbs.forearm[s], limbs.forearm[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.hand[s] = {limbs.hand[s], limbs.hand[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.thigh[s] = {limbs.thigh[s], limbs.thigh[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.shin[s] = {limbs.shin[s], limbs.shin[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.foot[s] = {limbs.foot[s], limbs.foot[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.forearm[s] = found(limbs.forearm[s], how.forearm[s]);
+    r.hand[s] = found(limbs.hand[s], how.hand[s]);
+    r.thigh[s] = found(limbs.thigh[s], how.thigh[s]);
+    r.shin[s] = found(limbs.shin[s], how.shin[s]);
+    r.foot[s] = found(limbs.foot[s], how.foot[s]);
   }
-  // Chest: where the two arms meet.
-  const int chest = t.lca(limbs.forearm[0], limbs.forearm[1]);
-  r.chest = tag(chest, "chest", MappedBy::kStructure);
+  // Chest: where the two arms meet; a rig without arms: by name.
+  int chest = t.lca(limbs.forearm[0], limbs.forearm[1]);
+  if (chest >= 0) r.chest = tag(chest, "chest", MappedBy::kStructure);
+  else if ((chest = find_alias(t, Side::kNone, A("chest"), any)) >= 0) r.chest = {chest, MappedBy::kAlias};
   // Head: by name below the chest, else the deepest joint of the chest's branch that holds no arm.
-  int head = find_alias(t, Side::kNone, A("head"), [&](int j) { return t.below(j, chest); });
+  int head = find_alias(t, Side::kNone, A("head"), [&](int j) { return chest < 0 || t.below(j, chest); });
   MappedBy head_how = MappedBy::kAlias;
   if (head < 0 && chest >= 0) {
     int branch = -1;  // the chest's longest branch that holds no arm
@@ -399,30 +441,55 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
     head_how = MappedBy::kStructure;
   }
   if (head >= 0) r.head = {head, head_how};
-  const int neck = t.child_toward(chest, head);
-  if (neck >= 0 && neck != head) r.neck = tag(neck, "neck", MappedBy::kStructure);
-  else if (neck == head && head >= 0) r.neck = {-1, MappedBy::kVirtual};
-  // Upper arm between chest and forearm (by alias, else the forearm's parent); collar above it.
+  // Neck: of the joints between chest and head, the one whose distance from the chest along the
+  // bones, as a fraction of chest → head, is nearest the profile's (Neck and Neck1 of CMU's
+  // cgspeed files: Neck sits on the chest, Neck1 halfway up). None between them: virtual.
+  if (chest >= 0 && head >= 0 && t.below(head, chest)) {
+    const double whole = path_length(t, chest, head);
+    int neck = -1;
+    double best = 0;
+    for (int j = t.parent(head); j != chest; j = t.parent(j)) {
+      const double off = std::abs((whole > 0 ? path_length(t, chest, j) / whole : 0) - neck_fraction);
+      if (neck < 0 || off <= best) neck = j, best = off;
+    }
+    r.neck = neck >= 0 ? tag(neck, "neck", MappedBy::kStructure) : Found{-1, MappedBy::kVirtual};
+  } else if (head >= 0 && chest < 0) {
+    r.neck = tag(find_alias(t, Side::kNone, A("neck"), [&](int j) { return t.below(head, j); }), "neck", MappedBy::kAlias);
+  }
+  // Upper arm between chest and forearm (by alias, else the structure's, else the forearm's
+  // parent); collar above it. A "shoulder" (Rigify's shoulder.R, Mixamo's RightShoulder) with
+  // joints between it and the forearm and no collar or clavicle above it is the collar.
+  auto named_collar_above = [&](int s, int j) {
+    for (int a = t.parent(j); a >= 0 && a != chest; a = t.parent(a))
+      if (t.words(a).side == sides[s] && (t.words(a).base == "collar" || t.words(a).base == "clavicle")) return true;
+    return false;
+  };
   for (int s = 0; s < 2; ++s) {
     const int fa = limbs.forearm[s];
-    int sh = limbs.shldr[s];
-    MappedBy sh_how = limb_how;
-    if (limb_how == MappedBy::kAlias || sh < 0) {
-      sh = find_alias(t, sides[s], A("shldr"), [&](int j) { return t.below(j, chest) && t.below(fa, j); });
-      sh_how = MappedBy::kAlias;
-      if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
-    }
+    int sh = find_alias(t, sides[s], A("shldr"), [&](int j) { return t.below(j, chest) && t.below(fa, j); });
+    MappedBy sh_how = MappedBy::kAlias;
+    if (sh < 0 && limbs.shldr[s] >= 0 && t.below(limbs.shldr[s], chest)) sh = limbs.shldr[s], sh_how = MappedBy::kStructure;
+    if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
+    if (sh >= 0 && t.words(sh).base == "shoulder" && t.child_toward(sh, fa) != fa && !named_collar_above(s, sh))
+      sh = t.child_toward(sh, fa), sh_how = MappedBy::kStructure;
     if (sh >= 0) r.shldr[s] = {sh, sh_how};
     const int collar = t.child_toward(chest, sh);
     if (collar >= 0 && collar != sh) r.collar[s] = tag(collar, "collar", MappedBy::kStructure);
     else if (sh >= 0) r.collar[s] = {-1, MappedBy::kVirtual};
   }
-  // Hip: where the legs and the spine meet. Buttocks between it and the thighs; toe tips at the
-  // end of the longest chain below each foot.
+  // Hip: where the legs and the spine meet; without legs or spine (a partial rig) by name, above
+  // the chest when there is one.
   int hip = t.lca(t.lca(limbs.thigh[0], limbs.thigh[1]), chest);
-  if (hip < 0)  // no legs (an upper-body rig): the hip by name, above the chest
-    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest >= 0 && t.below(chest, j); });
-  r.hip = tag(hip, "hip", MappedBy::kStructure);
+  if (hip >= 0) {
+    r.hip = tag(hip, "hip", MappedBy::kStructure);
+  } else {
+    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest < 0 || t.below(chest, j); });
+    if (hip >= 0) r.hip = {hip, MappedBy::kAlias};
+  }
+  // Buttocks between the hip and the thighs; toe tips at the end of the longest chain below each
+  // foot. A buttock, collar or neck of zero length is still the file's joint: the model's own
+  // collars and buttocks are joints too, and retargeting places a joint that sits on its parent
+  // from its neighbours (retarget.hpp to_model).
   for (int s = 0; s < 2; ++s) {
     const int th = limbs.thigh[s];
     const int b = t.child_toward(hip, th);
@@ -433,12 +500,23 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
   }
   // One pelvis joint that holds both thighs is no buttock of either side: both are virtual.
   if (r.buttock[0].joint >= 0 && r.buttock[0].joint == r.buttock[1].joint) r.buttock[0] = r.buttock[1] = {-1, MappedBy::kVirtual};
-  // A buttock, collar or neck of zero length sits on its parent: it says nothing about the
-  // body, so it is placed like a missing one.
-  const double zero = kZeroBoneFraction * t.rig_size();
-  for (Found* f : {&r.neck, &r.collar[0], &r.collar[1], &r.buttock[0], &r.buttock[1]})
-    if (f->joint >= 0 && t.bone(f->joint) <= zero) *f = {-1, MappedBy::kVirtual};
   return r;
+}
+
+// Where the profile's neck sits between its chest and head along the bones (0 = on the chest,
+// 1 = on the head), from its rest offsets; a profile of names only (rest offsets 0) has the
+// model's: standard.bvh's chest → neck 22.30 cm, neck → head 7.18 cm.
+constexpr double kStandardNeckFraction = 22.30 / (22.30 + 7.18);
+double neck_fraction(const JointProfile& p) {
+  for (int k = 1; k < p.joint_count(); ++k) {
+    if (joint_words(p.joint_names[k]).base != "neck") continue;
+    for (int c = 0; c < p.joint_count(); ++c) {
+      if (p.parents[c] != k || joint_words(p.joint_names[c]).base != "head") continue;
+      const double down = p.rest_offsets_cm.row(k).norm(), up = p.rest_offsets_cm.row(c).norm();
+      if (down + up > 0) return down / (down + up);
+    }
+  }
+  return kStandardNeckFraction;
 }
 
 // Nearest profile ancestor of k that is mapped to a file joint.
@@ -467,7 +545,7 @@ RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAli
     std::fill(m.how.begin(), m.how.end(), MappedBy::kName);
   } else {
     const Tree t(s);
-    const Roles roles = find_roles(t, clip, aliases);
+    const Roles roles = find_roles(t, clip, aliases, neck_fraction(profile));
     for (int k = 0; k < J; ++k) {
       const Found* f = roles.role(joint_words(profile.joint_names[k]));
       // A profile joint no rule knows (another profile) is found by its own name only.
@@ -537,6 +615,7 @@ RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAli
       if (mapped_ancestor(profile, m, k) < 0 || !child_mapped)
         m.problems.push_back(profile.joint_names[k] + " cannot be placed: the joints around it are not mapped");
     }
+  check_limb_proportions(clip, profile, m);
   return m;
 }
 

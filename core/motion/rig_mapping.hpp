@@ -1,9 +1,11 @@
 // Mapping a rig from any exporter onto the model's joint profile: which joint of the file is
 // which profile joint. Names first (the profile's own names, then aliases of the usual naming
-// schemes, data in assets/profiles/<profile>.aliases.json), structural rules for the joints names
-// cannot settle (chest, neck, collars, buttocks, toe tips), a structural fallback that finds the
-// leg and arm chains from the hierarchy where names fail, and a user mapping file over all of it.
-// Not for: units, axes or bone lengths (rig_space.hpp, retarget.hpp).
+// schemes, data in assets/profiles/<profile>.aliases.json; an End Site stands for a hand or foot
+// no name gives), structural rules for the joints names cannot settle (chest, neck, collars,
+// buttocks, toe tips), a structural fallback that finds each leg and arm chain the names did not
+// find whole from the hierarchy, and a user mapping file over all of it; then a check of the
+// limbs' proportions (rig_plausibility.hpp). Not for: units, axes or bone lengths (rig_space.hpp,
+// retarget.hpp).
 #pragma once
 
 #include <filesystem>
@@ -56,6 +58,9 @@ struct RigMapping {
   std::vector<int> skeleton_joint;    // (J) index into Skeleton::joints, -1 when virtual or missing
   std::vector<MappedBy> how;          // (J)
   std::vector<std::string> problems;  // each reason the model cannot use it; empty = usable
+  // What looks odd but is used (rig_plausibility.hpp: a limb bone of unusual length for the
+  // body's height, left and right of different lengths).
+  std::vector<std::string> warnings;
   bool usable() const { return problems.empty(); }
   // True when every profile joint was found under its own name (the model's own rig).
   bool by_name() const;
@@ -64,7 +69,8 @@ struct RigMapping {
 
 // Maps `profile` onto the clip's skeleton (frame 0's pose decides left from right where names
 // do not). `user` entries win over everything found automatically; unknown profile joints or
-// file joints in it are problems that name the mapping file.
+// file joints in it are problems that name the mapping file. Every mapping is then checked for
+// limb proportions (rig_plausibility.hpp check_limb_proportions).
 RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAliases& aliases,
                    const UserMapping* user = nullptr);
 

@@ -126,6 +126,49 @@ inbetween_cli_test(train_needs_held_out_windows nonzero "no validation windows"
 # and render on their own skeletons, and the rig flags' errors.
 set(zoo ${INBETWEEN_DATA_DIR}/../bvh-zoo)
 set(shipped_default_m30 ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors)
+
+# Hand-built rigs for `info`'s mapping (written here, no data): Blender's Rigify metarig exported
+# without hand bones (arms end in End Sites; the left forearm's End Site at LEFT_WRIST cm), and a
+# Second Life upper body of the model's own joint names (hip, abdomen, chest, neck, head only).
+function(inbetween_rigify_fixture path left_wrist)
+  set(j3 "CHANNELS 3 Zrotation Xrotation Yrotation\n")
+  set(arm_r "JOINT shoulder.R\n{\nOFFSET -3 12 0\n${j3}JOINT upper_arm.R\n{\nOFFSET -15 0 0\n${j3}JOINT forearm.R\n{\nOFFSET -28 0 0\n${j3}End Site\n{\nOFFSET -25 0 0\n}\n}\n}\n}\n")
+  set(arm_l "JOINT shoulder.L\n{\nOFFSET 3 12 0\n${j3}JOINT upper_arm.L\n{\nOFFSET 15 0 0\n${j3}JOINT forearm.L\n{\nOFFSET 28 0 0\n${j3}End Site\n{\nOFFSET ${left_wrist} 0 0\n}\n}\n}\n}\n")
+  set(leaf "End Site\n{\nOFFSET 0 -5 5\n}\n")
+  foreach(side R L)
+    if(side STREQUAL "R")
+      set(x -9)
+    else()
+      set(x 9)
+    endif()
+    set(leg_${side} "JOINT pelvis.${side}\n{\nOFFSET ${x} 2 2\n${j3}${leaf}}\nJOINT thigh.${side}\n{\nOFFSET ${x} -6 0\n${j3}JOINT shin.${side}\n{\nOFFSET 0 -42 0\n${j3}JOINT foot.${side}\n{\nOFFSET 0 -40 0\n${j3}End Site\n{\nOFFSET 0 -6 12\n}\n}\n}\n}\n")
+  endforeach()
+  set(head "JOINT spine.002\n{\nOFFSET 0 14 0\n${j3}JOINT spine.003\n{\nOFFSET 0 10 0\n${j3}End Site\n{\nOFFSET 0 12 0\n}\n}\n}\n")
+  set(zeros "")
+  foreach(i RANGE 1 17)  # the 17 joints below the root
+    string(APPEND zeros " 0 0 0")
+  endforeach()
+  file(WRITE ${path} "HIERARCHY\nROOT spine\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                     "${leg_R}${leg_L}JOINT spine.001\n{\nOFFSET 0 30 0\n${j3}${head}${arm_r}${arm_l}}\n}\n"
+                     "MOTION\nFrames: 1\nFrame Time: 0.0333333\n0 100 0 0 0 0${zeros}\n")
+endfunction()
+inbetween_rigify_fixture(${scratch}/rigify_no_hands.bvh 25)
+inbetween_rigify_fixture(${scratch}/rigify_long_left_forearm.bvh 35)
+set(j3 "CHANNELS 3 Zrotation Xrotation Yrotation\n")
+file(WRITE ${scratch}/sl_upper_body.bvh
+     "HIERARCHY\nROOT hip\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+     "JOINT abdomen\n{\nOFFSET 0 12 0\n${j3}JOINT chest\n{\nOFFSET 0 20 0\n${j3}JOINT neck\n{\nOFFSET 0 22 0\n${j3}"
+     "JOINT head\n{\nOFFSET 0 9 0\n${j3}End Site\n{\nOFFSET 0 10 0\n}\n}\n}\n}\n}\n}\n"
+     "MOTION\nFrames: 1\nFrame Time: 0.0333333\n0 100 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n")
+inbetween_cli_test(info_end_site_hand 0
+                   "mapping onto cmu-aclstm-22: usable.*rCollar +<- shoulder.R +\\(alias\\).*rShldr +<- upper_arm.R +\\(alias\\).*rForeArm +<- forearm.R +\\(alias\\).*rHand +<- forearm.R_end +\\(structure\\).*missing: none"
+                   info rigify_no_hands.bvh)
+inbetween_cli_test(info_left_right_warning 0
+                   "mapping onto cmu-aclstm-22: usable.*mapping warning: the left forearm lForeArm → lHand \\(forearm.L → forearm.L_end\\) is 1.40× as long as the right forearm"
+                   info rigify_long_left_forearm.bvh)
+inbetween_cli_test(info_partial_rig_maps_what_it_has 0
+                   "hip +<- hip +\\(name\\).*chest +<- chest +\\(name\\).*neck +<- neck +\\(name\\).*head +<- head +\\(name\\).*missing: rCollar, rShldr, rForeArm, rHand, lCollar.*lFoot_end\n"
+                   info sl_upper_body.bvh)
 inbetween_cli_test(info_inches 0 "23 joints \\+ 7 End Sites, 72 channels; 1064 frames.*units: in \\(guessed.*up axis: Y.*rShldr +<- RightArm +\\(alias\\)"
                    info ${zoo}/pymo_walk_120fps.bvh)
 inbetween_cli_test(info_zup_mm_json 0 "\"unit\":\"mm\".*\"up\":\\{\"axis\":\"Z\"" info --json ${zoo}/video2bvh_zup_mm.bvh)

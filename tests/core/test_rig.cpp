@@ -17,6 +17,7 @@
 #include "core/motion/retarget.hpp"
 #include "core/motion/rig_mapping.hpp"
 #include "core/motion/rig_names.hpp"
+#include "core/motion/rig_plausibility.hpp"
 #include "core/motion/rig_space.hpp"
 #include "test_support.hpp"
 
@@ -175,7 +176,8 @@ const std::vector<ZooFacts>& zoo_facts() {
        {{"chest", "Chest2"}, {"lCollar", "LeftCollar"}, {"lShldr", "LeftShoulder"}, {"rThigh", "RightHip"}}},
       {"pymo_walk_120fps.bvh", 23, 7, 1064, 120, "in", "Y", {{"neck", ""}, {"rShldr", "RightArm"}, {"rCollar", "RightShoulder"}}},
       {"cmu_cgspeed_mixed_eol.bvh", 31, 7, 278, 120, "cmu-asf", "Y",
-       {{"lButtock", ""}, {"lThigh", "LeftUpLeg"}, {"chest", "Spine1"}, {"neck", ""}, {"head", "Head"}}},
+       {{"lButtock", "LHipJoint"}, {"rButtock", "RHipJoint"}, {"lThigh", "LeftUpLeg"}, {"chest", "Spine1"}, {"neck", "Neck1"},
+        {"head", "Head"}, {"lCollar", "LeftShoulder"}, {"rCollar", "RightShoulder"}}},
       {"cmu_amc2bvh_jumping_jacks.bvh", 31, 7, 125, 30, "cmu-asf", "Y",
        {{"lThigh", "LeftHip"}, {"lShin", "LeftKnee"}, {"lHand", "LeftWrist"}, {"rForeArm", "RightElbow"}}},
       {"animdrawings_dab_zup.bvh", 27, 7, 339, 30, "", "Z", {{"chest", "Spine3"}, {"rHand", "RightHand"}}},
@@ -270,15 +272,25 @@ TEST(RigMapping, AUserMappingWinsAndItsMistakesNameTheFile) {
   auto clip = read_bvh(test::zoo_dir() / "momask_template22_m.bvh");
   ASSERT_TRUE(clip);
   const JointProfile profile = cmu_aclstm_22_names();
-  auto user = parse_user_mapping(R"({"profile": "cmu-aclstm-22", "joints": {"rHand": "RightForeArm", "rForeArm": "RightArm",
-                                     "rShldr": "RightShoulder", "rCollar": null}})",
-                                 "my.json");
+  auto user = parse_user_mapping(R"({"profile": "cmu-aclstm-22", "joints": {"rHand": "RightHand", "rCollar": null}})", "my.json");
   ASSERT_TRUE(user) << user.message();
   const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*user);
   EXPECT_TRUE(m.usable()) << mapping_error(m, profile, "template");
-  EXPECT_EQ(clip->skeleton.joints[m.skeleton_joint[index_of(profile, "rHand")]].name, "RightForeArm");
+  EXPECT_EQ(clip->skeleton.joints[m.skeleton_joint[index_of(profile, "rHand")]].name, "RightHand");
   EXPECT_EQ(m.how[index_of(profile, "rHand")], MappedBy::kUser);
   EXPECT_EQ(m.how[index_of(profile, "rCollar")], MappedBy::kVirtual);
+  // The user's choice wins even when it is wrong, and the proportions check says so: the right
+  // arm one joint too high makes its "upper arm" the collar bone, far shorter than the left one.
+  auto too_high = parse_user_mapping(R"({"joints": {"rHand": "RightForeArm", "rForeArm": "RightArm",
+                                         "rShldr": "RightShoulder", "rCollar": null}})", "high.json");
+  ASSERT_TRUE(too_high) << too_high.message();
+  const RigMapping h = map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*too_high);
+  EXPECT_EQ(clip->skeleton.joints[h.skeleton_joint[index_of(profile, "rHand")]].name, "RightForeArm");
+  EXPECT_EQ(h.how[index_of(profile, "rHand")], MappedBy::kUser);
+  ASSERT_FALSE(h.usable());
+  const std::string high = mapping_error(h, profile, "template.bvh");
+  EXPECT_NE(high.find("implausible mapping"), std::string::npos) << high;
+  EXPECT_NE(high.find("rShldr → rForeArm (RightShoulder → RightArm)"), std::string::npos) << high;
   auto wrong = parse_user_mapping(R"({"joints": {"rHand": "NoSuchJoint", "tail": "Hips"}})", "my.json");
   ASSERT_TRUE(wrong);
   const RigMapping w = map_rig(*clip, profile, cmu_aclstm_22_aliases(), &*wrong);
@@ -498,6 +510,278 @@ TEST(RigMapping, TheUsualNamingSchemesMapByName) {
     const int k = index_of(profile, pj);
     EXPECT_EQ(found.skeleton_joint[k], by_name.skeleton_joint[k]) << pj;
     EXPECT_EQ(found.how[k], MappedBy::kStructure) << pj;
+  }
+}
+
+// A hand-built rig for the mapping tests: joints with OFFSETs (cm, Y up, facing +Z, left = +x)
+// and 3 rotation channels (ZXY), the root 6; a leaf gets an End Site at `end_cm`.
+struct FixtureJoint {
+  std::string name;
+  Eigen::Vector3d offset_cm;
+  std::vector<FixtureJoint> kids;
+  Eigen::Vector3d end_cm = Eigen::Vector3d(0, 5, 0);
+};
+
+// BVH text of the rig at 30 fps: frame f holds the root at (0, 100, 0) and the rotations
+// `pose(f, joint name)` (degrees about Z, X, Y).
+std::string fixture_bvh(const FixtureJoint& root, int frames,
+                        const std::function<Eigen::Vector3d(int, const std::string&)>& pose) {
+  std::string out = "HIERARCHY\n";
+  std::vector<std::string> order;  // joints with channels, file order
+  auto num = [](double v) { return std::to_string(v); };
+  std::function<void(const FixtureJoint&, int)> write = [&](const FixtureJoint& j, int depth) {
+    const std::string in(2 * depth, ' ');
+    out += in + (depth == 0 ? "ROOT " : "JOINT ") + j.name + "\n" + in + "{\n";
+    out += in + "  OFFSET " + num(j.offset_cm.x()) + " " + num(j.offset_cm.y()) + " " + num(j.offset_cm.z()) + "\n";
+    out += in + (depth == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                            : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    order.push_back(j.name);
+    for (const FixtureJoint& k : j.kids) write(k, depth + 1);
+    if (j.kids.empty())
+      out += in + "  End Site\n" + in + "  {\n" + in + "    OFFSET " + num(j.end_cm.x()) + " " + num(j.end_cm.y()) + " " +
+             num(j.end_cm.z()) + "\n" + in + "  }\n";
+    out += in + "}\n";
+  };
+  write(root, 0);
+  out += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: 0.0333333\n";
+  for (int f = 0; f < frames; ++f) {
+    out += "0 100 0";
+    for (const std::string& name : order) {
+      const Eigen::Vector3d r = pose(f, name);
+      out += " " + num(r.x()) + " " + num(r.y()) + " " + num(r.z());
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// A leg of three bones ending in an End Site at the toe tip; x = ±1 for left/right.
+FixtureJoint fixture_leg(const std::string& thigh, const std::string& shin, const std::string& foot, double x) {
+  FixtureJoint f{foot, {0, -40, 0}, {}, {0, -6, 12}};
+  return {thigh, {x * 9, -6, 0}, {{shin, {0, -42, 0}, {f}}}};
+}
+
+// Blender's Rigify metarig exported without hand bones: spine → pelvis.L/.R (leaves), thighs and
+// spine.001 (the chest) → spine.002 (neck) → spine.003 (head), and shoulder → upper_arm → forearm,
+// whose End Site is the wrist (forearm.R_end).
+FixtureJoint rigify_no_hands(double forearm_cm = 25) {
+  auto arm = [&](const std::string& side, double x) {
+    FixtureJoint forearm{"forearm." + side, {x * 28, 0, 0}, {}, {x * forearm_cm, 0, 0}};
+    FixtureJoint upper{"upper_arm." + side, {x * 15, 0, 0}, {forearm}};
+    return FixtureJoint{"shoulder." + side, {x * 3, 12, 0}, {upper}};
+  };
+  FixtureJoint head{"spine.003", {0, 10, 0}, {}, {0, 12, 0}};
+  FixtureJoint chest{"spine.001", {0, 30, 0}, {{"spine.002", {0, 14, 0}, {head}}, arm("R", -1), arm("L", 1)}};
+  return {"spine", {0, 0, 0},
+          {{"pelvis.L", {3, 2, 2}, {}, {4, -4, 6}}, {"pelvis.R", {-3, 2, 2}, {}, {-4, -4, 6}},
+           fixture_leg("thigh.R", "shin.R", "foot.R", -1), fixture_leg("thigh.L", "shin.L", "foot.L", 1), chest}};
+}
+
+// Frame f of the Rigify fixture: the right elbow bends by 6° a frame about the vertical, the right
+// upper arm swings down by 3° a frame, the whole body turns by 4° a frame.
+Eigen::Vector3d rigify_motion(int f, const std::string& joint) {
+  if (joint == "forearm.R") return {0, 0, 6.0 * f};
+  if (joint == "upper_arm.R") return {3.0 * f, 0, 0};
+  if (joint == "spine") return {0, 0, 4.0 * f};
+  return Eigen::Vector3d::Zero();
+}
+
+std::string name_of(const Clip& c, const RigMapping& m, const JointProfile& p, const char* profile_joint) {
+  const int j = m.skeleton_joint[index_of(p, profile_joint)];
+  return j < 0 ? std::string("(none)") : c.skeleton.joints[j].name;
+}
+
+// Arms that end in End Sites: the collar is Rigify's shoulder bone, the upper arm its upper_arm,
+// and the End Site past the forearm stands for the hand, by names and by structure alike.
+TEST(RigMapping, AnArmThatEndsInAnEndSiteHasItsHandThere) {
+  const JointProfile profile = cmu_aclstm_22_names();
+  const Clip c = parse(fixture_bvh(rigify_no_hands(), 2, rigify_motion));
+  const RigMapping m = map_rig(c, profile, cmu_aclstm_22_aliases());
+  EXPECT_TRUE(m.usable()) << mapping_error(m, profile, "rigify");
+  EXPECT_EQ(m.count(MappedBy::kMissing), 0);
+  const std::pair<const char*, const char*> expect[] = {
+      {"rCollar", "shoulder.R"}, {"rShldr", "upper_arm.R"}, {"rForeArm", "forearm.R"}, {"rHand", "forearm.R_end"},
+      {"lCollar", "shoulder.L"}, {"lShldr", "upper_arm.L"}, {"lForeArm", "forearm.L"}, {"lHand", "forearm.L_end"},
+      {"chest", "spine.001"},    {"hip", "spine"},          {"rThigh", "thigh.R"},     {"rFoot", "foot.R"},
+      {"rFoot_end", "foot.R_end"}};
+  for (const auto& [pj, file] : expect) EXPECT_EQ(name_of(c, m, profile, pj), file) << pj;
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  // The same rig with every joint renamed: the structural fallback finds the same arms.
+  Clip renamed = c;
+  for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) {
+    char name[24];
+    std::snprintf(name, sizeof name, "j%zu", j);
+    renamed.skeleton.joints[j].name = name;
+  }
+  const RigMapping s = map_rig(renamed, profile, cmu_aclstm_22_aliases());
+  EXPECT_TRUE(s.usable()) << mapping_error(s, profile, "renamed rigify");
+  for (const char* pj : {"rCollar", "rShldr", "rForeArm", "rHand", "lCollar", "lShldr", "lForeArm", "lHand"})
+    EXPECT_EQ(s.skeleton_joint[index_of(profile, pj)], m.skeleton_joint[index_of(profile, pj)]) << pj;
+}
+
+// The proportions check on the same rig with shorter forearms (the body 160 cm along its bones):
+// 13 cm (8 %) is odd but used, 3 cm (2 %) is refused, each naming the joints.
+TEST(RigMapping, LimbsOfAnUnusualLengthWarnAndClearlyWrongOnesAreRefused) {
+  const JointProfile profile = cmu_aclstm_22_names();
+  const Clip odd = parse(fixture_bvh(rigify_no_hands(13), 1, rigify_motion));
+  const RigMapping w = map_rig(odd, profile, cmu_aclstm_22_aliases());
+  EXPECT_TRUE(w.usable()) << mapping_error(w, profile, "odd");
+  ASSERT_EQ(w.warnings.size(), 2u);
+  EXPECT_EQ(w.warnings[0], "right forearm rForeArm → rHand (forearm.R → forearm.R_end) is 8 % of the body height, 10 %–35 % expected");
+  const Clip wrong = parse(fixture_bvh(rigify_no_hands(3), 1, rigify_motion));
+  const RigMapping r = map_rig(wrong, profile, cmu_aclstm_22_aliases());
+  ASSERT_FALSE(r.usable());
+  EXPECT_EQ(r.problems.front(),
+            "implausible mapping: right forearm rForeArm → rHand (forearm.R → forearm.R_end) is 2 % of the body height, "
+            "10 %–35 % expected");
+}
+
+// End to end through the rig: the model sees its hand where the forearm ends (the End Site),
+// and the transition generated back onto the rig puts that End Site where the model's hand is.
+TEST(Retarget, AnEndSiteStandingForTheHandIsWhereTheModelsHandGoes) {
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/martial-30.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  const JointProfile& profile = model->info.profile;
+  const Clip c = parse(fixture_bvh(rigify_no_hands(), 12, rigify_motion));
+  const JointPositions all = forward_kinematics(c);
+  const RigMapping m = map_rig(c, profile, cmu_aclstm_22_aliases());
+  auto space = rig_space(c, all, profile, m);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(c, profile, m, *space);
+  ASSERT_TRUE(r) << r.message();
+  const int elbow = c.skeleton.find("forearm.R"), wrist = c.skeleton.find("forearm.R_end");
+  const int fore = index_of(profile, "rForeArm"), hand = index_of(profile, "rHand");
+  // The model's forearm bone along the file's elbow → wrist, every frame (the elbow bends 66°).
+  constexpr float kDirectionTol = 1e-4f;  // 1 − cos of the angle between the directions
+  const JointPositions view = to_model(*r, all);
+  for (int f = 0; f < c.frame_count(); ++f) {
+    const Eigen::Vector3f model_bone = (at(view, f, hand) - at(view, f, fore)).normalized();
+    const Eigen::Vector3f file_bone = (at(all, f, wrist) - at(all, f, elbow)).normalized();
+    EXPECT_GT(model_bone.dot(r->axes * file_bone), 1 - kDirectionTol) << "frame " << f;
+  }
+  // Generated through the rig: the fitted motion's End Site follows the model's hand.
+  TransitionGenerator gen(*model);
+  auto t = clip_transition(c, all, &*r, &gen, &model->info, 2, 2 + model_span_frames(c.fps(), model->info));
+  ASSERT_TRUE(t) << t.message();
+  ASSERT_TRUE(t->has_model);
+  constexpr double kHandFitTol_cm = 0.5;  // the fit's mean distance over the mapped joints
+  EXPECT_LT(t->artn_fit_cm, kHandFitTol_cm);
+  // The fit back onto the rig, with the model's view of the clip's own frames as the generated
+  // motion: the End Site points from the elbow where the model's forearm points.
+  const int start = 2, end = 9, n = end - start + 1;
+  const JointPositions targets = from_model(*r, view.middleRows(start, n));
+  Clip fitted = c;
+  fitted.channels.middleRows(start, n) = fit_channels(c, *r, start, end, targets);
+  const JointPositions played = forward_kinematics(fitted);
+  for (int row = 0; row < n; ++row) {
+    const Eigen::Vector3f want = (at(targets, row, hand) - at(targets, row, fore)).normalized();
+    const Eigen::Vector3f got = (at(played, start + row, wrist) - at(played, start + row, elbow)).normalized();
+    EXPECT_GT(got.dot(want), 1 - kDirectionTol) << "row " << row;
+  }
+}
+
+// CMU's cgspeed names: collars, buttocks and the first neck joint have zero OFFSETs. They map by
+// name all the same; of Neck (on the chest) and Neck1 (halfway to the head) the one nearer where
+// the model's neck sits wins; and a body turned half round is retargeted turned half round.
+FixtureJoint cgspeed_body() {
+  auto arm = [](const std::string& side, double x) {
+    FixtureJoint hand{side + "Hand", {x * 25, 0, 0}, {}, {x * 8, 0, 0}};
+    FixtureJoint fore{side + "ForeArm", {x * 28, 0, 0}, {hand}};
+    return FixtureJoint{side + "Shoulder", {0, 0, 0}, {{side + "Arm", {x * 17, 8, 0}, {fore}}}};
+  };
+  auto leg = [](const std::string& side, const char* letter, double x) {
+    FixtureJoint toe{side + "ToeBase", {0, -2, 12}, {}, {0, 0, 5}};
+    FixtureJoint foot{side + "Foot", {0, -40, 0}, {toe}};
+    FixtureJoint shin{side + "Leg", {0, -42, 0}, {foot}};
+    return FixtureJoint{std::string(letter) + "HipJoint", {0, 0, 0}, {{side + "UpLeg", {x * 9, -8, 0}, {shin}}}};
+  };
+  FixtureJoint head{"Head", {0, 9, 0}, {}, {0, 10, 0}};
+  FixtureJoint spine1{"Spine1", {0, 20, 0}, {{"Neck", {0, 0, 0}, {{"Neck1", {0, 9, 0}, {head}}}}, arm("Left", 1), arm("Right", -1)}};
+  FixtureJoint lower{"LowerBack", {0, 0, 0}, {{"Spine", {0, 15, 0}, {spine1}}}};
+  return {"Hips", {0, 0, 0}, {leg("Left", "L", 1), leg("Right", "R", -1), lower}};
+}
+
+TEST(RigMapping, ZeroLengthCollarsButtocksAndNecksMapByName) {
+  const JointProfile names = cmu_aclstm_22_names();
+  const Clip c = parse(fixture_bvh(cgspeed_body(), 2, [](int f, const std::string& j) {
+    return j == "Hips" ? Eigen::Vector3d(0, 0, 180.0 * f) : Eigen::Vector3d::Zero();
+  }));
+  const RigMapping m = map_rig(c, names, cmu_aclstm_22_aliases());
+  EXPECT_TRUE(m.usable()) << mapping_error(m, names, "cgspeed");
+  const std::pair<const char*, const char*> expect[] = {
+      {"neck", "Neck1"},       {"head", "Head"},           {"chest", "Spine1"},      {"lCollar", "LeftShoulder"},
+      {"rCollar", "RightShoulder"}, {"lButtock", "LHipJoint"}, {"rButtock", "RHipJoint"}, {"lShldr", "LeftArm"}};
+  for (const auto& [pj, file] : expect) {
+    EXPECT_EQ(name_of(c, m, names, pj), file) << pj;
+    EXPECT_EQ(m.how[index_of(names, pj)], MappedBy::kAlias) << pj;
+  }
+  // Frame 1 is frame 0 turned 180° about the vertical through the hip: so is the model's view.
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/martial-30.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  const JointProfile& profile = model->info.profile;
+  const JointPositions all = forward_kinematics(c);
+  const RigMapping mm = map_rig(c, profile, cmu_aclstm_22_aliases());
+  auto space = rig_space(c, all, profile, mm);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(c, profile, mm, *space);
+  ASSERT_TRUE(r) << r.message();
+  const JointPositions view = to_model(*r, all);
+  const Eigen::Matrix3f half_turn = Eigen::AngleAxisf(3.14159265f, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  constexpr float kTurnTol_cm = 1e-3f;  // float FK and retargeting of a body 169 cm tall
+  for (int k = 0; k < profile.joint_count(); ++k) {
+    const Eigen::Vector3f want = half_turn * (at(view, 0, k) - at(view, 0, 0));
+    EXPECT_LT((at(view, 1, k) - at(view, 1, 0) - want).norm(), kTurnTol_cm) << profile.joint_names[k];
+  }
+}
+
+// A partial rig of the model's own names (Second Life's hip, abdomen, chest, neck, head and no
+// limbs): what it has maps by name, and only what it lacks is missing.
+TEST(RigMapping, APartialRigOfTheModelsNamesMapsWhatItHas) {
+  FixtureJoint head{"head", {0, 9, 0}, {}, {0, 10, 0}};
+  const FixtureJoint sl{"hip", {0, 0, 0}, {{"abdomen", {0, 12, 0}, {{"chest", {0, 20, 0}, {{"neck", {0, 22, 0}, {head}}}}}}}};
+  const Clip c = parse(fixture_bvh(sl, 2, [](int, const std::string&) { return Eigen::Vector3d::Zero(); }));
+  const JointProfile profile = cmu_aclstm_22_names();
+  const RigMapping m = map_rig(c, profile, cmu_aclstm_22_aliases());
+  ASSERT_FALSE(m.usable());
+  for (const char* pj : {"hip", "chest", "neck", "head"}) {
+    EXPECT_EQ(name_of(c, m, profile, pj), pj);
+    EXPECT_EQ(m.how[index_of(profile, pj)], MappedBy::kName) << pj;
+  }
+  EXPECT_EQ(mapping_error(m, profile, "sl.bvh"),
+            "skeleton of sl.bvh does not fit profile cmu-aclstm-22: no joint for rCollar, rShldr, rForeArm, rHand, "
+            "lCollar, lShldr, lForeArm, lHand, rButtock, rThigh, rShin, rFoot, rFoot_end, lButtock, lThigh, lShin, "
+            "lFoot, lFoot_end");
+}
+
+// Every real rig maps with limbs of a body's proportions: no warning. Prints each bone's
+// fraction of the body height and the largest left/right ratio (the thresholds' evidence).
+TEST(RigMapping, RealRigsHaveLimbsOfABodysProportions) {
+  INBETWEEN_REQUIRE_ZOO();
+  INBETWEEN_REQUIRE_DATA();
+  std::vector<std::filesystem::path> files = {test::data_dir() / "standard.bvh", test::data_dir() / "martial" / "03.bvh"};
+  for (const ZooFacts& f : zoo_facts()) files.push_back(test::zoo_dir() / f.file);
+  if (std::filesystem::exists(test::bandai_dir() / "dataset-2_raise-up-both-hands_active_001.bvh"))
+    files.push_back(test::bandai_dir() / "dataset-2_raise-up-both-hands_active_001.bvh");
+  const JointProfile profile = cmu_aclstm_22_names();
+  for (const auto& file : files) {
+    auto clip = read_bvh(file);
+    ASSERT_TRUE(clip) << clip.message();
+    const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+    EXPECT_TRUE(m.usable()) << mapping_error(m, profile, file.filename().string());
+    EXPECT_TRUE(m.warnings.empty()) << file.filename() << ": " << m.warnings.front();
+    const double height = chain_height(clip->skeleton, profile, m);
+    std::string line;
+    double worst_sides = 1;
+    const std::vector<LimbBone> bones = limb_bones(*clip, profile, m);
+    for (const LimbBone& b : bones) {
+      char text[64];
+      std::snprintf(text, sizeof text, " %s %.3f", profile.joint_names[b.k].c_str(), b.length / height);
+      line += text;
+      for (const LimbBone& o : bones)
+        if (o.k != b.k && o.what.substr(o.what.find(' ')) == b.what.substr(b.what.find(' ')))
+          worst_sides = std::max(worst_sides, b.length / o.length);
+    }
+    std::printf("%s: bone / height%s; left/right up to %.3f\n", file.filename().string().c_str(), line.c_str(), worst_sides);
   }
 }
 
