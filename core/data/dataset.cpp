@@ -10,6 +10,7 @@
 
 #include "core/motion/body_frame.hpp"
 #include "core/motion/bvh.hpp"
+#include "core/motion/rig_clip.hpp"
 #include "core/data/recipe.hpp"
 #include "core/random.hpp"
 
@@ -60,14 +61,21 @@ Result<std::vector<MotionClip>> load_clips(const std::vector<fs::path>& paths, c
   const std::vector<fs::path>& files = *listed;
   std::vector<MotionClip> clips;
   for (const auto& f : files) {
-    auto clip = read_bvh(f);
-    if (!clip) return clip.error();
-    auto mapping = map_profile(clip->skeleton, profile, f.string());
-    if (!mapping) return mapping.error();
+    auto rig = read_rig_clip(f, profile);
+    if (!rig) return rig.error();
     MotionClip m;
+    if (rig->mapping.by_name() && rig->mapping.usable()) {
+      // The model's own rig: its joints of FK as read, as generate reads it (bit for bit what the
+      // shipped models were trained on, whatever rest offsets `profile` has).
+      m.positions = select_joints(rig->positions, ProfileMapping{rig->mapping.skeleton_joint});
+    } else if (rig->retarget) {
+      m = model_view(*rig, 0);
+    } else {
+      return Error{mapping_error(rig->mapping, profile, f.string()) +
+                   " (inspect it with `inbetween info`, fix it with --mapping)"};
+    }
     m.source = f.string();
-    m.fps = clip->fps();
-    m.positions = select_joints(forward_kinematics(*clip), *mapping);
+    m.fps = rig->clip.fps();
     clips.push_back(std::move(m));
   }
   return clips;

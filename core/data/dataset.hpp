@@ -71,8 +71,11 @@ struct Dataset {
   int window_count() const { return static_cast<int>(train.size() + test.size()); }
 };
 
-// Every .bvh in each folder (sorted by name) or each file given, read, run through FK and
-// reduced to the profile's joints. Errors name the file (and line, from the reader).
+// Every .bvh in each folder (sorted by name) or each file given, read and mapped as `generate`
+// reads a clip (rig_clip.hpp read_rig_clip): the model's own rig (every joint by name) reduced to
+// the profile's joints of its FK, any other rig retargeted onto the profile's bones (model_view,
+// at the file's rate). Errors name the file (and line, from the reader) or why the model cannot
+// use its rig.
 Result<std::vector<MotionClip>> load_clips(const std::vector<std::filesystem::path>& paths,
                                            const JointProfile& profile);
 

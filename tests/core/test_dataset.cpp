@@ -7,6 +7,8 @@
 #include <set>
 
 #include "core/data/dataset.hpp"
+#include "core/motion/bvh.hpp"
+#include "core/motion/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {
@@ -131,6 +133,70 @@ TEST(Dataset, RealCountsMatchFrameCountsOfTheDataReadme) {
     EXPECT_EQ(static_cast<int>(d.test.size()), expected / 10);
     EXPECT_EQ(d.augmented.size(), 4 * d.train.size());
   }
+}
+
+// Datasets read clips as `generate` does (the rig mapping): the acLSTM rig's clips are the
+// profile's joints of FK exactly as reading them by name gave (the shipped models' training
+// data: the same positions bit for bit, the same windows and fingerprint), and another
+// exporter's rig now loads, retargeted onto the model's bones.
+TEST(Dataset, ClipsAreReadThroughTheRigMappingAndTheModelsOwnRigIsUnchanged) {
+  INBETWEEN_REQUIRE_DATA();
+  const std::vector<std::filesystem::path> folders = {test::data_dir() / "martial", test::data_dir() / "indian"};
+  auto files = list_bvh_files(folders);
+  ASSERT_TRUE(files) << files.message();
+  for (const JointProfile& profile : {cmu_aclstm_22_names(), *profile_for_clips({test::data_dir() / "standard.bvh"}, cmu_aclstm_22_names())}) {
+    auto clips = load_clips(folders, profile);
+    ASSERT_TRUE(clips) << clips.message();
+    ASSERT_EQ(clips->size(), files->size());
+    std::vector<MotionClip> by_name;
+    for (size_t i = 0; i < files->size(); ++i) {
+      auto clip = read_bvh((*files)[i]);
+      ASSERT_TRUE(clip) << clip.message();
+      auto m = map_profile(clip->skeleton, profile, (*files)[i].string());
+      ASSERT_TRUE(m) << m.message();
+      by_name.push_back({(*files)[i].string(), clip->fps(), select_joints(forward_kinematics(*clip), *m)});
+      EXPECT_EQ((*clips)[i].source, by_name[i].source);
+      EXPECT_EQ((*clips)[i].fps, by_name[i].fps);
+      EXPECT_TRUE((*clips)[i].positions == by_name[i].positions) << by_name[i].source;
+    }
+    DatasetOptions o;
+    o.split = SplitMode::kFile;
+    const Dataset a = make_dataset(*clips, o), b = make_dataset(by_name, o);
+    EXPECT_EQ(fingerprint(a.clips, o), fingerprint(b.clips, o));
+    ASSERT_EQ(a.train.size(), b.train.size());
+    ASSERT_EQ(a.test.size(), b.test.size());
+    for (size_t w = 0; w < a.test.size(); ++w) EXPECT_EQ(a.test[w].start, b.test[w].start);
+  }
+}
+
+TEST(Dataset, AnotherExportersRigLoadsRetargetedAndAnUnusableOneIsNamed) {
+  INBETWEEN_REQUIRE_DATA();
+  INBETWEEN_REQUIRE_ZOO();
+  auto profile = profile_for_clips({test::data_dir() / "standard.bvh"}, cmu_aclstm_22_names());
+  ASSERT_TRUE(profile) << profile.message();
+  const auto file = test::zoo_dir() / "momask_template22_m.bvh";
+  auto clips = load_clips({file}, *profile);
+  ASSERT_TRUE(clips) << clips.message();
+  ASSERT_EQ(clips->size(), 1u);
+  const MotionClip& c = clips->front();
+  EXPECT_EQ(c.source, file.string());
+  ASSERT_EQ(c.positions.cols(), profile->feature_dim());
+  ASSERT_EQ(c.frame_count(), 720);
+  constexpr float kBoneTol_cm = 1e-3f;  // retargeted bones take the model's lengths
+  for (int k = 1; k < profile->joint_count(); ++k) {
+    const int parent = profile->parents[k];
+    const float bone = (c.positions.block<1, 3>(100, 3 * k) - c.positions.block<1, 3>(100, 3 * parent)).norm();
+    EXPECT_NEAR(bone, profile->rest_offsets_cm.row(k).norm(), kBoneTol_cm) << profile->joint_names[k];
+  }
+  const auto dir = test::scratch_dir("dataset-upper-body");
+  std::ofstream(dir / "upper.bvh") << "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition "
+                                      "Zrotation Xrotation Yrotation\n  JOINT chest\n  {\n    OFFSET 0 30 0\n    CHANNELS 3 "
+                                      "Zrotation Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 20 0\n    }\n  }\n}\n"
+                                      "MOTION\nFrames: 1\nFrame Time: 0.01\n0 90 0 0 0 0 0 0 0\n";
+  auto bad = load_clips({dir / "upper.bvh"}, *profile);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("upper.bvh"), std::string::npos) << bad.message();
+  EXPECT_NE(bad.message().find("no joint for neck, head, rCollar"), std::string::npos) << bad.message();
 }
 
 }  // namespace
