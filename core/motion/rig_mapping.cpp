@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 #include "core/io/json.hpp"
 #include "core/motion/kinematics.hpp"
@@ -389,7 +391,8 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, d
     if (limbs.foot[s] < 0) set(&limbs.foot[s], &how.foot[s], end_site_below(t, sh), MappedBy::kStructure);
   }
   // The structural fallback, per limb: a limb the names did not find whole takes the structure's
-  // joints for the roles the names left empty.
+  // joints for the roles the names left empty, when the structure's limb holds the joints the
+  // names found in the same roles.
   if (!limbs.complete() && clip.frame_count() > 0) {
     JointPositions frame0(1, 3 * t.size());
     forward_kinematics_frame(clip.skeleton, clip.channels.row(0).data(), frame0.data());
@@ -398,13 +401,20 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, d
     auto fill = [&](int* role, int* role_how, int found) {
       if (*role < 0 && found >= 0) set(role, role_how, found, MappedBy::kStructure);
     };
+    auto agrees = [](std::initializer_list<std::pair<int, int>> named_and_structural) {
+      for (auto [named, structural] : named_and_structural)
+        if (named >= 0 && named != structural) return false;
+      return true;
+    };
     for (int s = 0; s < 2; ++s) {
-      if (limbs.forearm[s] < 0 || limbs.hand[s] < 0) {
+      if ((limbs.forearm[s] < 0 || limbs.hand[s] < 0) &&
+          agrees({{limbs.forearm[s], st.forearm[s]}, {limbs.hand[s], st.hand[s]}})) {
         fill(&limbs.shldr[s], &how.shldr[s], st.shldr[s]);
         fill(&limbs.forearm[s], &how.forearm[s], st.forearm[s]);
         fill(&limbs.hand[s], &how.hand[s], st.hand[s]);
       }
-      if (limbs.thigh[s] < 0 || limbs.shin[s] < 0 || limbs.foot[s] < 0) {
+      if ((limbs.thigh[s] < 0 || limbs.shin[s] < 0 || limbs.foot[s] < 0) &&
+          agrees({{limbs.thigh[s], st.thigh[s]}, {limbs.shin[s], st.shin[s]}, {limbs.foot[s], st.foot[s]}})) {
         fill(&limbs.thigh[s], &how.thigh[s], st.thigh[s]);
         fill(&limbs.shin[s], &how.shin[s], st.shin[s]);
         fill(&limbs.foot[s], &how.foot[s], st.foot[s]);
