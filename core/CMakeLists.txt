@@ -32,6 +32,7 @@ set(CORE_SOURCES
     motion/rig_names.cpp
     motion/rig_plausibility.cpp
     motion/rig_space.cpp
+    motion/rig_structure.cpp
     motion/sides.cpp
     motion/synthetic.cpp
     nn/artn.cpp

@@ -1,5 +1,6 @@
-// Rig mapping (see rig_mapping.hpp): the aliases file, the name and structural rules, the
-// structural fallback and the user's mapping file.
+// Rig mapping (see rig_mapping.hpp): the aliases file, the name and structural rules (the
+// hierarchy queries and the structural fallback are in rig_structure.hpp) and the user's mapping
+// file.
 #include "core/motion/rig_mapping.hpp"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "core/motion/kinematics.hpp"
 #include "core/motion/rig_names.hpp"
 #include "core/motion/rig_plausibility.hpp"
+#include "core/motion/rig_structure.hpp"
 
 namespace inbetween {
 
@@ -111,203 +113,7 @@ bool may_be_virtual(const JointProfile& profile, int k) {
 
 namespace {
 
-// The hierarchy with the queries the rules need.
-class Tree {
- public:
-  explicit Tree(const Skeleton& s) : s_(s), children_(s.joints.size()), depth_(s.joints.size(), 0) {
-    for (size_t j = 0; j < s.joints.size(); ++j) {
-      words_.push_back(joint_words(s.joints[j].name));
-      const int p = s.joints[j].parent;
-      if (p >= 0) {
-        children_[p].push_back(static_cast<int>(j));
-        depth_[j] = depth_[p] + 1;
-      }
-    }
-  }
-  int size() const { return static_cast<int>(s_.joints.size()); }
-  bool end_site(int j) const { return s_.joints[j].end_site; }
-  const JointWords& words(int j) const { return words_[j]; }
-  int depth(int j) const { return depth_[j]; }
-  int parent(int j) const { return s_.joints[j].parent; }
-  const std::vector<int>& children(int j) const { return children_[j]; }
-  double bone(int j) const { return s_.joints[j].offset_cm.norm(); }
-  // j strictly below `ancestor`.
-  bool below(int j, int ancestor) const {
-    if (j < 0 || ancestor < 0) return false;
-    for (int a = parent(j); a >= 0; a = parent(a))
-      if (a == ancestor) return true;
-    return false;
-  }
-  int lca(int a, int b) const {
-    if (a < 0 || b < 0) return -1;
-    while (a != b) {
-      if (depth_[a] >= depth_[b]) a = parent(a);
-      else b = parent(b);
-      if (a < 0 || b < 0) return -1;
-    }
-    return a;
-  }
-  // The child of `ancestor` on the path down to `j` (j itself when it is a child).
-  int child_toward(int ancestor, int j) const {
-    if (!below(j, ancestor)) return -1;
-    while (parent(j) != ancestor) j = parent(j);
-    return j;
-  }
-  // Length of the longest chain below j (sum of bone lengths, file units).
-  double reach(int j) const {
-    double best = 0;
-    for (int c : children_[j]) best = std::max(best, bone(c) + reach(c));
-    return best;
-  }
-  // Joints with channels in the longest-path subtree of j (j included).
-  int chain_joints(int j) const {
-    int best = 0;
-    for (int c : children_[j])
-      if (!end_site(c)) best = std::max(best, chain_joints(c));
-    return 1 + best;
-  }
-  // The path from j down the child of longest reach at each step, to a leaf.
-  std::vector<int> longest_chain(int j) const {
-    std::vector<int> chain = {j};
-    while (!children_[j].empty()) {
-      int next = children_[j][0];
-      for (int c : children_[j])
-        if (bone(c) + reach(c) > bone(next) + reach(next)) next = c;
-      chain.push_back(next);
-      j = next;
-    }
-    return chain;
-  }
-
- private:
-  const Skeleton& s_;
-  std::vector<std::vector<int>> children_;
-  std::vector<int> depth_;
-  std::vector<JointWords> words_;
-};
-
-// The first alias (in order) any joint of `side` carries, among joints that pass `ok`; of several
-// such joints, the one nearest the root. -1 when none.
-template <class Ok>
-int find_alias(const Tree& t, Side side, const std::vector<std::string>* aliases, Ok ok) {
-  if (!aliases) return -1;
-  for (const std::string& alias : *aliases) {
-    int best = -1;
-    for (int j = 0; j < t.size(); ++j) {
-      if (t.end_site(j) || t.words(j).side != side || t.words(j).base != alias || !ok(j)) continue;
-      if (best < 0 || t.depth(j) < t.depth(best)) best = j;
-    }
-    if (best >= 0) return best;
-  }
-  return -1;
-}
-
-// Role results per side: index 0 = right, 1 = left (the profile's r/l prefixes).
-struct Limbs {
-  int thigh[2] = {-1, -1}, shin[2] = {-1, -1}, foot[2] = {-1, -1};
-  int shldr[2] = {-1, -1}, forearm[2] = {-1, -1}, hand[2] = {-1, -1};
-  bool complete() const {
-    for (int s = 0; s < 2; ++s)
-      if (thigh[s] < 0 || shin[s] < 0 || foot[s] < 0 || forearm[s] < 0 || hand[s] < 0) return false;
-    return true;
-  }
-};
-
-// Two consecutive bones of the chain with the largest summed length: returns i so that chain[i]
-// → chain[i+1] → chain[i+2] are upper limb, lower limb and the end joint (hip–knee–ankle,
-// shoulder–elbow–wrist; the end joint may be an End Site, the wrist of an arm that has no hand
-// joint); -1 when the chain is too short.
-int longest_two_bones(const Tree& t, const std::vector<int>& chain) {
-  int best = -1;
-  double best_len = -1;
-  for (size_t i = 0; i + 2 < chain.size(); ++i) {
-    const double len = t.bone(chain[i + 1]) + t.bone(chain[i + 2]);
-    if (len > best_len) best_len = len, best = static_cast<int>(i);
-  }
-  return best;
-}
-
-// The structural fallback: the hip is the joint nearest the root where three long chains branch
-// (two legs, one spine); the chest is where the spine splits into two long chains (arms) and
-// another (neck); in each limb the two longest consecutive bones are upper and lower limb. Left
-// and right come from frame 0's pose: up = chest − hip, forward = where the toes point, left =
-// up × forward (right-handed axes).
-Limbs structural_limbs(const Tree& t, const JointPositions& frame0, int* out_hip, int* out_chest) {
-  Limbs limbs;
-  auto long_children = [&](int j, int min_joints) {
-    std::vector<int> out;
-    for (int c : t.children(j))
-      if (!t.end_site(c) && t.chain_joints(c) >= min_joints) out.push_back(c);
-    return out;
-  };
-  auto chest_in = [&](int top) {
-    // Breadth first from `top`: the first joint with ≥ 2 arm-long branches and one more branch.
-    std::vector<int> queue = {top};
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int j = queue[q];
-      if (long_children(j, 3).size() >= 2 && long_children(j, 1).size() >= 3) return j;
-      for (int c : t.children(j)) queue.push_back(c);
-    }
-    return -1;
-  };
-  int hip = -1, chest = -1, spine = -1;
-  std::vector<int> legs;
-  for (int j = 0; j < t.size() && hip < 0; ++j) {
-    const std::vector<int> branches = long_children(j, 3);
-    if (branches.size() < 2) continue;
-    for (int b : branches) {
-      const int c = chest_in(b);
-      if (c < 0) continue;
-      spine = b, chest = c;
-      break;
-    }
-    if (spine < 0) continue;
-    for (int b : branches)
-      if (b != spine) legs.push_back(b);
-    // Legs that hang from a pelvis joint beside the spine (DAZ Genesis: hip → pelvis → thighs,
-    // hip → abdomen): the pelvis's long branches are the legs.
-    if (legs.size() == 1 && long_children(legs[0], 3).size() >= 2) legs = long_children(legs[0], 3);
-    std::sort(legs.begin(), legs.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
-    if (legs.size() >= 2) hip = j;
-  }
-  if (hip < 0) return limbs;
-  *out_hip = hip;
-  *out_chest = chest;
-  std::vector<int> arms = long_children(chest, 3);
-  std::sort(arms.begin(), arms.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
-  auto at = [&](int j) { return Eigen::Vector3f(frame0.block<1, 3>(0, 3 * j).transpose()); };
-  const Eigen::Vector3f up = (at(chest) - at(hip)).normalized();
-  struct Found { int top, mid, end; };
-  auto limb = [&](int branch) -> Found {
-    const std::vector<int> chain = t.longest_chain(branch);
-    const int i = longest_two_bones(t, chain);
-    if (i < 0) return {-1, -1, -1};
-    return {chain[i], chain[i + 1], chain[i + 2]};
-  };
-  const Found leg0 = limb(legs[0]), leg1 = limb(legs[1]);
-  if (leg0.top < 0 || leg1.top < 0 || arms.size() < 2) return limbs;
-  Eigen::Vector3f forward = Eigen::Vector3f::Zero();
-  for (const Found& l : {leg0, leg1}) {
-    const std::vector<int> toe = t.longest_chain(l.end);
-    forward += at(toe.back()) - at(l.end);
-  }
-  forward -= forward.dot(up) * up;
-  const Eigen::Vector3f left = up.cross(forward);
-  if (forward.norm() < 1e-6f || !left.allFinite()) return limbs;
-  const bool leg0_left = (at(leg0.top) - at(hip)).dot(left) > (at(leg1.top) - at(hip)).dot(left);
-  const Found& lleg = leg0_left ? leg0 : leg1;
-  const Found& rleg = leg0_left ? leg1 : leg0;
-  limbs.thigh[0] = rleg.top, limbs.shin[0] = rleg.mid, limbs.foot[0] = rleg.end;
-  limbs.thigh[1] = lleg.top, limbs.shin[1] = lleg.mid, limbs.foot[1] = lleg.end;
-  const Found arm0 = limb(arms[0]), arm1 = limb(arms[1]);
-  if (arm0.top < 0 || arm1.top < 0) return limbs;
-  const bool arm0_left = (at(arm0.top) - at(chest)).dot(left) > (at(arm1.top) - at(chest)).dot(left);
-  const Found& larm = arm0_left ? arm0 : arm1;
-  const Found& rarm = arm0_left ? arm1 : arm0;
-  limbs.shldr[0] = rarm.top, limbs.forearm[0] = rarm.mid, limbs.hand[0] = rarm.end;
-  limbs.shldr[1] = larm.top, limbs.forearm[1] = larm.mid, limbs.hand[1] = larm.end;
-  return limbs;
-}
+using namespace rig_structure;
 
 // Found joints per profile base word and side ("shldr" right, ...), with how each was found.
 struct Found {
@@ -338,26 +144,6 @@ struct Roles {
     return nullptr;
   }
 };
-
-// The End Site that stands for a missing end joint below `j` (a hand below the forearm of a rig
-// whose arms end in End Sites, a foot below the shin): j's children are all End Sites; of
-// several, the farthest. -1 when j has a child with channels or no child.
-int end_site_below(const Tree& t, int j) {
-  if (j < 0) return -1;
-  int best = -1;
-  for (int c : t.children(j)) {
-    if (!t.end_site(c)) return -1;
-    if (best < 0 || t.bone(c) > t.bone(best)) best = c;
-  }
-  return best;
-}
-
-// Sum of bone lengths from `ancestor` down to `j` (file units); -1 when j is not below it.
-double path_length(const Tree& t, int ancestor, int j) {
-  double len = 0;
-  for (; j >= 0 && j != ancestor; j = t.parent(j)) len += t.bone(j);
-  return j == ancestor ? len : -1;
-}
 
 Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, double neck_fraction) {
   Roles r;
