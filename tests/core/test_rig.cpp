@@ -548,7 +548,7 @@ std::string fixture_bvh(const FixtureJoint& root, int frames,
     out += "0 100 0";
     for (const std::string& name : order) {
       const Eigen::Vector3d r = pose(f, name);
-      out += " " + num(r.x()) + " " + num(r.y()) + " " + num(r.z());
+      for (int i = 0; i < 3; ++i) out.append(" ").append(num(r[i]));  // (not " " + num(): GCC 12's false -Wstringop-overflow)
     }
     out += "\n";
   }
