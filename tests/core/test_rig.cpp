@@ -606,6 +606,10 @@ TEST(RigMapping, AnArmThatEndsInAnEndSiteHasItsHandThere) {
       {"rFoot_end", "foot.R_end"}};
   for (const auto& [pj, file] : expect) EXPECT_EQ(name_of(c, m, profile, pj), file) << pj;
   EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  // Saved as a mapping file (the End Site by its name, forearm.R_end), it reads back the same.
+  auto saved = parse_user_mapping(format_user_mapping(m, c.skeleton, profile), "saved.json");
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(map_rig(c, profile, cmu_aclstm_22_aliases(), &*saved).skeleton_joint, m.skeleton_joint);
   // The same rig with every joint renamed: the structural fallback finds the same arms.
   Clip renamed = c;
   for (size_t j = 0; j < renamed.skeleton.joints.size(); ++j) {
