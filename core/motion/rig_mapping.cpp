@@ -266,7 +266,8 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, d
     MappedBy sh_how = MappedBy::kAlias;
     if (sh < 0 && limbs.shldr[s] >= 0 && t.below(limbs.shldr[s], chest)) sh = limbs.shldr[s], sh_how = MappedBy::kStructure;
     if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
-    if (sh >= 0 && t.words(sh).base == "shoulder" && t.child_toward(sh, fa) != fa && !named_collar_above(s, sh))
+    if (sh >= 0 && t.words(sh).base == "shoulder" && t.below(fa, sh) && t.child_toward(sh, fa) != fa &&
+        !named_collar_above(s, sh))
       sh = t.child_toward(sh, fa), sh_how = MappedBy::kStructure;
     if (sh >= 0) r.shldr[s] = {sh, sh_how};
     const int collar = t.child_toward(chest, sh);
