@@ -32,7 +32,10 @@ set(CORE_SOURCES
     motion/rig_clip.cpp
     motion/rig_mapping.cpp
     motion/rig_names.cpp
+    motion/rig_plausibility.cpp
     motion/rig_space.cpp
+    motion/rig_structure.cpp
+    motion/sides.cpp
     motion/synthetic.cpp
     nn/artn.cpp
     nn/artn_params.cpp

@@ -1,15 +1,20 @@
-// Rig mapping (see rig_mapping.hpp): the aliases file, the name and structural rules, the
-// structural fallback and the user's mapping file.
+// Rig mapping (see rig_mapping.hpp): the aliases file, the name and structural rules (the
+// hierarchy queries and the structural fallback are in rig_structure.hpp) and the user's mapping
+// file.
 #include "core/motion/rig_mapping.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 #include "core/io/json.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/motion/rig_names.hpp"
+#include "core/motion/rig_plausibility.hpp"
+#include "core/motion/rig_structure.hpp"
 
 namespace inbetween {
 
@@ -108,208 +113,7 @@ bool may_be_virtual(const JointProfile& profile, int k) {
 
 namespace {
 
-constexpr double kZeroBoneFraction = 1e-3;  // a bone shorter than this × the rig's size is a point
-
-// The hierarchy with the queries the rules need.
-class Tree {
- public:
-  explicit Tree(const Skeleton& s) : s_(s), children_(s.joints.size()), depth_(s.joints.size(), 0) {
-    for (size_t j = 0; j < s.joints.size(); ++j) {
-      words_.push_back(joint_words(s.joints[j].name));
-      const int p = s.joints[j].parent;
-      if (p >= 0) {
-        children_[p].push_back(static_cast<int>(j));
-        depth_[j] = depth_[p] + 1;
-      }
-    }
-    for (const auto& j : s.joints) size_ += j.offset_cm.norm();
-  }
-  int size() const { return static_cast<int>(s_.joints.size()); }
-  bool end_site(int j) const { return s_.joints[j].end_site; }
-  const JointWords& words(int j) const { return words_[j]; }
-  int depth(int j) const { return depth_[j]; }
-  int parent(int j) const { return s_.joints[j].parent; }
-  const std::vector<int>& children(int j) const { return children_[j]; }
-  double bone(int j) const { return s_.joints[j].offset_cm.norm(); }
-  double rig_size() const { return size_; }  // sum of all bone lengths (file units)
-  // j strictly below `ancestor`.
-  bool below(int j, int ancestor) const {
-    if (j < 0 || ancestor < 0) return false;
-    for (int a = parent(j); a >= 0; a = parent(a))
-      if (a == ancestor) return true;
-    return false;
-  }
-  int lca(int a, int b) const {
-    if (a < 0 || b < 0) return -1;
-    while (a != b) {
-      if (depth_[a] >= depth_[b]) a = parent(a);
-      else b = parent(b);
-      if (a < 0 || b < 0) return -1;
-    }
-    return a;
-  }
-  // The child of `ancestor` on the path down to `j` (j itself when it is a child).
-  int child_toward(int ancestor, int j) const {
-    if (!below(j, ancestor)) return -1;
-    while (parent(j) != ancestor) j = parent(j);
-    return j;
-  }
-  // Length of the longest chain below j (sum of bone lengths, file units).
-  double reach(int j) const {
-    double best = 0;
-    for (int c : children_[j]) best = std::max(best, bone(c) + reach(c));
-    return best;
-  }
-  // Joints with channels in the longest-path subtree of j (j included).
-  int chain_joints(int j) const {
-    int best = 0;
-    for (int c : children_[j])
-      if (!end_site(c)) best = std::max(best, chain_joints(c));
-    return 1 + best;
-  }
-  // The path from j down the child of longest reach at each step, to a leaf.
-  std::vector<int> longest_chain(int j) const {
-    std::vector<int> chain = {j};
-    while (!children_[j].empty()) {
-      int next = children_[j][0];
-      for (int c : children_[j])
-        if (bone(c) + reach(c) > bone(next) + reach(next)) next = c;
-      chain.push_back(next);
-      j = next;
-    }
-    return chain;
-  }
-
- private:
-  const Skeleton& s_;
-  std::vector<std::vector<int>> children_;
-  std::vector<int> depth_;
-  std::vector<JointWords> words_;
-  double size_ = 0;
-};
-
-// The first alias (in order) any joint of `side` carries, among joints that pass `ok`; of several
-// such joints, the one nearest the root. -1 when none.
-template <class Ok>
-int find_alias(const Tree& t, Side side, const std::vector<std::string>* aliases, Ok ok) {
-  if (!aliases) return -1;
-  for (const std::string& alias : *aliases) {
-    int best = -1;
-    for (int j = 0; j < t.size(); ++j) {
-      if (t.end_site(j) || t.words(j).side != side || t.words(j).base != alias || !ok(j)) continue;
-      if (best < 0 || t.depth(j) < t.depth(best)) best = j;
-    }
-    if (best >= 0) return best;
-  }
-  return -1;
-}
-
-// Role results per side: index 0 = right, 1 = left (the profile's r/l prefixes).
-struct Limbs {
-  int thigh[2] = {-1, -1}, shin[2] = {-1, -1}, foot[2] = {-1, -1};
-  int shldr[2] = {-1, -1}, forearm[2] = {-1, -1}, hand[2] = {-1, -1};
-  bool complete() const {
-    for (int s = 0; s < 2; ++s)
-      if (thigh[s] < 0 || shin[s] < 0 || foot[s] < 0 || forearm[s] < 0 || hand[s] < 0) return false;
-    return true;
-  }
-};
-
-// Two consecutive bones of the chain with the largest summed length: returns i so that chain[i]
-// → chain[i+1] → chain[i+2] are upper limb, lower limb and the end joint (hip–knee–ankle,
-// shoulder–elbow–wrist); -1 when the chain is too short.
-int longest_two_bones(const Tree& t, const std::vector<int>& chain) {
-  int best = -1;
-  double best_len = -1;
-  for (size_t i = 0; i + 2 < chain.size(); ++i) {
-    if (t.end_site(chain[i + 2])) continue;
-    const double len = t.bone(chain[i + 1]) + t.bone(chain[i + 2]);
-    if (len > best_len) best_len = len, best = static_cast<int>(i);
-  }
-  return best;
-}
-
-// The structural fallback: the hip is the joint nearest the root where three long chains branch
-// (two legs, one spine); the chest is where the spine splits into two long chains (arms) and
-// another (neck); in each limb the two longest consecutive bones are upper and lower limb. Left
-// and right come from frame 0's pose: up = chest − hip, forward = where the toes point, left =
-// up × forward (right-handed axes).
-Limbs structural_limbs(const Tree& t, const JointPositions& frame0, int* out_hip, int* out_chest) {
-  Limbs limbs;
-  auto long_children = [&](int j, int min_joints) {
-    std::vector<int> out;
-    for (int c : t.children(j))
-      if (!t.end_site(c) && t.chain_joints(c) >= min_joints) out.push_back(c);
-    return out;
-  };
-  auto chest_in = [&](int top) {
-    // Breadth first from `top`: the first joint with ≥ 2 arm-long branches and one more branch.
-    std::vector<int> queue = {top};
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int j = queue[q];
-      if (long_children(j, 3).size() >= 2 && long_children(j, 1).size() >= 3) return j;
-      for (int c : t.children(j)) queue.push_back(c);
-    }
-    return -1;
-  };
-  int hip = -1, chest = -1, spine = -1;
-  std::vector<int> legs;
-  for (int j = 0; j < t.size() && hip < 0; ++j) {
-    const std::vector<int> branches = long_children(j, 3);
-    if (branches.size() < 2) continue;
-    for (int b : branches) {
-      const int c = chest_in(b);
-      if (c < 0) continue;
-      spine = b, chest = c;
-      break;
-    }
-    if (spine < 0) continue;
-    for (int b : branches)
-      if (b != spine) legs.push_back(b);
-    // Legs that hang from a pelvis joint beside the spine (DAZ Genesis: hip → pelvis → thighs,
-    // hip → abdomen): the pelvis's long branches are the legs.
-    if (legs.size() == 1 && long_children(legs[0], 3).size() >= 2) legs = long_children(legs[0], 3);
-    std::sort(legs.begin(), legs.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
-    if (legs.size() >= 2) hip = j;
-  }
-  if (hip < 0) return limbs;
-  *out_hip = hip;
-  *out_chest = chest;
-  std::vector<int> arms = long_children(chest, 3);
-  std::sort(arms.begin(), arms.end(), [&](int a, int b) { return t.reach(a) > t.reach(b); });
-  auto at = [&](int j) { return Eigen::Vector3f(frame0.block<1, 3>(0, 3 * j).transpose()); };
-  const Eigen::Vector3f up = (at(chest) - at(hip)).normalized();
-  struct Found { int top, mid, end; };
-  auto limb = [&](int branch) -> Found {
-    const std::vector<int> chain = t.longest_chain(branch);
-    const int i = longest_two_bones(t, chain);
-    if (i < 0) return {-1, -1, -1};
-    return {chain[i], chain[i + 1], chain[i + 2]};
-  };
-  const Found leg0 = limb(legs[0]), leg1 = limb(legs[1]);
-  if (leg0.top < 0 || leg1.top < 0 || arms.size() < 2) return limbs;
-  Eigen::Vector3f forward = Eigen::Vector3f::Zero();
-  for (const Found& l : {leg0, leg1}) {
-    const std::vector<int> toe = t.longest_chain(l.end);
-    forward += at(toe.back()) - at(l.end);
-  }
-  forward -= forward.dot(up) * up;
-  const Eigen::Vector3f left = up.cross(forward);
-  if (forward.norm() < 1e-6f || !left.allFinite()) return limbs;
-  const bool leg0_left = (at(leg0.top) - at(hip)).dot(left) > (at(leg1.top) - at(hip)).dot(left);
-  const Found& lleg = leg0_left ? leg0 : leg1;
-  const Found& rleg = leg0_left ? leg1 : leg0;
-  limbs.thigh[0] = rleg.top, limbs.shin[0] = rleg.mid, limbs.foot[0] = rleg.end;
-  limbs.thigh[1] = lleg.top, limbs.shin[1] = lleg.mid, limbs.foot[1] = lleg.end;
-  const Found arm0 = limb(arms[0]), arm1 = limb(arms[1]);
-  if (arm0.top < 0 || arm1.top < 0) return limbs;
-  const bool arm0_left = (at(arm0.top) - at(chest)).dot(left) > (at(arm1.top) - at(chest)).dot(left);
-  const Found& larm = arm0_left ? arm0 : arm1;
-  const Found& rarm = arm0_left ? arm1 : arm0;
-  limbs.shldr[0] = rarm.top, limbs.forearm[0] = rarm.mid, limbs.hand[0] = rarm.end;
-  limbs.shldr[1] = larm.top, limbs.forearm[1] = larm.mid, limbs.hand[1] = larm.end;
-  return limbs;
-}
+using namespace rig_structure;
 
 // Found joints per profile base word and side ("shldr" right, ...), with how each was found.
 struct Found {
@@ -341,7 +145,7 @@ struct Roles {
   }
 };
 
-Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
+Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases, double neck_fraction) {
   Roles r;
   auto A = [&](const char* base) { return aliases.find(base); };
   auto any = [](int) { return true; };
@@ -352,37 +156,71 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
     return Found{j, alias ? MappedBy::kAlias : otherwise};
   };
   const Side sides[2] = {Side::kRight, Side::kLeft};
+  // The name pass: forearm and thigh by alias, the joints below them by alias below them; an End
+  // Site stands for a hand or foot no name gives.
   Limbs limbs;
+  Limbs how;  // MappedBy per role, as int
+  auto set = [&](int* role, int* role_how, int j, MappedBy m) {
+    *role = j;
+    *role_how = j < 0 ? static_cast<int>(MappedBy::kMissing) : static_cast<int>(m);
+  };
   for (int s = 0; s < 2; ++s) {
-    limbs.forearm[s] = find_alias(t, sides[s], A("forearm"), any);
+    set(&limbs.forearm[s], &how.forearm[s], find_alias(t, sides[s], A("forearm"), any), MappedBy::kAlias);
     const int fa = limbs.forearm[s];
-    limbs.hand[s] = find_alias(t, sides[s], A("hand"), [&](int j) { return t.below(j, fa); });
-    limbs.thigh[s] = find_alias(t, sides[s], A("thigh"), any);
+    set(&limbs.hand[s], &how.hand[s], find_alias(t, sides[s], A("hand"), [&](int j) { return t.below(j, fa); }), MappedBy::kAlias);
+    if (limbs.hand[s] < 0) set(&limbs.hand[s], &how.hand[s], end_site_below(t, fa), MappedBy::kStructure);
+    set(&limbs.thigh[s], &how.thigh[s], find_alias(t, sides[s], A("thigh"), any), MappedBy::kAlias);
     const int th = limbs.thigh[s];
-    limbs.shin[s] = find_alias(t, sides[s], A("shin"), [&](int j) { return t.below(j, th); });
+    set(&limbs.shin[s], &how.shin[s], find_alias(t, sides[s], A("shin"), [&](int j) { return t.below(j, th); }), MappedBy::kAlias);
     const int sh = limbs.shin[s];
-    limbs.foot[s] = find_alias(t, sides[s], A("foot"), [&](int j) { return t.below(j, sh); });
+    set(&limbs.foot[s], &how.foot[s], find_alias(t, sides[s], A("foot"), [&](int j) { return t.below(j, sh); }), MappedBy::kAlias);
+    if (limbs.foot[s] < 0) set(&limbs.foot[s], &how.foot[s], end_site_below(t, sh), MappedBy::kStructure);
   }
-  MappedBy limb_how = MappedBy::kAlias;
-  int struct_hip = -1, struct_chest = -1;
+  // The structural fallback, per limb: a limb the names did not find whole takes the structure's
+  // joints for the roles the names left empty, when the structure's limb holds the joints the
+  // names found in the same roles.
   if (!limbs.complete() && clip.frame_count() > 0) {
     JointPositions frame0(1, 3 * t.size());
     forward_kinematics_frame(clip.skeleton, clip.channels.row(0).data(), frame0.data());
-    Limbs s = structural_limbs(t, frame0, &struct_hip, &struct_chest);
-    if (s.complete()) limbs = s, limb_how = MappedBy::kStructure;
+    int struct_hip = -1, struct_chest = -1;
+    const Limbs st = structural_limbs(t, frame0, &struct_hip, &struct_chest);
+    auto fill = [&](int* role, int* role_how, int found) {
+      if (*role < 0 && found >= 0) set(role, role_how, found, MappedBy::kStructure);
+    };
+    auto agrees = [](std::initializer_list<std::pair<int, int>> named_and_structural) {
+      for (auto [named, structural] : named_and_structural)
+        if (named >= 0 && named != structural) return false;
+      return true;
+    };
+    for (int s = 0; s < 2; ++s) {
+      if ((limbs.forearm[s] < 0 || limbs.hand[s] < 0) &&
+          agrees({{limbs.forearm[s], st.forearm[s]}, {limbs.hand[s], st.hand[s]}})) {
+        fill(&limbs.shldr[s], &how.shldr[s], st.shldr[s]);
+        fill(&limbs.forearm[s], &how.forearm[s], st.forearm[s]);
+        fill(&limbs.hand[s], &how.hand[s], st.hand[s]);
+      }
+      if ((limbs.thigh[s] < 0 || limbs.shin[s] < 0 || limbs.foot[s] < 0) &&
+          agrees({{limbs.thigh[s], st.thigh[s]}, {limbs.shin[s], st.shin[s]}, {limbs.foot[s], st.foot[s]}})) {
+        fill(&limbs.thigh[s], &how.thigh[s], st.thigh[s]);
+        fill(&limbs.shin[s], &how.shin[s], st.shin[s]);
+        fill(&limbs.foot[s], &how.foot[s], st.foot[s]);
+      }
+    }
   }
+  auto found = [](int j, int m) { return Found{j, j < 0 ? MappedBy::kMissing : static_cast<MappedBy>(m)}; };
   for (int s = 0; s < 2; ++s) {
-    r.forearm[s] = {limbs.forearm[s], limbs.forearm[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.hand[s] = {limbs.hand[s], limbs.hand[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.thigh[s] = {limbs.thigh[s], limbs.thigh[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.shin[s] = {limbs.shin[s], limbs.shin[s] < 0 ? MappedBy::kMissing : limb_how};
-    r.foot[s] = {limbs.foot[s], limbs.foot[s] < 0 ? MappedBy::kMissing : limb_how};
+    r.forearm[s] = found(limbs.forearm[s], how.forearm[s]);
+    r.hand[s] = found(limbs.hand[s], how.hand[s]);
+    r.thigh[s] = found(limbs.thigh[s], how.thigh[s]);
+    r.shin[s] = found(limbs.shin[s], how.shin[s]);
+    r.foot[s] = found(limbs.foot[s], how.foot[s]);
   }
-  // Chest: where the two arms meet.
-  const int chest = t.lca(limbs.forearm[0], limbs.forearm[1]);
-  r.chest = tag(chest, "chest", MappedBy::kStructure);
+  // Chest: where the two arms meet; a rig without arms: by name.
+  int chest = t.lca(limbs.forearm[0], limbs.forearm[1]);
+  if (chest >= 0) r.chest = tag(chest, "chest", MappedBy::kStructure);
+  else if ((chest = find_alias(t, Side::kNone, A("chest"), any)) >= 0) r.chest = {chest, MappedBy::kAlias};
   // Head: by name below the chest, else the deepest joint of the chest's branch that holds no arm.
-  int head = find_alias(t, Side::kNone, A("head"), [&](int j) { return t.below(j, chest); });
+  int head = find_alias(t, Side::kNone, A("head"), [&](int j) { return chest < 0 || t.below(j, chest); });
   MappedBy head_how = MappedBy::kAlias;
   if (head < 0 && chest >= 0) {
     int branch = -1;  // the chest's longest branch that holds no arm
@@ -399,30 +237,56 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
     head_how = MappedBy::kStructure;
   }
   if (head >= 0) r.head = {head, head_how};
-  const int neck = t.child_toward(chest, head);
-  if (neck >= 0 && neck != head) r.neck = tag(neck, "neck", MappedBy::kStructure);
-  else if (neck == head && head >= 0) r.neck = {-1, MappedBy::kVirtual};
-  // Upper arm between chest and forearm (by alias, else the forearm's parent); collar above it.
+  // Neck: of the joints between chest and head, the one whose distance from the chest along the
+  // bones, as a fraction of chest → head, is nearest the profile's (Neck and Neck1 of CMU's
+  // cgspeed files: Neck sits on the chest, Neck1 halfway up). None between them: virtual.
+  if (chest >= 0 && head >= 0 && t.below(head, chest)) {
+    const double whole = path_length(t, chest, head);
+    int neck = -1;
+    double best = 0;
+    for (int j = t.parent(head); j != chest; j = t.parent(j)) {
+      const double off = std::abs((whole > 0 ? path_length(t, chest, j) / whole : 0) - neck_fraction);
+      if (neck < 0 || off <= best) neck = j, best = off;
+    }
+    r.neck = neck >= 0 ? tag(neck, "neck", MappedBy::kStructure) : Found{-1, MappedBy::kVirtual};
+  } else if (head >= 0 && chest < 0) {
+    r.neck = tag(find_alias(t, Side::kNone, A("neck"), [&](int j) { return t.below(head, j); }), "neck", MappedBy::kAlias);
+  }
+  // Upper arm between chest and forearm (by alias, else the structure's, else the forearm's
+  // parent); collar above it. A "shoulder" (Rigify's shoulder.R, Mixamo's RightShoulder) with
+  // joints between it and the forearm and no collar or clavicle above it is the collar.
+  auto named_collar_above = [&](int s, int j) {
+    for (int a = t.parent(j); a >= 0 && a != chest; a = t.parent(a))
+      if (t.words(a).side == sides[s] && (t.words(a).base == "collar" || t.words(a).base == "clavicle")) return true;
+    return false;
+  };
   for (int s = 0; s < 2; ++s) {
     const int fa = limbs.forearm[s];
-    int sh = limbs.shldr[s];
-    MappedBy sh_how = limb_how;
-    if (limb_how == MappedBy::kAlias || sh < 0) {
-      sh = find_alias(t, sides[s], A("shldr"), [&](int j) { return t.below(j, chest) && t.below(fa, j); });
-      sh_how = MappedBy::kAlias;
-      if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
-    }
+    int sh = find_alias(t, sides[s], A("shldr"), [&](int j) { return t.below(j, chest) && t.below(fa, j); });
+    MappedBy sh_how = MappedBy::kAlias;
+    if (sh < 0 && limbs.shldr[s] >= 0 && t.below(limbs.shldr[s], chest)) sh = limbs.shldr[s], sh_how = MappedBy::kStructure;
+    if (sh < 0 && fa >= 0 && t.below(t.parent(fa), chest)) sh = t.parent(fa), sh_how = MappedBy::kStructure;
+    if (sh >= 0 && t.words(sh).base == "shoulder" && t.below(fa, sh) && t.child_toward(sh, fa) != fa &&
+        !named_collar_above(s, sh))
+      sh = t.child_toward(sh, fa), sh_how = MappedBy::kStructure;
     if (sh >= 0) r.shldr[s] = {sh, sh_how};
     const int collar = t.child_toward(chest, sh);
     if (collar >= 0 && collar != sh) r.collar[s] = tag(collar, "collar", MappedBy::kStructure);
     else if (sh >= 0) r.collar[s] = {-1, MappedBy::kVirtual};
   }
-  // Hip: where the legs and the spine meet. Buttocks between it and the thighs; toe tips at the
-  // end of the longest chain below each foot.
+  // Hip: where the legs and the spine meet; without legs or spine (a partial rig) by name, above
+  // the chest when there is one.
   int hip = t.lca(t.lca(limbs.thigh[0], limbs.thigh[1]), chest);
-  if (hip < 0)  // no legs (an upper-body rig): the hip by name, above the chest
-    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest >= 0 && t.below(chest, j); });
-  r.hip = tag(hip, "hip", MappedBy::kStructure);
+  if (hip >= 0) {
+    r.hip = tag(hip, "hip", MappedBy::kStructure);
+  } else {
+    hip = find_alias(t, Side::kNone, A("hip"), [&](int j) { return chest < 0 || t.below(chest, j); });
+    if (hip >= 0) r.hip = {hip, MappedBy::kAlias};
+  }
+  // Buttocks between the hip and the thighs; toe tips at the end of the longest chain below each
+  // foot. A buttock, collar or neck of zero length is still the file's joint: the model's own
+  // collars and buttocks are joints too, and retargeting places a joint that sits on its parent
+  // from its neighbours (retarget.hpp to_model).
   for (int s = 0; s < 2; ++s) {
     const int th = limbs.thigh[s];
     const int b = t.child_toward(hip, th);
@@ -433,12 +297,23 @@ Roles find_roles(const Tree& t, const Clip& clip, const JointAliases& aliases) {
   }
   // One pelvis joint that holds both thighs is no buttock of either side: both are virtual.
   if (r.buttock[0].joint >= 0 && r.buttock[0].joint == r.buttock[1].joint) r.buttock[0] = r.buttock[1] = {-1, MappedBy::kVirtual};
-  // A buttock, collar or neck of zero length sits on its parent: it says nothing about the
-  // body, so it is placed like a missing one.
-  const double zero = kZeroBoneFraction * t.rig_size();
-  for (Found* f : {&r.neck, &r.collar[0], &r.collar[1], &r.buttock[0], &r.buttock[1]})
-    if (f->joint >= 0 && t.bone(f->joint) <= zero) *f = {-1, MappedBy::kVirtual};
   return r;
+}
+
+// Where the profile's neck sits between its chest and head along the bones (0 = on the chest,
+// 1 = on the head), from its rest offsets; a profile of names only (rest offsets 0) has the
+// model's: standard.bvh's chest → neck 22.30 cm, neck → head 7.18 cm.
+constexpr double kStandardNeckFraction = 22.30 / (22.30 + 7.18);
+double neck_fraction(const JointProfile& p) {
+  for (int k = 1; k < p.joint_count(); ++k) {
+    if (joint_words(p.joint_names[k]).base != "neck") continue;
+    for (int c = 0; c < p.joint_count(); ++c) {
+      if (p.parents[c] != k || joint_words(p.joint_names[c]).base != "head") continue;
+      const double down = p.rest_offsets_cm.row(k).norm(), up = p.rest_offsets_cm.row(c).norm();
+      if (down + up > 0) return down / (down + up);
+    }
+  }
+  return kStandardNeckFraction;
 }
 
 // Nearest profile ancestor of k that is mapped to a file joint.
@@ -467,7 +342,7 @@ RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAli
     std::fill(m.how.begin(), m.how.end(), MappedBy::kName);
   } else {
     const Tree t(s);
-    const Roles roles = find_roles(t, clip, aliases);
+    const Roles roles = find_roles(t, clip, aliases, neck_fraction(profile));
     for (int k = 0; k < J; ++k) {
       const Found* f = roles.role(joint_words(profile.joint_names[k]));
       // A profile joint no rule knows (another profile) is found by its own name only.
@@ -537,6 +412,7 @@ RigMapping map_rig(const Clip& clip, const JointProfile& profile, const JointAli
       if (mapped_ancestor(profile, m, k) < 0 || !child_mapped)
         m.problems.push_back(profile.joint_names[k] + " cannot be placed: the joints around it are not mapped");
     }
+  check_limb_proportions(clip, profile, m);
   return m;
 }
 
