@@ -394,7 +394,11 @@ TEST(ModelSwitch, ClipsTheNewModelCannotUseStayAndUndoBringsThemBack) {
 // the keys stay as they were. (A 240 fps rig the model cannot use counts its own frames; once
 // usable it is seen at the model's 30 fps, where keys over 11 file frames span 2 frames, fewer
 // than a transition's 3.)
-TEST(Mapping, APickTheKeysCannotFollowChangesNothing) {
+// A mapping pick on a clip at another rate than the model's: the keys stay at the same file
+// frames and the whole pick is taken (when the keys could not follow, remap_clip puts the entry
+// back as it was: all or nothing). Before keys counted the file's own frames, this pick moved a
+// 240 fps clip's keys 0 … 10 into a 30 fps view of 5 frames and was committed half-way.
+TEST(Mapping, APickOnAClipAtAnotherRateKeepsTheKeysAtTheirFileFrames) {
   auto slow = std::make_shared<Model>(*fixture().model);
   slow->info.fps = 30;
   StudioState s;
@@ -409,16 +413,14 @@ TEST(Mapping, APickTheKeysCannotFollowChangesNothing) {
   ASSERT_TRUE(r.is_ok()) << r.message();
   ASSERT_FALSE(s.clips()[*r].model_can_use()) << "the test needs a rig the model cannot use";
   ASSERT_TRUE(s.set_keys_from_clip(*r, 0, 10).is_ok());
-  const KeyState keys = s.keys();
-  const UserMapping before = s.clips()[*r].user_mapping;
   const int shoulder = s.clips()[*r].rig->clip.skeleton.find("lShldr");
   const Status st = s.set_clip_mapping(*r, joint(s.profile(), "lShldr"), shoulder);
-  ASSERT_FALSE(st.is_ok());
-  EXPECT_NE(st.message().find("lShldr"), std::string::npos) << st.message();
-  EXPECT_EQ(s.clips()[*r].user_mapping.joints, before.joints);
-  EXPECT_FALSE(s.clips()[*r].model_can_use());
-  EXPECT_EQ(s.clips()[*r].clip.frame_count(), 40);
-  EXPECT_TRUE(s.keys() == keys);
+  ASSERT_TRUE(st.is_ok()) << st.message();
+  EXPECT_TRUE(s.clips()[*r].model_can_use());
+  EXPECT_EQ(s.clips()[*r].clip.frame_count(), 40);  // the file's frames, whatever the model's rate
+  EXPECT_EQ(s.keys().clip, *r);
+  EXPECT_EQ(s.keys().start, 0);
+  EXPECT_EQ(s.keys().end, 10);
 }
 
 // Keys taken from a rig the model cannot use, then a model of the same skeleton with another f:
