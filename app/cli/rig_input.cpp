@@ -44,7 +44,11 @@ Result<RigInput> read_rig_input(const std::string& path, const JointProfile& pro
   std::optional<UserMapping> user;
   auto o = rig_options(flags, user);
   if (!o) return o.error();
-  return read_rig_clip(path, profile, *o);
+  auto rig = read_rig_clip(path, profile, *o);
+  // Odd limb proportions are not an error but the user should know (core/motion/rig_plausibility).
+  if (rig)
+    for (const std::string& w : rig->mapping.warnings) std::fprintf(stderr, "%s: mapping warning: %s\n", path.c_str(), w.c_str());
+  return rig;
 }
 
 Result<std::vector<MotionClip>> read_rig_inputs(const std::vector<std::filesystem::path>& paths,

@@ -178,6 +178,10 @@ inbetween_cli_test(info_end_site_hand 0
 inbetween_cli_test(info_left_right_warning 0
                    "mapping onto cmu-aclstm-22: usable.*mapping warning: the left forearm lForeArm → lHand \\(forearm.L → forearm.L_end\\) is 1.40× as long as the right forearm"
                    info rigify_long_left_forearm.bvh)
+inbetween_cli_test(render_prints_the_mapping_warning 0
+                   "rigify_long_left_forearm.bvh: mapping warning: the left forearm .* is 1.40× as long as the right forearm"
+                   render --mode pose --clip rigify_long_left_forearm.bvh --out ${scratch}/rigify-warning.png)
+set_tests_properties(cli.render_prints_the_mapping_warning PROPERTIES DEPENDS cli.info_left_right_warning)
 inbetween_cli_test(info_partial_rig_maps_what_it_has 0
                    "hip +<- hip +\\(name\\).*chest +<- chest +\\(name\\).*neck +<- neck +\\(name\\).*head +<- head +\\(name\\).*missing: rCollar, rShldr, rForeArm, rHand, lCollar.*lFoot_end\n"
                    info sl_upper_body.bvh)

@@ -233,6 +233,7 @@ Result<int> StudioState::load_clip(const std::filesystem::path& path, const User
            "(Inspector > Mapping, or a mapping file).");
   }
   if (view.frame_count() < 1) return Error{path.string() + ": the file has no frames (MOTION says 'Frames: 0')"};
+  for (const std::string& w : rig->mapping.warnings) report(path.filename().string() + ": mapping warning: " + w);
   clips_.push_back({path, std::move(view), std::make_shared<const RigClip>(std::move(*rig)),
                     o.user ? *o.user : UserMapping{}});
   return static_cast<int>(clips_.size()) - 1;
