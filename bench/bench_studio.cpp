@@ -72,8 +72,9 @@ void stop(pid_t pid) {
   waitpid(pid, nullptr, 0);
 }
 
-// Idle CPU: Xvfb on a free display, the studio on clip 03 at start 200, paused by Space.
-int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
+// Idle CPU: Xvfb on a free display, the studio on the clip (default 03) at --start (default 200),
+// paused by Space.
+int idle_bench(const fs::path& studio, const fs::path& clip, const std::string& start_frame, int seconds) {
   const char* xdotool = "/usr/bin/xdotool";
   if (!fs::exists("/usr/bin/Xvfb") || !fs::exists(xdotool))
     return std::fprintf(stderr, "bench_studio: idle CPU needs Xvfb and xdotool (apt-get install xvfb xdotool)\n"), 1;
@@ -91,7 +92,7 @@ int idle_bench(const fs::path& studio, const fs::path& clip, int seconds) {
   fs::create_directories(home);
   const std::vector<std::string> env{display, "HOME=" + home.string(), "XDG_CONFIG_HOME=" + home.string()};
   std::vector<std::string> args{studio.string(), "--width", "1280", "--height", "720"};
-  if (fs::exists(clip)) args.insert(args.end(), {"--clip", clip.string(), "--start", "200"});
+  if (fs::exists(clip)) args.insert(args.end(), {"--clip", clip.string(), "--start", start_frame});
   const pid_t app = start(args, env);
   std::this_thread::sleep_for(std::chrono::seconds(kWarmupSeconds));
   // Over the panes, then a held Space (ImGui samples keys once a frame): pause.
@@ -166,5 +167,5 @@ int main(int argc, char** argv) {
                 static_cast<int>(value("\"panes\"")), fps, fps / 60.0, value("edit_to_panes_ms_mean"),
                 value("edit_to_panes_ms_max"));
   }
-  return idle_bench(studio, clip, idle_seconds);
+  return idle_bench(studio, clip, start, idle_seconds);
 }
