@@ -4,6 +4,7 @@
 // units and up-axis guesses, retargeting and the fit back to channels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -19,6 +20,7 @@
 #include "core/motion/rig_names.hpp"
 #include "core/motion/rig_plausibility.hpp"
 #include "core/motion/rig_space.hpp"
+#include "core/transition.hpp"
 #include "test_support.hpp"
 
 namespace inbetween {
@@ -904,6 +906,61 @@ TEST(ClipTransition, EveryMethodKeepsTheKeysOnAForeignSkeleton) {
   auto bad = clip_transition(*clip, all, nullptr, nullptr, nullptr, 1060, 1070);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.message().find("frames 0 … 1063"), std::string::npos) << bad.message();
+}
+
+// Left stays left on a foreign skeleton, checked against the body itself, not the names: (a) in
+// what the model sees (to_model of frame 0) the model's left shoulder and thigh lie on the body's
+// geometric left, up × forward with up = chest − hip and forward = where the toes point, on every
+// zoo rig the model can use; (b) through the whole transition (keys → network → fit back onto the
+// clip's skeleton), the generated left hand is nearer the capture's left hand than its right.
+TEST(ClipTransition, LeftStaysLeftOnForeignSkeletons) {
+  INBETWEEN_REQUIRE_ZOO();
+  auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/general.safetensors");
+  ASSERT_TRUE(model) << model.message();
+  const JointProfile& profile = model->info.profile;
+  auto k = [&](const char* name) { return static_cast<int>(std::find(profile.joint_names.begin(), profile.joint_names.end(), name) - profile.joint_names.begin()); };
+  auto at = [](const JointPositions& p, Eigen::Index row, int j) { return Eigen::Vector3f(p.block<1, 3>(row, 3 * j).transpose()); };
+  int checked = 0;
+  for (const ZooFacts& f : zoo_facts()) {
+    auto clip = read_bvh(test::zoo_dir() / f.file);
+    ASSERT_TRUE(clip) << clip.message();
+    const JointPositions all = forward_kinematics(*clip);
+    const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+    if (!m.usable()) continue;
+    auto space = rig_space(*clip, all, profile, m);
+    ASSERT_TRUE(space) << space.message();
+    auto r = make_retarget(*clip, profile, m, *space);
+    ASSERT_TRUE(r) << f.file << ": " << r.message();
+    const JointPositions mp = to_model(*r, all.topRows(1));
+    const Eigen::Vector3f up = at(mp, 0, k("chest")) - at(mp, 0, k("hip"));
+    Eigen::Vector3f forward = (at(mp, 0, k("lFoot_end")) - at(mp, 0, k("lFoot"))) + (at(mp, 0, k("rFoot_end")) - at(mp, 0, k("rFoot")));
+    forward.y() = 0;
+    const Eigen::Vector3f left = up.cross(forward).normalized();
+    EXPECT_GT((at(mp, 0, k("lShldr")) - at(mp, 0, k("rShldr"))).dot(left), 0.0f) << f.file << ": the shoulders are swapped";
+    EXPECT_GT((at(mp, 0, k("lThigh")) - at(mp, 0, k("rThigh"))).dot(left), 0.0f) << f.file << ": the thighs are swapped";
+    ++checked;
+  }
+  EXPECT_GE(checked, 8) << "too few zoo rigs the model can use";
+
+  auto clip = read_bvh(test::zoo_dir() / "pymo_walk_120fps.bvh");
+  ASSERT_TRUE(clip);
+  const JointPositions all = forward_kinematics(*clip);
+  const RigMapping m = map_rig(*clip, profile, cmu_aclstm_22_aliases());
+  auto space = rig_space(*clip, all, profile, m);
+  ASSERT_TRUE(space);
+  auto r = make_retarget(*clip, profile, m, *space);
+  ASSERT_TRUE(r) << r.message();
+  TransitionGenerator gen(*model);
+  auto t = clip_transition(*clip, all, &*r, &gen, &model->info, 100, 220);  // 1 s at 120 fps
+  ASSERT_TRUE(t) << t.message();
+  const int lh = m.skeleton_joint[k("lHand")], rh = m.skeleton_joint[k("rHand")];
+  ASSERT_GE(lh, 0);
+  ASSERT_GE(rh, 0);
+  for (int row : {30, 60, 90}) {
+    const Eigen::Vector3f gen_left = at(t->artn_plus, row, lh);
+    EXPECT_LT((gen_left - at(t->truth, row, lh)).norm(), (gen_left - at(t->truth, row, rh)).norm())
+        << "row " << row << ": the generated left hand is on the capture's right";
+  }
 }
 
 // Export: the fitted channels spliced into the clip and written as BVH read back with every
