@@ -69,6 +69,12 @@ int cmd_eval(const Argv& argv) {
                                      std::to_string(shortest_frames(model->info)) + ", " + std::to_string(model->info.frames) + "]");
     options->frames = length;
   }
+  // Naming the clip to evaluate (--test-clip with --on test, --validation-clip with --on
+  // validation) is the whole split the user wants: the model's other named clip need not be among
+  // the inputs (a user's own clips with a model whose recipe names the training data's).
+  if (on == "test" && set.given("--test-clip") && !set.given("--validation-clip"))
+    options->validation_clip.clear(), options->validation_clips = 0;
+  if (on == "validation" && set.given("--validation-clip") && !set.given("--test-clip")) options->test_clip.clear();
   const DatasetOptions o = *options;
 
   auto clips = read_rig_inputs(*paths, model->info.profile, rig);

@@ -231,6 +231,15 @@ inbetween_cli_test(render_pose_of_a_short_clip 0 "wrote .*pose12.png: pose, .*fr
                    render --mode pose --clip ${scratch}/five-fps.bvh --out ${scratch}/pose12.png)
 inbetween_cli_test(render_pose_two_frames_names_the_methods 2 "has 2 frames from --start 0, too few for a transition \\(3\\); --mode pose draws it with --methods gt"
                    render --mode pose --clip ${scratch}/two-frame-pose.bvh --methods gt,inter --out ${scratch}/pose2.png)
+# A user's own clip named as the test clip, with a model whose recipe names other clips.
+# (Registered where the data is: the copy is made when CMake configures.)
+if(EXISTS ${INBETWEEN_DATA_DIR}/indian/04.bvh)
+  file(MAKE_DIRECTORY ${scratch}/own)
+  file(COPY_FILE ${INBETWEEN_DATA_DIR}/indian/04.bvh ${scratch}/own/15.bvh ONLY_IF_DIFFERENT)
+  inbetween_cli_test(eval_own_test_clip 0 "test animations \\(file, test clip 15.bvh split\\)"
+                     eval --model ${PROJECT_SOURCE_DIR}/assets/models/indian-30.safetensors --test-clip 15.bvh
+                     ${scratch}/own/15.bvh --stride 60)
+endif()
 inbetween_cli_test(eval_bad_handover 2 "flag --handover: 'soft' is not one of hard, blend"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --handover soft)
 inbetween_cli_test(export_needs_out nonzero "--out OUT.bvh is required" export --clip x.bvh)
