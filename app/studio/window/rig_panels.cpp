@@ -28,7 +28,8 @@ void draw_export_window(App& app) {
   ExportChoice& c = app.export_choice;
   ImGui::TextUnformatted("Method");
   const std::pair<Method, const char*> methods[] = {
-      {Method::kInter, "INTER"}, {Method::kHermite, "HERMITE"}, {Method::kArtn, "ARTN"}, {Method::kArtnPlus, "ARTN+"}};
+      {Method::kInter, "INTER"}, {Method::kSlerp, "SLERP"}, {Method::kHermite, "HERMITE"}, {Method::kArtn, "ARTN"},
+      {Method::kArtnPlus, "ARTN+"}};
   for (const auto& [m, label] : methods) {
     ImGui::SameLine();
     if (ImGui::RadioButton(label, c.method == m)) c.method = m;
