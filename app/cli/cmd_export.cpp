@@ -60,7 +60,11 @@ int cmd_export(const Argv& argv) {
   if (clip_path.empty()) return usage_error("export", "--clip is required (a .bvh file)");
   if (out.empty()) return usage_error("export", "--out OUT.bvh is required");
   if (set.given("--end") && set.given("--frames")) return usage_error("export", "give --end or --frames, not both");
-  auto model = load_model(model_path);
+  // INTER, HERMITE and SLERP need the model's profile (the mapping) and default span, not its
+  // network: their export does not read the weights (a model whose weights are damaged still serves).
+  const Method m = method_named(method_text);
+  const bool learned = m == Method::kArtn || m == Method::kArtnPlus;
+  auto model = load_model(model_path, learned ? ModelPart::kAll : ModelPart::kInfoOnly);
   if (!model) return fail("export", model.message());
   handover.apply(*model);
   auto rig = read_rig_input(clip_path, model->info.profile, rig_flags);
@@ -83,8 +87,6 @@ int cmd_export(const Argv& argv) {
   }
   if (Status s = check_range("--end", end, start + 2, n - 1); !s)
     return usage_error("export", s.message() + " (the clip has " + std::to_string(n) + " frames)");
-  const Method m = method_named(method_text);
-  const bool learned = m == Method::kArtn || m == Method::kArtnPlus;
   if (learned && !rig->retarget)
     return fail("export", mapping_error(rig->mapping, model->info.profile, clip.source) +
                               " (--method inter or hermite still export on this skeleton; or give --mapping)");

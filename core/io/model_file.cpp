@@ -178,7 +178,7 @@ Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype) {
   return d;
 }
 
-Result<Model> model_from_tensors(const TensorDict& d, const std::string& source) {
+Result<Model> model_from_tensors(const TensorDict& d, const std::string& source, ModelPart part) {
   MetaReader r{d, source};
   auto format = r.str("format");
   if (!format) return format.error();
@@ -289,6 +289,7 @@ Result<Model> model_from_tensors(const TensorDict& d, const std::string& source)
   i.licence = r.str("licence").is_ok() ? *r.str("licence") : "";
   if (auto s = validate(i, net_shape, source); !s) return Error{s.message()};
 
+  if (part == ModelPart::kInfoOnly) return Model{std::move(info), nn::Artn<float>(nn::ArtnShape{net_shape.feature_dim, 1, 1, 1, 1, 0})};
   Model m{std::move(info), nn::Artn<float>(net_shape)};
   for (const auto& t : m.net.params().tensors()) {
     auto values = get_float_tensor(d, t.name, t.shape);
@@ -306,10 +307,10 @@ Status save_model(const std::filesystem::path& path, const Model& m, DType weigh
   return write_safetensors(path, *d);
 }
 
-Result<Model> load_model(const std::filesystem::path& path) {
+Result<Model> load_model(const std::filesystem::path& path, ModelPart part) {
   auto d = read_safetensors(path);
   if (!d) return d.error();
-  return model_from_tensors(*d, path.string());
+  return model_from_tensors(*d, path.string(), part);
 }
 
 }  // namespace inbetween

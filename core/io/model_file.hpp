@@ -79,11 +79,16 @@ Status validate(const ModelInfo& info, const nn::ArtnShape& shape, const std::st
 
 // Everything of the model as a TensorDict (weights as `weights_dtype`: F32 or F16).
 Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype = DType::kF32);
-Result<Model> model_from_tensors(const TensorDict& d, const std::string& source);
+// What a reader needs: the whole model, or its ModelInfo alone (profile, rate, lengths, metadata;
+// its weights neither read nor checked, the network a placeholder of width 1 that must not be
+// run), for what runs without the network (INTER, HERMITE and SLERP on a clip: the profile maps
+// the rig).
+enum class ModelPart { kAll, kInfoOnly };
+Result<Model> model_from_tensors(const TensorDict& d, const std::string& source, ModelPart part = ModelPart::kAll);
 
 // Atomic write (temporary file, then rename); reading validates every tensor and field and names
 // the file and the field in errors.
 Status save_model(const std::filesystem::path& path, const Model& m, DType weights_dtype = DType::kF32);
-Result<Model> load_model(const std::filesystem::path& path);
+Result<Model> load_model(const std::filesystem::path& path, ModelPart part = ModelPart::kAll);
 
 }  // namespace inbetween

@@ -4,6 +4,8 @@
 // what `generate` sees.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cstdlib>
 #include <map>
@@ -206,6 +208,23 @@ TEST(ModelFile, GeneralFieldsReadBackAndIndexFollowsTheLength) {
   EXPECT_EQ(back->info.artn_plus_blend, 0.75);
   EXPECT_EQ(back->net.shape().tta, 59);
   EXPECT_EQ(back->net.params().values(), m.net.params().values());
+  // What runs without the network reads the info alone: a file whose weights are damaged (a
+  // non-finite weight) is refused whole but still gives its profile, rate and lengths.
+  {
+    Model damaged = m;
+    damaged.net.params().data()[7] = std::numeric_limits<float>::quiet_NaN();
+    const auto bad_path = test::scratch_dir("general-model-file") / "damaged.safetensors";
+    ASSERT_TRUE(save_model(bad_path, damaged));
+    auto whole = load_model(bad_path);
+    ASSERT_FALSE(whole);
+    EXPECT_NE(whole.message().find("non-finite weight"), std::string::npos) << whole.message();
+    auto info = load_model(bad_path, ModelPart::kInfoOnly);
+    ASSERT_TRUE(info) << info.message();
+    EXPECT_EQ(info->info.min_frames, 5);
+    EXPECT_EQ(info->info.profile.joint_names, m.info.profile.joint_names);
+    EXPECT_EQ(info->info.profile.rest_offsets_cm, m.info.profile.rest_offsets_cm);
+    EXPECT_EQ(info->info.licence, m.info.licence);
+  }
   // A variable-length model needs its table; indices must fit their lengths.
   Model short_table{m.info, nn::Artn<float>(nn::ArtnShape{66, 16, 16, 12, 8, 30})};
   EXPECT_FALSE(validate(short_table.info, short_table.net.shape(), "m"));
