@@ -112,6 +112,8 @@ struct App {
   bool show_export = false;     // the Export window (method, spliced or alone, CSV)
   ExportChoice export_choice;
   std::string last_export_summary;  // every line export_transition printed, shown in the Export window
+  std::string export_window_fitted;  // the summary the Export window's height was last fitted to
+  float export_window_width = 480;   // px, as the user left it
   char settings_folder_text[1024] = "";
 
   render::OrbitCamera camera;

@@ -2,6 +2,7 @@
 // needs beyond the keys.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -14,7 +15,15 @@ void draw_export_window(App& app) {
   if (!app.show_export) return;
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, {0.5f, 0.5f});
   ImGui::SetNextWindowSize({480, 0}, ImGuiCond_Appearing);
+  // A new export summary: the height fits the window's content again (height 0 = fit), so the
+  // figures are seen without scrolling, within the main window.
+  if (app.last_export_summary != app.export_window_fitted) {
+    ImGui::SetNextWindowSize({std::max(480.0f, app.export_window_width), 0}, ImGuiCond_Always);
+    app.export_window_fitted = app.last_export_summary;
+  }
+  ImGui::SetNextWindowSizeConstraints({240, 0}, {ImGui::GetMainViewport()->WorkSize.x, ImGui::GetMainViewport()->WorkSize.y - 24});
   if (!ImGui::Begin("Export", &app.show_export, ImGuiWindowFlags_NoCollapse)) return ImGui::End();
+  app.export_window_width = ImGui::GetWindowWidth();
   note_control(app, "export.window");
   const StudioState& s = app.state;
   const std::string why = export_unavailable_reason(s);
