@@ -591,6 +591,51 @@ TEST(History, EveryEditUndoesAndRedoesAndADragIsOneStep) {
   EXPECT_GT(s.revision(), r);  // undo is a change the worker must see
 }
 
+// Moves and velocities past what the project file reads back (±kMaxKeyCoordinateCm) are ignored
+// like non-finite ones, so the autosave of any document the studio holds opens again (the
+// randomized sequence test found a typed 1e30 cm move saving a project that could not be read).
+TEST(PoseEdit, AMoveOrVelocityTheProjectFileCannotHoldIsIgnored) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  const KeyState before = s.keys();
+  s.move_root(KeyId::kLast, {1e30f, 0, 0});
+  s.move_root(KeyId::kFirst, {0, 0, -2 * kMaxKeyCoordinateCm});
+  s.set_root_velocity({0, 2 * kMaxKeyCoordinateCm, 0});
+  EXPECT_TRUE(s.keys() == before);
+  s.move_root(KeyId::kLast, {500, 0, 0});  // an ordinary move still moves
+  EXPECT_FALSE(s.keys() == before);
+  auto back = project_from_json(project_to_json(project_of(s)), "p.json");
+  ASSERT_TRUE(back.is_ok()) << back.message();
+  EXPECT_TRUE(back->keys == s.keys());
+}
+
+// A mapping pick is no undo step, and undo after one gives keys taken from the clip as it is mapped
+// now: unedited clip keys are always the one route's keys of their frames (the randomized sequence
+// test, test_studio_random.cpp, found undo bringing back keys of the mapping before the pick).
+TEST(History, UndoAfterAMappingPickGivesTheClipsKeysAsMappedNow) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  const KeyState automatic = s.keys();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 40).is_ok());
+  const std::size_t steps = s.history().undo_count();
+  const Status st = s.set_clip_mapping(0, joint(s.profile(), "rCollar"), -1);
+  ASSERT_TRUE(st.is_ok()) << st.message();
+  EXPECT_EQ(s.history().undo_count(), steps);  // the pick itself is not undone
+  const KeyState picked = s.keys();
+  auto keys_of = [&](int start, int end) {
+    auto ck = clip_keys(*s.clips()[0].rig, s.model()->info, start, end);
+    EXPECT_TRUE(ck.is_ok()) << ck.message();
+    return ck->keys;
+  };
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.keys().start, 10);  // straight to the edit before the pick
+  const TransitionKeys now = keys_of(10, s.keys().end);
+  EXPECT_TRUE(s.keys().first == now.first && s.keys().last == now.last && s.keys().root_velocity == now.root_velocity);
+  EXPECT_FALSE(s.keys() == automatic) << "the virtual collar moves the keys; the test needs a pick that does";
+  ASSERT_TRUE(s.redo());
+  EXPECT_TRUE(s.keys() == picked);
+}
+
 // Model info says where the weights came from: a fine-tuned model that kept its starting
 // weights names the file it started from instead of reading "0 epochs" as untrained.
 TEST(ModelSummary, WeightsOriginNamesTheStartOfAFineTunedModel) {

@@ -76,7 +76,7 @@ class Reader {
     }
     Eigen::RowVectorXf out(static_cast<Eigen::Index>(a.size()));
     for (size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].is_number() || !std::isfinite(a[i].as_number()) || std::abs(a[i].as_number()) > 1e7) {
+      if (!a[i].is_number() || !std::isfinite(a[i].as_number()) || std::abs(a[i].as_number()) > kMaxKeyCoordinateCm) {
         fail(path + "[" + std::to_string(i) + "]", "expected a finite number (cm)");
         return {};
       }

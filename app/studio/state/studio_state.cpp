@@ -275,10 +275,13 @@ Status StudioState::remap_clip(int clip, UserMapping user) {
   e.user_mapping = std::move(user);
   ++revision_;
   if (keys_.clip == clip && !keys_.edited) {
-    if (Status s = set_keys_from_clip(clip, start, end); !s) {
+    // Part of the mapping change, which is no undo step (undo and redo take such keys again).
+    auto k = clip_key_state(clip, start, end);
+    if (!k) {
       clips_[clip] = std::move(before);
-      return Error{"the keys cannot follow it: " + s.message()};
+      return Error{"the keys cannot follow it: " + k.message()};
     }
+    keys_ = std::move(*k);
   }
   if (!usable) report(mapping_error(clips_[clip].rig->mapping, profile(), name));
   return Status::ok();
@@ -417,6 +420,9 @@ Status StudioState::set_joint_angles(KeyId key, int joint, const Eigen::Vector3f
 
 void StudioState::move_root(KeyId key, const Eigen::Vector3f& delta_cm) {
   if (!delta_cm.allFinite()) return;
+  KeyPose moved = pose(key);
+  translate_pose(moved, delta_cm);
+  if (!(moved.cwiseAbs().maxCoeff() <= kMaxKeyCoordinateCm)) return;  // the project file could not hold it
   edit("move root", [&](KeyState& k) {
     translate_pose(key == KeyId::kFirst ? k.first : k.last, delta_cm);
     k.edited = true;
@@ -440,7 +446,7 @@ void StudioState::reset_to_rest(KeyId key) {
 }
 
 void StudioState::set_root_velocity(const Eigen::Vector3f& velocity) {
-  if (!velocity.allFinite()) return;
+  if (!velocity.allFinite() || !(velocity.cwiseAbs().maxCoeff() <= kMaxKeyCoordinateCm)) return;
   edit("root velocity", [&](KeyState& k) {
     k.root_velocity = velocity;
     k.edited = true;
@@ -500,6 +506,10 @@ void StudioState::restore_edit_state(EditState state) {
     ++framing_revision_;
   }
   keys_ = std::move(state.keys);
+  // Unedited clip keys are the clip's frames as it is mapped now: a mapping pick made since the
+  // snapshot is not undone, so they are taken again through the one route.
+  if (keys_.clip >= 0 && !keys_.edited)
+    if (auto k = clip_key_state(keys_.clip, keys_.start, keys_.end)) keys_ = std::move(*k);
   ++revision_;
   if (!same_source(before, keys_)) ++framing_revision_;
 }

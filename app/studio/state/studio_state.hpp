@@ -92,6 +92,9 @@ struct Selection {
 
 inline constexpr int kMinFrames = 3;
 inline constexpr int kMaxFrames = 600;
+// The largest |coordinate| a key holds (cm, also cm per frame for the root velocity): what the
+// project file reads back (project_file.cpp), so every document the studio holds can be saved.
+inline constexpr float kMaxKeyCoordinateCm = 1e7f;
 
 // Why keys cannot come from a pose-only clip and what to do with it instead.
 std::string pose_only_message(const ClipEntry& c);
@@ -130,8 +133,9 @@ class StudioState {
   const std::vector<ClipEntry>& clips() const { return clips_; }
   // Maps profile joint `profile_joint` onto file joint `file_joint` of clip `clip` (−1: virtual,
   // for the joints that may be virtual) and retargets the clip again; keys taken from that clip
-  // are taken again from the same frames. An error (the mapping stays as it was) names the joint
-  // and why the model cannot use the result.
+  // are taken again from the same frames. Not an undo step: undo and redo take unedited clip keys
+  // again from the clip as it is mapped then. An error (the mapping stays as it was) names the
+  // joint and why the model cannot use the result.
   Status set_clip_mapping(int clip, int profile_joint, int file_joint);
   // Back to the automatic mapping for clip `clip`.
   Status reset_clip_mapping(int clip);
@@ -148,10 +152,12 @@ class StudioState {
   // Sets `joint`'s local rotation (pose_edit.hpp: relative to its parent, Z X Y degrees) by
   // turning its subtree; an error for a leaf of the profile or angles that are not finite.
   Status set_joint_angles(KeyId key, int joint, const Eigen::Vector3f& zxy_deg);
-  void move_root(KeyId key, const Eigen::Vector3f& delta_cm);  // ignored unless finite
+  // Ignored unless finite and every joint stays within ±kMaxKeyCoordinateCm.
+  void move_root(KeyId key, const Eigen::Vector3f& delta_cm);
   void mirror(KeyId key);
   void reset_to_rest(KeyId key);
-  void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);  // ignored unless finite
+  // Ignored unless finite and within ±kMaxKeyCoordinateCm.
+  void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);
   // Posed keys: the transition length f; unedited clip keys: the span in file frames (end =
   // start + frames − 1).
   Status set_frames(int frames);
