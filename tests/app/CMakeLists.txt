@@ -8,6 +8,7 @@ if(NOT TARGET inbetween::studio_state)
 endif()
 inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_state.cpp inbetween::studio_state)
 inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_project_file.cpp inbetween::studio_state)
+inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_random.cpp inbetween::studio_state)
 if(TARGET inbetween::studio_view AND TARGET inbetween::render_offscreen)
   # GL symbols come from OSMesa; build_panes itself makes no GL call.
   inbetween_add_test(${CMAKE_CURRENT_SOURCE_DIR}/test_studio_panes.cpp inbetween::studio_view inbetween::render_offscreen)
