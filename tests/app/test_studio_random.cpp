@@ -457,6 +457,9 @@ TEST(StudioRandom, ThousandsOfUserActionsKeepTheDocumentConsistent) {
   std::deque<std::string> log;
   int counts[static_cast<int>(Action::kCount)] = {};
   int failed_commands = 0, undo_checks = 0;
+  Document drag_start;      // the document when the open drag began
+  std::size_t drag_steps = 0;  // the undo steps then
+  bool drag_clean = false;  // no mapping pick since (a pick is no undo step and moves the keys)
   auto fail = [&](int step, const std::string& why) {
     std::string actions;
     for (const std::string& a : log) actions += "  " + a + "\n";
@@ -481,17 +484,29 @@ TEST(StudioRandom, ThousandsOfUserActionsKeepTheDocumentConsistent) {
     if (!run.failure.empty()) return fail(step, run.failure);
     if (std::string why = broken_invariant(s); !why.empty()) return fail(step, why);
     const Document after = document(s);
+    if (a == Action::kBeginDrag && !drag_before && s.dragging())
+      drag_start = before, drag_steps = s.history().undo_count(), drag_clean = true;
+    // A drag is one undo step, however many edits it made.
+    if (a == Action::kEndDrag && drag_before && drag_clean && !(after == drag_start) &&
+        s.history().undo_count() != std::min(drag_steps + 1, History<EditState>::kMaxSteps))
+      return fail(step, "the drag made " + std::to_string(s.history().undo_count() - drag_steps) + " undo steps, not one");
+    if (a == Action::kMapping || a == Action::kResetMapping) drag_clean = false;
+    // What undo must give right now: the document before an undoable edit made with no drag open,
+    // or before the whole drag that just ended.
+    std::optional<Document> undo_gives;
+    if (undoable(a) && !drag_before && !(after == before)) undo_gives = before;
+    if (a == Action::kEndDrag && drag_before && drag_clean && !(after == drag_start)) undo_gives = drag_start;
     if (failed_command && !(after == before)) return fail(step, "a command that failed changed the document");
     if (!(after == before) && s.revision() <= revision && a != Action::kProject && a != Action::kAutosave)
       return fail(step, "the document changed without a new revision");
-    // Undo then redo gives the same document back; right after an undoable edit (no drag open)
-    // undo gives the document before it.
+    // Undo then redo gives the same document back.
     if (!s.dragging() && s.history().can_undo()) {
       ++undo_checks;
       if (!s.undo()) return fail(step, "can_undo() but undo() did nothing");
       if (std::string why = broken_invariant(s); !why.empty()) return fail(step, "after undo: " + why);
-      if (undoable(a) && !drag_before && !(after == before) && !(document(s) == before))
-        return fail(step, "undo gives " + describe(document(s)) + ", not the document before the step " + describe(before));
+      if (undo_gives && !(document(s) == *undo_gives))
+        return fail(step, "undo gives " + describe(document(s)) + ", not " + describe(*undo_gives) +
+                              (a == Action::kEndDrag ? " from before the drag" : " from before the step"));
       if (!s.redo()) return fail(step, "redo() after undo() did nothing");
       if (!(document(s) == after)) return fail(step, "undo then redo gives " + describe(document(s)) + ", not " + describe(after));
       if (std::string why = broken_invariant(s); !why.empty()) return fail(step, "after undo and redo: " + why);
