@@ -207,8 +207,8 @@ class RandomSession {
 
   StudioState state;
 
-  // One random action; returns what it did (for the failure log) and whether the document's
-  // change, if any, must be one undo step.
+  // Runs action `a` with random arguments; returns what it did (for the failure log).
+  // out_failed_command: the command returned an error (then it must have changed nothing).
   std::string step(Action a, bool& out_failed_command) {
     StudioState& s = state;
     out_failed_command = false;
@@ -455,11 +455,10 @@ TEST(StudioRandom, ThousandsOfUserActionsKeepTheDocumentConsistent) {
   StudioState& s = run.state;
   s.set_model(shipped_models()[0].model, shipped_models()[0].path);
   std::deque<std::string> log;
-  int counts[static_cast<int>(Action::kCount)] = {};
   int failed_commands = 0, undo_checks = 0;
-  Document drag_start;      // the document when the open drag began
+  Document drag_start;         // the document when the open drag began
   std::size_t drag_steps = 0;  // the undo steps then
-  bool drag_clean = false;  // no mapping pick since (a pick is no undo step and moves the keys)
+  bool drag_clean = false;     // no mapping pick since (a pick is no undo step and moves the keys)
   auto fail = [&](int step, const std::string& why) {
     std::string actions;
     for (const std::string& a : log) actions += "  " + a + "\n";
@@ -470,7 +469,6 @@ TEST(StudioRandom, ThousandsOfUserActionsKeepTheDocumentConsistent) {
 
   for (int step = 0; step < steps; ++step) {
     const Action a = run.random_action();
-    ++counts[static_cast<int>(a)];
     const Document before = document(s);
     const bool drag_before = s.dragging();
     const std::uint64_t revision = s.revision();
