@@ -112,7 +112,7 @@ Result<ChannelMatrix> slerp_channels(const Clip& clip, int first, int last) {
         // Row i − 1's angles moved on by one row of the keys' lerp: the nearest solution to it
         // follows the keys' own angles where the rotation leaves a choice (gimbal lock).
         Eigen::Vector3d reference;
-        for (int i = 0; i < 3; ++i) reference[i] = previous[r.col[i]] + (b[r.col[i]] - a[r.col[i]]) / (n - 1);
+        for (int i = 0; i < 3; ++i) reference[i] = previous[r.col[i]] + short_delta_deg(a[r.col[i]], b[r.col[i]]) / (n - 1);
         const Eigen::Vector3d deg = euler_nearest_degrees(R, r.axis, reference);
         for (int i = 0; i < 3; ++i) o[r.col[i]] = deg[i];
       } else {

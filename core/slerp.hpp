@@ -23,7 +23,8 @@ namespace inbetween {
 //     quaternions, q_b negated when q_a·q_b < 0 (the short way: X 100° → −100° turns +160°
 //     through 180°), written back as the joint's own Euler angles in its own channel order; of
 //     the Euler solutions (each angle ± k·360°, and at gimbal lock every split of the sum
-//     the lock leaves free) the one nearest row i − 1's angles plus one row of the keys' lerp
+//     the lock leaves free) the one nearest row i − 1's angles plus one row's share of the keys' angle change
+//     (each taken the short way)
 //     (row 0: key a's), so the channels run without jumps, through a 90° middle angle too (0° → 350° about Z runs 0, −2.5, −5, −7.5 over five
 //     rows, and the last key keeps its 350);
 //   - one rotation channel: a + u·Δ with Δ = b − a wrapped to [−180°, 180°) (the slerp about a
