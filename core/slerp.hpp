@@ -22,11 +22,11 @@ namespace inbetween {
 //     R = slerp(q_a, q_b, u), q_a, q_b the keys' local rotations (joint_rotation) as unit
 //     quaternions, q_b negated when q_a·q_b < 0 (the short way: X 100° → −100° turns +160°
 //     through 180°), written back as the joint's own Euler angles in its own channel order; of
-//     the Euler solutions (each angle ± k·360°, and at gimbal lock every split of the sum
-//     the lock leaves free) the one nearest row i − 1's angles plus one row's share of the keys' angle change
-//     (each taken the short way)
-//     (row 0: key a's), so the channels run without jumps, through a 90° middle angle too (0° → 350° about Z runs 0, −2.5, −5, −7.5 over five
-//     rows, and the last key keeps its 350);
+//     the Euler solutions (each angle ± k·360°, and at gimbal lock every split of the sum the
+//     lock leaves free) the one nearest row i − 1's angles (row 0: key a's) plus one row's share
+//     of the keys' angle change taken the short way, so the channels run without jumps, through
+//     a 90° middle angle too (0° → 350° about Z runs 0, −2.5, −5, −7.5 over five rows, and the
+//     last key keeps its 350);
 //   - one rotation channel: a + u·Δ with Δ = b − a wrapped to [−180°, 180°) (the slerp about a
 //     fixed axis); two rotation channels: each angle so, a per-angle lerp, since a slerped
 //     rotation has in general no two-angle form.
