@@ -743,6 +743,26 @@ TEST(GenerationWorker, RequestsSupersededWhileOneRunsAreDropped) {
   w.set_on_finished({});
 }
 
+// The Errors panel's motion quality: linear interpolation has no velocity change at the switch and
+// no jerk; the ground truth keeps its bones; with a profile and rate the figures are filled, and
+// they are the core measures of the same frames (motion_quality.hpp, tested by hand there).
+TEST(ErrorCurves, MotionQualityOfTheCurrentTransition) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  TransitionGenerator generator(*s.model());
+  const Transition t = generator.generate(s.transition_keys());
+  const JointPositions truth = *s.ground_truth();
+  const ErrorCurves none = error_curves(t, truth, ErrorSpace::kGlobal, s.model()->info.normalizer);
+  EXPECT_EQ(none.jerk[kArtnPlusCurve], 0.0f);  // no profile: not measured
+  const ErrorCurves c = error_curves(t, truth, ErrorSpace::kGlobal, s.model()->info.normalizer, &s.profile(), s.model()->info.fps);
+  EXPECT_LT(c.switch_dv[0], 1e-3f);  // INTER
+  EXPECT_LT(c.jerk[0], 1e-3f);
+  EXPECT_GT(c.jerk[kArtnPlusCurve], 0.0f);  // an untrained network jitters
+  EXPECT_LT(c.bone_cm[kCurveMethods], 0.05f);  // the ground truth is a rigid skeleton
+  EXPECT_GT(c.bone_cm[0], c.bone_cm[kCurveMethods]);  // INTER shortens bones that turn
+  EXPECT_GE(c.skate_cm[0], 0.0f);
+}
+
 TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   StudioState s = state_with_clip();
   ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());

@@ -1,9 +1,12 @@
 // Per-frame and Eq. 1 errors of the four methods (see error_curves.hpp).
 #include "app/studio/state/error_curves.hpp"
 
+#include "core/data/motion_quality.hpp"
+
 namespace inbetween::studio {
 
-ErrorCurves error_curves(const Transition& t, const JointPositions& truth, ErrorSpace space, const Normalizer& z) {
+ErrorCurves error_curves(const Transition& t, const JointPositions& truth, ErrorSpace space, const Normalizer& z,
+                         const JointProfile* profile, double fps) {
   ErrorCurves c;
   c.space = space;
   c.index = t.index;
@@ -15,6 +18,18 @@ ErrorCurves error_curves(const Transition& t, const JointPositions& truth, Error
     c.per_frame[m] = frame_errors(p, gt);
     c.eq1[m] = eq1_error(p, gt);
     if (c.per_frame[m].size() > 0) c.max_error = std::max(c.max_error, c.per_frame[m].maxCoeff());
+  }
+  if (!profile || fps <= 0 || truth.cols() != 3 * profile->joint_count()) return c;
+  const std::vector<int> feet = foot_joints(*profile);
+  const auto contacts = foot_contacts(truth, feet, fps);
+  for (int m = 0; m <= kCurveMethods; ++m) {
+    const JointPositions& p = m < kCurveMethods ? *methods[m] : truth;
+    if (p.rows() != truth.rows() || p.cols() != truth.cols()) continue;
+    const int row = t.index - 1;  // the switch frame, 0-based
+    if (row >= 1 && row + 1 < p.rows()) c.switch_dv[m] = static_cast<float>(max_velocity_change_at(p, row));
+    c.skate_cm[m] = static_cast<float>(foot_skate_cm(p, feet, contacts));
+    c.bone_cm[m] = static_cast<float>(bone_length_deviation_cm(*profile, p));
+    c.jerk[m] = static_cast<float>(mean_jerk(p));
   }
   return c;
 }

@@ -23,10 +23,18 @@ struct ErrorCurves {
   std::array<float, kCurveMethods> eq1{};                // Eq. 1 over the whole transition, same order
   float max_error = 0;                                   // over all curves (plot scale)
   int index = 0;                                         // ARTN+ index (1-based)
+  // Motion quality of each method's frames (core/data/motion_quality.hpp, docs/metrics.md), same
+  // order: the velocity change at the ARTN+ index (cm/frame, max over joints), foot skate while the
+  // ground truth's foot is planted (cm per planted frame; 0 without a planted foot), bone-length
+  // deviation from the profile (cm) and jerk (cm/frame³); the ground truth's own last.
+  std::array<float, kCurveMethods + 1> switch_dv{}, skate_cm{}, bone_cm{}, jerk{};
 };
 
 // Curves of the transition against `truth` (f, 3J); the normalizer is read for kNormalized.
 // The caller checks the frame counts match.
-ErrorCurves error_curves(const Transition& t, const JointPositions& truth, ErrorSpace space, const Normalizer& z);
+// `profile` (bone lengths, feet) and `fps` (the frames' rate, for the contacts' speed) give the
+// motion-quality figures; without them (nullptr or fps 0) those stay 0.
+ErrorCurves error_curves(const Transition& t, const JointPositions& truth, ErrorSpace space, const Normalizer& z,
+                         const JointProfile* profile = nullptr, double fps = 0);
 
 }  // namespace inbetween::studio

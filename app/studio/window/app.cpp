@@ -156,7 +156,8 @@ void update_generation(App& app) {
     app.curves_space = s.view.error_space;
     auto gt = s.ground_truth();
     if (gt && app.result->revision == s.revision() && gt->rows() == app.result->transition.inter.rows())
-      app.curves = error_curves(app.result->transition, *gt, s.view.error_space, s.model()->info.normalizer);
+      app.curves = error_curves(app.result->transition, *gt, s.view.error_space, s.model()->info.normalizer, &s.profile(),
+                                s.model()->info.fps);
   }
 }
 

@@ -32,6 +32,27 @@ void draw_error_panel(App& app) {
   if (ImGui::Combo("##space", &space, spaces, 3)) s.view.error_space = static_cast<ErrorSpace>(space);
   note_control(app, "errors.space");
   ImGui::TextUnformatted("Eq. 1 error");
+  if (app.curves) {
+    // Motion quality of the current transition (docs/metrics.md "Motion quality"), on hover.
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?) more");
+    note_control(app, "errors.quality");
+    if (ImGui::IsItemHovered()) {
+      const ErrorCurves& c = *app.curves;
+      std::string text = "Motion quality of this transition (docs/metrics.md)\n"
+                         "          switch   skate    bones    jerk\n"
+                         "          cm/fr    cm/fr    cm       cm/fr3\n";
+      char line[128];
+      for (int m = 0; m <= kCurveMethods; ++m) {
+        const std::string name = m < kCurveMethods ? std::string(method_name(kCurveMethodIds[m])) : "truth";
+        std::snprintf(line, sizeof line, "%-8s %7.3f  %7.3f  %7.3f  %7.3f\n", name.c_str(), c.switch_dv[m], c.skate_cm[m],
+                      c.bone_cm[m], c.jerk[m]);
+        text += line;
+      }
+      text += "switch: velocity change at the ARTN+ index; skate: foot travel\nwhile the ground truth's foot is planted";
+      ImGui::SetTooltip("%s", text.c_str());
+    }
+  }
   for (int m = 0; m < kCurveMethods; ++m) {
     const Method id = kCurveMethodIds[m];
     const std::string name(method_name(id));
