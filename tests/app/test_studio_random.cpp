@@ -29,6 +29,7 @@
 #include "core/io/text_file.hpp"
 #include "core/motion/bvh.hpp"
 #include "core/motion/profile.hpp"
+#include "tests/app/small_model.hpp"
 #include "tests/test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -66,17 +67,7 @@ std::optional<ShippedModel> other_skeleton_model(const Model& like) {
   auto profile = profile_from_skeleton(standard->skeleton, names, "cmu-aclstm-18");
   EXPECT_TRUE(profile.is_ok()) << profile.message();
   if (!profile) return std::nullopt;
-  auto m = std::make_shared<Model>(like);
-  m->info.profile = *profile;
-  const int d = profile->feature_dim();
-  m->info.normalizer.mean = Eigen::RowVectorXf::Zero(d);
-  m->info.normalizer.std = Eigen::RowVectorXf::Ones(d);
-  nn::ArtnShape shape;
-  shape.feature_dim = d;
-  shape.hidden = 32, shape.encoder = 32, shape.dec1 = 16, shape.dec2 = 16;
-  m->net = nn::Artn<float>(shape);
-  m->net.init(3);
-  return ShippedModel{"cmu-aclstm-18 (test, no file)", m};
+  return ShippedModel{"cmu-aclstm-18 (test, no file)", test::small_model_on(like, *profile)};
 }
 
 // The shipped models, each read once for the whole run, and the one on another skeleton.

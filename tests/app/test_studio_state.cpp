@@ -24,6 +24,7 @@
 #include "app/studio/state/picking.hpp"
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/state/studio_state.hpp"
+#include "tests/app/small_model.hpp"
 #include "app/studio/state/export.hpp"
 #include "core/clip_keys.hpp"
 #include "core/motion/body_frame.hpp"
@@ -259,17 +260,7 @@ namespace {
 
 // A small untrained model on `profile` (the fixture's shape).
 std::shared_ptr<const Model> model_on(const JointProfile& profile) {
-  auto m = std::make_shared<Model>(*fixture().model);
-  m->info.profile = profile;
-  const int d = profile.feature_dim();
-  m->info.normalizer.mean = Eigen::RowVectorXf::Zero(d);
-  m->info.normalizer.std = Eigen::RowVectorXf::Ones(d);
-  nn::ArtnShape shape;
-  shape.feature_dim = d;
-  shape.hidden = 32, shape.encoder = 32, shape.dec1 = 16, shape.dec2 = 16;
-  m->net = nn::Artn<float>(shape);
-  m->net.init(3);
-  return m;
+  return test::small_model_on(*fixture().model, profile);
 }
 
 // Another skeleton the synthetic clip maps onto: the 22 joints without collars and buttocks.
