@@ -6,6 +6,7 @@ set(CORE_SOURCES
     clip_export.cpp
     clip_keys.cpp
     clip_transition.cpp
+    key_velocity.cpp
     data/any_rig_clips.cpp
     data/dataset.cpp
     data/evaluation.cpp

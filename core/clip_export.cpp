@@ -10,37 +10,6 @@
 
 namespace inbetween {
 
-JointPositions match_key_velocities(const JointPositions& q, const Eigen::RowVectorXf& before, const Eigen::RowVectorXf& after) {
-  const Eigen::Index n = q.rows();
-  JointPositions out = q;
-  if (n < 3) return out;
-  // The steps the offset must add at the keys: the clip's step outside the key minus the
-  // transition's step inside it (zero for a side without a clip frame).
-  const Eigen::RowVectorXf d0 = before.size() ? Eigen::RowVectorXf((q.row(0) - before) - (q.row(1) - q.row(0)))
-                                              : Eigen::RowVectorXf::Zero(q.cols());
-  const Eigen::RowVectorXf d1 = after.size() ? Eigen::RowVectorXf((after - q.row(n - 1)) - (q.row(n - 1) - q.row(n - 2)))
-                                             : Eigen::RowVectorXf::Zero(q.cols());
-  // Offset c_k = h10(s_k) a + h11(s_k) b, s_k = k / (n − 1): zero at both keys. a and b are chosen
-  // so the first and last steps change by exactly d0 and d1 (c_1 = d0, c_{n−2} = −d1), so the
-  // velocity does not change at the keys. With one frame between the keys (n = 3) both cannot
-  // hold: its offset is the mean of the two.
-  auto h10 = [](double s) { return s * s * s - 2 * s * s + s; };
-  auto h11 = [](double s) { return s * s * s - s * s; };
-  if (n == 3) {
-    out.row(1) += 0.5f * (d0 - d1);
-    return out;
-  }
-  const double s1 = 1.0 / (n - 1), s2 = (n - 2.0) / (n - 1);
-  const double det = h10(s1) * h11(s2) - h11(s1) * h10(s2);
-  const Eigen::RowVectorXf a = static_cast<float>(h11(s2) / det) * d0 + static_cast<float>(h11(s1) / det) * d1;
-  const Eigen::RowVectorXf b = static_cast<float>(-h10(s2) / det) * d0 - static_cast<float>(h10(s1) / det) * d1;
-  for (Eigen::Index k = 1; k + 1 < n; ++k) {
-    const double s = static_cast<double>(k) / (n - 1);
-    out.row(k) += static_cast<float>(h10(s)) * a + static_cast<float>(h11(s)) * b;
-  }
-  return out;
-}
-
 Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Method method, const ExportOptions& options) {
   const bool splice = options.splice;
   const Clip& clip = rig.clip;
@@ -51,7 +20,6 @@ Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Meth
   if (learned && !t.has_model)
     return Error{clip.source + ": " + method_name(method) + " needs the model, and the rig cannot be mapped onto it" +
                  (rig.mapping.usable() ? "" : " (" + rig.mapping.problems.front() + ")")};
-  const Retarget* retarget = rig.retarget ? &*rig.retarget : nullptr;
   const double cm = rig.space.unit.cm;
   ClipExport e;
   e.method = method;
@@ -59,43 +27,27 @@ Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Meth
   e.start = t.start;
   e.end = t.end;
   e.time_stretch = t.time_stretch;
+  // Every method's channels are the transition's (the panes draw their forward kinematics).
   ChannelMatrix channels;
-  if (options.match_velocity) {
-    // The method's positions on every joint (the fitted ones for ARTN/ARTN+), offset, fitted again.
-    const JointPositions& method_positions = method == Method::kInter     ? t.inter
-                                             : method == Method::kHermite ? t.hermite
-                                             : method == Method::kSlerp   ? t.slerp
-                                             : method == Method::kArtn    ? t.artn
-                                                                          : t.artn_plus;
-    const Eigen::RowVectorXf before = t.start > 0 ? Eigen::RowVectorXf(rig.positions.row(t.start - 1)) : Eigen::RowVectorXf();
-    const Eigen::RowVectorXf after =
-        t.end + 1 < clip.frame_count() ? Eigen::RowVectorXf(rig.positions.row(t.end + 1)) : Eigen::RowVectorXf();
-    const JointPositions matched = match_key_velocities(method_positions, before, after);
-    channels = channels_for_positions(clip, retarget, t.start, t.end, matched, &e.fit_cm);
-    e.fit_cm *= cm;
-    e.rigid_cm = learned ? (method == Method::kArtn ? t.artn_bone_deviation_cm : t.artn_plus_bone_deviation_cm)
-                         : rigid_deviation(clip.skeleton, method_positions) * cm;
-    double offset = 0;
-    for (Eigen::Index k = 0; k < matched.rows(); ++k)
-      for (Eigen::Index j = 0; j + 2 < matched.cols(); j += 3) offset += (matched.block<1, 3>(k, j) - method_positions.block<1, 3>(k, j)).norm();
-    e.match_offset_cm = offset / std::max<Eigen::Index>(1, matched.rows() * (matched.cols() / 3)) * cm;
-    e.velocity_matched = true;
-  } else if (learned) {
-    const bool artn = method == Method::kArtn;
-    channels = artn ? t.artn_channels : t.artn_plus_channels;
-    e.fit_cm = artn ? t.artn_fit_cm : t.artn_plus_fit_cm;
-    e.rigid_cm = artn ? t.artn_bone_deviation_cm : t.artn_plus_bone_deviation_cm;
-  } else if (method == Method::kSlerp) {
-    // The DCC's own curves: the slerped channels as they are (keys bit for bit, rigid).
-    channels = t.slerp_channels;
-    e.fit_cm = 0;
-    e.rigid_cm = rigid_deviation(clip.skeleton, t.slerp) * cm;
-  } else {
-    const JointPositions& p = method == Method::kInter ? t.inter : t.hermite;
-    channels = channels_for_positions(clip, retarget, t.start, t.end, p, &e.fit_cm);
-    e.fit_cm *= cm;
-    e.rigid_cm = rigid_deviation(clip.skeleton, p) * cm;
+  switch (method) {
+    case Method::kInter:
+      channels = t.inter_channels, e.fit_cm = t.inter_fit_cm, e.rigid_cm = t.inter_bone_deviation * cm;
+      break;
+    case Method::kHermite:
+      channels = t.hermite_channels, e.fit_cm = t.hermite_fit_cm, e.rigid_cm = t.hermite_bone_deviation * cm;
+      break;
+    case Method::kSlerp:  // the DCC's own curves: rigid (fitted only after a key-velocity match)
+      channels = t.slerp_channels, e.fit_cm = t.slerp_fit_cm, e.rigid_cm = rigid_deviation(clip.skeleton, t.slerp) * cm;
+      break;
+    case Method::kArtn:
+      channels = t.artn_channels, e.fit_cm = t.artn_fit_cm, e.rigid_cm = t.artn_bone_deviation_cm;
+      break;
+    case Method::kArtnPlus:
+    case Method::kGroundTruth:
+      channels = t.artn_plus_channels, e.fit_cm = t.artn_plus_fit_cm, e.rigid_cm = t.artn_plus_bone_deviation_cm;
+      break;
   }
+  e.velocity_matched = t.key_velocity_matched;
   e.out = clip;
   if (splice) {
     e.out.channels.middleRows(t.start, channels.rows()) = channels;
@@ -159,11 +111,7 @@ std::string export_summary(const ClipExport& e, const std::filesystem::path& bvh
   std::snprintf(buf, sizeof buf, "generated positions vs a rigid skeleton: %.3f cm mean bone-length deviation (%s)\n",
                 e.rigid_cm, learned ? "the model's profile bones" : "the clip's bones");
   s += buf;
-  if (e.velocity_matched) {
-    std::snprintf(buf, sizeof buf, "velocities matched at the keys: the frames between moved %.3f cm on average from the method's\n",
-                  e.match_offset_cm);
-    s += buf;
-  }
+  if (e.velocity_matched) s += "velocity at the keys: the clip's (its frames outside the span)\n";
   if (e.jump_measured && e.jump_elsewhere_cm > 0) {
     std::snprintf(buf, sizeof buf,
                   "jump at the keys: largest per-joint velocity change %.3f cm/frame at the keys, %.3f cm/frame "

@@ -28,30 +28,18 @@ struct ClipExport {
   bool jump_measured = false;
   double jump_at_keys_cm = 0, jump_elsewhere_cm = 0;
   double time_stretch = 1;  // ClipTransition::time_stretch (ARTN/ARTN+ frames stretched to the keys)
+  // The transition was made with the clip's velocity at the keys (ClipTransitionOptions::key_velocity).
   bool velocity_matched = false;
-  double match_offset_cm = 0;  // mean distance of the matched positions from the method's (cm, frames and joints)
 };
 
 struct ExportOptions {
   bool splice = false;  // the whole clip with frames start+1 … end−1 replaced; else start … end only
-  // Velocity matching at the keys: every joint's path gets a cubic offset, zero at both keys,
-  // whose slopes there remove the change of velocity between the clip's frame outside each key and
-  // the transition's first (last) step (Hermite basis h10, h11 over the key span), so the spliced
-  // clip plays without a jump at the keys. The keys stay bit for bit; the frames between move away
-  // from the method's positions by the offset (reported as match_offset_cm). Needs a clip frame
-  // before the start key (and after the end key) for that side; a side without one is left alone.
-  bool match_velocity = false;
+  // (The velocity at the keys is the transition's: ClipTransitionOptions::key_velocity.)
 };
 
 // `t` was made by clip_transition on rig's clip; ARTN and ARTN+ need t.has_model. Errors name
 // the clip and what is missing.
 Result<ClipExport> export_clip(const RigClip& rig, const ClipTransition& t, Method method, const ExportOptions& options);
-
-// The velocity-matching offset of ExportOptions added to `transition` ((n, 3 × joints) positions
-// of clip frames start … end): `before` = positions of frame start − 1 (empty = none), `after` =
-// of frame end + 1 (empty = none). Rows 0 and n − 1 are returned unchanged.
-JointPositions match_key_velocities(const JointPositions& transition, const Eigen::RowVectorXf& before,
-                                    const Eigen::RowVectorXf& after);
 
 // CSV of every joint's position per frame: a header `frame,<joint>_x,<joint>_y,<joint>_z,...`
 // then one row per frame numbered from `first_frame`, `%.6g` values (the file's units and axes).

@@ -57,6 +57,16 @@ Result<ClipKeys> clip_keys(const Clip& clip, const JointPositions& positions, co
   sampled.row(f - 1) = positions.row(end);
   out.window = to_model(retarget, sampled);
   out.keys = keys_of(out.window);
+  // The key velocities (key_velocity.hpp) per model frame: the clip's one-frame steps into x_1 and
+  // out of x_f on the profile, times the clip frames one model frame spans.
+  auto model_step = [&](int from, int to) {
+    JointPositions two(2, positions.cols());
+    two << positions.row(from), positions.row(to);
+    const JointPositions m = to_model(retarget, two);
+    return Eigen::RowVectorXf((m.row(1) - m.row(0)) * static_cast<float>(step));
+  };
+  if (start >= 1) out.keys.velocities.start = model_step(start - 1, start);
+  if (end + 1 < frames) out.keys.velocities.end = model_step(end, end + 1);
   return out;
 }
 

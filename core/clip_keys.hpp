@@ -43,7 +43,9 @@ struct ClipKeys {
   // its ground truth.
   JointPositions window;
   // keys_of(window): x_1 = row 0, g_2 = the root's move over one model frame (row 1 − row 0, cm
-  // per model frame), x_f = row f − 1, keys.frames = f.
+  // per model frame), x_f = row f − 1, keys.frames = f; keys.velocities the clip's steps into x_1
+  // and out of x_f (cm per model frame), each where the clip has that frame. A caller that wants
+  // the paper's keys only clears them.
   TransitionKeys keys;
 };
 

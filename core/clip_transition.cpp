@@ -6,6 +6,7 @@
 
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
+#include "core/key_velocity.hpp"
 #include "core/slerp.hpp"
 
 namespace inbetween {
@@ -73,7 +74,7 @@ JointPositions on_clip_lengths(const Retarget& r, const JointPositions& keys_pos
 
 Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
                                        TransitionGenerator* generator, const ModelInfo* model, int start, int end,
-                                       int index) {
+                                       const ClipTransitionOptions& options) {
   const int frames = clip.frame_count();
   if (start < 0 || end >= frames || end < start + 2)
     return Error{clip.source + ": keys at frames " + std::to_string(start) + " and " + std::to_string(end) +
@@ -83,21 +84,47 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   t.start = start, t.end = end;
   const int n = end - start + 1;
   t.truth = positions.middleRows(start, n);
-  t.inter = interpolate_linear(positions.row(start), positions.row(end), n);
-  // HERMITE starts with the velocity of the body's root: the hip (mapped) or the file's root.
+  // The clip's steps into and out of the span (file units per clip frame), every clip joint.
+  const KeyVelocities velocities = options.key_velocity ? clip_key_velocities(positions, start, end) : KeyVelocities{};
+  t.key_velocity_matched = velocities.any();
+  const int window = key_velocity_window_frames(clip.fps(), n);
+  auto matched = [&](JointPositions p) { return velocities.any() ? match_key_velocities(p, velocities, window) : p; };
+  const double cm = retarget ? retarget->space.unit.cm : 1.0;  // fit errors in cm of the clip's unit
+  auto forward = [&](const ChannelMatrix& channels) {
+    Clip fitted;
+    fitted.skeleton = clip.skeleton;
+    fitted.channels = channels;
+    return forward_kinematics(fitted);
+  };
+  // INTER and HERMITE on every clip joint, then fitted: the panes draw what export writes.
+  auto classical = [&](const JointPositions& p, JointPositions& out_positions, ChannelMatrix& out_channels,
+                       double& out_fit_cm, double& out_rigid) {
+    out_rigid = rigid_deviation(clip.skeleton, p);
+    out_channels = channels_for_positions(clip, retarget, start, end, p, &out_fit_cm);
+    out_fit_cm *= cm;
+    out_positions = retarget ? forward(out_channels) : p;
+  };
+  classical(matched(interpolate_linear(positions.row(start), positions.row(end), n)), t.inter, t.inter_channels,
+            t.inter_fit_cm, t.inter_bone_deviation);
+  // HERMITE starts with the velocity of the body's root: the hip (mapped) or the file's root; with
+  // key velocities, every joint's own at both keys.
   const int hip = retarget ? retarget->mapping.skeleton_joint[0] : 0;
   TransitionKeys keys;
   keys.first = positions.row(start);
   keys.last = positions.row(end);
   keys.root_velocity = (positions.block<1, 3>(start + 1, 3 * hip) - positions.block<1, 3>(start, 3 * hip)).transpose();
   keys.frames = n;
-  t.hermite = interpolate_hermite(keys);
+  keys.velocities = velocities;
+  classical(matched(interpolate_hermite(keys)), t.hermite, t.hermite_channels, t.hermite_fit_cm,
+            t.hermite_bone_deviation);
   if (auto channels = inbetween::slerp_channels(clip, start, end)) {
     t.slerp_channels = std::move(*channels);
-    Clip slerped;
-    slerped.skeleton = clip.skeleton;
-    slerped.channels = t.slerp_channels;
-    t.slerp = forward_kinematics(slerped);
+    t.slerp = forward(t.slerp_channels);
+    if (velocities.any()) {  // the slerped positions matched, then fitted like any positions
+      t.slerp_channels = channels_for_positions(clip, retarget, start, end, matched(t.slerp), &t.slerp_fit_cm);
+      t.slerp_fit_cm *= cm;
+      t.slerp = forward(t.slerp_channels);
+    }
   }
   if (!retarget || !generator || !model) return t;
 
@@ -106,19 +133,45 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   if (!ck) return ck.error();
   t.time_stretch = ck->length.time_stretch;
   t.network_keys = ck->keys;
-  const Transition generated = generator->generate(t.network_keys, index);
+  if (!options.key_velocity) t.network_keys.velocities = {};
+  const Transition generated = generator->generate(t.network_keys, options.index);
   t.has_model = true;
   t.index = generated.index;
-  const double cm = retarget->space.unit.cm;  // the fit's error in cm of the clip's own units
+  // The mapped joints' key velocities in profile order (file units per clip frame); a virtual joint
+  // keeps the targets' own first and last steps (no change).
+  const JointProfile& profile = retarget->profile;
+  auto profile_velocities = [&](const JointPositions& targets) {
+    KeyVelocities v;
+    if (velocities.start.size()) v.start = targets.row(1) - targets.row(0);
+    if (velocities.end.size()) v.end = targets.row(n - 1) - targets.row(n - 2);
+    for (int k = 0; k < profile.joint_count(); ++k)
+      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
+        if (v.start.size()) v.start.segment<3>(3 * k) = velocities.start.segment<3>(3 * j);
+        if (v.end.size()) v.end.segment<3>(3 * k) = velocities.end.segment<3>(3 * j);
+      }
+    return v;
+  };
   auto fit = [&](const JointPositions& method, ChannelMatrix& out_channels, JointPositions& out_positions, double& out_fit_cm,
                  double& out_bones_cm) {
-    const JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
-                                                   from_model(*retarget, resample_rows(method, n)));
+    JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
+                                             from_model(*retarget, resample_rows(method, n)));
+    // The round trip to the profile and back does not give the clip's own key positions exactly
+    // (joints placed from their neighbours: cm off on some rigs), and the fit keeps the clip's key
+    // rows, so the motion would pop at both keys. Each key's difference, lerped between the keys,
+    // is added back: the targets pass through the clip's keys.
+    for (int k = 0; k < profile.joint_count(); ++k)
+      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
+        const Eigen::RowVector3f e0 = positions.block<1, 3>(start, 3 * j) - targets.block<1, 3>(0, 3 * k);
+        const Eigen::RowVector3f e1 = positions.block<1, 3>(end, 3 * j) - targets.block<1, 3>(n - 1, 3 * k);
+        for (int r = 0; r < n; ++r) {
+          const float u = static_cast<float>(r) / static_cast<float>(n - 1);
+          targets.block<1, 3>(r, 3 * k) += (1 - u) * e0 + u * e1;
+        }
+      }
+    // At the clip's rate after the resampling: the same velocities on the fit's targets.
+    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), window);
     out_channels = fit_channels(clip, *retarget, start, end, targets);
-    Clip fitted;
-    fitted.skeleton = clip.skeleton;
-    fitted.channels = out_channels;
-    out_positions = forward_kinematics(fitted);
+    out_positions = forward(out_channels);
     out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;
     out_bones_cm = bone_deviation_cm(retarget->profile, method);
   };

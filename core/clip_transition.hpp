@@ -16,33 +16,50 @@
 
 namespace inbetween {
 
+// What clip_transition adds to the methods beyond the paper's keys.
+struct ClipTransitionOptions {
+  int index = 0;  // ARTN+ switch frame (1-based, of the model's f), 0 = the model's
+  // The clip's frames just outside the span give the velocity at both keys (key_velocity.hpp):
+  // every method leaves x_1 and arrives at x_f with it, so the spliced clip does not jump there.
+  // A side without a frame (start = 0, end = the last frame) is left as the method made it.
+  bool key_velocity = false;
+};
+
 struct ClipTransition {
   int start = 0, end = 0;  // key frames of the clip (0-based); n = end − start + 1 rows below
-  // (n, 3 × clip joints) global positions in the file's units and axes, End Sites included.
+  // (n, 3 × clip joints) global positions in the file's units and axes, End Sites included. Each
+  // method's positions are the forward kinematics of its channels below, so what the panes draw
+  // is what export writes: the clip's own bone lengths, the keys bit for bit. (On a rig the model
+  // cannot use, INTER and HERMITE are the positions themselves and their channels slerp.)
   JointPositions truth, inter, hermite, artn, artn_plus;
   // SLERP on the clip's own skeleton (core/slerp.hpp slerp_channels): what a DCC does between the
-  // two keys; its channels are exported as they are. Empty when the slerp cannot be made.
+  // two keys; its channels are exported as they are (fitted after a key-velocity match). Empty
+  // when the slerp cannot be made.
   JointPositions slerp;
-  ChannelMatrix slerp_channels;
-  // (n, channels) the learned methods as BVH channel values on the clip's skeleton.
-  ChannelMatrix artn_channels, artn_plus_channels;
+  // (n, channels) each method as BVH channel values on the clip's skeleton: the fit of its
+  // positions' directions laid out with the clip's lengths (fit_channels, retarget.hpp).
+  ChannelMatrix inter_channels, hermite_channels, slerp_channels, artn_channels, artn_plus_channels;
   bool has_model = false;
+  bool key_velocity_matched = false;  // ClipTransitionOptions::key_velocity applied (a side or both)
   // The network's inputs (clip_keys: x_1, g_2, x_f on the profile, model cm; frames = f), when has_model.
   TransitionKeys network_keys;
   int index = 0;            // ARTN+ index used (1-based, of the model's f frames)
   double time_stretch = 1;  // key span / the model's span (1 = the clip's own pace; model_length_for_span)
-  // How far the fitted motion's mapped joints are from the generated directions laid out with
-  // the clip's own lengths (cm of the clip's unit, mean over frames and mapped joints), and how
-  // far the generated profile positions were from a rigid skeleton (mean | bone length − the
+  // How far each method's fitted motion's mapped joints are from its targets (the directions laid
+  // out with the clip's own lengths; cm of the clip's unit, mean over frames and mapped joints), and
+  // how far the method's own positions were from a rigid skeleton before the fit (INTER, HERMITE:
+  // rigid_deviation on the clip's joints, in file units; ARTN, ARTN+: mean | bone length − the
   // model's | over frames and profile bones, model cm).
-  double artn_fit_cm = 0, artn_plus_fit_cm = 0, artn_bone_deviation_cm = 0, artn_plus_bone_deviation_cm = 0;
+  double inter_fit_cm = 0, hermite_fit_cm = 0, slerp_fit_cm = 0, artn_fit_cm = 0, artn_plus_fit_cm = 0;
+  double inter_bone_deviation = 0, hermite_bone_deviation = 0;  // file units
+  double artn_bone_deviation_cm = 0, artn_plus_bone_deviation_cm = 0;
 };
 
-// `positions`: forward_kinematics(clip). `retarget` and `generator` may be null (no model: INTER
-// and HERMITE only). `index` 0 = the model's. Errors name the clip and the frames.
+// `positions`: forward_kinematics(clip). `retarget` and `generator` may be null (no model: INTER,
+// HERMITE and SLERP only). Errors name the clip and the frames.
 Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& positions, const Retarget* retarget,
                                        TransitionGenerator* generator, const ModelInfo* model, int start, int end,
-                                       int index = 0);
+                                       const ClipTransitionOptions& options = {});
 
 // Channel values (n, channels) for positions of every clip joint ((n, 3 × clip joints), file
 // units, e.g. INTER's or HERMITE's): the mapped joints' positions are the fit's targets

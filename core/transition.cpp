@@ -114,6 +114,14 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
   }
   t.index = std::clamp(index, 2, keys.frames);
   t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index, model_.info.artn_plus_blend);
+  if (keys.velocities.any()) {
+    // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
+    // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
+    for (JointPositions* m : {&t.artn, &t.artn_plus}) m->row(0) = keys.first, m->row(keys.frames - 1) = keys.last;
+    const int w = key_velocity_window_frames(model_.info.fps, keys.frames);
+    for (JointPositions* m : {&t.inter, &t.hermite, &t.slerp, &t.artn, &t.artn_plus})
+      *m = match_key_velocities(*m, keys.velocities, w);
+  }
   return t;
 }
 

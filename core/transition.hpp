@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/data/dataset.hpp"
+#include "core/key_velocity.hpp"
 #include "core/motion/kinematics.hpp"
 #include "core/io/model_file.hpp"
 #include "core/data/network_inputs.hpp"
@@ -20,6 +21,10 @@ struct TransitionKeys {
   Eigen::Vector3f root_velocity;   // g_2 = j_r,2 − j_r,1 (cm per frame)
   Eigen::RowVectorXf last;         // x_f, (3J)
   int frames = 30;                 // f: the transition has frames 1 … f, keys included
+  // Beyond Definition 3, when known (a clip's frames outside the transition, a posed key's
+  // handle): every joint's step into x_1 and out of x_f, (3J) cm per frame. Every method then
+  // leaves and arrives with them (key_velocity.hpp); empty = the paper's keys only.
+  KeyVelocities velocities;
 };
 
 // Keys of a ground-truth window (f, 3J): its first frame, root velocity and last frame.
@@ -62,8 +67,11 @@ class TransitionGenerator {
 
   // ARTN for a batch of keys (all with the same f), global positions, one matrix per key.
   void artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out);
-  // All four methods (INTER, HERMITE of core/hermite.hpp, ARTN, ARTN+) for one key; index 0 = the model's stored ARTN+ index (f when unset),
-  // clamped to [2, f].
+  // Every method (INTER, HERMITE of core/hermite.hpp, SLERP, ARTN, ARTN+) for one key; index 0 = the
+  // model's stored ARTN+ index (f when unset), clamped to [2, f]. Keys with velocities: each method's
+  // frames are matched to them (match_key_velocities over key_velocity_window_frames at the model's
+  // rate; ARTN+ is made from the unmatched ARTN, then matched; ARTN's last frame, a prediction near
+  // x_f, is x_f itself then, as in a splice).
   Transition generate(const TransitionKeys& keys, int index = 0);
 
  private:

@@ -18,7 +18,8 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
-    "                      [--on test|validation] [--all] [--length F] [--report OUTDIR] [--json]\n\n"
+    "                      [--on test|validation] [--all] [--length F] [--report OUTDIR] [--json]\n"
+    "                      [--key-velocity none|clip [--key-velocity-window S]]\n\n"
     "Evaluates INTER, HERMITE, ARTN and ARTN+ (the model's index) on the test windows of the\n"
     "model's own split: frames, split mode, seed and held-out clips come from the model's training\n"
     "configuration (and the stride, for a window split; a file split's held-out clips are measured\n"
@@ -29,6 +30,9 @@ const char* kHelp =
     "features (cm, the headline), global positions (cm) and normalized features, with the paper's\n"
     "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
     "when built with render/, the figures boxplot.png and curves.png.\n"
+    "--key-velocity clip gives every method the clip's velocity at both keys (its frames just outside\n"
+    "each window; core/key_velocity.hpp) as the studio, generate and export do; the default none is\n"
+    "the paper's keys. --key-velocity-window S: the correction's window in seconds.\n"
     "--json prints {command, model, style, frames, index, split, animations,\n"
     "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.";
 
@@ -51,9 +55,17 @@ int cmd_eval(const Argv& argv) {
   set.whole("--length", length, 3, 100000,
             "a variable-length model: evaluate transitions of this many frames (any in its range)")
       ->default_str("the model's f (its longest)");
+  EvaluationOptions eval_options;
+  std::string key_velocity = "none";
+  declare_key_velocity(set, key_velocity);
+  set.real("--key-velocity-window", eval_options.key_velocity_window_s, 0.01, 100, "with --key-velocity clip: seconds")
+      ->default_str(std::to_string(kKeyVelocityWindowS).substr(0, 4));
   set.positionals("DIR_OR_BVH", inputs, "the clips (folders or .bvh files)");
   if (auto exit = parse_flags(set, argv, "eval")) return *exit;
   if (model_path.empty()) return usage_error("eval", "--model is required");
+  eval_options.key_velocity = key_velocity == "clip";
+  if (set.given("--key-velocity-window") && !eval_options.key_velocity)
+    return usage_error("eval", "flag --key-velocity-window needs --key-velocity clip");
   auto model = load_model(model_path);
   if (!model) return fail("eval", model.message());
   handover.apply(*model);
@@ -88,7 +100,7 @@ int cmd_eval(const Argv& argv) {
   const std::vector<Window> windows =
       all ? all_windows(d.clips, o.frames, o.stride) : on == "test" ? d.test : d.validation;
   if (windows.empty()) return fail("eval", "no " + on + " windows of " + std::to_string(o.frames) + " frames in these clips");
-  const Evaluation ev = evaluate(*model, d, windows);
+  const Evaluation ev = evaluate(*model, d, windows, eval_options);
   std::string split = all ? "all" : split_name(o.split);
   if (!all && o.split == SplitMode::kFile) {
     split += ", " + on + " clip";
@@ -96,6 +108,7 @@ int cmd_eval(const Argv& argv) {
   }
   if (!all && o.split == SplitMode::kTake)
     split += ", " + on + " takes (" + std::to_string(clip_names(d, windows).size()) + " clips)";
+  if (eval_options.key_velocity) split += "; every method given the clip's velocity at the keys";
   const PaperRow* paper = paper_row(model->info.style, model->info.frames);
 
   if (!report.empty()) {

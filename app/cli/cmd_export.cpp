@@ -19,7 +19,7 @@ namespace {
 const char* kHelp =
     "usage: inbetween export --clip FILE.bvh --start N [--end E | --frames F] --out OUT.bvh\n"
     "                        [--method inter|hermite|artn|artnplus] [--model M.safetensors]\n"
-    "                        [--splice [--match-velocity]] [--csv OUT.csv] [--mapping M.json] [--units U] [--up A]\n\n"
+    "                        [--splice] [--key-velocity clip|none] [--csv OUT.csv] [--mapping M.json] [--units U] [--up A]\n\n"
     "Writes the transition between clip frames N and E (0-based keys; default E = N + the model's\n"
     "duration in the clip's frames, or --frames F = E − N + 1) as BVH motion on the clip's own\n"
     "skeleton: the same joints, OFFSETs, channel orders and frame time, the keys N and E bit for\n"
@@ -29,9 +29,9 @@ const char* kHelp =
     "positions on every mapped joint (without a usable mapping: rotations slerped between the keys).\n"
     "Joints outside the profile (fingers, eyes) slerp their rotations between the keys.\n"
     "--splice writes the whole clip with frames N+1 … E−1 replaced (every other frame unchanged);\n"
-    "without it the file holds frames N … E only. --match-velocity offsets every joint's path by a cubic\n"
-    "that is zero at both keys and makes the velocity continuous there (the clip's frames N−1 and E+1),\n"
-    "so the spliced clip plays without a jump; the keys stay bit for bit. --csv also writes FK of the transition's frames\n"
+    "without it the file holds frames N … E only. Every method leaves N and arrives at E with the clip's\n"
+    "velocity there (its frames N−1 and E+1; --key-velocity none: the paper's keys only), so the spliced\n"
+    "clip plays without a jump; the keys stay bit for bit. --csv also writes FK of the transition's frames\n"
     "(every joint, the file's units and axes), numbered as in the written file. Files are written atomically (name.tmp, rename).\n"
     "It prints how far the exported motion's mapped joints are from the generated directions laid\n"
     "out with the clip's bone lengths, and how far the generated positions were from a rigid\n"
@@ -52,7 +52,8 @@ int cmd_export(const Argv& argv) {
   method_flag(set, "--method", method_text, "the method whose frames are exported");
   set.text("--model", model_path, "M.safetensors", "the model of ARTN and ARTN+")->default_str("the shipped general model");
   set.toggle("--splice", splice, "write the whole clip with the transition in place");
-  set.toggle("--match-velocity", match_velocity, "with --splice: continuous velocity at both keys");
+  set.toggle("--match-velocity", match_velocity, "the clip's velocity at the keys (the default; kept for older scripts)");
+  const KeyVelocityFlag key_velocity(set);
   set.text("--csv", csv, "OUT.csv", "also write FK of the transition's frames");
   const RigFlags rig_flags(set);
   const HandoverFlag handover(set);
@@ -60,6 +61,8 @@ int cmd_export(const Argv& argv) {
   if (clip_path.empty()) return usage_error("export", "--clip is required (a .bvh file)");
   if (out.empty()) return usage_error("export", "--out OUT.bvh is required");
   if (set.given("--end") && set.given("--frames")) return usage_error("export", "give --end or --frames, not both");
+  if (match_velocity && !key_velocity.clip())
+    return usage_error("export", "--match-velocity and --key-velocity none contradict each other: give one");
   // INTER, HERMITE and SLERP need the model's profile (the mapping) and default span, not its
   // network: their export does not read the weights (a model whose weights are damaged still serves).
   const Method m = method_named(method_text);
@@ -92,12 +95,13 @@ int cmd_export(const Argv& argv) {
                               " (--method inter or hermite still export on this skeleton; or give --mapping)");
   std::optional<TransitionGenerator> gen;
   if (learned) gen.emplace(*model);
+  ClipTransitionOptions made;
+  made.key_velocity = key_velocity.clip();
   auto t = clip_transition(clip, rig->positions, rig->retarget ? &*rig->retarget : nullptr, gen ? &*gen : nullptr,
-                           &model->info, start, end);
+                           &model->info, start, end, made);
   if (!t) return fail("export", t.message());
   ExportOptions options;
   options.splice = splice;
-  options.match_velocity = match_velocity;
   auto e = export_clip(*rig, *t, m, options);
   if (!e) return fail("export", e.message());
   if (Status s = write_clip_export(*e, out, csv); !s) return fail("export", s.message());

@@ -62,7 +62,7 @@ const char* kHelp =
 // The command's flags, declared once in cmd_render(); 0 = not given where the default depends
 // on the clip or the layout.
 struct RenderFlags {
-  std::string clip, mode = "panel", out, methods, model, at, skeleton;
+  std::string clip, mode = "panel", out, methods, model, at, skeleton, key_velocity = "clip";
   int start = 0, frames = 0, every = 5, width = 0, height = 0, columns = 10;
   double yaw = 0, pitch = 12, fps = 0;
   bool no_onion = false;
@@ -74,7 +74,7 @@ struct RenderFlags {
 // What every method column is made from.
 struct MethodInputs {
   const JointPositions& window;       // ground truth (F, 3J)
-  const Transition* generated;        // INTER/ARTN/ARTN+ from the model, or nullptr
+  const Transition* generated;        // every method from the model's generator, or nullptr
   const JointProfile* profile;        // the window's skeleton with rest offsets (SLERP)
 };
 
@@ -90,12 +90,15 @@ const MethodSource kMethodSources[] = {
     {Method::kGroundTruth, false, [](const MethodInputs& in) { return in.window; }},
     {Method::kInter, false,
      [](const MethodInputs& in) {
+       if (in.generated) return in.generated->inter;  // with the keys' velocities, when known
        return interpolate_linear(in.window.row(0), in.window.row(in.window.rows() - 1),
                                  static_cast<int>(in.window.rows()));
      }},
-    {Method::kHermite, false, [](const MethodInputs& in) { return interpolate_hermite(keys_of(in.window)); }},
+    {Method::kHermite, false,
+     [](const MethodInputs& in) { return in.generated ? in.generated->hermite : interpolate_hermite(keys_of(in.window)); }},
     {Method::kSlerp, false,
      [](const MethodInputs& in) {
+       if (in.generated) return in.generated->slerp;
        return slerp_profile_positions(*in.profile, in.window.row(0), in.window.row(in.window.rows() - 1),
                                       static_cast<int>(in.window.rows()));
      }},
@@ -211,11 +214,13 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     std::optional<TransitionGenerator> gen;
     if (retarget && needs_model) gen.emplace(*model);
     Result<ClipTransition> t = ClipTransition{};
+    ClipTransitionOptions made;
+    made.key_velocity = r.key_velocity != "none";
     if (truth_only)
       t->truth = rig.positions.middleRows(first, last - first + 1);
     else
       t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr,
-                          model ? &model->info : nullptr, first, last);
+                          model ? &model->info : nullptr, first, last, made);
     if (!t) return t.error();
     // Drawn in cm with Y up, whatever the file's unit and axes.
     const Eigen::Matrix3f to_draw = static_cast<float>(rig.space.unit.cm) * to_y_up(rig.space.up);
@@ -261,7 +266,9 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   if (!keys) return keys.error();
   const JointPositions& window = keys->window;
   const int f = keys->length.frames;
-  const Transition generated = TransitionGenerator(*model).generate(keys->keys);
+  TransitionKeys network_keys = keys->keys;
+  if (r.key_velocity == "none") network_keys.velocities = {};
+  const Transition generated = TransitionGenerator(*model).generate(network_keys);
   out.input.parents = model->info.profile.parents;
   out.input.keys.resize(2, window.cols());
   out.input.keys.row(0) = window.row(0);
@@ -380,6 +387,7 @@ int cmd_render(const Argv& argv) {
       ->default_str("profile for the model's own rig, else clip");
   const RigFlags rig_flags(set);
   const HandoverFlag handover(set);
+  declare_key_velocity(set, r.key_velocity);
   if (auto exit = parse_flags(set, argv, "render")) return *exit;
   if (r.clip.empty()) return usage_error("render", "--clip is required (a .bvh file; see --help)");
   const std::string& mode = r.mode;

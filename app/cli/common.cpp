@@ -151,6 +151,15 @@ void HandoverFlag::apply(Model& m) const {
   if (mode == "blend" && m.info.artn_plus_blend <= 0) m.info.artn_plus_blend = kDefaultBlend;
 }
 
+void declare_key_velocity(FlagSet& set, std::string& mode) {
+  set.choice("--key-velocity", mode, {"clip", "none"},
+             "clip: every method leaves and arrives with the clip's velocity at the keys (no jump); none: the paper's keys");
+}
+
+void KeyVelocityFlag::apply(TransitionKeys& keys) const {
+  if (!clip()) keys.velocities = {};
+}
+
 Result<std::vector<std::filesystem::path>> input_paths(const std::vector<std::string>& inputs) {
   if (inputs.empty()) return Error{"no input: give one or more folders or .bvh files"};
   return std::vector<std::filesystem::path>(inputs.begin(), inputs.end());

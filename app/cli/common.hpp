@@ -13,6 +13,7 @@
 #include "app/flags/flag_set.hpp"
 #include "core/data/dataset.hpp"
 #include "core/io/model_file.hpp"
+#include "core/transition.hpp"
 #include "core/method.hpp"
 
 namespace inbetween::cli {
@@ -88,6 +89,18 @@ struct HandoverFlag {
   explicit HandoverFlag(FlagSet& set);
   void apply(Model& m) const;
   std::string mode;  // "" = the model's
+};
+
+// --key-velocity clip|none: with keys from a clip, every method leaves x_1 and arrives at x_f with
+// the clip's velocity (its frames just outside the span; core/key_velocity.hpp), so the transition
+// spliced into the clip does not jump at the keys. Default clip; none: the paper's keys only.
+void declare_key_velocity(FlagSet& set, std::string& mode);  // binds --key-velocity to `mode`
+struct KeyVelocityFlag {
+  explicit KeyVelocityFlag(FlagSet& set) { declare_key_velocity(set, mode); }
+  bool clip() const { return mode != "none"; }
+  // Keys from clip_keys: their velocities kept (clip) or cleared (none).
+  void apply(TransitionKeys& keys) const;
+  std::string mode = "clip";
 };
 
 }  // namespace inbetween::cli

@@ -140,6 +140,7 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
   j.set("frames", ev.frames);
   j.set("index", ev.index);
   j.set("split", split);
+  j.set("key_velocity", ev.key_velocity ? "clip" : "none");
   j.set("animations", static_cast<double>(ev.animations.size()));
   j.set("table2", spaces(ev.whole));
   j.set("table3", spaces(ev.tail));

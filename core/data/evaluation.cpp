@@ -44,7 +44,7 @@ void position_statistics(const Dataset& d, const std::vector<Window>& windows, E
   std = ((sum2 / n).array() - mu.array().square()).max(0.0).sqrt().max(Normalizer::kStdFloor).matrix().cast<float>();
 }
 
-Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows) {
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows, const EvaluationOptions& options) {
   Evaluation ev;
   const int f = d.options.frames;
   position_statistics(d, d.train.empty() ? windows : d.train, ev.position_mean, ev.position_std);
@@ -53,6 +53,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
   const std::vector<int> feet = foot_joints(m.info.profile);
   std::vector<JointQuaternions> npss_pred[kMethodCount];
   ev.frames = f;
+  ev.key_velocity = options.key_velocity;
   const int stored = artn_plus_index_for(m.info, f);  // per length for a variable-length model
   ev.index = stored > 0 ? stored : f;
   const Normalizer& z = m.info.normalizer;
@@ -61,15 +62,36 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
     AnimationErrors a;
     a.window = windows[n];
     a.source = d.clips[a.window.clip].source;
+    // The clip's frames around the window (turned and mirrored as the window is): the velocity at
+    // the keys, for the motion-quality measures and, with options.key_velocity, for the methods.
+    const MotionClip& clip = d.clips[a.window.clip];
+    a.has_neighbours = a.window.start >= 1 && a.window.start + f < clip.frame_count();
+    JointPositions around;  // (f + 2, 3J): x_0, the window, x_{f+1}
+    if (a.has_neighbours) {
+      Window w = a.window;
+      --w.start;
+      around = window_positions(d.clips, w, f + 2, d.options.mirror_map);
+    }
+    TransitionKeys given = keys;
+    if (options.key_velocity && a.has_neighbours) {
+      given.velocities.start = around.row(1) - around.row(0);
+      given.velocities.end = around.row(f + 1) - around.row(f);
+    }
     JointPositions motions[kMethodCount];  // each (f, 3J), global cm, in kMethods order
     for (int k = 0; k < kMethodCount; ++k) {
       switch (kMethods[k]) {
         case Method::kInter: motions[k] = interpolate_linear(keys.first, keys.last, f); break;
-        case Method::kHermite: motions[k] = interpolate_hermite(keys); break;
+        case Method::kHermite: motions[k] = interpolate_hermite(given); break;
         case Method::kSlerp: motions[k] = slerp_profile_positions(m.info.profile, keys.first, keys.last, f); break;
         case Method::kArtn: motions[k] = artn; break;
         case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index, m.info.artn_plus_blend); break;
         case Method::kGroundTruth: motions[k] = truth_pos; break;  // not in kMethods
+      }
+      if (given.velocities.any()) {
+        if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // as TransitionGenerator::generate
+          motions[k].row(0) = keys.first, motions[k].row(f - 1) = keys.last;
+        motions[k] = match_key_velocities(
+            motions[k], given.velocities, key_velocity_window_frames(m.info.fps, f, options.key_velocity_window_s));
       }
     }
     for (int s = 0; s < kSpaceCount; ++s) {
@@ -102,16 +124,8 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
     // Motion quality (motion_quality.hpp): the clip's frames around the window, turned and
     // mirrored as the window is, give the velocity at the keys.
     {
-      const MotionClip& clip = d.clips[a.window.clip];
       if (clip_p95[a.window.clip] < 0) clip_p95[a.window.clip] = velocity_change_p95(clip.positions);
       a.clip_dv_p95 = clip_p95[a.window.clip];
-      a.has_neighbours = a.window.start >= 1 && a.window.start + f < clip.frame_count();
-      JointPositions around;
-      if (a.has_neighbours) {
-        Window w = a.window;
-        --w.start;
-        around = window_positions(d.clips, w, f + 2, d.options.mirror_map);
-      }
       const std::vector<std::vector<bool>> contacts = foot_contacts(truth_pos, feet, clip.fps);
       auto measure = [&](const JointPositions& p) {
         MotionQuality q;

@@ -3,6 +3,8 @@
 // space, and per-frame error curves (Figures 5, 6). Not for: printing or plotting (app/cli/).
 #pragma once
 
+#include "core/key_velocity.hpp"
+
 #include <array>
 #include <string>
 #include <vector>
@@ -65,6 +67,7 @@ struct AnimationErrors {
 
 struct Evaluation {
   int frames = 0;
+  bool key_velocity = false;  // EvaluationOptions::key_velocity
   int index = 0;  // ARTN+ index used (1-based)
   std::vector<AnimationErrors> animations;
   // Averages over animations: [space][method].
@@ -91,8 +94,18 @@ struct Evaluation {
 void position_statistics(const Dataset& d, const std::vector<Window>& windows, Eigen::RowVectorXf& mean,
                          Eigen::RowVectorXf& std);
 
+// What the evaluation gives the methods beyond the paper's keys (default: the paper's protocol).
+struct EvaluationOptions {
+  // Every method leaves x_1 and arrives at x_f with the clip's velocity there (core/key_velocity.hpp:
+  // the clip's frames just before and after each window, turned and mirrored as the window is;
+  // HERMITE takes them as its tangents). Windows at a clip's first or last frame keep the paper's keys.
+  bool key_velocity = false;
+  double key_velocity_window_s = kKeyVelocityWindowS;  // the correction's window (seconds)
+};
+
 // Runs the methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them;
 // L2P's statistics come from d.train (the windows themselves when d has none).
-Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows);
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                    const EvaluationOptions& options = {});
 
 }  // namespace inbetween

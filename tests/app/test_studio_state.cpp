@@ -27,6 +27,8 @@
 #include "tests/app/small_model.hpp"
 #include "app/studio/state/export.hpp"
 #include "core/clip_keys.hpp"
+#include "core/data/motion_quality.hpp"
+#include "core/inter.hpp"
 #include "core/motion/body_frame.hpp"
 #include "core/motion/bvh.hpp"
 #include "core/data/dataset.hpp"
@@ -42,6 +44,7 @@ namespace {
 
 constexpr float kBoneToleranceCm = 1e-3f;   // FK edits keep every bone length to float precision
 constexpr float kPositionToleranceCm = 1e-3f;
+constexpr float kVelocityTolCm = 1e-3f;  // cm per frame: float arithmetic on positions of ~100 cm
 constexpr int kWorkerTimeoutMs = 20000;
 constexpr float kCarryToleranceCm = 0.05f;   // posed keys carried onto another skeleton
 constexpr float kCarryToleranceDeg = 1.0f;
@@ -739,6 +742,7 @@ TEST(GenerationWorker, RequestsSupersededWhileOneRunsAreDropped) {
 // they are the core measures of the same frames (motion_quality.hpp, tested by hand there).
 TEST(ErrorCurves, MotionQualityOfTheCurrentTransition) {
   StudioState s = state_with_clip();
+  s.set_key_velocity(false);  // the paper's keys: INTER is linear
   ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
   TransitionGenerator generator(*s.model());
   const Transition t = generator.generate(s.transition_keys());
@@ -754,8 +758,58 @@ TEST(ErrorCurves, MotionQualityOfTheCurrentTransition) {
   EXPECT_GE(c.skate_cm[0], 0.0f);
 }
 
+// With the clip's velocity at the keys (the default), every method leaves x_1 and arrives at x_f
+// with the clip's steps there, so spliced into the clip at the model's rate it changes velocity at
+// the keys no more than the clip itself does; off, INTER keeps its own steps. Posed keys arrive
+// with the end key's handle; it is one undo step and the project keeps it.
+TEST(KeyVelocityInStudio, ClipKeysArriveWithTheClipsVelocityAndPosedKeysWithTheHandle) {
+  StudioState s = state_with_clip();
+  ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
+  const TransitionKeys keys = s.transition_keys();
+  ASSERT_EQ(keys.velocities.start.size(), keys.first.size());
+  ASSERT_EQ(keys.velocities.end.size(), keys.first.size());
+  TransitionGenerator generator(*s.model());
+  const Transition t = generator.generate(keys);
+  const int f = keys.frames;
+  for (const JointPositions* m : {&t.inter, &t.hermite, &t.slerp, &t.artn, &t.artn_plus}) {
+    SCOPED_TRACE(m == &t.inter ? "INTER" : m == &t.hermite ? "HERMITE" : m == &t.slerp ? "SLERP" : m == &t.artn ? "ARTN" : "ARTN+");
+    JointPositions spliced(f + 2, m->cols());
+    spliced << keys.first - keys.velocities.start, *m, keys.last + keys.velocities.end;
+    EXPECT_LT(max_velocity_change_at(spliced, 1), kVelocityTolCm);
+    EXPECT_LT(max_velocity_change_at(spliced, f), kVelocityTolCm);
+    EXPECT_TRUE(m->row(0) == keys.first && m->row(f - 1) == keys.last);  // the keys, bit for bit
+  }
+  // Off: the paper's keys, INTER linear again.
+  s.set_key_velocity(false);
+  const TransitionKeys plain = s.transition_keys();
+  EXPECT_FALSE(plain.velocities.any());
+  const Transition p = generator.generate(plain);
+  EXPECT_TRUE(p.inter.isApprox(interpolate_linear(plain.first, plain.last, f)));
+  s.set_key_velocity(true);
+  // Posed keys: the end handle (zero by default: the body comes to rest on x_f).
+  s.set_demo_keys();
+  EXPECT_FALSE(s.transition_keys().velocities.start.size());
+  EXPECT_TRUE(s.transition_keys().velocities.end.isZero());
+  s.set_end_velocity(Eigen::Vector3f(1, 0, 2));
+  const TransitionKeys posed = s.transition_keys();
+  EXPECT_EQ(posed.velocities.end.segment<3>(3 * 5), Eigen::RowVector3f(1, 0, 2));
+  const Transition q = generator.generate(posed);
+  EXPECT_NEAR((q.artn.row(posed.frames - 1) - q.artn.row(posed.frames - 2)).segment<3>(3 * 5).norm(),
+              Eigen::Vector3f(1, 0, 2).norm(), kVelocityTolCm);
+  s.set_end_velocity(Eigen::Vector3f(std::nanf(""), 0, 0));  // ignored
+  EXPECT_EQ(s.keys().end_velocity, Eigen::Vector3f(1, 0, 2));
+  const Project saved = project_of(s);
+  auto read = project_from_json(project_to_json(saved), "test");
+  ASSERT_TRUE(read.is_ok()) << read.message();
+  EXPECT_EQ(read->keys.end_velocity, Eigen::Vector3f(1, 0, 2));
+  EXPECT_TRUE(read->key_velocity);
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.keys().end_velocity.isZero());
+}
+
 TEST(ErrorCurves, OneCurvePerMethodAndHermiteEndsOnTheKeys) {
   StudioState s = state_with_clip();
+  s.set_key_velocity(false);
   ASSERT_TRUE(s.set_keys_from_clip(0, 10).is_ok());
   TransitionGenerator generator(*s.model());
   const Transition t = generator.generate(s.transition_keys());

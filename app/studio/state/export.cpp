@@ -31,12 +31,13 @@ Result<std::string> export_transition(const StudioState& s, const ExportChoice& 
   const bool learned = c.method == Method::kArtn || c.method == Method::kArtnPlus;
   std::optional<TransitionGenerator> generator;
   if (learned && rig.retarget) generator.emplace(*s.model());
+  ClipTransitionOptions made;  // what the panes show: the studio's key-velocity setting
+  made.key_velocity = s.key_velocity();
   auto t = clip_transition(rig.clip, rig.positions, rig.retarget ? &*rig.retarget : nullptr, generator ? &*generator : nullptr,
-                           &s.model()->info, k.start, k.end);
+                           &s.model()->info, k.start, k.end, made);
   if (!t) return t.error();
   ExportOptions options;
   options.splice = c.splice;
-  options.match_velocity = c.splice && c.match_velocity;
   auto out = export_clip(rig, *t, c.method, options);
   if (!out) return out.error();
   std::filesystem::path csv;

@@ -14,8 +14,6 @@ struct ExportChoice {
   Method method = Method::kArtnPlus;
   bool splice = true;  // the whole clip with the transition's frames replaced; else the transition alone
   bool csv = false;    // also <name>.csv: FK of the transition's frames, every joint, file units
-  // Spliced: offset the transition so the velocity is continuous at the keys (no jump; core/clip_export.hpp).
-  bool match_velocity = true;
 };
 
 // A file name for the choice: "<clip>-<method>-<start>-<end>.bvh" (file frames), or "transition.bvh".

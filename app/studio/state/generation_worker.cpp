@@ -111,8 +111,10 @@ void GenerationWorker::run() {
       if (r.rig && !r.preview) {
         out.rig = r.rig;
         const Retarget* retarget = r.rig->retarget ? &*r.rig->retarget : nullptr;
+        ClipTransitionOptions made;
+        made.key_velocity = r.key_velocity;
         auto own = clip_transition(r.rig->clip, r.rig->positions, retarget, retarget ? exact.get() : nullptr,
-                                   model ? &model->info : nullptr, r.clip_start, r.clip_end);
+                                   model ? &model->info : nullptr, r.clip_start, r.clip_end, made);
         if (own)
           out.own = std::move(*own);
         else

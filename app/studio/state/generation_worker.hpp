@@ -37,6 +37,9 @@ struct GenerationRequest {
   // previewing (a drag edits the keys, so they are no longer the clip's).
   std::shared_ptr<const RigClip> rig;
   int clip_start = 0, clip_end = 0;
+  // The own-skeleton transition leaves and arrives with the clip's velocity at the keys
+  // (StudioState::key_velocity; ClipTransitionOptions::key_velocity).
+  bool key_velocity = true;
 };
 
 struct GenerationResult {

@@ -100,6 +100,7 @@ Project project_of(const StudioState& s) {
     p.mappings.push_back(c.user_mapping.joints);
   }
   p.keys = s.keys();
+  p.key_velocity = s.key_velocity();
   p.selection = s.selection;
   p.playback = s.playback;
   p.view = s.view;
@@ -131,6 +132,8 @@ Json project_to_json(const Project& p) {
   keys.set("first", numbers(p.keys.first));
   keys.set("last", numbers(p.keys.last));
   keys.set("root_velocity", numbers(p.keys.root_velocity.transpose()));
+  keys.set("end_velocity", numbers(p.keys.end_velocity.transpose()));
+  j.set("key_velocity", p.key_velocity);
   if (p.keys.clip >= 0) {
     Json src = Json::object();
     src.set("clip", p.keys.clip);
@@ -179,6 +182,7 @@ Result<Project> project_from_json(const Json& j, const std::string& source) {
     r.fail("version", std::to_string(version) + " is not supported (this studio reads versions 1 to " +
                           std::to_string(kProjectVersion) + ")");
   p.version = version;
+  p.key_velocity = r.boolean(j, "key_velocity", "key_velocity", true);
   if (const Json* m = r.member(j, "model", Json::Type::kString, "model")) p.model = m->as_string();
   if (const Json* clips = r.member(j, "clips", Json::Type::kArray, "clips")) {
     for (size_t i = 0; i < clips->as_array().size(); ++i) {
@@ -213,6 +217,10 @@ Result<Project> project_from_json(const Json& j, const std::string& source) {
     p.keys.last = r.vector(*k, "last", "keys.last", static_cast<int>(p.keys.first.size()));
     const Eigen::RowVectorXf v = r.vector(*k, "root_velocity", "keys.root_velocity", 3);
     if (v.size() == 3) p.keys.root_velocity = v.transpose();
+    if (k->find("end_velocity")) {  // absent in older files: zero, the body comes to rest
+      const Eigen::RowVectorXf e = r.vector(*k, "end_velocity", "keys.end_velocity", 3);
+      if (e.size() == 3) p.keys.end_velocity = e.transpose();
+    }
     const Json* src = k->find("source");
     if (src && src->is_object()) {
       p.keys.clip = r.integer(*src, "clip", "keys.source.clip", 0, 1 << 20, -1);
@@ -359,6 +367,7 @@ Status apply_project(StudioState& state, const Project& p) {
     }
   }
   if (Status s = state.restore_keys(keys); !s) return s;
+  state.set_key_velocity(p.key_velocity);
   state.selection = p.selection;
   if (state.selection.joint >= state.profile().joint_count()) state.selection.joint = -1;
   state.playback = p.playback;

@@ -27,6 +27,7 @@ struct Project {
   // joint, "" = virtual); empty = the automatic mapping. JSON "mappings", absent when all are empty.
   std::vector<std::vector<std::pair<std::string, std::string>>> mappings;
   KeyState keys;
+  bool key_velocity = true;  // StudioState::key_velocity (JSON "key_velocity"; absent = on)
   Selection selection;
   Playback playback;
   ViewSettings view;

@@ -454,6 +454,20 @@ void StudioState::set_root_velocity(const Eigen::Vector3f& velocity) {
   });
 }
 
+void StudioState::set_end_velocity(const Eigen::Vector3f& velocity) {
+  if (!velocity.allFinite() || !(velocity.cwiseAbs().maxCoeff() <= kMaxKeyCoordinateCm)) return;
+  edit("end velocity", [&](KeyState& k) {
+    k.end_velocity = velocity;
+    k.edited = true;
+  });
+}
+
+void StudioState::set_key_velocity(bool on) {
+  if (on == key_velocity_) return;
+  key_velocity_ = on;
+  ++revision_;
+}
+
 Status StudioState::set_frames(int frames) {
   if (frames < kMinFrames || frames > kMaxFrames)
     return Error{"frames: " + std::to_string(frames) + " is outside " + std::to_string(kMinFrames) + ".." +
@@ -468,7 +482,8 @@ Status StudioState::restore_keys(const KeyState& k) {
   const int d = profile().feature_dim();
   if (k.first.size() != d) return Error{"keys.first: " + std::to_string(k.first.size()) + " numbers, the model needs " + std::to_string(d)};
   if (k.last.size() != d) return Error{"keys.last: " + std::to_string(k.last.size()) + " numbers, the model needs " + std::to_string(d)};
-  if (!k.first.allFinite() || !k.last.allFinite() || !k.root_velocity.allFinite()) return Error{"keys: a number is not finite"};
+  if (!k.first.allFinite() || !k.last.allFinite() || !k.root_velocity.allFinite() || !k.end_velocity.allFinite())
+    return Error{"keys: a number is not finite"};
   if (k.frames < kMinFrames || k.frames > kMaxFrames) return Error{"keys.frames: " + std::to_string(k.frames) + " is out of range"};
   KeyState restored = k;
   if (k.clip >= 0) {
@@ -537,6 +552,15 @@ TransitionKeys StudioState::transition_keys() const {
   t.last = keys_.last;
   t.root_velocity = keys_.root_velocity;
   t.frames = keys_.frames;
+  if (!key_velocity_) return t;
+  if (keys_.clip >= 0 && !keys_.edited && keys_.clip < static_cast<int>(clips_.size())) {
+    // The clip's frames outside the span, through the one route.
+    const ClipEntry& c = clips_[keys_.clip];
+    if (c.model_can_use())
+      if (auto ck = clip_keys(*c.rig, model_->info, keys_.start, keys_.end)) t.velocities = ck->keys.velocities;
+  } else {
+    t.velocities.end = every_joint(keys_.end_velocity, profile().joint_count());
+  }
   return t;
 }
 

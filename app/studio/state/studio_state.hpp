@@ -29,6 +29,9 @@ const char* key_name(KeyId k);  // "start key", "end key"
 struct KeyState {
   KeyPose first, last;                                      // x_1, x_f (3J) cm
   Eigen::Vector3f root_velocity = Eigen::Vector3f::Zero();  // g_2 (cm per model frame)
+  // Posed (or edited) keys: the velocity every joint arrives at x_f with (cm per model frame), the
+  // end key's handle; zero = the body comes to rest on x_f. Clip keys use the clip's instead.
+  Eigen::Vector3f end_velocity = Eigen::Vector3f::Zero();
   int frames = 30;     // f, the network's transition length in the model's frames, ≥ 3
   int clip = -1;       // clip the keys came from (ground truth), or -1 (posed / demo)
   int start = 0;       // file frame of x_1 (0-based, the file's own frames and rate)
@@ -37,7 +40,7 @@ struct KeyState {
   bool edited = false; // posed since they came from the clip: the clip is no ground truth any more
   friend bool operator==(const KeyState& a, const KeyState& b) {
     return a.first.size() == b.first.size() && a.last.size() == b.last.size() && a.first == b.first &&
-           a.last == b.last && a.root_velocity == b.root_velocity && a.frames == b.frames && a.clip == b.clip &&
+           a.last == b.last && a.root_velocity == b.root_velocity && a.end_velocity == b.end_velocity && a.frames == b.frames && a.clip == b.clip &&
            a.start == b.start && a.end == b.end && a.edited == b.edited;
   }
 };
@@ -158,6 +161,13 @@ class StudioState {
   void reset_to_rest(KeyId key);
   // Ignored unless finite and within ±kMaxKeyCoordinateCm.
   void set_root_velocity(const Eigen::Vector3f& velocity_cm_per_frame);
+  // The end key's velocity handle (KeyState::end_velocity); the same checks. Makes clip keys posed.
+  void set_end_velocity(const Eigen::Vector3f& velocity_cm_per_frame);
+  // Every method leaves x_1 and arrives at x_f with the keys' velocities (core/key_velocity.hpp):
+  // unedited clip keys the clip's (its frames outside the span), posed keys the end handle. On by
+  // default; saved with the project; not an undo step (a setting, like the model's hand-over).
+  bool key_velocity() const { return key_velocity_; }
+  void set_key_velocity(bool on);
   // Posed keys: the transition length f; unedited clip keys: the span in file frames (end =
   // start + frames − 1).
   Status set_frames(int frames);
@@ -175,6 +185,7 @@ class StudioState {
 
   const KeyState& keys() const { return keys_; }
   const KeyPose& pose(KeyId k) const { return k == KeyId::kFirst ? keys_.first : keys_.last; }
+  // The generator's keys: x_1, g_2, x_f, f and, with key_velocity(), the key velocities.
   TransitionKeys transition_keys() const;
   // The clip as the network sees it when the keys come from a clip unedited ((f, 3J): clip_keys'
   // window, the file at the model's f frame times over start … end), else nothing.
@@ -234,6 +245,7 @@ class StudioState {
   std::string drag_label_;
   std::uint64_t revision_ = 1;
   std::uint64_t framing_revision_ = 1;
+  bool key_velocity_ = true;
 };
 
 // Posed keys moved onto another skeleton: both key poses as a two-frame clip of `from`'s joints,

@@ -129,6 +129,7 @@ void update_generation(App& app) {
       r.rig = s.clips()[s.keys().clip].rig;
       r.clip_start = s.keys().start;
       r.clip_end = s.keys().end;
+      r.key_velocity = s.key_velocity();
     }
     app.worker.request(std::move(r));
     app.requested_revision = s.revision();

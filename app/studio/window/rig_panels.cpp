@@ -25,7 +25,7 @@ void draw_export_window(App& app) {
   if (!ImGui::Begin("Export", &app.show_export, ImGuiWindowFlags_NoCollapse)) return ImGui::End();
   app.export_window_width = ImGui::GetWindowWidth();
   note_control(app, "export.window");
-  const StudioState& s = app.state;
+  StudioState& s = app.state;
   const std::string why = export_unavailable_reason(s);
   if (!why.empty()) text_warning(why);
   else {
@@ -49,10 +49,10 @@ void draw_export_window(App& app) {
   ImGui::SameLine();
   if (ImGui::RadioButton("The transition alone", !c.splice)) c.splice = false;
   note_control(app, "export.alone");
-  ImGui::BeginDisabled(!c.splice);
-  ImGui::Checkbox("Match the clip's velocity at the keys (no jump)", &c.match_velocity);
-  note_control(app, "export.match_velocity");
-  ImGui::EndDisabled();
+  // The studio's setting (Generate panel too): the export is what the panes show.
+  bool key_velocity = s.key_velocity();
+  if (ImGui::Checkbox("Arrive with the clip's velocity at the keys (no jump)", &key_velocity)) s.set_key_velocity(key_velocity);
+  note_control(app, "export.key_velocity");
   ImGui::Checkbox("Also a CSV of joint positions (same name, .csv)", &c.csv);
   note_control(app, "export.csv");
   ImGui::BeginDisabled(!why.empty());

@@ -1,0 +1,61 @@
+// Key velocities and the correction that matches them (see key_velocity.hpp).
+//
+// The window: `inbetween eval --model assets/models/general.safetensors <its data> --on validation
+// --key-velocity clip --key-velocity-window S --length F` (README "Motion quality"), ARTN+ and INTER
+// Eq. 1 at F = 15, 30, 60 for S in {0.1, 0.25, 0.5, 1, 2}; see kKeyVelocityWindowS.
+#include "core/key_velocity.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace inbetween {
+
+int key_velocity_window_frames(double fps, int frames, double window_s) {
+  const int w = static_cast<int>(std::lround(window_s * fps));
+  return std::clamp(w, 1, std::max(1, frames - 3));
+}
+
+JointPositions match_key_velocities(const JointPositions& m, const KeyVelocities& v, int window_frames) {
+  const Eigen::Index f = m.rows(), n = m.cols();
+  JointPositions out = m;
+  if (f < 3 || !v.any()) return out;
+  assert((v.start.size() == 0 || v.start.size() == n) && (v.end.size() == 0 || v.end.size() == n));
+  // Δ of each side (3 × joints): how much the first / last step must change.
+  const Eigen::RowVectorXf d_start =
+      v.start.size() ? Eigen::RowVectorXf(v.start - (m.row(1) - m.row(0))) : Eigen::RowVectorXf::Zero(n);
+  const Eigen::RowVectorXf d_end =
+      v.end.size() ? Eigen::RowVectorXf((m.row(f - 1) - m.row(f - 2)) - v.end) : Eigen::RowVectorXf::Zero(n);
+  if (f == 3) {  // one frame: the start wants +d_start, the end −(−d_end); the mean of the two
+    out.row(1) += 0.5f * (d_start + d_end);
+    return out;
+  }
+  const int w = std::clamp(window_frames, 1, static_cast<int>(f) - 3);
+  auto offset_scale = [w](int k) {  // k · g(k), k ≥ 1
+    const double u = std::clamp((k - 1) / static_cast<double>(w), 0.0, 1.0);
+    return static_cast<float>(k * (1 - u * u * (3 - 2 * u)));
+  };
+  for (int k = 1; k <= w; ++k) {
+    const float s = offset_scale(k);
+    if (v.start.size()) out.row(k) += s * d_start;
+    if (v.end.size()) out.row(f - 1 - k) += s * d_end;
+  }
+  out.row(0) = m.row(0);  // the keys, bit for bit
+  out.row(f - 1) = m.row(f - 1);
+  return out;
+}
+
+KeyVelocities clip_key_velocities(const JointPositions& p, int start, int end) {
+  KeyVelocities v;
+  if (start >= 1 && start < p.rows()) v.start = p.row(start) - p.row(start - 1);
+  if (end >= 0 && end + 1 < p.rows()) v.end = p.row(end + 1) - p.row(end);
+  return v;
+}
+
+Eigen::RowVectorXf every_joint(const Eigen::Vector3f& velocity, int joints) {
+  Eigen::RowVectorXf out(3 * joints);
+  for (int j = 0; j < joints; ++j) out.segment<3>(3 * j) = velocity.transpose();
+  return out;
+}
+
+}  // namespace inbetween

@@ -1,0 +1,48 @@
+// The velocity at the keys when it is known: a clip's frames just outside the transition (the one
+// before x_1, the one after x_f) or the user's velocity handles on posed keys. One correction,
+// shared by every method (INTER, HERMITE, SLERP, ARTN, ARTN+), makes a transition leave x_1 and
+// arrive at x_f with those velocities, so a transition spliced into its clip plays without a jump
+// at either key (docs/metrics.md "Velocity at the keys"). Not for: measuring the velocity change
+// (data/motion_quality.hpp) or HERMITE's tangents (hermite.hpp, which reads the same velocities).
+#pragma once
+
+#include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
+
+#include "core/motion/kinematics.hpp"
+
+namespace inbetween {
+
+// The key velocities of a transition, each (3 × joints) in position units per frame of the
+// transition's rows; empty = not known (that side is left as the method made it).
+//   start: x_1 − x_0, the step into the start key (x_0 the frame before it);
+//   end:   x_{f+1} − x_f, the step out of the end key.
+struct KeyVelocities {
+  Eigen::RowVectorXf start, end;
+  bool any() const { return start.size() > 0 || end.size() > 0; }
+};
+
+// The correction window, in seconds at either key (W = round(kKeyVelocityWindowS · fps) frames,
+// at most f − 3 so the two sides never touch each other's first step). Chosen on the general
+// model's validation takes (see key_velocity.cpp for the command and the numbers).
+inline constexpr double kKeyVelocityWindowS = 0.5;
+int key_velocity_window_frames(double fps, int frames, double window_s = kKeyVelocityWindowS);
+
+// `motion` (f, 3 × joints): rows 0 and f − 1 the keys, returned bit for bit. At the end key, with
+// Δ = (x_f − m_{f−1}) − v_end (the method's last step minus the wanted one), row f − 1 − k moves by
+//   o(k) = k · Δ · g(k),  g(k) = 1 − smoothstep((k − 1) / W)  for k = 1 … W, 0 beyond,
+// so the last step becomes exactly v_end (o(1) = Δ), the steps before it bend towards it and the
+// offset fades out smoothly (o and its slope are 0 at k = W + 1). The start key is the same
+// mirrored (Δ = v_start − (m_1 − x_1), k counted from row 0). `window_frames` W is clamped to
+// f − 3, so both sides are exact together; f = 3 moves its middle frame by the mean of the two
+// sides' wishes, f < 3 is returned as it is. Every joint alike, no other change: where a method
+// already has the key velocity, Δ = 0 and nothing moves.
+JointPositions match_key_velocities(const JointPositions& motion, const KeyVelocities& velocities, int window_frames);
+
+// The key velocities of rows start … end of `positions` (frames, 3 × joints): the steps into
+// `start` and out of `end`, each empty where the frame is not there (start = 0, end = last).
+KeyVelocities clip_key_velocities(const JointPositions& positions, int start, int end);
+
+// One velocity (x, y, z per frame) for every one of `joints` joints: a posed key's handle.
+Eigen::RowVectorXf every_joint(const Eigen::Vector3f& velocity, int joints);
+
+}  // namespace inbetween
