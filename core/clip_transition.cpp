@@ -87,7 +87,8 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   // The clip's steps into and out of the span (file units per clip frame), every clip joint.
   const KeyVelocities velocities = options.key_velocity ? clip_key_velocities(positions, start, end) : KeyVelocities{};
   t.key_velocity_matched = velocities.any();
-  const int window = key_velocity_window_frames(clip.fps(), n);
+  const int window = key_velocity_window_frames(clip.fps(), n, kClassicalKeyVelocityWindowS);  // INTER, HERMITE, SLERP
+  const int learned_window = key_velocity_window_frames(clip.fps(), n, kLearnedKeyVelocityWindowS);
   auto matched = [&](JointPositions p) { return velocities.any() ? match_key_velocities(p, velocities, window) : p; };
   const double cm = retarget ? retarget->space.unit.cm : 1.0;  // fit errors in cm of the clip's unit
   auto forward = [&](const ChannelMatrix& channels) {
@@ -169,7 +170,7 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
         }
       }
     // At the clip's rate after the resampling: the same velocities on the fit's targets.
-    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), window);
+    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), learned_window);
     out_channels = fit_channels(clip, *retarget, start, end, targets);
     out_positions = forward(out_channels);
     out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;

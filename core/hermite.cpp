@@ -22,11 +22,8 @@ JointPositions interpolate_hermite(const TransitionKeys& keys, HermiteEnd end) {
   Eigen::RowVectorXf m0(n);
   const Eigen::RowVector3f root_tangent = keys.root_velocity.transpose() * static_cast<float>(f - 1);
   for (Eigen::Index j = 0; j < n / 3; ++j) m0.segment<3>(3 * j) = root_tangent;
-  Eigen::RowVectorXf m1 =
+  const Eigen::RowVectorXf m1 =
       end == HermiteEnd::kChord ? Eigen::RowVectorXf(keys.last - keys.first) : Eigen::RowVectorXf::Zero(n);
-  // Known key velocities (cm per frame) are the tangents: every joint leaves and arrives with them.
-  if (keys.velocities.start.size() == n) m0 = keys.velocities.start * static_cast<float>(f - 1);
-  if (keys.velocities.end.size() == n) m1 = keys.velocities.end * static_cast<float>(f - 1);
 
   JointPositions out(f, n);
   for (int t = 1; t < f - 1; ++t) {

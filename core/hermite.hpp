@@ -33,8 +33,10 @@ inline constexpr HermiteEnd kHermiteEnd = HermiteEnd::kRest;
 //   h00 = 2s³ − 3s² + 1, h10 = s³ − 2s² + s, h01 = −2s³ + 3s², h11 = s³ − s²,
 // with p0 = x_1, p1 = x_f, the start tangent m0 = g_2·(f − 1) (cm per unit s) for every joint
 // (the only velocity Definition 3 gives: the body starts moving with its root), and the end
-// tangent m1 chosen by `end`. Keys with known velocities (TransitionKeys::velocities) use them
-// instead: m0 = v_start · (f − 1), m1 = v_end · (f − 1), per joint. Row 0 is x_1 and row f − 1 is x_f bit for bit (set directly).
+// tangent m1 chosen by `end`. Known key velocities (TransitionKeys::velocities) are not tangents
+// here: with m0, m1 = v · (f − 1) the curve overshoots on long transitions (validation Eq. 1 at
+// f = 60: 66.5 cm against 44.3 with the paper's tangents and the correction of key_velocity.hpp,
+// tools/results_key_velocity), so HERMITE takes them through that correction like every method. Row 0 is x_1 and row f − 1 is x_f bit for bit (set directly).
 JointPositions interpolate_hermite(const TransitionKeys& keys, HermiteEnd end = kHermiteEnd);
 
 }  // namespace inbetween

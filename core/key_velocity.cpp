@@ -1,8 +1,16 @@
 // Key velocities and the correction that matches them (see key_velocity.hpp).
 //
-// The window: `inbetween eval --model assets/models/general.safetensors <its data> --on validation
-// --key-velocity clip --key-velocity-window S --length F` (README "Motion quality"), ARTN+ and INTER
-// Eq. 1 at F = 15, 30, 60 for S in {0.1, 0.25, 0.5, 1, 2}; see kKeyVelocityWindowS.
+// The windows: `tools/results_key_velocity validation` (README "Motion quality"), i.e. `inbetween eval
+// --model assets/models/general.safetensors <cmu martial, indian, the Bandai takes> --on validation
+// --stride 15 --length F --key-velocity clip --key-velocity-window S`, Eq. 1 (features, cm) at
+// F = 15 / 30 / 60 (the paper's keys: ARTN+ 7.41 / 12.85 / 20.70, INTER 20.27 / 38.56 / 45.01):
+//   S     ARTN+                  INTER                  HERMITE (no velocity tangents)
+//   0.1   7.04 / 12.59 / 20.51   17.87 / 37.44 / 44.47  17.76 / 37.37 / 45.19
+//   0.25  7.60 / 12.67 / 20.47   13.98 / 35.55 / 43.57  13.44 / 35.52 / 44.30
+//   0.5  10.37 / 15.51 / 21.87   15.96 / 36.27 / 43.93  15.84 / 36.06 / 44.52
+//   1    10.37 / 27.03 / 32.11   15.96 / 45.00 / 56.10
+// The lowest mean over the three lengths: 0.1 s for ARTN+ (13.38 against 13.58 at 0.25 s), 0.25 s
+// for INTER (31.03) and HERMITE (31.09); SLERP, which knows the motion no better, takes INTER's.
 #include "core/key_velocity.hpp"
 
 #include <algorithm>
@@ -10,6 +18,10 @@
 #include <cmath>
 
 namespace inbetween {
+
+double key_velocity_window_s(Method method) {
+  return method == Method::kArtn || method == Method::kArtnPlus ? kLearnedKeyVelocityWindowS : kClassicalKeyVelocityWindowS;
+}
 
 int key_velocity_window_frames(double fps, int frames, double window_s) {
   const int w = static_cast<int>(std::lround(window_s * fps));

@@ -8,6 +8,7 @@
 
 #include "core/eigen.hpp"  // Eigen/Core, configured for the library's ABI
 
+#include "core/method.hpp"
 #include "core/motion/kinematics.hpp"
 
 namespace inbetween {
@@ -21,11 +22,15 @@ struct KeyVelocities {
   bool any() const { return start.size() > 0 || end.size() > 0; }
 };
 
-// The correction window, in seconds at either key (W = round(kKeyVelocityWindowS · fps) frames,
-// at most f − 3 so the two sides never touch each other's first step). Chosen on the general
-// model's validation takes (see key_velocity.cpp for the command and the numbers).
-inline constexpr double kKeyVelocityWindowS = 0.5;
-int key_velocity_window_frames(double fps, int frames, double window_s = kKeyVelocityWindowS);
+// The correction window, in seconds at either key (W = round(window · fps) frames, at most f − 3
+// so the two sides never touch each other's first step), per kind of method: the learned methods
+// already move like the clip near the keys and take a short one; INTER, HERMITE and SLERP, which
+// know nothing of the motion around the keys, a longer one. Chosen on the general model's
+// validation takes (key_velocity.cpp gives the command and the numbers).
+inline constexpr double kLearnedKeyVelocityWindowS = 0.1;    // ARTN, ARTN+
+inline constexpr double kClassicalKeyVelocityWindowS = 0.25;  // INTER, HERMITE, SLERP
+double key_velocity_window_s(Method method);
+int key_velocity_window_frames(double fps, int frames, double window_s);
 
 // `motion` (f, 3 × joints): rows 0 and f − 1 the keys, returned bit for bit. At the end key, with
 // Δ = (x_f − m_{f−1}) − v_end (the method's last step minus the wanted one), row f − 1 − k moves by

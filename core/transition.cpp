@@ -118,9 +118,12 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
     // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
     // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
     for (JointPositions* m : {&t.artn, &t.artn_plus}) m->row(0) = keys.first, m->row(keys.frames - 1) = keys.last;
-    const int w = key_velocity_window_frames(model_.info.fps, keys.frames);
-    for (JointPositions* m : {&t.inter, &t.hermite, &t.slerp, &t.artn, &t.artn_plus})
-      *m = match_key_velocities(*m, keys.velocities, w);
+    const std::pair<Method, JointPositions*> methods[] = {{Method::kInter, &t.inter},     {Method::kHermite, &t.hermite},
+                                                          {Method::kSlerp, &t.slerp},     {Method::kArtn, &t.artn},
+                                                          {Method::kArtnPlus, &t.artn_plus}};
+    for (const auto& [method, m] : methods)
+      *m = match_key_velocities(*m, keys.velocities,
+                                key_velocity_window_frames(model_.info.fps, keys.frames, key_velocity_window_s(method)));
   }
   return t;
 }

@@ -69,8 +69,8 @@ class TransitionGenerator {
   void artn(const std::vector<TransitionKeys>& keys, std::vector<JointPositions>& out);
   // Every method (INTER, HERMITE of core/hermite.hpp, SLERP, ARTN, ARTN+) for one key; index 0 = the
   // model's stored ARTN+ index (f when unset), clamped to [2, f]. Keys with velocities: each method's
-  // frames are matched to them (match_key_velocities over key_velocity_window_frames at the model's
-  // rate; ARTN+ is made from the unmatched ARTN, then matched; ARTN's last frame, a prediction near
+  // frames are matched to them (match_key_velocities over the method's key_velocity_window_s at the
+  // model's rate; ARTN+ is made from the unmatched ARTN, then matched; ARTN's last frame, a prediction near
   // x_f, is x_f itself then, as in a splice).
   Transition generate(const TransitionKeys& keys, int index = 0);
 

@@ -32,7 +32,7 @@ const char* kHelp =
     "when built with render/, the figures boxplot.png and curves.png.\n"
     "--key-velocity clip gives every method the clip's velocity at both keys (its frames just outside\n"
     "each window; core/key_velocity.hpp) as the studio, generate and export do; the default none is\n"
-    "the paper's keys. --key-velocity-window S: the correction's window in seconds.\n"
+    "the paper's keys. --key-velocity-window S: one correction window for every method, in seconds.\n"
     "--json prints {command, model, style, frames, index, split, animations,\n"
     "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.";
 
@@ -58,8 +58,9 @@ int cmd_eval(const Argv& argv) {
   EvaluationOptions eval_options;
   std::string key_velocity = "none";
   declare_key_velocity(set, key_velocity);
-  set.real("--key-velocity-window", eval_options.key_velocity_window_s, 0.01, 100, "with --key-velocity clip: seconds")
-      ->default_str(std::to_string(kKeyVelocityWindowS).substr(0, 4));
+  set.real("--key-velocity-window", eval_options.key_velocity_window_s, 0.01, 100,
+           "with --key-velocity clip: the correction's window for every method, seconds")
+      ->default_str("each method's: 0.1 s learned, 0.25 s INTER/HERMITE/SLERP");
   set.positionals("DIR_OR_BVH", inputs, "the clips (folders or .bvh files)");
   if (auto exit = parse_flags(set, argv, "eval")) return *exit;
   if (model_path.empty()) return usage_error("eval", "--model is required");

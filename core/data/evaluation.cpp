@@ -91,7 +91,10 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // as TransitionGenerator::generate
           motions[k].row(0) = keys.first, motions[k].row(f - 1) = keys.last;
         motions[k] = match_key_velocities(
-            motions[k], given.velocities, key_velocity_window_frames(m.info.fps, f, options.key_velocity_window_s));
+            motions[k], given.velocities,
+            key_velocity_window_frames(m.info.fps, f,
+                                       options.key_velocity_window_s > 0 ? options.key_velocity_window_s
+                                                                         : key_velocity_window_s(kMethods[k])));
       }
     }
     for (int s = 0; s < kSpaceCount; ++s) {

@@ -100,7 +100,7 @@ struct EvaluationOptions {
   // the clip's frames just before and after each window, turned and mirrored as the window is;
   // HERMITE takes them as its tangents). Windows at a clip's first or last frame keep the paper's keys.
   bool key_velocity = false;
-  double key_velocity_window_s = kKeyVelocityWindowS;  // the correction's window (seconds)
+  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = each method's (key_velocity_window_s)
 };
 
 // Runs the methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them;

@@ -87,7 +87,9 @@ TEST(Export, AMatchedSpliceOfFastHandsDoesNotJumpAtTheKeys) {
     ASSERT_TRUE(a->jump_measured && b->jump_measured);
     // Unmatched, INTER's and ARTN+'s hands change velocity more at the keys than anywhere else in
     // the clip (HERMITE, SLERP and ARTN happen not to on this clip).
-    if (m == Method::kInter || m == Method::kArtnPlus) EXPECT_GT(a->jump_at_keys_cm, a->jump_elsewhere_cm) << method_name(m);
+    if (m == Method::kInter || m == Method::kArtnPlus) {
+      EXPECT_GT(a->jump_at_keys_cm, a->jump_elsewhere_cm) << method_name(m);
+    }
     // Matched, no more than elsewhere: the spliced clip plays without a jump.
     EXPECT_LE(b->jump_at_keys_cm, b->jump_elsewhere_cm) << method_name(m);
     EXPECT_LT(b->jump_at_keys_cm, 0.5 * a->jump_at_keys_cm) << method_name(m);

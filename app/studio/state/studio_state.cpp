@@ -553,15 +553,17 @@ TransitionKeys StudioState::transition_keys() const {
   t.root_velocity = keys_.root_velocity;
   t.frames = keys_.frames;
   if (!key_velocity_) return t;
-  if (keys_.clip >= 0 && !keys_.edited && keys_.clip < static_cast<int>(clips_.size())) {
-    // The clip's frames outside the span, through the one route.
-    const ClipEntry& c = clips_[keys_.clip];
-    if (c.model_can_use())
-      if (auto ck = clip_keys(*c.rig, model_->info, keys_.start, keys_.end)) t.velocities = ck->keys.velocities;
-  } else {
-    t.velocities.end = every_joint(keys_.end_velocity, profile().joint_count());
-  }
+  if (keys_.clip >= 0 && !keys_.edited) t.velocities = clip_velocities();
+  else t.velocities.end = every_joint(keys_.end_velocity, profile().joint_count());
   return t;
+}
+
+KeyVelocities StudioState::clip_velocities() const {
+  if (keys_.clip < 0 || keys_.edited || keys_.clip >= static_cast<int>(clips_.size())) return {};
+  const ClipEntry& c = clips_[keys_.clip];  // the clip's frames outside the span, through the one route
+  if (!c.model_can_use()) return {};
+  auto ck = clip_keys(*c.rig, model_->info, keys_.start, keys_.end);
+  return ck ? ck->keys.velocities : KeyVelocities{};
 }
 
 std::string StudioState::ground_truth_missing_reason() const {

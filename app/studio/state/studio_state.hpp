@@ -187,6 +187,9 @@ class StudioState {
   const KeyPose& pose(KeyId k) const { return k == KeyId::kFirst ? keys_.first : keys_.last; }
   // The generator's keys: x_1, g_2, x_f, f and, with key_velocity(), the key velocities.
   TransitionKeys transition_keys() const;
+  // Unedited clip keys: the clip's steps into x_1 and out of x_f on the profile (cm per model
+  // frame, clip_keys), whatever key_velocity() is; else empty.
+  KeyVelocities clip_velocities() const;
   // The clip as the network sees it when the keys come from a clip unedited ((f, 3J): clip_keys'
   // window, the file at the model's f frame times over start … end), else nothing.
   std::optional<JointPositions> ground_truth() const;

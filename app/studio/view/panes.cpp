@@ -2,10 +2,13 @@
 #include "app/studio/view/panes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <utility>
 
+#include "core/data/motion_quality.hpp"
+#include "render/camera.hpp"
 #include "render/methods.hpp"
 #include "render/onion_skin.hpp"
 
@@ -17,6 +20,8 @@ constexpr int kPaneGapPx = 4;
 constexpr float kKeyGhostOpacity = 0.16f;
 constexpr float kGlyphPx = 12.0f;           // overlay text at scale 2: a 6 px glyph cell, doubled
 constexpr float kTitleBandOpacity = 0.8f;
+constexpr float kContactMarkRadiusCm = 9.0f;  // the ring under a planted foot
+constexpr int kContactMarkSegments = 16;
 
 render::SkeletonDraw single_pose(const Eigen::RowVectorXf& pose, const std::vector<int>& parents, glm::vec4 colour) {
   render::SkeletonDraw d;
@@ -138,6 +143,30 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     s.cache_static = true;
     return s;
   };
+  // A ring on the floor under each foot of track `t` planted at frame `f` (row 0 has no speed:
+  // the key's contacts are read at row 1 of the track).
+  auto add_contact_marks = [&](render::Scene& s, const PaneTrack& t, int f) {
+    if (in.feet.empty() || in.fps <= 0 || t.frames.rows() < 2) return;
+    for (int j : in.feet)
+      if (3 * j + 2 >= t.frames.cols()) return;
+    const auto contacts = foot_contacts(t.frames, in.feet, in.fps);
+    const int row = std::max(f, 1);
+    for (size_t k = 0; k < in.feet.size(); ++k) {
+      if (!contacts[row][k]) continue;
+      const int j = in.feet[k];
+      const glm::vec3 centre{t.frames(f, 3 * j), floor_cm + 0.5f, t.frames(f, 3 * j + 2)};
+      render::Polyline2D ring;
+      for (int a = 0; a <= kContactMarkSegments; ++a) {
+        const float angle = 6.2831853f * static_cast<float>(a) / kContactMarkSegments;
+        const glm::vec3 p = render::project_to_pixels(
+            s.camera, s.viewport, centre + kContactMarkRadiusCm * glm::vec3(std::cos(angle), 0, std::sin(angle)));
+        ring.points_px.push_back({p.x - static_cast<float>(s.viewport.x), p.y - static_cast<float>(s.viewport.y)});
+      }
+      ring.colour = glm::vec4(glm::vec3(t.colour) * 0.6f, 0.9f);
+      ring.width_px = 2.5f;
+      s.overlay.lines.push_back(std::move(ring));
+    }
+  };
   auto add_keys = [&](render::Scene& s, glm::vec4 colour, float opacity) {
     s.skeletons.push_back(single_pose(in.first, in.parents, with_alpha(colour, opacity)));
     s.skeletons.push_back(single_pose(in.last, in.parents, with_alpha(colour, opacity)));
@@ -157,6 +186,7 @@ std::vector<render::Scene> build_panes(const ViewInput& in) {
     render::SkeletonDraw d = single_pose(t.frames.row(f), in.parents, t.colour);
     if (f == 0 || f + 1 == t.frames.rows()) d.pose_highlight = {1};
     s.live.push_back(std::move(d));
+    add_contact_marks(s, t, f);
   };
   auto frame_label = [&](render::Scene& s, int frames) {
     char text[64];

@@ -36,6 +36,11 @@ struct ViewInput {
   bool onion_skin = false;
   bool stale = false;             // the keys changed since these tracks were generated
   std::string empty_track_note;   // shown on a pane whose track has no frames (a method that could not run)
+  // Foot joints (indices into the tracks' joints) and the tracks' frame rate: a mark on the floor
+  // under each foot planted at the shown frame (foot_contacts of core/data/motion_quality.hpp on
+  // that track). Empty or fps 0: no marks.
+  std::vector<int> feet;
+  double fps = 0;
   int selected_joint = -1;        // drawn larger in the edited key's ghost
   KeyId selected_key = KeyId::kLast;
   render::OrbitCamera camera;

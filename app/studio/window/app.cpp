@@ -156,9 +156,11 @@ void update_generation(App& app) {
     app.curves_revision = app.result->revision;
     app.curves_space = s.view.error_space;
     auto gt = s.ground_truth();
-    if (gt && app.result->revision == s.revision() && gt->rows() == app.result->transition.inter.rows())
+    if (gt && app.result->revision == s.revision() && gt->rows() == app.result->transition.inter.rows()) {
+      const KeyVelocities around = s.clip_velocities();
       app.curves = error_curves(app.result->transition, *gt, s.view.error_space, s.model()->info.normalizer, &s.profile(),
-                                s.model()->info.fps);
+                                s.model()->info.fps, &around);
+    }
   }
 }
 

@@ -40,24 +40,56 @@ void draw_error_panel(App& app) {
     if (ImGui::IsItemHovered()) {
       const ErrorCurves& c = *app.curves;
       std::string text = "Motion quality of this transition (docs/metrics.md)\n"
-                         "          switch   skate    bones    jerk\n"
-                         "          cm/fr    cm/fr    cm       cm/fr3\n";
-      char line[128];
+                         "          at x_1   at x_f   switch   skate    bones    jerk\n"
+                         "          cm/fr    cm/fr    cm/fr    cm/fr    cm       cm/fr3\n";
+      char line[160];
       for (int m = 0; m <= kCurveMethods; ++m) {
         const std::string name = m < kCurveMethods ? std::string(method_name(kCurveMethodIds[m])) : "truth";
-        std::snprintf(line, sizeof line, "%-8s %7.3f  %7.3f  %7.3f  %7.3f\n", name.c_str(), c.switch_dv[m], c.skate_cm[m],
-                      c.bone_cm[m], c.jerk[m]);
+        char start[16] = "      -", end[16] = "      -";
+        if (c.has_key_dv && m < kCurveMethods) {
+          std::snprintf(start, sizeof start, "%7.3f", c.start_dv[m]);
+          std::snprintf(end, sizeof end, "%7.3f", c.end_dv[m]);
+        }
+        std::snprintf(line, sizeof line, "%-8s %s  %s  %7.3f  %7.3f  %7.3f  %7.3f\n", name.c_str(), start, end, c.switch_dv[m],
+                      c.skate_cm[m], c.bone_cm[m], c.jerk[m]);
         text += line;
       }
-      text += "switch: velocity change at the ARTN+ index; skate: foot travel\nwhile the ground truth's foot is planted";
+      if (c.has_key_dv) {
+        std::snprintf(line, sizeof line, "the clip's own velocity change: %.3f cm/frame (95th percentile)\n", c.clip_dv_p95);
+        text += line;
+      }
+      text += "at x_1, x_f: velocity change against the clip's frames outside the span;\n"
+              "switch: at the ARTN+ index; skate: foot travel while the ground truth's foot is planted";
       ImGui::SetTooltip("%s", text.c_str());
     }
   }
   for (int m = 0; m < kCurveMethods; ++m) {
     const Method id = kCurveMethodIds[m];
     const std::string name(method_name(id));
-    if (app.curves) ImGui::TextColored(colour_of(id), "%-7s %8.3f", name.c_str(), app.curves->eq1[m]);
-    else ImGui::TextColored(colour_of(id), "%-7s        -", name.c_str());
+    if (app.curves) {
+      ImGui::TextColored(colour_of(id), "%-7s %8.3f", name.c_str(), app.curves->eq1[m]);
+      // Beside the error, what an animator sees: the jump at the keys (the larger of the two, over the
+      // clip's own 95th percentile; > 1 = a visible jump) and the foot skate.
+      const ErrorCurves& c = *app.curves;
+      if (c.has_key_dv && c.clip_dv_p95 > 0) {
+        ImGui::SameLine();
+        const float jump = std::max(c.start_dv[m], c.end_dv[m]) / c.clip_dv_p95;
+        ImGui::TextColored(jump > 1 ? ImVec4(0.75f, 0.2f, 0.1f, 1) : ImVec4(0.35f, 0.35f, 0.35f, 1), "jump %.1f", jump);
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("Velocity change at the keys over the clip's own 95th percentile (%.2f and %.2f over %.2f cm/frame);\n"
+                            "above 1 the spliced motion jumps at a key",
+                            c.start_dv[m], c.end_dv[m], c.clip_dv_p95);
+      }
+      if (c.skate_cm[kCurveMethods] >= 0 && s.model()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("skate %.2f", c.skate_cm[m]);
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("Foot travel while the ground truth's foot is planted, cm per planted frame (the capture's own: %.2f)",
+                            c.skate_cm[kCurveMethods]);
+      }
+    } else {
+      ImGui::TextColored(colour_of(id), "%-7s        -", name.c_str());
+    }
   }
   if (app.curves) ImGui::TextDisabled("ARTN+ index %d (dashed)", app.curves->index);
   if (s.view.error_space == ErrorSpace::kNormalized) {

@@ -3,6 +3,7 @@
 
 #include "app/studio/state/project_file.hpp"
 #include "app/studio/view/rig_view.hpp"
+#include "core/data/motion_quality.hpp"
 #include "core/io/json.hpp"
 
 namespace inbetween::studio {
@@ -19,6 +20,8 @@ ViewInput view_input(App& app) {
   in.selected_joint = s.selection.joint;
   in.selected_key = s.selection.key;
   in.ground_truth_note = s.ground_truth_missing_reason();
+  in.feet = foot_joints(s.profile());
+  in.fps = s.model()->info.fps;
   const bool current = app.result && app.result->revision == s.revision();
   if (app.result && app.result->transition.inter.rows() == s.keys().frames &&
       app.result->transition.inter.cols() == s.keys().first.size()) {
@@ -44,6 +47,10 @@ ViewInput view_input(App& app) {
       in.tracks = method_tracks(clip_keys ? std::optional<JointPositions>(v.truth) : std::nullopt, v.transition);
       in.has_ground_truth = clip_keys;
       in.selected_joint = rig_joint_of(*app.result->rig, s.selection.joint);
+      std::vector<int> feet;  // the file's joints that show the profile's feet
+      for (int j : in.feet)
+        if (const int r = rig_joint_of(*app.result->rig, j); r >= 0) feet.push_back(r);
+      in.feet = feet;
       if (partial) in.empty_track_note = "needs a mapped rig";
     }
   }

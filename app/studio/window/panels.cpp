@@ -346,6 +346,27 @@ void pose_section(App& app) {
   }
   undoable_item(s, "root velocity");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("g_2 = x_2 - x_1 of the root, cm per frame");
+  // The end key's velocity handle (posed keys; clip keys arrive with the clip's own velocity).
+  const bool clip_keys = s.keys().clip >= 0 && !s.keys().edited;
+  bool key_velocity = s.key_velocity();
+  if (ImGui::Checkbox("Arrive with the key velocities", &key_velocity)) s.set_key_velocity(key_velocity);
+  note_control(app, "keys.key_velocity");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Every method leaves x_1 and arrives at x_f with the keys' velocities:\n"
+                      "clip keys the clip's (its frames just outside the span: no jump when spliced),\n"
+                      "posed keys the end velocity below (0 = the body comes to rest on x_f).");
+  ImGui::BeginDisabled(clip_keys || !key_velocity);
+  Eigen::Vector3f e = s.keys().end_velocity;
+  ImGui::SetNextItemWidth(-110);
+  if (ImGui::DragFloat3("End velocity", e.data(), 0.01f, -50, 50, "%.2f")) {
+    if (e.allFinite()) s.set_end_velocity(e);
+    else set_status(app, "End velocity: the components must be numbers (cm per frame)", true);
+  }
+  undoable_item(s, "end velocity");
+  note_control(app, "keys.end_velocity");
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(clip_keys ? "Clip keys arrive with the clip's own velocity at x_f" : "Every joint's velocity at x_f, cm per frame");
   ImGui::Checkbox("Velocity arrow (drag its tip)", &app.show_velocity_arrow);
 }
 
@@ -542,8 +563,25 @@ void draw_timeline(App& app) {
   };
   mark(0, IM_COL32(240, 180, 0, 255));
   mark(1, IM_COL32(240, 180, 0, 255));
-  if (app.result && app.result->transition.index > 0 && frames > 1)
-    mark(static_cast<float>(app.result->transition.index - 1) / static_cast<float>(frames - 1), IM_COL32(40, 100, 230, 255));
+  if (app.result && app.result->transition.index > 0 && frames > 1) {
+    // The ARTN+ hand-over: the index, and the blend's window after it (ModelInfo::artn_plus_blend,
+    // W = blend · (f − index) frames) as a bar to where the interpolation has taken over.
+    const int index = app.result->transition.index;
+    auto x_of = [&](double frame) { return bar_min.x + 6 + static_cast<float>((frame - 1) / (frames - 1)) * (bar_w - 12); };
+    mark(static_cast<float>(index - 1) / static_cast<float>(frames - 1), IM_COL32(40, 100, 230, 255));
+    const double blend = app.result->model ? app.result->model->info.artn_plus_blend : 0;
+    if (blend > 0 && index < frames)
+      dl->AddRectFilled({x_of(index), bar_min.y + h + 1}, {x_of(index + blend * (frames - index)), bar_min.y + h + 4},
+                        IM_COL32(40, 100, 230, 200));
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    if (std::abs(m.x - x_of(index)) < 6 && m.y > bar_min.y + h - 2 && m.y < bar_min.y + h + 9) {
+      if (blend > 0)
+        ImGui::SetTooltip("ARTN+ hands over at frame %d, blending into the interpolation over %.0f frames", index,
+                          blend * (frames - index));
+      else
+        ImGui::SetTooltip("ARTN+ switches to the interpolation at frame %d", index);
+    }
+  }
   ImGui::End();
 }
 
