@@ -50,6 +50,7 @@ set(CORE_SOURCES
     nn/weight_operator.cpp
     train/checkpoint.cpp
     train/sampled_sequences.cpp
+    train/export.cpp
     train/sequence_set.cpp
     train/trainer.cpp
     slerp.cpp

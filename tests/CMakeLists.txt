@@ -68,6 +68,7 @@ set(CORE_TESTS
   core/test_slerp.cpp
   core/test_text_file.cpp
   core/test_train.cpp
+  core/test_train_export.cpp
   core/test_train_kill.cpp
   core/test_transition.cpp)
 foreach(src ${CORE_TESTS})

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """PyTorch reference of ARTN (docs/artn.md), for parity tests against core/nn and for the training
-speed reference. Not a trainer and not a dependency of the C++ build: run it with /usr/bin/python3
+speed reference; tools/torch_train.py trains it. Not a trainer and not a dependency of the C++ build: run it with /usr/bin/python3
 (Debian's python3-torch, torch 1.13, numpy).
 
 Subcommands
@@ -191,8 +191,10 @@ if torch is not None:
             self.weight_hh = nn.Parameter(torch.empty(4 * hidden, hidden))      # (4H, H)
             self.bias = nn.Parameter(torch.empty(4 * hidden))                    # (4H)
 
-        def forward(self, x, h, c):
+        def forward(self, x, h, c, tta=None):
             g = F.linear(x, self.weight_ih, self.bias) + F.linear(h, self.weight_hh)  # (B, 4H)
+            if tta is not None:
+                g = g + tta  # (4H): the step's time-to-arrival row
             i, f, gg, o = g.chunk(4, dim=1)
             c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(gg)
             h = torch.sigmoid(o) * torch.tanh(c)
@@ -201,15 +203,17 @@ if torch is not None:
     class ARTN(nn.Module):
         """docs/artn.md, parameter for parameter (state_dict keys = safetensors names)."""
 
-        def __init__(self, D=66, H=512, E=512, dec1=256, dec2=128):
+        def __init__(self, D=66, H=512, E=512, dec1=256, dec2=128, tta=0):
             super().__init__()
-            self.D, self.H = D, H
+            self.D, self.H, self.T = D, H, tta
             self.init = nn.Linear(D, 2 * H)
             self.e1 = nn.ModuleList([nn.Linear(D, E), nn.Linear(E, E)])
             self.e2 = nn.ModuleList([nn.Linear(D, E), nn.Linear(E, E)])
             self.e3 = nn.ModuleList([nn.Linear(D, E), nn.Linear(E, E)])
             self.lstm = LSTMCell(3 * E, H)
             self.d1 = nn.ModuleList([nn.Linear(H, dec1), nn.Linear(dec1, dec2), nn.Linear(dec2, D)])
+            if tta > 0:  # docs/artn.md "Time to arrival": (T, 4H), row k added to the gates
+                self.lstm.tta = nn.Parameter(torch.zeros(tta, 4 * H))
 
         @staticmethod
         def shape_from_state(state):
@@ -217,7 +221,8 @@ if torch is not None:
             D = state["init.weight"].shape[1]
             H = state["lstm.weight_hh"].shape[1]
             E = state["e1.0.weight"].shape[0]
-            return D, H, E, state["d1.0.weight"].shape[0], state["d1.1.weight"].shape[0]
+            T = state["lstm.tta"].shape[0] if "lstm.tta" in state else 0
+            return D, H, E, state["d1.0.weight"].shape[0], state["d1.1.weight"].shape[0], T
 
         def reset_parameters(self, seed):
             """docs/artn.md "Initialisation" (torch's RNG, so not the C++ values)."""
@@ -240,11 +245,14 @@ if torch is not None:
                         layer.bias.zero_()
                 self.lstm.bias[self.H:2 * self.H] = 1.0
 
-        def forward(self, truth, target, mask=None):
+        def forward(self, truth, target, mask=None, base=None):
             """truth (f, B, D): i_1 .. i_f (only i_1 is read when mask is None); target (B, D);
-            mask (f, B) bool, row t <-> frame t+1, or None for free running.
+            mask (f, B) bool, row t <-> frame t+1, or None for free running; base (f, B, D):
+            INTER's normalized frames (residual mode: î_{t+1} = base_{t+1} + D1(h_t)), or None.
+            With a time-to-arrival table the step t adds row min(f - t - 1, T - 1) to its gates.
             Returns î_2 .. î_f, (f-1, B, D). Fed-back predictions are NOT detached."""
             H = self.H
+            frames = truth.shape[0]
             z = self.init(truth[0])
             h, c = torch.tanh(z[:, :H]), z[:, H:]
             e2 = encode(self.e2, target)
@@ -257,13 +265,14 @@ if torch is not None:
                         x = torch.where(mask[t - 1].unsqueeze(1), truth[t - 1], x)
                 e1 = encode(self.e1, x)
                 e3 = encode(self.e3, x - target)
-                h, c = self.lstm(torch.cat([e1, e2, e3], dim=1), h, c)
+                tta = self.lstm.tta[min(frames - t - 1, self.T - 1)] if self.T > 0 else None
+                h, c = self.lstm(torch.cat([e1, e2, e3], dim=1), h, c, tta)
                 d = h
                 for k, layer in enumerate(self.d1):
                     d = layer(d)
                     if k < 2:
                         d = F.leaky_relu(d, LEAKY_SLOPE)
-                predictions.append(x + d)
+                predictions.append((x if base is None else base[t]) + d)
             return torch.stack(predictions)
 
     def sequence_loss(predictions, truth):

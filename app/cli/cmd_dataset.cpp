@@ -1,4 +1,5 @@
-// `inbetween dataset DIR...`: Table-1 counts (paper §6) for the given clips.
+// `inbetween dataset DIR...`: Table-1 counts (paper §6) for the given clips; with --export, the
+// training data of `inbetween train` for the same flags (cmd_train.cpp).
 #include <cstdio>
 
 #include "app/cli/commands.hpp"
@@ -19,11 +20,15 @@ const char* kHelp =
     "is shared) and augments the training windows ×4 by quarter turns about the vertical axis.\n"
     "Prints the counts of the paper's Table 1. --fps resamples (default: native rate).\n"
     "--json prints one object: {command, inputs, clips, frames_total, fps, frames, stride, split,\n"
-    "seed, windows, train, augmented, test}.";
+    "seed, windows, train, augmented, test}.\n"
+    "--export OUTDIR takes every flag of `inbetween train` instead and writes the sequences it would\n"
+    "train on (see `inbetween dataset --export --help`).";
 
 }  // namespace
 
 int cmd_dataset(const Argv& argv) {
+  for (const auto& a : argv)
+    if (a == "--export" || a.rfind("--export=", 0) == 0) return cmd_dataset_export(argv);
   FlagSet set("inbetween dataset", kHelp);
   const DatasetFlags dataset(set, DatasetOptions{});
   const RigFlags rig(set);

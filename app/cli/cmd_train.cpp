@@ -17,6 +17,7 @@
 #include "core/artn_plus.hpp"
 #include "core/motion/body_frame.hpp"
 #include "core/io/json.hpp"
+#include "core/train/export.hpp"
 #include "core/train/trainer.hpp"
 
 namespace inbetween::cli {
@@ -93,10 +94,29 @@ std::string duration(double s) {
   return buf;
 }
 
-}  // namespace
+const char* kExportHelp =
+    "usage: inbetween dataset DIR_OR_BVH... --export OUTDIR [every flag of `inbetween train`]\n"
+    "                         [--shard-mb 256] [--export-epochs 10]\n\n"
+    "Writes what `inbetween train` would train on with the same flags (rig mapping, --fps, --frames,\n"
+    "--min-frames, --stride, --split, mirroring, time warps, canonical facing, --test-clip,\n"
+    "--validation-clip, the recipe): the training and validation sequences in the network's\n"
+    "normalized units, INTER's frames (residual recipe), the time-to-arrival row of each step\n"
+    "(variable length), μ, σ and the loss weights, as safetensors shards of at most --shard-mb MB,\n"
+    "plus manifest.json and the untrained model init.safetensors (the weights train() starts from).\n"
+    "A variable-length run draws new cuts every epoch: --export-epochs of them are written, as the\n"
+    "trainer draws them. tools/torch_train.py trains on the folder (README \"Training at scale\").";
 
-int cmd_train(const Argv& argv) {
-  FlagSet set("inbetween train", kHelp);
+// `inbetween train`, or with `exporting` `inbetween dataset --export`: the same flags build the
+// same dataset and options; the export writes the data instead of training on it.
+int train_or_export(const Argv& argv, bool exporting) {
+  FlagSet set(exporting ? "inbetween dataset --export" : "inbetween train", exporting ? kExportHelp : kHelp);
+  std::string export_dir;
+  int shard_mb = 256, export_epochs = 10;
+  if (exporting) {
+    set.text("--export", export_dir, "OUTDIR", "the folder the shards, manifest.json and init.safetensors go to (required)");
+    set.whole("--shard-mb", shard_mb, 1, 1 << 20, "at most this many MB (2^20 bytes) of tensors per shard");
+    set.whole("--export-epochs", export_epochs, 1, 1000000, "variable length: epochs of the trainer's cuts to write");
+  }
   const Recipe general = Recipe::generalizing(), paper_recipe = Recipe::paper();
   DatasetOptions dataset_default;  // the generalizing recipe's three-part file split
   dataset_default.split = SplitMode::kFile;
@@ -161,7 +181,12 @@ int cmd_train(const Argv& argv) {
   set.text("--init-from", init_from, "M.safetensors", "start from this model's weights and normalization (same --hidden and recipe)");
   set.toggle("--no-select", no_select, "skip Algorithm 1");
   set.positionals("DIR_OR_BVH", inputs, "training, validation and test clips (folders or .bvh files)");
-  if (auto exit = parse_flags(set, argv, "train")) return *exit;
+  const char* command = exporting ? "dataset" : "train";
+  if (auto exit = parse_flags(set, argv, command)) return *exit;
+  if (exporting) {
+    if (export_dir.empty()) return usage_error(command, "--export OUTDIR is required");
+    if (out.empty()) out = (std::filesystem::path(export_dir) / "init.safetensors").string();
+  }
 
   // --paper changes the defaults of the flags not given.
   Recipe recipe = paper ? paper_recipe : general;
@@ -173,12 +198,12 @@ int cmd_train(const Argv& argv) {
   if (set.given("--weight-decay")) recipe.weight_decay = weight_decay;
   if (set.given("--time-warp")) recipe.time_warp = *time_warps(time_warp);
   auto dopt = dataset.over(paper ? DatasetOptions{} : dataset_default);
-  if (!dopt) return usage_error("train", dopt.message());
+  if (!dopt) return usage_error(command, dopt.message());
   dopt->time_warps = recipe.time_warp;
   dopt->augment = set.given("--rotations") ? rotations == "4" : paper;
   auto paths = input_paths(inputs);
-  if (!paths) return usage_error("train", paths.message());
-  if (out.empty()) return usage_error("train", "--out MODEL.safetensors is required");
+  if (!paths) return usage_error(command, paths.message());
+  if (out.empty()) return usage_error(command, "--out MODEL.safetensors is required");
   if (!set.given("--patience") && paper) patience = 0;
   if (!set.given("--hidden") && paper) hidden = 512;
   o.patience = patience;
@@ -190,11 +215,14 @@ int cmd_train(const Argv& argv) {
   o.style = set.given("--style") ? style : std::filesystem::path(paths->front()).filename().string();
   o.recipe = recipe;
   o.init_from = init_from;
+  std::string exact_command = exporting ? "inbetween dataset" : "inbetween train";
+  for (const auto& a : argv) exact_command += " " + a;
   for (size_t i = 0; i < argv.size(); ++i) o.command_line += (i ? " " : "inbetween train ") + argv[i];
   if (argv.empty()) o.command_line = "inbetween train";
-  if (auto s = validate(o); !s) return fail("train", s.message());
+  if (exporting) o.command_line = exact_command;
+  if (auto s = validate(o); !s) return fail(command, s.message());
   if (o.resume && !std::filesystem::exists(o.checkpoint))
-    return usage_error("train", "--resume: no checkpoint at " + o.checkpoint.string());
+    return usage_error(command, "--resume: no checkpoint at " + o.checkpoint.string());
 
   Result<JointProfile> profile = Error{"no profile"};
   if (profile_from.empty()) {
@@ -216,16 +244,16 @@ int cmd_train(const Argv& argv) {
     profile = profile_for_clips({profile_from}, cmu_aclstm_22_names());
     if (!profile) profile = Error{"--profile-from: " + profile.message()};
   }
-  if (!profile) return fail("train", profile.message());
+  if (!profile) return fail(command, profile.message());
   auto clips = read_rig_inputs(*paths, *profile, rig);
-  if (!clips) return fail("train", clips.message());
+  if (!clips) return fail(command, clips.message());
   {
     auto [d_note, l_note] = describe_inputs(*paths);
     // A fine-tune's weights carry what its start model saw: its data is added and a
     // non-commercial licence of the start model stays (the new clips cannot lift it).
     if (!init_from.empty()) {
       auto start = load_model(init_from);
-      if (!start) return fail("train", "--init-from: " + start.message());
+      if (!start) return fail(command, "--init-from: " + start.message());
       const std::string& sd = start->info.training_data;
       const std::string& sl = start->info.licence;
       d_note += "; started from the weights of " + std::filesystem::path(init_from).filename().string() +
@@ -242,10 +270,10 @@ int cmd_train(const Argv& argv) {
   }
   if (recipe.mirror) {
     auto map = mirror_map(*profile);
-    if (!map) return fail("train", "--mirror on: " + map.message());
+    if (!map) return fail(command, "--mirror on: " + map.message());
     dopt->mirror_map = *map;
   }
-  if (auto s = check_named_clips(*clips, *dopt); !s) return fail("train", s.message());
+  if (auto s = check_named_clips(*clips, *dopt); !s) return fail(command, s.message());
   const Dataset d = make_dataset(std::move(*clips), *dopt);
   auto joined = [](const std::vector<std::string>& v) {
     std::string s;
@@ -265,6 +293,22 @@ int cmd_train(const Argv& argv) {
               o.threads, o.threads == 1 ? "" : "s");
 
   std::printf("training data: %s\nlicence: %s\n", o.training_data.c_str(), o.licence.c_str());
+
+  if (exporting) {
+    ExportOptions e;
+    e.dir = export_dir;
+    e.shard_bytes = static_cast<std::int64_t>(shard_mb) << 20;
+    e.epochs = export_epochs;
+    e.command = exact_command;
+    auto written = export_training_data(d, *profile, o, e, [](const std::string& m) { std::printf("%s\n", m.c_str()); });
+    if (!written) return fail(command, written.message());
+    std::printf("exported %lld training and %lld validation sequences, %d shard%s, %.1f MB, to %s (manifest.json, "
+                "init.safetensors)\n",
+                static_cast<long long>(written->train_sequences), static_cast<long long>(written->validation_sequences),
+                written->shards, written->shards == 1 ? "" : "s", static_cast<double>(written->bytes) / (1 << 20),
+                export_dir.c_str());
+    return 0;
+  }
 
   const bool tty = isatty(fileno(stdout));
   TrainCallbacks cb;
@@ -288,15 +332,21 @@ int cmd_train(const Argv& argv) {
   std::signal(SIGTERM, on_sigint);
   auto summary = train(d, *profile, o, cb, &g_stop);
   std::signal(SIGINT, previous);
-  if (!summary) return fail("train", summary.message());
+  if (!summary) return fail(command, summary.message());
   if (summary->outcome == TrainOutcome::kInterrupted) return 130;
   std::printf("best validation loss %.6f (%s) at epoch %d; model: %s\n", summary->best_val_loss,
               recipe.loss == LossSpace::kEq1 ? "Eq. 1, cm" : recipe.loss == LossSpace::kFeatures ? "weighted MSE" : "normalized MSE",
               summary->best_epoch, o.out.string().c_str());
   if (no_select) return 0;
   auto selected = select_and_store_index(o.out, d, o.threads, [](const std::string& m) { std::printf("%s\n", m.c_str()); });
-  if (!selected) return fail("train", selected.message());
+  if (!selected) return fail(command, selected.message());
   return 0;
 }
+
+}  // namespace
+
+int cmd_train(const Argv& argv) { return train_or_export(argv, false); }
+
+int cmd_dataset_export(const Argv& argv) { return train_or_export(argv, true); }
 
 }  // namespace inbetween::cli

@@ -15,6 +15,8 @@ int cmd_baseline(const Argv& args);  // INTER's Eq. 1 error (cmd_baseline.cpp)
 int cmd_demo(const Argv& args);      // quick-start demo (cmd_demo.cpp)
 int cmd_render(const Argv& args);    // PNG output through OSMesa (cmd_render.cpp)
 int cmd_train(const Argv& args);     // ARTN training (cmd_train.cpp)
+// `dataset --export`: train's flags, the training data written out (cmd_train.cpp)
+int cmd_dataset_export(const Argv& args);
 int cmd_select(const Argv& args);    // ARTN+ Algorithm 1 (cmd_select.cpp)
 int cmd_generate(const Argv& args);  // one transition to CSV (cmd_generate.cpp)
 int cmd_eval(const Argv& args);      // Tables 2, 3 and figures (cmd_eval.cpp)

@@ -35,37 +35,11 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   return r.next();
 }
 
-std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch) {
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  SplitMix64 rng(mix_seed(seed, static_cast<std::uint64_t>(epoch), 0xE90C));
-  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
-  return order;
-}
-
-// The loss settings of `recipe` on a batch (docs/artn.md "Loss"): unnormalized error e_d = σ_d ê_d.
-void set_loss(const Recipe& recipe, const Normalizer& z, nn::SequenceBatch<float>& batch) {
-  const Eigen::VectorXf var = z.std.transpose().array().square();
-  switch (recipe.loss) {
-    case LossSpace::kNormalized:
-      batch.loss = nn::LossKind::kSquared;
-      batch.loss_weight.resize(0);
-      break;
-    case LossSpace::kFeatures:
-      batch.loss = nn::LossKind::kSquared;
-      batch.loss_weight = var / var.mean();
-      break;
-    case LossSpace::kEq1:
-      batch.loss = nn::LossKind::kFrameNorm;
-      batch.loss_weight = var;
-      break;
-  }
-}
 
 // Free-running loss over every sequence of the set, in minibatches of B (last one smaller), with
 // the loss settings of `batch` (set_loss), which is also the gather buffer.
 double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B, nn::ArtnWorkspace<float>& ws,
-                       nn::SequenceBatch<float>& batch) {
+                       nn::SequenceBatch<float>& batch, const TrainCallbacks& cb) {
   if (set.size() == 0) return 0;
   std::vector<int> ids(set.size());
   std::iota(ids.begin(), ids.end(), 0);
@@ -73,6 +47,7 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
   for (int start = 0; start < set.size(); start += B) {
     const int n = std::min(B, set.size() - start);
     set.gather(ids.data() + start, n, batch);
+    if (cb.on_validation_batch) cb.on_validation_batch(batch);
     sum += static_cast<double>(net.loss_only(batch, nn::Feedback::kFreeRunning, ws)) * n;
   }
   return sum / set.size();
@@ -81,13 +56,14 @@ double validation_loss(const nn::Artn<float>& net, const SequenceSet& set, int B
 // The same over the validation cuts of a variable-length run: consecutive cuts of one length
 // make a minibatch (at most B), the mean over every cut.
 double validation_loss(const nn::Artn<float>& net, const SampledSequences& set, const std::vector<Cut>& cuts, int B,
-                       nn::ArtnWorkspace<float>& ws, nn::SequenceBatch<float>& batch) {
+                       nn::ArtnWorkspace<float>& ws, nn::SequenceBatch<float>& batch, const TrainCallbacks& cb) {
   if (cuts.empty()) return 0;
   double sum = 0;
   for (size_t start = 0; start < cuts.size();) {
     size_t n = 1;
     while (start + n < cuts.size() && n < static_cast<size_t>(B) && cuts[start + n].frames == cuts[start].frames) ++n;
     set.gather(cuts.data() + start, static_cast<int>(n), batch);
+    if (cb.on_validation_batch) cb.on_validation_batch(batch);
     sum += static_cast<double>(net.loss_only(batch, nn::Feedback::kFreeRunning, ws)) * static_cast<double>(n);
     start += n;
   }
@@ -164,6 +140,41 @@ Json options_json(const TrainOptions& o, const DatasetOptions& d) {
 
 }  // namespace
 
+std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch) {
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  SplitMix64 rng(mix_seed(seed, static_cast<std::uint64_t>(epoch), 0xE90C));
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  return order;
+}
+
+std::uint64_t cut_seed(std::uint64_t seed, int epoch, int batch) {
+  return mix_seed(seed ^ 0xC075ull, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(batch) + 1);
+}
+
+std::uint64_t teacher_mask_seed(std::uint64_t seed, int epoch, int batch) {
+  return mix_seed(seed, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(batch) + 1);
+}
+
+// Unnormalized error e_d = σ_d ê_d: w = σ² for Eq. 1, σ²/mean(σ²) for the weighted MSE.
+void set_loss(const Recipe& recipe, const Normalizer& z, nn::SequenceBatch<float>& batch) {
+  const Eigen::VectorXf var = z.std.transpose().array().square();
+  switch (recipe.loss) {
+    case LossSpace::kNormalized:
+      batch.loss = nn::LossKind::kSquared;
+      batch.loss_weight.resize(0);
+      break;
+    case LossSpace::kFeatures:
+      batch.loss = nn::LossKind::kSquared;
+      batch.loss_weight = var / var.mean();
+      break;
+    case LossSpace::kEq1:
+      batch.loss = nn::LossKind::kFrameNorm;
+      batch.loss_weight = var;
+      break;
+  }
+}
+
 Status validate(const TrainOptions& o) {
   if (o.epochs < 1) return Error{"--epochs must be at least 1"};
   if (o.batch < 1 || o.batch > 4096) return Error{"--batch must be in [1, 4096]"};
@@ -180,21 +191,9 @@ Status validate(const TrainOptions& o) {
   return Status::ok();
 }
 
-Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, const TrainOptions& o,
-                           const TrainCallbacks& cb, const std::atomic<bool>* stop) {
-  if (auto s = validate(o); !s) return Error{s.message()};
-  if (d.augmented.size() < static_cast<size_t>(o.batch))
-    return Error{"only " + std::to_string(d.augmented.size()) + " training windows: fewer than one minibatch of " +
-                 std::to_string(o.batch)};
-  auto say = [&](const std::string& m) {
-    if (cb.on_message) cb.on_message(m);
-  };
-  nn::set_threads(o.threads);
-  const int f = d.options.frames, B = o.batch;
-  // Variable length (README "The general model"): cuts of every length in [min_frames, f], the
-  // network told the time to arrival (ArtnShape::tta).
+Result<TrainingPlan> plan_training(const Dataset& d, const JointProfile& profile_names, const TrainOptions& o) {
+  const int f = d.options.frames;
   const bool variable = d.options.min_frames > 0;
-
   // Model description: profile with rest offsets from the first clip's skeleton is supplied by
   // the caller (profile_names carries offsets already); μ, σ from the augmented training windows.
   ModelInfo info;
@@ -238,6 +237,51 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     start = std::move(*loaded);
   }
 
+  TrainingPlan plan;
+  plan.info = std::move(info);
+  plan.shape = shape;
+  plan.prep = prep;
+  plan.variable = variable;
+  plan.start = std::move(start);
+  return plan;
+}
+
+Model initial_model(const TrainingPlan& plan, const TrainOptions& o) {
+  Model model{plan.info, nn::Artn<float>(plan.shape)};
+  nn::Artn<float>& net = model.net;
+  net.init(o.seed);
+  if (plan.start) {
+    net.params().values() = plan.start->net.params().values();
+  } else if (o.recipe.residual) {
+    // The last decoder layer starts at zero: the untrained network is INTER (epoch 0).
+    net.params().matrix(net.ids().d1_2_w).setZero();
+    net.params().vector(net.ids().d1_2_b).setZero();
+  }
+  return model;
+}
+
+Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, const TrainOptions& o,
+                           const TrainCallbacks& cb, const std::atomic<bool>* stop) {
+  if (auto s = validate(o); !s) return Error{s.message()};
+  if (d.augmented.size() < static_cast<size_t>(o.batch))
+    return Error{"only " + std::to_string(d.augmented.size()) + " training windows: fewer than one minibatch of " +
+                 std::to_string(o.batch)};
+  auto say = [&](const std::string& m) {
+    if (cb.on_message) cb.on_message(m);
+  };
+  nn::set_threads(o.threads);
+  const int f = d.options.frames, B = o.batch;
+  // Variable length (README "The general model"): cuts of every length in [min_frames, f], the
+  // network told the time to arrival (ArtnShape::tta).
+  const bool variable = d.options.min_frames > 0;
+
+  auto planned = plan_training(d, profile_names, o);
+  if (!planned) return Error{planned.message()};
+  TrainingPlan& plan = *planned;
+  ModelInfo& info = plan.info;
+  const InputPrep& prep = plan.prep;
+  const std::optional<Model>& start = plan.start;
+
   const auto t_prep = Clock::now();
   std::optional<SequenceSet> train_set, val_set;  // fixed length: precomputed
   std::optional<SampledSequences> train_cuts, val_cuts;  // variable length: cut on the fly
@@ -261,16 +305,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
                 : "sequences of " + std::to_string(f) + " frames") +
       " in " + std::to_string(seconds_since(t_prep)).substr(0, 4) + " s");
 
-  Model model{info, nn::Artn<float>(shape)};
+  Model model = initial_model(plan, o);
   nn::Artn<float>& net = model.net;
-  net.init(o.seed);
-  if (start) {
-    net.params().values() = start->net.params().values();
-  } else if (o.recipe.residual) {
-    // The last decoder layer starts at zero: the untrained network is INTER (epoch 0).
-    net.params().matrix(net.ids().d1_2_w).setZero();
-    net.params().vector(net.ids().d1_2_b).setZero();
-  }
   nn::Optimizer<float> opt(o.optimizer == "adam" ? nn::OptimizerKind::kAdam : nn::OptimizerKind::kSgd,
                            net.params().size(), static_cast<float>(o.learning_rate), static_cast<float>(o.momentum));
   opt.set_weight_decay(static_cast<float>(o.recipe.weight_decay));
@@ -334,8 +370,8 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
   set_loss(o.recipe, info.normalizer, batch);
   set_loss(o.recipe, info.normalizer, val_batch);
   auto validate_now = [&]() {
-    return variable ? validation_loss(net, *val_cuts, val_list, B, val_ws, val_batch)
-                    : validation_loss(net, *val_set, B, val_ws, val_batch);
+    return variable ? validation_loss(net, *val_cuts, val_list, B, val_ws, val_batch, cb)
+                    : validation_loss(net, *val_set, B, val_ws, val_batch, cb);
   };
   if (!o.resume && (o.recipe.residual || start)) {
     // Epoch 0: INTER itself (or the starting model); later epochs must beat it to replace it.
@@ -371,15 +407,13 @@ Result<TrainSummary> train(const Dataset& d, const JointProfile& profile_names, 
     for (int b = state.next_batch; b < batches; ++b) {
       const int* ids = order.data() + static_cast<size_t>(b) * B;
       if (variable) {
-        const std::vector<Cut> cuts =
-            draw_cuts(mix_seed(o.seed ^ 0xC075ull, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(b) + 1),
-                      ids, B, d.options.min_frames, f, f);
+        const std::vector<Cut> cuts = draw_cuts(cut_seed(o.seed, epoch, b), ids, B, d.options.min_frames, f, f);
         train_cuts->gather(cuts.data(), B, batch);
       } else {
         train_set->gather(ids, B, batch);
       }
-      nn::draw_teacher_mask(mix_seed(o.seed, static_cast<std::uint64_t>(epoch) + 1, static_cast<std::uint64_t>(b) + 1),
-                            o.teacher_probability, batch.teacher_mask);
+      nn::draw_teacher_mask(teacher_mask_seed(o.seed, epoch, b), o.teacher_probability, batch.teacher_mask);
+      if (cb.on_train_batch) cb.on_train_batch(epoch, b, ids, batch);
       net.zero_grad();
       const float loss = net.forward_backward(batch, ws);
       if (!std::isfinite(loss))

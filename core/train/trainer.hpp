@@ -8,11 +8,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "core/data/dataset.hpp"
 #include "core/io/model_file.hpp"
+#include "core/data/network_inputs.hpp"
 #include "core/data/recipe.hpp"
+#include "core/nn/batch.hpp"
 #include "core/result.hpp"
 
 namespace inbetween {
@@ -72,6 +76,13 @@ struct TrainCallbacks {
   std::function<void(const BatchReport&)> on_batch;
   std::function<void(const EpochReport&)> on_epoch;
   std::function<void(const std::string&)> on_message;
+  // What a minibatch holds when the step is taken (after the gather and the teacher mask, before
+  // forward_backward): epoch and batch 0-based, ids[0 … B) the training sequences (fixed length:
+  // rows of the sequence set; variable length: windows, cut as the batch's frames say). For
+  // tests that compare other consumers of the data (the export) with the trainer's own.
+  std::function<void(int epoch, int batch, const int* ids, const nn::SequenceBatch<float>&)> on_train_batch;
+  // Each validation minibatch as the loss is taken, in order (once per validation).
+  std::function<void(const nn::SequenceBatch<float>&)> on_validation_batch;
 };
 
 enum class TrainOutcome { kFinished, kEarlyStopped, kInterrupted };
@@ -82,6 +93,33 @@ struct TrainSummary {
   int best_epoch = 0;
   double best_val_loss = 0;
 };
+
+// What train() sets up before its first step, shared with the export of its data
+// (core/train/export.hpp) so that both prepare the same sequences: the model description with
+// μ, σ fitted as train() fits them, the network's shape, the input preparation and the start
+// model of --init-from.
+struct TrainingPlan {
+  ModelInfo info;
+  nn::ArtnShape shape;
+  InputPrep prep;
+  bool variable = false;  // d.options.min_frames > 0: cuts of every length, a time-to-arrival table
+  std::optional<Model> start;
+};
+Result<TrainingPlan> plan_training(const Dataset& d, const JointProfile& profile, const TrainOptions& o);
+
+// The untrained model as train() starts it: seeded initialisation, d1.2 zero in residual mode,
+// or the --init-from weights.
+Model initial_model(const TrainingPlan& plan, const TrainOptions& o);
+
+// The loss settings of `recipe` on a batch (docs/artn.md "Loss"): kind and weights w (D) from σ.
+void set_loss(const Recipe& recipe, const Normalizer& z, nn::SequenceBatch<float>& batch);
+
+// The trainer's randomness, all derived from (seed, epoch, batch) with epoch and batch 0-based:
+// the epoch's order of the training sequences, the seed of a variable-length batch's cuts
+// (draw_cuts) and that of its teacher mask (nn::draw_teacher_mask).
+std::vector<int> epoch_order(int n, std::uint64_t seed, int epoch);
+std::uint64_t cut_seed(std::uint64_t seed, int epoch, int batch);
+std::uint64_t teacher_mask_seed(std::uint64_t seed, int epoch, int batch);
 
 // Trains on d.augmented, validates on d.validation_or_test() with the recipe's loss. In residual
 // mode the untrained network (= INTER) is epoch 0: a run no epoch of which beats it keeps it. `stop` (set by Ctrl-C) makes it checkpoint after
