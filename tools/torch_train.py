@@ -120,21 +120,19 @@ class Export:
         return to(truth), torch.from_numpy(target), (to(base) if base is not None else None)
 
     def fixed_rows(self, rows):
-        """Sequences `rows` (indices into the whole training set) of a fixed-length export."""
-        parts = [[] for _ in self.train_groups]
+        """Sequences `rows` (indices into the whole training set) of a fixed-length export, in
+        that order: (truth (L, n, D), target (n, D), base (L, n, D) or None)."""
+        rows = np.asarray(rows)
         where = np.searchsorted(self.first_rows, rows, side="right") - 1
-        for k, (g, r) in enumerate(zip(where, rows)):
-            parts[g].append((k, r - self.first_rows[g]))
         pieces, order = [], []
-        for g, items in enumerate(parts):
-            if items:
-                order += [k for k, _ in items]
-                pieces.append(self.group_rows(self.train_groups[g], [r for _, r in items]))
-        inverse = np.argsort(order)
-        cat = lambda i, dim: torch.cat([p[i] for p in pieces], dim=dim)[inverse] if dim == 0 else \
-            torch.cat([p[i] for p in pieces], dim=dim)[:, inverse]
-        truth, target = cat(0, 1), cat(1, 0)
-        base = cat(2, 1) if self.residual else None
+        for g in np.unique(where):
+            picked = np.nonzero(where == g)[0]
+            order.append(picked)
+            pieces.append(self.group_rows(self.train_groups[g], rows[picked] - self.first_rows[g]))
+        inverse = torch.from_numpy(np.argsort(np.concatenate(order)))
+        truth = torch.cat([p[0] for p in pieces], dim=1)[:, inverse]
+        target = torch.cat([p[1] for p in pieces], dim=0)[inverse]
+        base = torch.cat([p[2] for p in pieces], dim=1)[:, inverse] if self.residual else None
         return truth, target, base
 
 
@@ -519,7 +517,7 @@ DDP_TOLERANCE = 1e-5         # max |w_2proc - w_1proc| relative to max |w|, afte
 TEST_HIDDEN = 16             # small network: the tests run in seconds
 TEST_EXPORT_FLAGS = ["--fps", "30", "--frames", "12", "--min-frames", "5", "--stride", "10",
                      "--hidden", str(TEST_HIDDEN), "--test-clip", "08.bvh", "--validation-clip", "09.bvh",
-                     "--average", "0.99", "--epochs", "3", "--export-epochs", "2"]
+                     "--average", "0.99", "--epochs", "3", "--export-epochs", "2", "--lr", "0.003"]
 
 
 def run(cmd, env=None):
@@ -541,11 +539,17 @@ def test_export(args, name, *extra):
     return folder
 
 
+# Debian's torch 1.13 under Python 3.11: torchrun's default --redirects 0 / --tee 0 do not parse
+# (Python 3.11's IntFlag no longer lists the zero member), so the launcher fails before starting
+# any process; 1 (stdout) parses.
+TORCHRUN_OUTPUT_FLAGS = ["--redirects", "1", "--tee", "1"]
+
+
 def torchrun(nproc, argv):
-    """`torchrun --standalone --nproc_per_node N` (python3 -m torch.distributed.run when the
-    Debian package has no torchrun script)."""
+    """`torchrun --standalone --nproc_per_node N` (as python3 -m torch.distributed.run)."""
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    return run([sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={nproc}"] + argv, env)
+    return run([sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={nproc}"] +
+               TORCHRUN_OUTPUT_FLAGS + argv, env)
 
 
 def selftest_parity(args):
@@ -599,7 +603,8 @@ def selftest_resume(args):
     same_model = all(np.array_equal(v, weights_of(resumed)[k]) for k, v in weights_of(straight).items())
     print(f"resume: stopped after 3 steps and resumed: max |Δw| = {worst:.3e}, max |Δw̄| = {worst_avg:.3e}, "
           f"best model files equal: {same_model}, states {a['state']} / {b['state']}")
-    return 0 if worst == 0 and worst_avg == 0 and same_model and a["state"] == b["state"] else 1
+    trained = a["state"]["best_epoch"] > 0  # else the best model files are both INTER's
+    return 0 if worst == 0 and worst_avg == 0 and same_model and trained and a["state"] == b["state"] else 1
 
 
 def cmd_selftest(args):

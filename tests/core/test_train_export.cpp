@@ -104,12 +104,12 @@ bool same_target(const Tensor& t, int row, const nn::Matrix<float>& target, int 
   return std::memcmp(t.bytes.data() + static_cast<size_t>(row) * D * 4, target.col(b).data(), static_cast<size_t>(D) * 4) == 0;
 }
 
-struct Run {
+struct WatchedRun {
   std::vector<Seen> train, validation;
 };
 
-Run train_and_watch(Fixture& fx) {
-  Run run;
+WatchedRun train_and_watch(Fixture& fx) {
+  WatchedRun run;
   int validations = 0;
   TrainCallbacks cb;
   cb.on_train_batch = [&](int epoch, int b, const int* ids, const nn::SequenceBatch<float>& batch) {
@@ -128,7 +128,7 @@ Run train_and_watch(Fixture& fx) {
 }
 
 // The validation groups, in order, are the trainer's validation minibatches.
-void expect_validation_matches(const Exported& e, const Run& run) {
+void expect_validation_matches(const Exported& e, const WatchedRun& run) {
   const auto& groups = e.manifest.find("parts")->find("validation")->find("groups")->as_array();
   std::vector<std::pair<const Json*, int>> rows;  // (group, row) in order
   for (const Json& g : groups)
@@ -180,7 +180,7 @@ TEST(TrainExport, FixedLengthHoldsTheTrainersSequencesBitForBit) {
   EXPECT_GT(written->shards, 1);
   EXPECT_EQ(written->train_sequences, static_cast<std::int64_t>(fx.data.augmented.size()));
   const Exported e = read_export(eo.dir, eo.shard_bytes);
-  const Run run = train_and_watch(fx);
+  const WatchedRun run = train_and_watch(fx);
   ASSERT_FALSE(run.train.empty());
   // Training: the set's row ids[b] is what the trainer fed as sequence b of the batch.
   const auto& groups = e.manifest.find("parts")->find("train")->find("groups")->as_array();
@@ -215,7 +215,7 @@ TEST(TrainExport, VariableLengthHoldsEachEpochsCutsAndTimeToArrival) {
   ASSERT_TRUE(written) << written.message();
   EXPECT_GT(written->shards, 1);
   const Exported e = read_export(eo.dir, eo.shard_bytes);
-  const Run run = train_and_watch(fx);
+  const WatchedRun run = train_and_watch(fx);
   const auto& groups = e.manifest.find("parts")->find("train")->find("groups")->as_array();
   ASSERT_EQ(groups.size(), run.train.size());
   std::set<int> lengths;
