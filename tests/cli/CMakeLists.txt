@@ -276,3 +276,12 @@ inbetween_cli_test(eval_general_has_slerp_and_the_field_metrics 0 "\\| NPSS \\(g
 inbetween_cli_test(export_end_near_the_clips_end 0 "wrote .*frames 2740\\.\\.2749"
                    export --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
                    --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 2740 --end 2749 --method inter --out ${scratch}/end-near.bvh)
+
+# dataset --export: train's flags, its own flags checked, and a small export of real clips.
+inbetween_cli_test(dataset_export_help 0 "--shard-mb N +at most this many MB" dataset --export x --help)
+inbetween_cli_test(dataset_export_needs_value 2 "flag --export needs a value" dataset x --export)
+inbetween_cli_test(dataset_export_bad_shard 2 "flag --shard-mb: 0 is out of range \\[1, " dataset x --export ${scratch}/never --shard-mb 0)
+inbetween_cli_test(dataset_export_bad_train_flag 2 "flag --loss: loss \"cm\" is not one of" dataset x --export ${scratch}/never --loss cm)
+inbetween_cli_test(dataset_export_writes 0 "exported [0-9]+ training and [0-9]+ validation sequences, 1 shard"
+                   dataset ${INBETWEEN_DATA_DIR}/martial --export ${scratch}/export-small --fps 30 --frames 12 --min-frames 5
+                   --hidden 16 --test-clip 08.bvh --validation-clip 09.bvh --export-epochs 1)
