@@ -302,7 +302,7 @@ def cmd_train(args):
     state = {"epochs_done": 0, "next_batch": 0, "loss_sum": 0.0, "best_val": math.inf, "best_epoch": 0,
              "since_best": 0, "steps": 0}
     average = [p.detach().clone() for p in params] if decay > 0 else None
-    command = "tools/torch_train.py " + " ".join(sys.argv[2:]) + \
+    command = "tools/torch_train.py " + " ".join(sys.argv[1:]) + \
         (f" (torchrun, {dist.world} processes)" if dist.world > 1 else "") + "; data: " + export.manifest["command"]
 
     def swap_average():
