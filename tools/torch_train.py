@@ -35,6 +35,7 @@ import json
 import math
 import os
 import signal
+import socket
 import struct
 import subprocess
 import sys
@@ -545,11 +546,18 @@ def test_export(args, name, *extra):
 TORCHRUN_OUTPUT_FLAGS = ["--redirects", "1", "--tee", "1"]
 
 
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 def torchrun(nproc, argv):
-    """`torchrun --standalone --nproc_per_node N` (as python3 -m torch.distributed.run)."""
+    """torchrun with N processes on this machine (as python3 -m torch.distributed.run), on a free
+    port rather than --standalone's fixed 29400, so that runs at the same time do not meet."""
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    return run([sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={nproc}"] +
-               TORCHRUN_OUTPUT_FLAGS + argv, env)
+    return run([sys.executable, "-m", "torch.distributed.run", "--nnodes=1", f"--nproc_per_node={nproc}",
+                "--master_addr=127.0.0.1", f"--master_port={free_port()}"] + TORCHRUN_OUTPUT_FLAGS + argv, env)
 
 
 def selftest_parity(args):
