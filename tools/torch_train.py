@@ -19,7 +19,7 @@ Subcommands
       Free-running predictions î_2 .. î_L of M on every validation group of the export
       (<group>.predictions (n, L-1, D), normalized units) and the validation loss; for the
       C++ runtime's parity check (tools/artn_export_predict).
-  selftest parity|ddp|resume --inbetween EXE --predict EXE --data DIR --workdir DIR
+  selftest parity|ddp|resume|cxx --inbetween EXE --predict EXE --data DIR --workdir DIR
       The ctest checks (tests/torch): exit 0 pass, 1 fail, 77 skip (torch missing and CI not true).
   bench EXPORT --steps K
       Samples/s of training steps (one line of JSON), for tools/bench_torch_train.
@@ -34,6 +34,7 @@ import csv
 import json
 import math
 import os
+import re
 import signal
 import socket
 import struct
@@ -90,6 +91,13 @@ class Export:
         else:
             self.train_size = m["parts"]["train"]["sequences"]
             self.first_rows = [g["first"] for g in self.train_groups]
+            self.schedule = {}  # epoch -> {"order": entry, "teacher_mask": entry}
+            for entry in m["parts"]["train"].get("schedule", []):
+                self.schedule.setdefault(entry["epoch"], {})[entry["name"].rsplit(".", 1)[1]] = entry
+
+    def tensor(self, entry):
+        """The tensor a manifest entry (name, shard) names, memory-mapped."""
+        return self._tensor(entry["shard"], entry["name"])
 
     def _tensor(self, shard, name):
         """np.memmap of tensor `name` in `shard` (header parsed once per shard)."""
@@ -104,7 +112,7 @@ class Export:
             if name not in header:
                 raise ExportError(f"{path}: tensor {name!r} is missing")
             info = header[name]
-            dtype = {"F32": np.float32, "I32": np.int32}[info["dtype"]]
+            dtype = {"F32": np.float32, "I32": np.int32, "U8": np.uint8}[info["dtype"]]
             begin = info["data_offsets"][0]
             cache[name] = np.memmap(path, dtype=dtype, mode="r", offset=start + begin,
                                     shape=tuple(info["shape"]))
@@ -119,6 +127,10 @@ class Export:
         base = np.array(self._tensor(shard, name + ".base")[rows], dtype=np.float32) if self.residual else None
         to = lambda a: torch.from_numpy(a).permute(1, 0, 2).contiguous()  # (n, L, D) -> (L, n, D)
         return to(truth), torch.from_numpy(target), (to(base) if base is not None else None)
+
+    def group_mask(self, group):
+        """train()'s teacher mask of a variable-length training group, (n, L) U8."""
+        return self._tensor(group["shard"], group["name"] + ".teacher_mask")
 
     def fixed_rows(self, rows):
         """Sequences `rows` (indices into the whole training set) of a fixed-length export, in
@@ -169,15 +181,26 @@ def teacher_mask(seed, epoch, batch, frames, size, p):
 
 
 def epoch_batches(export, seed, epoch, batch):
-    """The epoch's global minibatches: [(group or None, rows)] (fixed length: a seeded shuffle
-    of the set, the remainder dropped as trainer.cpp does; variable length: the exported batches
-    of epoch (epoch mod exported epochs), in the trainer's order)."""
+    """The epoch's global minibatches: [(group or None, rows, mask)], mask the (f, B) bool
+    teacher mask of the whole global batch or None (then teacher_mask() draws one). Within the
+    exported epochs everything is train()'s own: variable length, its batches with their masks;
+    fixed length, its epoch_order and masks (the remainder dropped, as trainer.cpp does) when the
+    global batch is the export's. Later epochs: variable length reuses the batches of epoch
+    (epoch mod exported epochs) with fresh masks; fixed length shuffles with a seeded generator."""
     if export.variable:
         groups = export.by_epoch[epoch % export.epochs]
-        return [(g, np.arange(g["count"])) for g in groups]
+        own = epoch < export.epochs
+        return [(g, np.arange(g["count"]),
+                 torch.from_numpy(np.array(export.group_mask(g))).t() != 0 if own else None) for g in groups]
+    planned = export.schedule.get(epoch)
+    if planned is not None and batch == export.manifest["train"]["batch"]:
+        order = np.array(export.tensor(planned["order"]), dtype=np.int64)
+        masks = export.tensor(planned["teacher_mask"])  # (batches, B, f)
+        return [(None, order[k * batch:(k + 1) * batch], torch.from_numpy(np.array(masks[k])).t() != 0)
+                for k in range(export.train_size // batch)]
     g = torch.Generator().manual_seed(mix(seed, ORDER_SEED_SALT, epoch))
     order = torch.randperm(export.train_size, generator=g).numpy()
-    return [(None, order[k * batch:(k + 1) * batch]) for k in range(export.train_size // batch)]
+    return [(None, order[k * batch:(k + 1) * batch], None) for k in range(export.train_size // batch)]
 
 
 def clip_grad_norm(params, max_norm):
@@ -323,7 +346,7 @@ def cmd_train(args):
     def save_checkpoint():
         if dist.rank != 0:
             return
-        blob = {"state": state, "weights": [p.detach().cpu() for p in params],
+        blob = {"state": state, "names": names, "weights": [p.detach().cpu() for p in params],
                 "average": [a.cpu() for a in average] if average is not None else None,
                 "optimizer": optimizer.state_dict(), "scaler": scaler.state_dict() if scaler else None,
                 "export": export.manifest["command"], "batch": batch, "average_decay": decay, "lr": lr}
@@ -379,11 +402,13 @@ def cmd_train(args):
         plan_batches = epoch_batches(export, seed, epoch, batch)
         first = state["next_batch"]
         for b in range(first, len(plan_batches)):
-            group, rows = plan_batches[b]
+            group, rows, mask = plan_batches[b]
             rows = rows[mine]
             truth, target, base = export.group_rows(group, rows) if group is not None else export.fixed_rows(rows)
             frames = truth.shape[0]
-            mask = teacher_mask(seed, epoch, b, frames, batch, p_truth)[:, mine]
+            if mask is None:
+                mask = teacher_mask(seed, epoch, b, frames, batch, p_truth)
+            mask = mask[:, mine]
             truth, target, mask = truth.to(dist.device), target.to(dist.device), mask.to(dist.device)
             base = base.to(dist.device) if base is not None else None
             optimizer.zero_grad(set_to_none=False)
@@ -487,7 +512,7 @@ def cmd_bench(args):
     batches = epoch_batches(export, 1, 0, batch)
 
     def step(b):
-        group, rows = batches[b % len(batches)]
+        group, rows, _ = batches[b % len(batches)]
         rows = rows[mine]
         truth, target, base = export.group_rows(group, rows) if group is not None else export.fixed_rows(rows)
         mask = teacher_mask(1, 0, b, truth.shape[0], batch, 0.2)[:, mine]
@@ -516,9 +541,12 @@ def cmd_bench(args):
 PARITY_TOLERANCE = 1e-4      # normalized units: max |C++ - torch| over every predicted value
 DDP_TOLERANCE = 1e-5         # max |w_2proc - w_1proc| relative to max |w|, after a few steps
 TEST_HIDDEN = 16             # small network: the tests run in seconds
-TEST_EXPORT_FLAGS = ["--fps", "30", "--frames", "12", "--min-frames", "5", "--stride", "10",
-                     "--hidden", str(TEST_HIDDEN), "--test-clip", "08.bvh", "--validation-clip", "09.bvh",
-                     "--average", "0.99", "--epochs", "3", "--export-epochs", "2", "--lr", "0.003"]
+CXX_TOLERANCE = 1e-3         # max |w_torch - w_C++| over the largest weight move of the epoch
+# The small run of the checks: what `inbetween train` takes (CXX_FLAGS) and the export's own.
+CXX_FLAGS = ["--fps", "30", "--frames", "12", "--min-frames", "5", "--stride", "10",
+             "--hidden", str(TEST_HIDDEN), "--test-clip", "08.bvh", "--validation-clip", "09.bvh",
+             "--average", "0.99", "--lr", "0.003"]
+TEST_EXPORT_FLAGS = CXX_FLAGS + ["--epochs", "3", "--export-epochs", "2"]
 
 
 def run(cmd, env=None):
@@ -534,9 +562,10 @@ def weights_of(path):
 
 
 def test_export(args, name, *extra):
+    """The checks' export; `extra` flags replace TEST_EXPORT_FLAGS' --epochs/--export-epochs."""
     folder = os.path.join(args.workdir, name)
-    run([args.inbetween, "dataset", os.path.join(args.data, "martial"), "--export", folder] +
-        TEST_EXPORT_FLAGS + list(extra))
+    flags = CXX_FLAGS + list(extra) if extra else TEST_EXPORT_FLAGS
+    run([args.inbetween, "dataset", os.path.join(args.data, "martial"), "--export", folder] + flags)
     return folder
 
 
@@ -615,6 +644,28 @@ def selftest_resume(args):
     return 0 if worst == 0 and worst_avg == 0 and same_model and trained and a["state"] == b["state"] else 1
 
 
+def selftest_cxx(args):
+    """torch_train.py and `inbetween train` on the same flags for one epoch: the same schedule
+    (train()'s batches and masks, exported), so the same weights up to float rounding."""
+    folder = test_export(args, "export-cxx", "--epochs", "1", "--export-epochs", "1")
+    model = os.path.join(args.workdir, "cxx.safetensors")
+    cxx_out = run([args.inbetween, "train", os.path.join(args.data, "martial")] + CXX_FLAGS +
+                  ["--epochs", "1", "--no-select", "--out", model])
+    ours = os.path.join(args.workdir, "torch.safetensors")
+    torch_out = run([sys.executable, __file__, "train", folder, "--out", ours])
+    c, _ = artn_torch.read_safetensors(model + ".ckpt")
+    t = torch.load(ours + ".ckpt.pt")
+    init, _ = artn_torch.read_safetensors(os.path.join(folder, "init.safetensors"))
+    worst = max(float(np.max(np.abs(np.asarray(c[n], np.float64) - w.numpy()))) for n, w in zip(t["names"], t["weights"]))
+    moved = max(float(np.max(np.abs(np.asarray(c[n], np.float64) - init[n]))) for n in t["names"])
+    val_cxx = float(re.search(r"epoch 1/1 .*? val ([0-9.]+)", cxx_out).group(1))
+    val_torch = float(re.search(r"epoch 1/1 .*? val ([0-9.]+)", torch_out).group(1))
+    print(f"C++ trainer against torch_train.py, one epoch ({t['state']['steps']} steps): max |w_torch - w_C++| = "
+          f"{worst:.3e}, {worst / moved:.2e} of the largest move {moved:.3e} (tolerance {CXX_TOLERANCE:g}); "
+          f"validation loss {val_cxx} and {val_torch}")
+    return 0 if worst <= CXX_TOLERANCE * moved and abs(val_cxx - val_torch) <= 1e-5 * val_cxx else 1
+
+
 def cmd_selftest(args):
     if torch is None:
         message = f"{sys.executable} cannot import numpy and torch: {artn_torch.TORCH_IMPORT_ERROR}"
@@ -631,7 +682,8 @@ def cmd_selftest(args):
         print(message)
         return 1
     os.makedirs(args.workdir, exist_ok=True)
-    code = {"parity": selftest_parity, "ddp": selftest_ddp, "resume": selftest_resume}[args.which](args)
+    code = {"parity": selftest_parity, "ddp": selftest_ddp, "resume": selftest_resume,
+            "cxx": selftest_cxx}[args.which](args)
     print(f"torch_train {args.which}: {'ok' if code == 0 else 'FAILED'}")
     return code
 
@@ -663,7 +715,7 @@ def main(argv):
     p.add_argument("--steps", type=int, default=5)
     p.add_argument("--threads", type=int, default=1)
     p = sub.add_parser("selftest")
-    p.add_argument("which", choices=["parity", "ddp", "resume"])
+    p.add_argument("which", choices=["parity", "ddp", "resume", "cxx"])
     p.add_argument("--inbetween", required=True)
     p.add_argument("--predict", required=True)
     p.add_argument("--data", required=True)

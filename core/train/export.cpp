@@ -32,11 +32,13 @@ class ShardWriter {
 
   // Adds the B sequences of `batch` as group `name` (tensors as in export.hpp); `fields` gets
   // the group's manifest entry (name, shard, frames, count) added.
-  Status add(const std::string& name, const nn::SequenceBatch<float>& batch, int tta_rows, Json fields, Json& groups) {
+  // With `with_mask`, also the batch's teacher mask as <name>.teacher_mask U8 (B, L).
+  Status add(const std::string& name, const nn::SequenceBatch<float>& batch, int tta_rows, Json fields, Json& groups,
+             bool with_mask = false) {
     const int D = static_cast<int>(batch.truth.rows()), L = batch.frames, B = batch.batch;
     const std::int64_t seq_bytes = static_cast<std::int64_t>(L) * D * 4;
     const std::int64_t bytes = static_cast<std::int64_t>(B) * (seq_bytes * (batch.residual ? 2 : 1) + D * 4) +
-                               (tta_rows > 0 ? (L - 1) * 4 : 0);
+                               (tta_rows > 0 ? (L - 1) * 4 : 0) + (with_mask ? static_cast<std::int64_t>(B) * L : 0);
     if (bytes > limit_)
       return Error{"group " + name + " needs " + std::to_string(bytes) + " bytes, more than the shard limit of " +
                    std::to_string(limit_) + " (raise --shard-mb)"};
@@ -73,6 +75,7 @@ class ShardWriter {
       }
       pending_.tensors[name + ".tta"] = std::move(t);
     }
+    if (with_mask) pending_.tensors[name + ".teacher_mask"] = mask_tensor(batch.teacher_mask);
     pending_bytes_ += bytes;
     fields.set("name", name);
     fields.set("shard", shard_name(static_cast<int>(written_.size())));
@@ -80,6 +83,33 @@ class ShardWriter {
     fields.set("count", B);
     groups.push_back(std::move(fields));
     return Status::ok();
+  }
+
+  // Adds one tensor of its own (the fixed-length schedule); `fields` gets name and shard.
+  Status add_tensor(const std::string& name, Tensor t, Json fields, Json& list) {
+    const auto bytes = static_cast<std::int64_t>(t.bytes.size());
+    if (bytes > limit_)
+      return Error{"tensor " + name + " needs " + std::to_string(bytes) + " bytes, more than the shard limit of " +
+                   std::to_string(limit_) + " (raise --shard-mb)"};
+    if (pending_bytes_ + bytes > limit_)
+      if (auto s = flush(); !s) return s;
+    pending_.tensors[name] = std::move(t);
+    pending_bytes_ += bytes;
+    fields.set("name", name);
+    fields.set("shard", shard_name(static_cast<int>(written_.size())));
+    list.push_back(std::move(fields));
+    return Status::ok();
+  }
+
+  // mask (L, B) -> U8 (B, L): row b is sequence b's mask over its frames.
+  static Tensor mask_tensor(const nn::MaskMatrix& mask) {
+    Tensor t;
+    t.dtype = DType::kU8;
+    t.shape = {mask.cols(), mask.rows()};
+    t.bytes.resize(static_cast<size_t>(mask.size()));
+    for (Eigen::Index b = 0; b < mask.cols(); ++b)
+      for (Eigen::Index k = 0; k < mask.rows(); ++k) t.bytes[static_cast<size_t>(b * mask.rows() + k)] = mask(k, b);
+    return t;
   }
 
   Status flush() {
@@ -150,7 +180,7 @@ Result<ExportSummary> export_training_data(const Dataset& d, const JointProfile&
   }
 
   ShardWriter shards(e.dir, e.shard_bytes);
-  Json train_groups = Json::array(), val_groups = Json::array();
+  Json train_groups = Json::array(), val_groups = Json::array(), schedule = Json::array();
   ExportSummary summary;
   const int n_train_windows = static_cast<int>(d.augmented.size());
   const int batches = n_train_windows / B;  // train() drops the remainder
@@ -169,10 +199,11 @@ Result<ExportSummary> export_training_data(const Dataset& d, const JointProfile&
         const int* ids = order.data() + static_cast<size_t>(b) * B;
         const std::vector<Cut> cuts = draw_cuts(cut_seed(o.seed, epoch, b), ids, B, d.options.min_frames, f, f);
         train_cuts.gather(cuts.data(), B, batch);
+        nn::draw_teacher_mask(teacher_mask_seed(o.seed, epoch, b), o.teacher_probability, batch.teacher_mask);
         Json fields = Json::object();
         fields.set("epoch", epoch);
         fields.set("batch", b);
-        if (auto s = shards.add(group_name("train", k++), batch, T, std::move(fields), train_groups); !s)
+        if (auto s = shards.add(group_name("train", k++), batch, T, std::move(fields), train_groups, true); !s)
           return Error{s.message()};
         summary.train_sequences += B;
       }
@@ -208,6 +239,30 @@ Result<ExportSummary> export_training_data(const Dataset& d, const JointProfile&
         if (auto s = shards.add(group_name(part, k++), batch, 0, std::move(fields), *groups); !s) return Error{s.message()};
       }
       (std::string(part) == "train" ? summary.train_sequences : summary.validation_sequences) = set->size();
+    }
+    // The trainer's schedule of the first epochs: its order of the set and each batch's mask.
+    for (int epoch = 0; epoch < e.epochs; ++epoch) {
+      const std::vector<int> order = epoch_order(n_train_windows, o.seed, epoch);
+      Tensor ot;
+      ot.dtype = DType::kI32;
+      ot.shape = {n_train_windows};
+      ot.bytes.resize(order.size() * 4);
+      std::memcpy(ot.bytes.data(), order.data(), order.size() * 4);  // int32 little-endian on x86-64
+      Tensor mt;
+      mt.dtype = DType::kU8;
+      mt.shape = {batches, B, f};
+      mt.bytes.reserve(static_cast<size_t>(batches) * B * f);
+      nn::MaskMatrix mask(f, B);
+      for (int b = 0; b < batches; ++b) {
+        nn::draw_teacher_mask(teacher_mask_seed(o.seed, epoch, b), o.teacher_probability, mask);
+        const Tensor one = ShardWriter::mask_tensor(mask);
+        mt.bytes.insert(mt.bytes.end(), one.bytes.begin(), one.bytes.end());
+      }
+      const std::string name = group_name("schedule", epoch);
+      Json fields = Json::object();
+      fields.set("epoch", epoch);
+      if (auto s = shards.add_tensor(name + ".order", std::move(ot), fields, schedule); !s) return Error{s.message()};
+      if (auto s = shards.add_tensor(name + ".teacher_mask", std::move(mt), fields, schedule); !s) return Error{s.message()};
     }
   }
   if (auto s = shards.flush(); !s) return Error{s.message()};
@@ -265,8 +320,9 @@ Result<ExportSummary> export_training_data(const Dataset& d, const JointProfile&
   Json tr = Json::object();
   tr.set("sequences", static_cast<double>(summary.train_sequences));
   tr.set("windows", n_train_windows);
-  tr.set("epochs", plan.variable ? e.epochs : 0);
+  tr.set("epochs", e.epochs);
   tr.set("groups", train_groups);
+  if (!plan.variable) tr.set("schedule", schedule);
   Json va = Json::object();
   va.set("sequences", static_cast<double>(summary.validation_sequences));
   va.set("groups", val_groups);

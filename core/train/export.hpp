@@ -19,9 +19,9 @@ inline constexpr const char* kExportFormat = "inbetween-training-export/1";
 struct ExportOptions {
   std::filesystem::path dir;                  // created if missing; existing shards are replaced
   std::int64_t shard_bytes = 256ll << 20;     // at most this many bytes of tensors per shard
-  // Variable length: the trainer draws new cuts every epoch, so this many epochs of its batches
-  // (cuts and lengths as train() draws them for epochs 0 … epochs − 1) are written; a longer run
-  // reuses them in turn. Fixed length: unused (the sequence set is written once).
+  // The trainer's schedule of epochs 0 … epochs − 1: variable length, its batches (cuts and
+  // lengths drawn as train() draws them, each with its teacher mask), which a longer run reuses
+  // in turn; fixed length (the set is written once), each epoch's order and masks.
   int epochs = 10;
   std::string command;                        // stored in the manifest
 };
@@ -38,7 +38,10 @@ struct ExportSummary {
 //   common.safetensors        norm.mean, norm.std (D), loss.weight (D; w of the loss, ones for w = 1)
 //   shard-NNNNN.safetensors   groups: <g>.truth (n, L, D) i_1 … i_L, <g>.target (n, D) c,
 //                             <g>.base (n, L, D) INTER's frames (residual recipe only),
-//                             <g>.tta (L − 1) I32, the lstm.tta row of each step (variable only).
+//                             <g>.tta (L − 1) I32, the lstm.tta row of each step, and
+//                             <g>.teacher_mask (n, L) U8, train()'s mask (variable, training only);
+//                             fixed length: schedule.<e>.order (N) I32, train()'s epoch_order, and
+//                             schedule.<e>.teacher_mask (batches, B, f) U8, its masks.
 // Train groups of a fixed-length run are consecutive rows of the sequence set (train() shuffles
 // them with epoch_order); a variable-length run's are its minibatches, one group per (epoch,
 // batch). Validation groups are the minibatches of train()'s validation loss, in its order.

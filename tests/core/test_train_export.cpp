@@ -201,6 +201,24 @@ TEST(TrainExport, FixedLengthHoldsTheTrainersSequencesBitForBit) {
       EXPECT_TRUE(same_target(e.tensor(*g, ".target"), r, s.data.target, b));
     }
   EXPECT_EQ(compared, 2 * static_cast<int>(fx.data.augmented.size() / 8) * 8);
+  // The schedule of each epoch: the trainer's order of the set and its teacher masks.
+  const auto& schedule = e.manifest.find("parts")->find("train")->find("schedule")->as_array();
+  ASSERT_EQ(schedule.size(), 2u * 10u);  // order and masks of the default 10 epochs
+  for (const Seen& s : run.train) {
+    const Json& order = schedule[static_cast<size_t>(2 * s.epoch)];
+    const Json& masks = schedule[static_cast<size_t>(2 * s.epoch + 1)];
+    const Tensor& ot = e.shards.at(order.find("shard")->as_string()).tensors.at(order.find("name")->as_string());
+    const Tensor& mt = e.shards.at(masks.find("shard")->as_string()).tensors.at(masks.find("name")->as_string());
+    const int B = s.data.batch, f = s.data.frames;
+    for (int b = 0; b < B; ++b) {
+      std::int32_t id = 0;
+      std::memcpy(&id, ot.bytes.data() + (static_cast<size_t>(s.batch) * B + b) * 4, 4);
+      EXPECT_EQ(id, s.ids[static_cast<size_t>(b)]) << "epoch " << s.epoch << " batch " << s.batch;
+      for (int t = 0; t < f; ++t)
+        EXPECT_EQ(mt.bytes[(static_cast<size_t>(s.batch) * B + b) * f + t], s.data.teacher_mask(t, b))
+            << "epoch " << s.epoch << " batch " << s.batch;
+    }
+  }
   expect_validation_matches(e, run);
   expect_normalization_matches(eo.dir, fx.options.out);
 }
@@ -231,6 +249,10 @@ TEST(TrainExport, VariableLengthHoldsEachEpochsCutsAndTimeToArrival) {
       EXPECT_TRUE(same_sequence(e.tensor(g, ".base"), b, s.data.base, b, s.data.batch)) << "batch " << k;
       EXPECT_TRUE(same_target(e.tensor(g, ".target"), b, s.data.target, b)) << "batch " << k;
     }
+    const Tensor& mask = e.tensor(g, ".teacher_mask");
+    for (int b = 0; b < s.data.batch; ++b)
+      for (int t = 0; t < s.data.frames; ++t)
+        EXPECT_EQ(mask.bytes[static_cast<size_t>(b) * s.data.frames + t], s.data.teacher_mask(t, b)) << "batch " << k;
     const Tensor& tta = e.tensor(g, ".tta");
     ASSERT_EQ(tta.shape, (std::vector<std::int64_t>{s.data.frames - 1}));
     for (int t = 1; t < s.data.frames; ++t) {

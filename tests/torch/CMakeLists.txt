@@ -18,13 +18,14 @@ else()
 endif()
 set_tests_properties(torch_parity PROPERTIES LABELS torch SKIP_RETURN_CODE 77 TIMEOUT 900)
 
-# ctest torch_train.{parity,ddp,resume} (label "torch"): tools/torch_train.py on a small export of
-# the martial clips (width 16, lengths 5–12): (parity) the C++ runtime (artn_export_predict)
+# ctest torch_train.{parity,ddp,resume,cxx} (label "torch"): tools/torch_train.py on a small export
+# of the martial clips (width 16, lengths 5–12): (parity) the C++ runtime (artn_export_predict)
 # reproduces a torch-trained model's validation predictions within 1e-4 normalized units; (ddp) two
 # gloo processes with a global batch of 32 end with the weights of one process with 32; (resume) a
-# run stopped after 3 steps and resumed equals an uninterrupted one bit for bit. Each skips (exit
-# 77) without torch or the data, except under CI=true, where it fails.
-foreach(check parity ddp resume)
+# run stopped after 3 steps and resumed equals an uninterrupted one bit for bit; (cxx) one epoch of
+# torch_train.py ends with the weights of one epoch of `inbetween train` up to float rounding. Each
+# skips (exit 77) without torch or the data, except under CI=true, where it fails.
+foreach(check parity ddp resume cxx)
   if(EXISTS ${INBETWEEN_TORCH_PYTHON})
     add_test(NAME torch_train.${check}
              COMMAND ${INBETWEEN_TORCH_PYTHON} ${INBETWEEN_TOOLS_DIR}/torch_train.py selftest ${check}
