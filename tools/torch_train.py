@@ -20,13 +20,15 @@ Subcommands
       (<group>.predictions (n, L-1, D), normalized units) and the validation loss; for the
       C++ runtime's parity check (tools/artn_export_predict).
   selftest parity|ddp|resume|cxx --inbetween EXE --predict EXE --data DIR --workdir DIR
-      The ctest checks (tests/torch): exit 0 pass, 1 fail, 77 skip (torch missing and CI not true).
+      The ctest checks (tests/torch): exit 0 pass, 1 fail, 77 skip (torch or the data missing
+      and CI not true).
   bench EXPORT --steps K
       Samples/s of training steps (one line of JSON), for tools/bench_torch_train.
 
-Export layout: core/train/export.hpp. Checkpoints are torch.save files (weights, AdamW moments,
-weight average, loop position); all randomness derives from (seed, epoch, batch), so a resumed
-run equals an uninterrupted one.
+Export layout: core/train/export.hpp. Within the exported epochs the run follows train()'s own
+schedule (its batches, order and teacher masks, from the export); later epochs draw from torch
+generators seeded by (seed, epoch, batch). Checkpoints are torch.save files (weights, AdamW
+moments, weight average, loop position), so a resumed run equals an uninterrupted one.
 """
 
 import argparse
