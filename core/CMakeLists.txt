@@ -25,6 +25,7 @@ set(CORE_SOURCES
     io/text_file.cpp
     motion/body_frame.cpp
     motion/bvh.cpp
+    motion/foot_cleanup.cpp
     motion/kinematics.cpp
     motion/motion_clip.cpp
     motion/profile.cpp

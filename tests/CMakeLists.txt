@@ -45,6 +45,7 @@ set(CORE_TESTS
   core/test_export.cpp
   core/test_features.cpp
   core/test_field_metrics.cpp
+  core/test_foot_cleanup.cpp
   core/test_fuzz_regressions.cpp
   core/test_general_model.cpp
   core/test_hermite.cpp

@@ -44,8 +44,10 @@ void position_statistics(const Dataset& d, const std::vector<Window>& windows, E
   std = ((sum2 / n).array() - mu.array().square()).max(0.0).sqrt().max(Normalizer::kStdFloor).matrix().cast<float>();
 }
 
-Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows) {
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                    const EvaluationOptions& options) {
   Evaluation ev;
+  ev.feet_cleaned = options.clean_feet;
   const int f = d.options.frames;
   position_statistics(d, d.train.empty() ? windows : d.train, ev.position_mean, ev.position_std);
   std::vector<JointQuaternions> npss_truth;
@@ -72,6 +74,9 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         case Method::kGroundTruth: motions[k] = truth_pos; break;  // not in kMethods
       }
     }
+    if (options.clean_feet)  // after ARTN+ is made from the raw ARTN frames, before any measure
+      for (auto& motion : motions)
+        motion = clean_foot_contacts(motion, m.info.profile, d.clips[a.window.clip].fps, options.foot_cleanup);
     for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
       for (int k = 0; k < kMethodCount; ++k) {

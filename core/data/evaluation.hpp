@@ -11,6 +11,7 @@
 #include "core/data/metrics.hpp"
 #include "core/io/model_file.hpp"
 #include "core/method.hpp"
+#include "core/motion/foot_cleanup.hpp"
 
 namespace inbetween {
 
@@ -84,6 +85,15 @@ struct Evaluation {
   // dataset's training windows, each moved so its first frame's root is at the origin of the
   // floor plane (so they do not depend on where in the room a take was captured).
   Eigen::RowVectorXf position_mean, position_std;
+  bool feet_cleaned = false;  // every method's motion went through clean_foot_contacts first
+};
+
+// How the methods' motions are treated before they are measured.
+struct EvaluationOptions {
+  // Every method's (f, 3J) motion through clean_foot_contacts (motion/foot_cleanup.hpp) before
+  // every error and motion-quality measure; off by default so the tables stay the paper's.
+  bool clean_feet = false;
+  FootCleanupOptions foot_cleanup;
 };
 
 // L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,
@@ -93,6 +103,7 @@ void position_statistics(const Dataset& d, const std::vector<Window>& windows, E
 
 // Runs the methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them;
 // L2P's statistics come from d.train (the windows themselves when d has none).
-Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows);
+Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>& windows,
+                    const EvaluationOptions& options = {});
 
 }  // namespace inbetween

@@ -272,6 +272,15 @@ inbetween_cli_test(eval_length_of_a_fixed_model 2 "flag --length: 15 frames is o
 inbetween_cli_test(eval_general_has_slerp_and_the_field_metrics 0 "\\| NPSS \\(global quaternions\\) \\|"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
                    --on test ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
+# --feet clean: every method foot-cleaned before it is measured, and the table says so; a wrong value names the flag.
+inbetween_cli_test(eval_feet_clean 0 "feet: every method's motion foot-cleaned before every measure \\(--feet clean.*\\| foot skate \\(cm per planted frame\\) \\|"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
+                   --on test --feet clean ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
+inbetween_cli_test(eval_feet_clean_json 0 "\"feet\": *\"clean\""
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
+                   --on test --feet clean --json ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
+inbetween_cli_test(eval_bad_feet 2 "flag --feet: 'dirty' is not one of clean, none"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --feet dirty)
 # Only --end given near the clip's end: the default span (which would run past the clip) is not checked.
 inbetween_cli_test(export_end_near_the_clips_end 0 "wrote .*frames 2740\\.\\.2749"
                    export --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
