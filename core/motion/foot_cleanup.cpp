@@ -71,11 +71,12 @@ std::vector<FootContact> foot_contacts_of_leg(const JointPositions& p, const std
     for (int t = 0; t < rows; ++t) lowest = std::min(lowest, static_cast<double>(p(t, 3 * l.ankle + 1)));
   const int ankle = legs[leg].ankle;
   const double max_step_cm = options.contact_speed_cm_per_s / fps;
-  std::vector<bool> planted(rows);
-  for (int t = 0; t < rows; ++t) {
-    const double step = t == 0 ? (at(p, 1, ankle) - at(p, 0, ankle)).norm() : (at(p, t, ankle) - at(p, t - 1, ankle)).norm();
-    planted[t] = p(t, 3 * ankle + 1) - lowest <= options.contact_height_cm && step < max_step_cm;
-  }
+  // planted[t]: low at row t and slow from row t − 1 to t (the skate measure's rule); the hold
+  // then covers both ends of that step, rows t − 1 and t.
+  std::vector<bool> planted(rows, false);
+  for (int t = 1; t < rows; ++t)
+    planted[t] = p(t, 3 * ankle + 1) - lowest <= options.contact_height_cm &&
+                 (at(p, t, ankle) - at(p, t - 1, ankle)).norm() < max_step_cm;
   auto add = [&](int first, int last) {
     FootContact c{first, last, Eigen::Vector3d::Zero()};
     if (first == 0) {
@@ -88,20 +89,21 @@ std::vector<FootContact> foot_contacts_of_leg(const JointPositions& p, const std
     }
     contacts.push_back(c);
   };
-  for (int t = 0; t < rows;) {
+  for (int t = 1; t < rows;) {
     if (!planted[t]) {
       ++t;
       continue;
     }
     int last = t;
     while (last + 1 < rows && planted[last + 1]) ++last;
-    if (t == 0 && last == rows - 1) {
+    const int first = t - 1;
+    if (first == 0 && last == rows - 1) {
       // Planted at both keys: each half holds its own key's foot.
       const int mid = (rows - 1) / 2;
       add(0, mid);
       add(mid + 1, rows - 1);
     } else {
-      add(t, last);
+      add(first, last);
     }
     t = last + 1;
   }

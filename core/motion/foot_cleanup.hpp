@@ -45,9 +45,10 @@ struct FootContact {
   int first = 0, last = 0;
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
 };
-// Contacts of `leg` in p ((f, 3J) cm, Y up): the ankle at row t is planted when its height is within
-// contact_height_cm of the lowest height of any ankle of `legs` over the rows and its speed — |p_t −
-// p_{t−1}| (row 0: |p_1 − p_0|) times fps — is below contact_speed_cm_per_s.
+// Contacts of `leg` in p ((f, 3J) cm, Y up): the ankle is planted at row t ≥ 1 when its height is
+// within contact_height_cm of the lowest height of any ankle of `legs` over the rows and its speed
+// |p_t − p_{t−1}| · fps is below contact_speed_cm_per_s; a run of planted rows t₀ … t₁ is the contact
+// [t₀ − 1, t₁] (both ends of each slow step are held, so the skate measure's travel is 0).
 std::vector<FootContact> foot_contacts_of_leg(const JointPositions& p, const std::vector<Leg>& legs, size_t leg,
                                               double fps, const FootCleanupOptions& options);
 

@@ -77,7 +77,8 @@ TEST(FootCleanup, FindsTheLegsByName) {
 TEST(FootCleanup, ASlidingPlantedFootHasZeroSkateAfterTheCleanUp) {
   const JointPositions in = walk(5, 14);
   const JointProfile profile = two_legs();
-  // The truth's contacts of the measure (data/motion_quality): the left ankle and toe in rows 6 … 14.
+  // The truth's contacts of the measure (data/motion_quality): the left ankle and toe in rows 6 … 14
+  // (each slow step into them, from row 5 on).
   const std::vector<int> feet = foot_joints(profile);
   const auto contacts = foot_contacts(in, feet, kFps);
   ASSERT_GT(foot_skate_cm(in, feet, contacts), 0.2);  // 0.5 cm a frame on the left foot
@@ -86,9 +87,9 @@ TEST(FootCleanup, ASlidingPlantedFootHasZeroSkateAfterTheCleanUp) {
   // Held where it stood on average, on the floor.
   const std::vector<FootContact> found = foot_contacts_of_leg(in, profile_legs(profile), 0, kFps, {});
   ASSERT_EQ(found.size(), 1u);
-  EXPECT_EQ(found[0].first, 6);
+  EXPECT_EQ(found[0].first, 5);
   EXPECT_EQ(found[0].last, 14);
-  EXPECT_NEAR(at(out, 10, kLFoot).x(), 0.5 * (1 + 9) / 2.0, kFloatToleranceCm);
+  EXPECT_NEAR(at(out, 10, kLFoot).x(), 0.5 * 9 / 2.0, kFloatToleranceCm);
   EXPECT_NEAR(at(out, 10, kLFoot).y(), 0.0, kFloatToleranceCm);
 }
 
@@ -129,7 +130,7 @@ TEST(FootCleanup, CleanedLegsKeepEachFramesThighAndShin) {
     // The knee stays in the leg's plane (here the vertical plane z = −10 of hip and ankle).
     EXPECT_NEAR(at(out, t, kLShin).z(), -10.0, kFloatToleranceCm) << "row " << t;
   }
-  EXPECT_EQ(moved, 9 + 2 * kFootBlendFrames);  // the contact (rows 6 … 14) and its fades
+  EXPECT_EQ(moved, 10 + 2 * kFootBlendFrames);  // the contact (rows 5 … 14) and its fades
 }
 
 TEST(FootCleanup, TheKeysStayBitForBit) {
@@ -160,13 +161,13 @@ TEST(FootCleanup, ASwingingFootIsUntouched) {
 }
 
 TEST(FootCleanup, RowsBeyondTheBlendAreUntouchedAndTheHoldFadesIn) {
-  const JointPositions in = walk(8, 14);  // detected contact rows 9 … 14
+  const JointPositions in = walk(8, 14);  // the contact: rows 8 … 14
   const JointPositions out = clean_foot_contacts(in, two_legs(), kFps);
-  for (int t = 0; t < 9 - kFootBlendFrames; ++t) EXPECT_TRUE(rows_equal(in, out, t)) << "row " << t;
+  for (int t = 0; t < 8 - kFootBlendFrames; ++t) EXPECT_TRUE(rows_equal(in, out, t)) << "row " << t;
   for (int t = 15 + kFootBlendFrames; t < kRows; ++t) EXPECT_TRUE(rows_equal(in, out, t)) << "row " << t;
   // Inside the fade the ankle is partly on its way to the hold: between the original and the anchor.
-  const double anchor_x = 0.5 * (1 + 6) / 2.0;
-  for (int t = 9 - kFootBlendFrames; t < 9; ++t) {
+  const double anchor_x = 0.5 * 6 / 2.0;
+  for (int t = 8 - kFootBlendFrames; t < 8; ++t) {
     const double x_in = at(in, t, kLFoot).x(), x_out = at(out, t, kLFoot).x();
     EXPECT_LT(std::abs(x_out - anchor_x), std::abs(x_in - anchor_x)) << "row " << t;
     EXPECT_GT(std::abs(x_out - anchor_x), kFloatToleranceCm) << "row " << t;
