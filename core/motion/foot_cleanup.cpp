@@ -66,67 +66,88 @@ std::vector<FootContact> foot_contacts_of_leg(const JointPositions& p, const std
   std::vector<FootContact> contacts;
   const int rows = static_cast<int>(p.rows());
   if (rows < 2 || leg >= legs.size()) return contacts;
-  double lowest = 1e300;
+  const int ankle = legs[leg].ankle, toe = legs[leg].foot.empty() ? -1 : legs[leg].foot.back();
+  // The floor of each kind of joint: the lowest ankle (toe) of any leg over the rows.
+  double ankle_floor = 1e300, toe_floor = 1e300;
   for (const Leg& l : legs)
-    for (int t = 0; t < rows; ++t) lowest = std::min(lowest, static_cast<double>(p(t, 3 * l.ankle + 1)));
-  const int ankle = legs[leg].ankle;
-  const double max_step_cm = options.contact_speed_cm_per_s / fps;
-  // planted[t]: low at row t and slow from row t − 1 to t (the skate measure's rule); the hold
-  // then covers both ends of that step, rows t − 1 and t.
-  std::vector<bool> planted(rows, false);
-  for (int t = 1; t < rows; ++t)
-    planted[t] = p(t, 3 * ankle + 1) - lowest <= options.contact_height_cm &&
-                 (at(p, t, ankle) - at(p, t - 1, ankle)).norm() < max_step_cm;
-  auto add = [&](int first, int last) {
-    FootContact c{first, last, Eigen::Vector3d::Zero()};
-    if (first == 0) {
-      c.anchor = at(p, 0, ankle);
-    } else if (last == rows - 1) {
-      c.anchor = at(p, rows - 1, ankle);
-    } else {
-      for (int t = first; t <= last; ++t) c.anchor += at(p, t, ankle);
-      c.anchor /= last - first + 1;
+    for (int t = 0; t < rows; ++t) {
+      ankle_floor = std::min(ankle_floor, static_cast<double>(p(t, 3 * l.ankle + 1)));
+      if (!l.foot.empty()) toe_floor = std::min(toe_floor, static_cast<double>(p(t, 3 * l.foot.back() + 1)));
     }
-    contacts.push_back(c);
+  const double max_step_cm = options.contact_speed_cm_per_s / fps;
+  // Joint j planted at row t ≥ 1: low at t and slow from t − 1 to t (the skate measure's rule).
+  auto planted = [&](int j, double floor, int t) {
+    return j >= 0 && p(t, 3 * j + 1) - floor <= options.contact_height_cm && (at(p, t, j) - at(p, t - 1, j)).norm() < max_step_cm;
   };
   for (int t = 1; t < rows;) {
-    if (!planted[t]) {
+    if (!planted(ankle, ankle_floor, t) && !planted(toe, toe_floor, t)) {
       ++t;
       continue;
     }
-    int last = t;
-    while (last + 1 < rows && planted[last + 1]) ++last;
-    const int first = t - 1;
-    if (first == 0 && last == rows - 1) {
-      // Planted at both keys: each half holds its own key's foot.
-      const int mid = (rows - 1) / 2;
-      add(0, mid);
-      add(mid + 1, rows - 1);
-    } else {
-      add(first, last);
+    FootContact c;
+    c.first = t - 1;  // both ends of each slow step are held
+    c.offset.push_back(Eigen::Vector3d::Zero());
+    for (c.last = t; c.last < rows && (planted(ankle, ankle_floor, c.last) || planted(toe, toe_floor, c.last)); ++c.last) {
+      // Cancel the step of the joint that bears the weight: the toe once it is down, else the heel.
+      const int held = planted(toe, toe_floor, c.last) ? toe : ankle;
+      Eigen::Vector3d step = at(p, c.last, held) - at(p, c.last - 1, held);
+      step.y() = 0;  // horizontal only: heights stay the method's
+      // Only the slide beyond the residual the capture itself has is taken out.
+      const double length = step.norm(), residual = options.residual_slide_cm_per_s / fps;
+      step *= length > residual ? 1.0 - residual / length : 0.0;
+      c.offset.push_back(c.offset.back() - step);
     }
-    t = last + 1;
+    --c.last;
+    t = c.last + 1;
+    // Where the foot is held: at a key it holds the key's foot; between the keys, where it stood on
+    // average; a contact with both keys holds each key's foot, handing over around its middle.
+    const int n = c.last - c.first + 1;
+    const bool at_start = c.first == 0, at_end = c.last == rows - 1;
+    const Eigen::Vector3d to_end = -c.offset.back();  // makes the offset 0 at the last row
+    if (at_start && at_end) {
+      const int blend = std::max(1, options.blend_frames), mid = (n - 1) / 2;
+      for (int i = 0; i < n; ++i)
+        c.offset[i] += smoothstep(std::clamp((i - (mid - blend)) / (2.0 * blend), 0.0, 1.0)) * to_end;
+    } else if (at_end) {
+      for (auto& o : c.offset) o += to_end;
+    } else if (!at_start) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& o : c.offset) mean += o;
+      mean /= n;
+      for (auto& o : c.offset) o -= mean;
+    }
+    contacts.push_back(std::move(c));
   }
   return contacts;
 }
 
 void solve_two_bone_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee, const Eigen::Vector3d& ankle,
-                       const Eigen::Vector3d& target, Eigen::Vector3d& out_knee, Eigen::Vector3d& out_ankle) {
+                       const Eigen::Vector3d& target, const Eigen::Vector3d& forward, Eigen::Vector3d& out_knee,
+                       Eigen::Vector3d& out_ankle) {
   const double thigh = (knee - hip).norm(), shin = (ankle - knee).norm();
   const Eigen::Vector3d d = target - hip;
-  const double distance = d.norm();
-  if (distance < 1e-9) {  // the target at the hip: no direction to bend towards
+  const double distance = d.norm(), leg = (ankle - hip).norm();
+  if (distance < 1e-9 || leg < 1e-9) {  // the target or the ankle at the hip: no direction to bend towards
     out_knee = knee;
     out_ankle = ankle;
     return;
   }
-  const Eigen::Vector3d u = d / distance;
+  const Eigen::Vector3d u = d / distance, u0 = (ankle - hip) / leg;
   const double reach = std::clamp(distance, std::abs(thigh - shin), thigh + shin);
   // Law of cosines: the knee's projection on the hip → target line and its distance from it.
   const double along = reach > 0 ? (thigh * thigh + reach * reach - shin * shin) / (2 * reach) : 0.0;
   const double off = std::sqrt(std::max(0.0, thigh * thigh - along * along));
-  Eigen::Vector3d bend = (knee - hip) - (knee - hip).dot(u) * u;  // the given knee's side, ⊥ u
-  if (bend.norm() < 1e-9) bend = u.unitOrthogonal();              // a straight leg: any side
+  // The plane: the given knee's offset from its hip → ankle line; for a leg straighter than
+  // kStraightLegCm, `forward` fills in what that offset no longer says (continuously).
+  Eigen::Vector3d pole = (knee - hip) - (knee - hip).dot(u0) * u0;
+  const double bent = pole.norm();
+  if (bent < kStraightLegCm) {
+    Eigen::Vector3d ahead = forward - forward.dot(u0) * u0;
+    if (ahead.norm() < 1e-9) ahead = u0.unitOrthogonal();
+    pole += (kStraightLegCm - bent) * ahead.normalized();
+  }
+  Eigen::Vector3d bend = pole - pole.dot(u) * u;
+  if (bend.norm() < 1e-9) bend = u.unitOrthogonal();  // the target along the pole itself
   bend.normalize();
   out_knee = hip + along * u + off * bend;
   out_ankle = hip + reach * u;
@@ -144,19 +165,23 @@ JointPositions clean_foot_contacts(const JointPositions& transition, const Joint
     const std::vector<FootContact> contacts = foot_contacts_of_leg(transition, legs, l, fps, options);
     if (contacts.empty()) continue;
     for (int t = 1; t + 1 < rows; ++t) {  // the keys, rows 0 and f − 1, are never written
+      // Each contact moves the foot by its offset: on its rows the step cancellation, outside them
+      // the offset at its nearest row, faded; so a fade carries only what the contact left at its
+      // end, not the gap to a foot that has lifted and moved on.
+      const Eigen::Vector3d ankle = at(transition, t, leg.ankle);
       double total = 0;
-      Eigen::Vector3d held = Eigen::Vector3d::Zero();
+      Eigen::Vector3d offset = Eigen::Vector3d::Zero();
       for (const FootContact& c : contacts) {
         const double w = hold_weight(c, t, rows, blend);
+        if (w <= 0) continue;
         total += w;
-        held += w * c.anchor;
+        offset += w * c.offset[std::clamp(t, c.first, c.last) - c.first];
       }
       if (total <= 0) continue;  // no hold reaches this row: bit for bit
-      const Eigen::Vector3d ankle = at(transition, t, leg.ankle);
-      // Partition of unity: the original ankle keeps what the holds leave (nothing above 1).
-      const Eigen::Vector3d target = total >= 1 ? Eigen::Vector3d(held / total) : Eigen::Vector3d(held + (1 - total) * ankle);
+      const Eigen::Vector3d target = ankle + offset / std::max(1.0, total);  // weights above 1 share the move
       Eigen::Vector3d knee_new, ankle_new;
-      solve_two_bone_ik(at(transition, t, leg.hip), at(transition, t, leg.knee), ankle, target, knee_new, ankle_new);
+      const Eigen::Vector3d forward = leg.foot.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(at(transition, t, leg.foot[0]) - ankle);
+      solve_two_bone_ik(at(transition, t, leg.hip), at(transition, t, leg.knee), ankle, target, forward, knee_new, ankle_new);
       set(out, t, leg.knee, knee_new);
       set(out, t, leg.ankle, ankle_new);
       for (int k : leg.foot) set(out, t, k, at(transition, t, k) + (ankle_new - ankle));

@@ -84,7 +84,7 @@ TEST(FootCleanup, ASlidingPlantedFootHasZeroSkateAfterTheCleanUp) {
   ASSERT_GT(foot_skate_cm(in, feet, contacts), 0.2);  // 0.5 cm a frame on the left foot
   const JointPositions out = clean_foot_contacts(in, profile, kFps);
   EXPECT_NEAR(foot_skate_cm(out, feet, contacts), 0.0, kFloatToleranceCm);
-  // Held where it stood on average, on the floor.
+  // Held where it stood on average, at the method's own height (the floor).
   const std::vector<FootContact> found = foot_contacts_of_leg(in, profile_legs(profile), 0, kFps, {});
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].first, 5);
@@ -93,29 +93,57 @@ TEST(FootCleanup, ASlidingPlantedFootHasZeroSkateAfterTheCleanUp) {
   EXPECT_NEAR(at(out, 10, kLFoot).y(), 0.0, kFloatToleranceCm);
 }
 
+TEST(FootCleanup, ThePlantedToeIsHeldAndTheFootsRollKept) {
+  // Heel off: in rows 5 … 14 the toe is on the floor, sliding 0.5 cm a frame, while the ankle turns
+  // up about it (θ = 0.05 rad a frame). The toe bears the weight: it is held, the roll is kept.
+  JointPositions in = walk(5, 14);
+  for (int t = 5; t <= 14; ++t) {
+    const double theta = 0.05 * (t - 5);
+    const Eigen::Vector3d toe(0.5 * (t - 5), 0, -10);
+    pose_leg(in, t, kLThigh, {2.0 * t, 80, -10}, toe + Eigen::Vector3d(-15 * std::cos(theta), 5 + 15 * std::sin(theta), 0));
+    put(in, t, kLToe, toe);
+  }
+  const JointPositions out = clean_foot_contacts(in, two_legs(), kFps);
+  for (int t = 6; t <= 14; ++t) {
+    EXPECT_NEAR(out(t, 3 * kLToe) - out(t - 1, 3 * kLToe), 0.0, kFloatToleranceCm) << "row " << t;
+    EXPECT_NEAR((at(out, t, kLFoot) - at(out, t, kLToe) - (at(in, t, kLFoot) - at(in, t, kLToe))).norm(), 0.0,
+                kFloatToleranceCm) << "row " << t;
+  }
+}
+
 TEST(FootCleanup, TwoBoneIkKeepsThighAndShinAndTheKneesPlane) {
-  const Eigen::Vector3d hip(0, 90, 0), knee(5, 48, 3), ankle(0, 8, 1);
+  const Eigen::Vector3d hip(0, 90, 0), knee(5, 48, 3), ankle(0, 8, 1), toe_ahead(15, -5, 0);
   const Eigen::Vector3d normal = (knee - hip).cross(ankle - hip).normalized();
   // A target in the leg's own plane: the knee stays in it, on the same side.
   const Eigen::Vector3d target = hip + 0.2 * (knee - hip) + 0.75 * (ankle - hip);
   Eigen::Vector3d k, a;
-  solve_two_bone_ik(hip, knee, ankle, target, k, a);
+  solve_two_bone_ik(hip, knee, ankle, target, toe_ahead, k, a);
   EXPECT_NEAR((k - hip).norm(), (knee - hip).norm(), kIkToleranceCm);
   EXPECT_NEAR((a - k).norm(), (ankle - knee).norm(), kIkToleranceCm);
   EXPECT_NEAR((a - target).norm(), 0.0, kIkToleranceCm);
   EXPECT_NEAR((k - hip).dot(normal), 0.0, kIkToleranceCm);
   EXPECT_GT((k - hip).cross(a - hip).dot(normal), 0.0);  // bent the same way
-  // A target off the plane: the knee in the plane through hip, target and the given knee.
+  // A target off the plane: the plane turned about the hip onto the target; the knee's offset from
+  // the hip → ankle line keeps its direction wherever it stays perpendicular to the new line.
   const Eigen::Vector3d off = ankle + Eigen::Vector3d(6, 4, -7);
-  solve_two_bone_ik(hip, knee, ankle, off, k, a);
+  solve_two_bone_ik(hip, knee, ankle, off, toe_ahead, k, a);
   EXPECT_NEAR((k - hip).norm(), (knee - hip).norm(), kIkToleranceCm);
   EXPECT_NEAR((a - k).norm(), (ankle - knee).norm(), kIkToleranceCm);
   EXPECT_NEAR((a - off).norm(), 0.0, kIkToleranceCm);
-  EXPECT_NEAR((k - hip).dot((knee - hip).cross(off - hip).normalized()), 0.0, kIkToleranceCm);
+  const Eigen::Vector3d u0 = (ankle - hip).normalized(), pole = (knee - hip) - (knee - hip).dot(u0) * u0;
+  EXPECT_NEAR((k - hip).dot(pole.cross(off - hip).normalized()), 0.0, kIkToleranceCm);
+  EXPECT_GT((k - hip).dot(pole), 0.0);
   // Out of reach: the leg straight towards it, lengths still kept.
-  solve_two_bone_ik(hip, knee, ankle, hip + Eigen::Vector3d(0, -200, 0), k, a);
+  solve_two_bone_ik(hip, knee, ankle, hip + Eigen::Vector3d(0, -200, 0), toe_ahead, k, a);
   EXPECT_NEAR((k - hip).norm(), (knee - hip).norm(), kIkToleranceCm);
   EXPECT_NEAR((a - k).norm(), (ankle - knee).norm(), kIkToleranceCm);
+  // A straight leg brought closer bends its knee towards the foot's forward direction.
+  const Eigen::Vector3d straight_knee(0, 45, 0), straight_ankle(0, 0, 0);
+  solve_two_bone_ik(hip, straight_knee, straight_ankle, Eigen::Vector3d(0, 10, 0), Eigen::Vector3d(0, 0, 15), k, a);
+  EXPECT_NEAR((k - hip).norm(), 45.0, kIkToleranceCm);
+  EXPECT_NEAR((a - k).norm(), 45.0, kIkToleranceCm);
+  EXPECT_GT(k.z(), 10.0);
+  EXPECT_NEAR(k.x(), 0.0, kIkToleranceCm);
 }
 
 TEST(FootCleanup, CleanedLegsKeepEachFramesThighAndShin) {
@@ -150,7 +178,7 @@ TEST(FootCleanup, TheKeysStayBitForBit) {
   const FootContact c = foot_contacts_of_leg(late, profile_legs(two_legs()), 0, kFps, {}).at(0);
   ASSERT_EQ(c.last, kRows - 3);
   const int t = kRows - 2;
-  EXPECT_LT((at(late_out, t, kLFoot) - at(late, t, kLFoot)).norm(), 0.2 * (c.anchor - at(late, t, kLFoot)).norm());
+  EXPECT_LT((at(late_out, t, kLFoot) - at(late, t, kLFoot)).norm(), 0.2 * c.offset.back().norm());
 }
 
 TEST(FootCleanup, ASwingingFootIsUntouched) {
@@ -161,16 +189,20 @@ TEST(FootCleanup, ASwingingFootIsUntouched) {
 }
 
 TEST(FootCleanup, RowsBeyondTheBlendAreUntouchedAndTheHoldFadesIn) {
-  const JointPositions in = walk(8, 14);  // the contact: rows 8 … 14
+  const JointPositions in = walk(8, 14);  // the contact: rows 8 … 14, held at x = 1.5 (its mean)
   const JointPositions out = clean_foot_contacts(in, two_legs(), kFps);
   for (int t = 0; t < 8 - kFootBlendFrames; ++t) EXPECT_TRUE(rows_equal(in, out, t)) << "row " << t;
   for (int t = 15 + kFootBlendFrames; t < kRows; ++t) EXPECT_TRUE(rows_equal(in, out, t)) << "row " << t;
-  // Inside the fade the ankle is partly on its way to the hold: between the original and the anchor.
-  const double anchor_x = 0.5 * 6 / 2.0;
+  // Before the contact the ankle carries part of the contact's offset at its first row, mean −
+  // ankle(8) = (1.5, 0, 0): more of it each row closer to the contact.
+  double previous = 0;
   for (int t = 8 - kFootBlendFrames; t < 8; ++t) {
-    const double x_in = at(in, t, kLFoot).x(), x_out = at(out, t, kLFoot).x();
-    EXPECT_LT(std::abs(x_out - anchor_x), std::abs(x_in - anchor_x)) << "row " << t;
-    EXPECT_GT(std::abs(x_out - anchor_x), kFloatToleranceCm) << "row " << t;
+    const Eigen::Vector3d moved = at(out, t, kLFoot) - at(in, t, kLFoot);
+    EXPECT_GT(moved.x(), previous + kFloatToleranceCm) << "row " << t;
+    EXPECT_LT(moved.x(), 1.5) << "row " << t;
+    EXPECT_NEAR(moved.y(), 0.0, kFloatToleranceCm) << "row " << t;
+    EXPECT_NEAR(moved.z(), 0.0, kFloatToleranceCm) << "row " << t;
+    previous = moved.x();
   }
 }
 
