@@ -170,6 +170,12 @@ TEST(FootCleanup, TheKeysStayBitForBit) {
   EXPECT_FALSE(rows_equal(in, out, 1));
   EXPECT_NEAR((at(out, 1, kLFoot) - at(in, 0, kLFoot)).norm(), 0.0, kFloatToleranceCm);  // held at x_1's foot
   EXPECT_NEAR((at(out, kRows - 2, kLFoot) - at(in, kRows - 1, kLFoot)).norm(), 0.0, kFloatToleranceCm);  // at x_f's
+  // Planted at x_1 only: held at x_1's foot, x_1 and x_f as they were.
+  const JointPositions early = walk(0, 10);
+  const JointPositions early_out = clean_foot_contacts(early, two_legs(), kFps);
+  EXPECT_TRUE(rows_equal(early, early_out, 0));
+  EXPECT_TRUE(rows_equal(early, early_out, kRows - 1));
+  EXPECT_NEAR(early_out(5, 3 * kLFoot) - early(0, 3 * kLFoot), 0.0, kFloatToleranceCm);
   // A contact that ends next to a key it does not contain fades out before it: no jump into x_f.
   const JointPositions late = walk(8, kRows - 3);
   const JointPositions late_out = clean_foot_contacts(late, two_legs(), kFps);
