@@ -18,7 +18,7 @@ namespace {
 
 const char* kHelp =
     "usage: inbetween eval --model MODEL.safetensors DIR_OR_BVH... [--split window|file] [--seed S]\n"
-    "                      [--on test|validation] [--all] [--length F] [--feet clean|none] [--report OUTDIR]\n"
+    "                      [--on test|validation] [--all] [--length F] [--feet clean|default|none] [--report OUTDIR]\n"
     "                      [--json]\n\n"
     "Evaluates INTER, HERMITE, ARTN and ARTN+ (the model's index) on the test windows of the\n"
     "model's own split: frames, split mode, seed and held-out clips come from the model's training\n"
@@ -31,8 +31,9 @@ const char* kHelp =
     "numbers beside. --report OUTDIR writes tables.md, table2.csv, table3.csv, animations.csv and,\n"
     "when built with render/, the figures boxplot.png and curves.png.\n"
     "--feet clean runs every method's motion through the foot-contact clean-up (docs/metrics.md\n"
-    "\"Foot clean-up\") before every error and motion-quality measure; the default none measures the\n"
-    "methods as they are (the paper's tables).\n"
+    "\"Foot clean-up\", the full hold) before every error and motion-quality measure; --feet default\n"
+    "with what the studio and export apply to each method by default (foot_cleanup_default); the\n"
+    "default none measures the methods as they are (the paper's tables).\n"
     "--json prints {command, model, style, frames, index, split, feet, animations,\n"
     "table2: {<space>: {inter, hermite, artn, artnplus}}, table3: {...}, mpjpe_cm: {...}, paper: {...}}.";
 
@@ -52,7 +53,8 @@ int cmd_eval(const Argv& argv) {
   set.text("--report", report, "OUTDIR", "write tables.md, the CSVs and the figures there");
   set.toggle("--json", json, "print one JSON object");
   std::string feet = "none";
-  set.choice("--feet", feet, {"clean", "none"}, "clean: the foot-contact clean-up on every method before measuring");
+  set.choice("--feet", feet, {"clean", "default", "none"},
+             "clean: the foot-contact clean-up on every method before measuring; default: each method's default one");
   int length = 0;
   set.whole("--length", length, 3, 100000,
             "a variable-length model: evaluate transitions of this many frames (any in its range)")
@@ -95,7 +97,8 @@ int cmd_eval(const Argv& argv) {
       all ? all_windows(d.clips, o.frames, o.stride) : on == "test" ? d.test : d.validation;
   if (windows.empty()) return fail("eval", "no " + on + " windows of " + std::to_string(o.frames) + " frames in these clips");
   EvaluationOptions eval_options;
-  eval_options.clean_feet = feet == "clean";
+  eval_options.clean_feet = feet != "none";
+  eval_options.feet_by_method = feet == "default";
   const Evaluation ev = evaluate(*model, d, windows, eval_options);
   std::string split = all ? "all" : split_name(o.split);
   if (!all && o.split == SplitMode::kFile) {

@@ -75,7 +75,8 @@ std::string eval_markdown(const Model& m, const Evaluation& ev, const std::strin
   o << "model " << m.info.style << ", f = " << ev.frames << ", ARTN+ index " << ev.index << ", " << ev.animations.size()
     << " test animations (" << split << " split), epochs " << m.info.epochs << " (best " << m.info.best_epoch << ")\n";
   if (ev.feet_cleaned)
-    o << "feet: every method's motion foot-cleaned before every measure (--feet clean; docs/metrics.md \"Foot clean-up\")\n";
+    o << "feet: every method's motion foot-cleaned before every measure (--feet " << (ev.feet_by_method ? "default" : "clean")
+      << "; docs/metrics.md \"Foot clean-up\")\n";
   table(o, "Table 2: average Eq. 1 error over whole transitions", ev.whole, ev, paper, false);
   table(o, "Table 3: average Eq. 1 error from frame index to f (divided by f, as Eq. 1)", ev.tail, ev, paper, true);
   o << "\nmean per-joint position error (global positions, cm):";
@@ -142,7 +143,7 @@ Json eval_json(const std::string& model_path, const Model& m, const Evaluation& 
   j.set("frames", ev.frames);
   j.set("index", ev.index);
   j.set("split", split);
-  j.set("feet", ev.feet_cleaned ? "clean" : "none");
+  j.set("feet", !ev.feet_cleaned ? "none" : ev.feet_by_method ? "default" : "clean");
   j.set("animations", static_cast<double>(ev.animations.size()));
   j.set("table2", spaces(ev.whole));
   j.set("table3", spaces(ev.tail));

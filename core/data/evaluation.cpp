@@ -48,6 +48,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
                     const EvaluationOptions& options) {
   Evaluation ev;
   ev.feet_cleaned = options.clean_feet;
+  ev.feet_by_method = options.clean_feet && options.feet_by_method;
   const int f = d.options.frames;
   position_statistics(d, d.train.empty() ? windows : d.train, ev.position_mean, ev.position_std);
   std::vector<JointQuaternions> npss_truth;
@@ -75,8 +76,9 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
       }
     }
     if (options.clean_feet)  // after ARTN+ is made from the raw ARTN frames, before any measure
-      for (auto& motion : motions)
-        motion = clean_foot_contacts(motion, m.info.profile, d.clips[a.window.clip].fps, options.foot_cleanup);
+      for (int k = 0; k < kMethodCount; ++k)
+        motions[k] = clean_foot_contacts(motions[k], m.info.profile, d.clips[a.window.clip].fps,
+                                         options.feet_by_method ? foot_cleanup_default(kMethods[k], f) : options.foot_cleanup);
     for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
       for (int k = 0; k < kMethodCount; ++k) {

@@ -85,7 +85,8 @@ struct Evaluation {
   // dataset's training windows, each moved so its first frame's root is at the origin of the
   // floor plane (so they do not depend on where in the room a take was captured).
   Eigen::RowVectorXf position_mean, position_std;
-  bool feet_cleaned = false;  // every method's motion went through clean_foot_contacts first
+  bool feet_cleaned = false;    // every method's motion went through clean_foot_contacts first
+  bool feet_by_method = false;  // ... with foot_cleanup_default's options per method
 };
 
 // How the methods' motions are treated before they are measured.
@@ -94,6 +95,9 @@ struct EvaluationOptions {
   // every error and motion-quality measure; off by default so the tables stay the paper's.
   bool clean_feet = false;
   FootCleanupOptions foot_cleanup;
+  // With clean_feet: each method with foot_cleanup_default(method, f) instead of foot_cleanup
+  // (what the studio and export apply by default).
+  bool feet_by_method = false;
 };
 
 // L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,

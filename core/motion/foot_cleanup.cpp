@@ -190,10 +190,42 @@ JointPositions clean_foot_contacts(const JointPositions& transition, const Joint
   return out;
 }
 
-bool foot_cleanup_by_default(Method method, int frames) {
-  (void)method;
-  (void)frames;
-  return false;
+// Measured with `inbetween eval --model assets/models/general.safetensors ../shared/data/cmu-aclstm/martial
+// ../shared/data/cmu-aclstm/indian <tools/unpack_bandai> --on validation --length F --stride 15
+// --feet none|clean --json` (docs/metrics.md "Foot clean-up"): Eq. 1 (features, cm) none → clean
+// and foot skate (cm per planted frame) none → clean, the full hold (residual 0):
+//   F = 5  (825 animations): INTER 2.803 → 2.801, skate 0.399 → 0.396; SLERP 2.881 → 2.871, 0.405 → 0.393;
+//          HERMITE 3.338 → 3.348, 0.571 → 0.494; ARTN 1.370 → 1.376, 0.335 → 0.296; ARTN+ 1.367 → 1.373, 0.335 → 0.296
+//   F = 15 (776): INTER 20.269 → 20.279, 1.289 → 1.283; SLERP 20.833 → 20.851, 1.281 → 1.249;
+//          HERMITE 20.009 → 19.976, 1.285 → 1.191; ARTN 7.415 → 7.874 (+6.2 %), 0.529 → 0.384; ARTN+ 7.414 → 7.873 (+6.2 %)
+//   F = 30 (704): INTER 38.564 → 38.629, 2.023 → 2.027 (skate up); SLERP 39.325 → 39.396, 2.041 → 2.039;
+//          HERMITE 38.455 → 38.424, 2.036 → 2.017; ARTN 12.859 → 13.546 (+5.3 %), 0.573 → 0.374; ARTN+ 12.853 → 13.566 (+5.5 %), 0.572 → 0.368
+//   F = 45 (632): INTER 40.978 → 41.075, 1.977 → 1.970; SLERP 42.247 → 42.389, 1.996 → 1.986;
+//          HERMITE 42.255 → 42.194, 2.059 → 2.029; ARTN 16.610 → 17.292 (+4.1 %), 0.609 → 0.419; ARTN+ 16.603 → 17.307 (+4.2 %), 0.608 → 0.417
+//   F = 60 (563): INTER 45.009 → 45.171, 1.950 → 1.943; SLERP 46.608 → 46.839, 1.963 → 1.953;
+//          HERMITE 45.720 → 45.770, 1.998 → 1.980; ARTN 20.710 → 21.312 (+2.9 %), 0.660 → 0.479; ARTN+ 20.702 → 21.360 (+3.2 %), 0.659 → 0.477
+// (ground truth's own skate 0.287, 0.308, 0.306, 0.305, 0.303). With residual_slide_cm_per_s = 15
+// (`--feet default`, which applies these options), ARTN / ARTN+: F = 15 Eq. 1 +1.43 % / +1.43 %,
+// skate 0.529 → 0.465; F = 30 +1.00 % / +1.03 %, 0.572 → 0.488 (ARTN+); F = 45 +0.71 % / +0.66 %,
+// 0.608 → 0.529; F = 60 +0.44 % / +0.53 %, 0.659 → 0.583; with 7.5 cm/s F = 15 and 30 rise by
+// more than 2 % (+3.4 %, +2.8 %). INTER at 30 frames: neither hold lowers skate.
+FootCleanupOptions foot_cleanup_default(Method method, int frames) {
+  constexpr int kMeasured[] = {5, 15, 30, 45, 60};
+  int nearest = kMeasured[0];
+  for (int f : kMeasured)
+    if (std::abs(f - frames) < std::abs(nearest - frames)) nearest = f;
+  FootCleanupOptions options;
+  switch (method) {
+    case Method::kInter: options.enabled = nearest != 30; break;
+    case Method::kSlerp:
+    case Method::kHermite: break;
+    case Method::kArtn:
+    case Method::kArtnPlus:
+      if (nearest > 5) options.residual_slide_cm_per_s = kFootLearnedResidualSlideCmPerS;
+      break;
+    case Method::kGroundTruth: options.enabled = false; break;
+  }
+  return options;
 }
 
 }  // namespace inbetween

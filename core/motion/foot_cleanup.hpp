@@ -80,10 +80,15 @@ void solve_two_bone_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& knee, 
 JointPositions clean_foot_contacts(const JointPositions& transition, const JointProfile& profile, double fps,
                                    const FootCleanupOptions& options = {});
 
-// Whether a method's transitions of `frames` frames get the clean-up by default (studio, export):
-// where it lowers foot skate without raising Eq. 1 by more than kFootCleanupMaxEq1Rise, measured on
-// the general model's validation takes (the .cpp gives the command and the numbers).
+// The clean-up the studio and export apply by default to a method's transition of `frames` frames:
+// on where it lowers foot skate without raising Eq. 1 by more than kFootCleanupMaxEq1Rise, measured
+// on the general model's validation takes at 5, 15, 30, 45 and 60 frames (a length in between
+// takes the nearest one's decision; the .cpp gives the commands and the numbers). Where the full
+// hold raises Eq. 1 too much but a hold that keeps kFootLearnedResidualSlideCmPerS of the slide does
+// not, the options say so (residual_slide_cm_per_s); where neither lowers skate, enabled is false.
 inline constexpr double kFootCleanupMaxEq1Rise = 0.02;
-bool foot_cleanup_by_default(Method method, int frames);
+inline constexpr double kFootLearnedResidualSlideCmPerS = 15.0;  // 0.5 cm a frame at 30 fps
+FootCleanupOptions foot_cleanup_default(Method method, int frames);
+inline bool foot_cleanup_by_default(Method method, int frames) { return foot_cleanup_default(method, frames).enabled; }
 
 }  // namespace inbetween

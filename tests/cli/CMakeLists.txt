@@ -279,7 +279,7 @@ inbetween_cli_test(eval_feet_clean 0 "feet: every method's motion foot-cleaned b
 inbetween_cli_test(eval_feet_clean_json 0 "\"feet\": *\"clean\""
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
                    --on test --feet clean --json ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
-inbetween_cli_test(eval_bad_feet 2 "flag --feet: 'dirty' is not one of clean, none"
+inbetween_cli_test(eval_bad_feet 2 "flag --feet: 'dirty' is not one of clean, default, none"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --feet dirty)
 # Only --end given near the clip's end: the default span (which would run past the clip) is not checked.
 inbetween_cli_test(export_end_near_the_clips_end 0 "wrote .*frames 2740\\.\\.2749"

@@ -223,5 +223,19 @@ TEST(FootCleanup, NoContactAnywhereLeavesTheMotionBitForBit) {
   EXPECT_TRUE((clean_foot_contacts(sliding, two_legs(), kFps, off).array() == sliding.array()).all());
 }
 
+TEST(FootCleanup, TheDefaultRuleAsMeasured) {
+  // The decisions of foot_cleanup_default (its .cpp gives the validation numbers).
+  EXPECT_TRUE(foot_cleanup_by_default(Method::kArtnPlus, 5));
+  EXPECT_EQ(foot_cleanup_default(Method::kArtnPlus, 5).residual_slide_cm_per_s, 0.0);
+  EXPECT_EQ(foot_cleanup_default(Method::kArtnPlus, 30).residual_slide_cm_per_s, kFootLearnedResidualSlideCmPerS);
+  EXPECT_EQ(foot_cleanup_default(Method::kArtn, 60).residual_slide_cm_per_s, kFootLearnedResidualSlideCmPerS);
+  EXPECT_FALSE(foot_cleanup_by_default(Method::kInter, 30));
+  EXPECT_FALSE(foot_cleanup_by_default(Method::kInter, 24));  // nearest measured length 30
+  EXPECT_TRUE(foot_cleanup_by_default(Method::kInter, 45));
+  EXPECT_TRUE(foot_cleanup_by_default(Method::kSlerp, 30));
+  EXPECT_TRUE(foot_cleanup_by_default(Method::kHermite, 60));
+  EXPECT_FALSE(foot_cleanup_by_default(Method::kGroundTruth, 30));
+}
+
 }  // namespace
 }  // namespace inbetween
