@@ -13,6 +13,7 @@
 #include "core/data/metrics.hpp"
 #include "core/io/model_file.hpp"
 #include "core/method.hpp"
+#include "core/motion/foot_cleanup.hpp"
 
 namespace inbetween {
 
@@ -87,21 +88,30 @@ struct Evaluation {
   // dataset's training windows, each moved so its first frame's root is at the origin of the
   // floor plane (so they do not depend on where in the room a take was captured).
   Eigen::RowVectorXf position_mean, position_std;
+  bool feet_cleaned = false;    // every method's motion went through clean_foot_contacts first
+  bool feet_by_method = false;  // ... with foot_cleanup_default's options per method
+};
+
+// How the methods' motions are treated before they are measured.
+struct EvaluationOptions {
+  // Every method's (f, 3J) motion through clean_foot_contacts (motion/foot_cleanup.hpp) before
+  // every error and motion-quality measure; off by default so the tables stay the paper's.
+  bool clean_feet = false;
+  FootCleanupOptions foot_cleanup;
+  // With clean_feet: each method with foot_cleanup_default(method, f) instead of foot_cleanup
+  // (what the studio and export apply by default).
+  bool feet_by_method = false;
+  // Every method leaves x_1 and arrives at x_f with the clip's velocity there (core/key_velocity.hpp:
+  // the clip's frames just before and after each window, turned and mirrored as the window is),
+  // before the foot clean-up. Windows at a clip's first or last frame keep the paper's keys.
+  bool key_velocity = false;
+  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = each method's (key_velocity_window_s)
 };
 
 // L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,
 // evenly spaced, are read.
 void position_statistics(const Dataset& d, const std::vector<Window>& windows, Eigen::RowVectorXf& mean,
                          Eigen::RowVectorXf& std);
-
-// What the evaluation gives the methods beyond the paper's keys (default: the paper's protocol).
-struct EvaluationOptions {
-  // Every method leaves x_1 and arrives at x_f with the clip's velocity there (core/key_velocity.hpp:
-  // the clip's frames just before and after each window, turned and mirrored as the window is;
-  // HERMITE takes them as its tangents). Windows at a clip's first or last frame keep the paper's keys.
-  bool key_velocity = false;
-  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = each method's (key_velocity_window_s)
-};
 
 // Runs the methods on every window (batched ARTN; HERMITE with kHermiteEnd) and measures them;
 // L2P's statistics come from d.train (the windows themselves when d has none).
