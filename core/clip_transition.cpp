@@ -7,6 +7,7 @@
 #include "core/hermite.hpp"
 #include "core/inter.hpp"
 #include "core/key_velocity.hpp"
+#include "core/motion/foot_cleanup.hpp"
 #include "core/slerp.hpp"
 
 namespace inbetween {
@@ -97,34 +98,89 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
     fitted.channels = channels;
     return forward_kinematics(fitted);
   };
-  // INTER and HERMITE on every clip joint, then fitted: the panes draw what export writes.
-  auto classical = [&](const JointPositions& p, JointPositions& out_positions, ChannelMatrix& out_channels,
+  // The mapped joints' key velocities in profile order (file units per clip frame); a virtual joint
+  // keeps the targets' own first and last steps (no change).
+  auto profile_velocities = [&](const JointPositions& targets) {
+    KeyVelocities v;
+    if (velocities.start.size()) v.start = targets.row(1) - targets.row(0);
+    if (velocities.end.size()) v.end = targets.row(n - 1) - targets.row(n - 2);
+    for (int k = 0; k < retarget->profile.joint_count(); ++k)
+      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
+        if (v.start.size()) v.start.segment<3>(3 * k) = velocities.start.segment<3>(3 * j);
+        if (v.end.size()) v.end.segment<3>(3 * k) = velocities.end.segment<3>(3 * j);
+      }
+    return v;
+  };
+  // A motion on the profile ((f or n, 3J) model cm) fitted onto the clip's skeleton; `window` the
+  // key-velocity correction's at the clip's rate.
+  auto fit = [&](const JointPositions& method, int window, ChannelMatrix& out_channels, JointPositions& out_positions,
+                 double& out_fit_cm, double& out_bones_cm) {
+    JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
+                                             from_model(*retarget, resample_rows(method, n)));
+    // The round trip to the profile and back does not give the clip's own key positions exactly
+    // (joints placed from their neighbours: cm off on some rigs), and the fit keeps the clip's key
+    // rows, so the motion would pop at both keys. Each key's difference, lerped between the keys,
+    // is added back: the targets pass through the clip's keys.
+    for (int k = 0; k < retarget->profile.joint_count(); ++k)
+      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
+        const Eigen::RowVector3f e0 = positions.block<1, 3>(start, 3 * j) - targets.block<1, 3>(0, 3 * k);
+        const Eigen::RowVector3f e1 = positions.block<1, 3>(end, 3 * j) - targets.block<1, 3>(n - 1, 3 * k);
+        for (int r = 0; r < n; ++r) {
+          const float u = static_cast<float>(r) / static_cast<float>(n - 1);
+          targets.block<1, 3>(r, 3 * k) += (1 - u) * e0 + u * e1;
+        }
+      }
+    // At the clip's rate after the resampling: the same velocities on the fit's targets.
+    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), window);
+    out_channels = fit_channels(clip, *retarget, start, end, targets);
+    out_positions = forward(out_channels);
+    out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;
+    out_bones_cm = bone_deviation_cm(retarget->profile, method);
+  };
+  // The foot clean-up's length: the span at the model's rate (the rate its defaults were measured at).
+  const int feet_frames = model ? model_length_for_span(*model, clip.fps(), n).frames
+                                : static_cast<int>(std::lround((n - 1) * 30.0 / clip.fps())) + 1;
+  t.feet_cleaned = options.clean_feet && retarget;
+  // The methods on the profile's legs: cleaned (model cm, Y up; foot_cleanup_default of `method`).
+  auto clean = [&](Method method, const JointPositions& on_profile, double fps, int frames) {
+    return clean_foot_contacts(on_profile, retarget->profile, fps, foot_cleanup_default(method, frames));
+  };
+  // INTER, HERMITE and SLERP on every clip joint, then fitted: the panes draw what export writes.
+  // With the foot clean-up they go through the profile (to_model) and the learned methods' fit.
+  auto classical = [&](Method method, const JointPositions& p, JointPositions& out_positions, ChannelMatrix& out_channels,
                        double& out_fit_cm, double& out_rigid) {
     out_rigid = rigid_deviation(clip.skeleton, p);
+    if (t.feet_cleaned) {
+      const JointPositions on_profile = to_model(*retarget, p);
+      const JointPositions cleaned = clean(method, on_profile, clip.fps(), feet_frames);
+      if (!(cleaned == on_profile)) {
+        double bones = 0;
+        fit(cleaned, window, out_channels, out_positions, out_fit_cm, bones);
+        return;
+      }
+    }
     out_channels = channels_for_positions(clip, retarget, start, end, p, &out_fit_cm);
     out_fit_cm *= cm;
     out_positions = retarget ? forward(out_channels) : p;
   };
-  classical(matched(interpolate_linear(positions.row(start), positions.row(end), n)), t.inter, t.inter_channels,
+  classical(Method::kInter, matched(interpolate_linear(positions.row(start), positions.row(end), n)), t.inter, t.inter_channels,
             t.inter_fit_cm, t.inter_bone_deviation);
-  // HERMITE starts with the velocity of the body's root: the hip (mapped) or the file's root; with
-  // key velocities, every joint's own at both keys.
+  // HERMITE starts with the velocity of the body's root: the hip (mapped) or the file's root.
   const int hip = retarget ? retarget->mapping.skeleton_joint[0] : 0;
   TransitionKeys keys;
   keys.first = positions.row(start);
   keys.last = positions.row(end);
   keys.root_velocity = (positions.block<1, 3>(start + 1, 3 * hip) - positions.block<1, 3>(start, 3 * hip)).transpose();
   keys.frames = n;
-  keys.velocities = velocities;
-  classical(matched(interpolate_hermite(keys)), t.hermite, t.hermite_channels, t.hermite_fit_cm,
+  classical(Method::kHermite, matched(interpolate_hermite(keys)), t.hermite, t.hermite_channels, t.hermite_fit_cm,
             t.hermite_bone_deviation);
   if (auto channels = inbetween::slerp_channels(clip, start, end)) {
     t.slerp_channels = std::move(*channels);
     t.slerp = forward(t.slerp_channels);
-    if (velocities.any()) {  // the slerped positions matched, then fitted like any positions
-      t.slerp_channels = channels_for_positions(clip, retarget, start, end, matched(t.slerp), &t.slerp_fit_cm);
-      t.slerp_fit_cm *= cm;
-      t.slerp = forward(t.slerp_channels);
+    if (velocities.any() || t.feet_cleaned) {  // the slerped positions matched, then fitted like any positions
+      double rigid = 0;
+      const JointPositions slerped = matched(t.slerp);
+      classical(Method::kSlerp, slerped, t.slerp, t.slerp_channels, t.slerp_fit_cm, rigid);
     }
   }
   if (!retarget || !generator || !model) return t;
@@ -135,49 +191,15 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   t.time_stretch = ck->length.time_stretch;
   t.network_keys = ck->keys;
   if (!options.key_velocity) t.network_keys.velocities = {};
-  const Transition generated = generator->generate(t.network_keys, options.index);
+  Transition generated = generator->generate(t.network_keys, options.index);
+  if (t.feet_cleaned)
+    for (auto [method, m] : {std::pair{Method::kArtn, &generated.artn}, std::pair{Method::kArtnPlus, &generated.artn_plus}})
+      *m = clean(method, *m, model->fps, t.network_keys.frames);
   t.has_model = true;
   t.index = generated.index;
-  // The mapped joints' key velocities in profile order (file units per clip frame); a virtual joint
-  // keeps the targets' own first and last steps (no change).
-  const JointProfile& profile = retarget->profile;
-  auto profile_velocities = [&](const JointPositions& targets) {
-    KeyVelocities v;
-    if (velocities.start.size()) v.start = targets.row(1) - targets.row(0);
-    if (velocities.end.size()) v.end = targets.row(n - 1) - targets.row(n - 2);
-    for (int k = 0; k < profile.joint_count(); ++k)
-      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
-        if (v.start.size()) v.start.segment<3>(3 * k) = velocities.start.segment<3>(3 * j);
-        if (v.end.size()) v.end.segment<3>(3 * k) = velocities.end.segment<3>(3 * j);
-      }
-    return v;
-  };
-  auto fit = [&](const JointPositions& method, ChannelMatrix& out_channels, JointPositions& out_positions, double& out_fit_cm,
-                 double& out_bones_cm) {
-    JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
-                                             from_model(*retarget, resample_rows(method, n)));
-    // The round trip to the profile and back does not give the clip's own key positions exactly
-    // (joints placed from their neighbours: cm off on some rigs), and the fit keeps the clip's key
-    // rows, so the motion would pop at both keys. Each key's difference, lerped between the keys,
-    // is added back: the targets pass through the clip's keys.
-    for (int k = 0; k < profile.joint_count(); ++k)
-      if (const int j = retarget->mapping.skeleton_joint[k]; j >= 0) {
-        const Eigen::RowVector3f e0 = positions.block<1, 3>(start, 3 * j) - targets.block<1, 3>(0, 3 * k);
-        const Eigen::RowVector3f e1 = positions.block<1, 3>(end, 3 * j) - targets.block<1, 3>(n - 1, 3 * k);
-        for (int r = 0; r < n; ++r) {
-          const float u = static_cast<float>(r) / static_cast<float>(n - 1);
-          targets.block<1, 3>(r, 3 * k) += (1 - u) * e0 + u * e1;
-        }
-      }
-    // At the clip's rate after the resampling: the same velocities on the fit's targets.
-    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), learned_window);
-    out_channels = fit_channels(clip, *retarget, start, end, targets);
-    out_positions = forward(out_channels);
-    out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;
-    out_bones_cm = bone_deviation_cm(retarget->profile, method);
-  };
-  fit(generated.artn, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
-  fit(generated.artn_plus, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm, t.artn_plus_bone_deviation_cm);
+  fit(generated.artn, learned_window, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
+  fit(generated.artn_plus, learned_window, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm,
+      t.artn_plus_bone_deviation_cm);
   return t;
 }
 

@@ -23,6 +23,11 @@ struct ClipTransitionOptions {
   // every method leaves x_1 and arrives at x_f with it, so the spliced clip does not jump there.
   // A side without a frame (start = 0, end = the last frame) is left as the method made it.
   bool key_velocity = false;
+  // The foot-contact clean-up (motion/foot_cleanup.hpp) with each method's default options
+  // (foot_cleanup_default at the span's length at the model's rate), on the profile's legs, before
+  // the fit: needs a usable mapping (`retarget`); INTER, HERMITE and SLERP then go through the
+  // profile and the fit like the learned methods.
+  bool clean_feet = false;
 };
 
 struct ClipTransition {
@@ -41,6 +46,7 @@ struct ClipTransition {
   ChannelMatrix inter_channels, hermite_channels, slerp_channels, artn_channels, artn_plus_channels;
   bool has_model = false;
   bool key_velocity_matched = false;  // ClipTransitionOptions::key_velocity applied (a side or both)
+  bool feet_cleaned = false;          // ClipTransitionOptions::clean_feet applied
   // The network's inputs (clip_keys: x_1, g_2, x_f on the profile, model cm; frames = f), when has_model.
   TransitionKeys network_keys;
   int index = 0;            // ARTN+ index used (1-based, of the model's f frames)

@@ -1,6 +1,8 @@
 // INTER / ARTN / ARTN+ generation (see transition.hpp).
 #include "core/transition.hpp"
 
+#include "core/motion/foot_cleanup.hpp"
+
 #include <algorithm>
 #include <cassert>
 
@@ -100,7 +102,7 @@ void TransitionGenerator::artn(const std::vector<TransitionKeys>& keys, std::vec
   }
 }
 
-Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) {
+Transition TransitionGenerator::generate(const TransitionKeys& keys, int index, bool clean_feet) {
   Transition t;
   t.inter = interpolate_linear(keys.first, keys.last, keys.frames);
   t.hermite = interpolate_hermite(keys);
@@ -114,6 +116,7 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
   }
   t.index = std::clamp(index, 2, keys.frames);
   t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index, model_.info.artn_plus_blend);
+  if (clean_feet) clean_transition_feet(t, model_.info.profile, model_.info.fps);
   if (keys.velocities.any()) {
     // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
     // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
@@ -126,6 +129,15 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index) 
                                 key_velocity_window_frames(model_.info.fps, keys.frames, key_velocity_window_s(method)));
   }
   return t;
+}
+
+void clean_transition_feet(Transition& t, const JointProfile& profile, double fps) {
+  const std::pair<Method, JointPositions*> methods[] = {{Method::kInter, &t.inter}, {Method::kHermite, &t.hermite},
+                                                        {Method::kSlerp, &t.slerp}, {Method::kArtn, &t.artn},
+                                                        {Method::kArtnPlus, &t.artn_plus}};
+  for (const auto& [method, m] : methods)
+    if (m->rows() >= 3)
+      *m = clean_foot_contacts(*m, profile, fps, foot_cleanup_default(method, static_cast<int>(m->rows())));
 }
 
 void for_each_artn_window(const Model& m, const Dataset& d, const std::vector<Window>& windows,

@@ -48,6 +48,11 @@ struct Transition {
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
                                    int index, double blend = 0);
 
+// The foot-contact clean-up (motion/foot_cleanup.hpp) on every method of `t` with the options the
+// studio and export apply by default (foot_cleanup_default(method, f)); `fps` the frames' rate.
+// The keys stay bit for bit.
+void clean_transition_feet(Transition& t, const JointProfile& profile, double fps);
+
 // Bends the path of a motion (f, 3J) so that its last frame's root is `last`'s root (x_f) while
 // x_1 and x_2 = x_1 + g_2 stay: frame t (1-based) moves by (t − 2)/(f − 2) of the root's miss at
 // frame f, every joint alike, so each pose relative to its root is kept. f < 3 is left as it is.
@@ -72,7 +77,9 @@ class TransitionGenerator {
   // frames are matched to them (match_key_velocities over the method's key_velocity_window_s at the
   // model's rate; ARTN+ is made from the unmatched ARTN, then matched; ARTN's last frame, a prediction near
   // x_f, is x_f itself then, as in a splice).
-  Transition generate(const TransitionKeys& keys, int index = 0);
+  // clean_feet: each method through the foot clean-up with its default options first
+  // (clean_transition_feet), before the key-velocity match.
+  Transition generate(const TransitionKeys& keys, int index = 0, bool clean_feet = false);
 
  private:
   const Model& model_;

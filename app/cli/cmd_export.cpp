@@ -19,7 +19,7 @@ namespace {
 const char* kHelp =
     "usage: inbetween export --clip FILE.bvh --start N [--end E | --frames F] --out OUT.bvh\n"
     "                        [--method inter|hermite|artn|artnplus] [--model M.safetensors]\n"
-    "                        [--splice] [--key-velocity clip|none] [--csv OUT.csv] [--mapping M.json] [--units U] [--up A]\n\n"
+    "                        [--splice] [--key-velocity clip|none] [--feet default|none] [--csv OUT.csv] [--mapping M.json] [--units U] [--up A]\n\n"
     "Writes the transition between clip frames N and E (0-based keys; default E = N + the model's\n"
     "duration in the clip's frames, or --frames F = E − N + 1) as BVH motion on the clip's own\n"
     "skeleton: the same joints, OFFSETs, channel orders and frame time, the keys N and E bit for\n"
@@ -31,7 +31,8 @@ const char* kHelp =
     "--splice writes the whole clip with frames N+1 … E−1 replaced (every other frame unchanged);\n"
     "without it the file holds frames N … E only. Every method leaves N and arrives at E with the clip's\n"
     "velocity there (its frames N−1 and E+1; --key-velocity none: the paper's keys only), so the spliced\n"
-    "clip plays without a jump; the keys stay bit for bit. --csv also writes FK of the transition's frames\n"
+    "clip plays without a jump; the keys stay bit for bit. Planted feet are held by the foot clean-up\n"
+    "where it helps the method (--feet none: as generated). --csv also writes FK of the transition's frames\n"
     "(every joint, the file's units and axes), numbered as in the written file. Files are written atomically (name.tmp, rename).\n"
     "It prints how far the exported motion's mapped joints are from the generated directions laid\n"
     "out with the clip's bone lengths, and how far the generated positions were from a rigid\n"
@@ -54,6 +55,7 @@ int cmd_export(const Argv& argv) {
   set.toggle("--splice", splice, "write the whole clip with the transition in place");
   set.toggle("--match-velocity", match_velocity, "the clip's velocity at the keys (the default; kept for older scripts)");
   const KeyVelocityFlag key_velocity(set);
+  const FeetFlag feet(set);
   set.text("--csv", csv, "OUT.csv", "also write FK of the transition's frames");
   const RigFlags rig_flags(set);
   const HandoverFlag handover(set);
@@ -97,6 +99,7 @@ int cmd_export(const Argv& argv) {
   if (learned) gen.emplace(*model);
   ClipTransitionOptions made;
   made.key_velocity = key_velocity.clip();
+  made.clean_feet = feet.clean();
   auto t = clip_transition(clip, rig->positions, rig->retarget ? &*rig->retarget : nullptr, gen ? &*gen : nullptr,
                            &model->info, start, end, made);
   if (!t) return fail("export", t.message());

@@ -21,7 +21,7 @@ namespace {
 const char* kHelp =
     "usage: inbetween generate [--model MODEL.safetensors | --style martial|indian --frames 30|60]\n"
     "                          --clip FILE.bvh --start N [--method inter|hermite|artn|artnplus]\n"
-    "                          [--out out.csv] [--index K] [--key-velocity clip|none]\n\n"
+    "                          [--out out.csv] [--index K] [--key-velocity clip|none] [--feet default|none]\n\n"
     "Without --model it uses the shipped model assets/models/<style>-<f>.safetensors (default\n"
     "style martial, f = 30).\n"
     "Takes the keys of Definition 3 from the clip: x_1 = frame N (0-based), g_2 = root of frame\n"
@@ -33,7 +33,8 @@ const char* kHelp =
     "ARTN then linear interpolation from the model's index. Default method artnplus; default\n"
     "output stdout. --index overrides the model's ARTN+ index (1-based, in [2, f]). Every method leaves\n"
     "x_1 and arrives at x_f with the clip's velocity (its frames N−1 and after x_f; --key-velocity none:\n"
-    "the paper's keys only).\n\n"
+    "the paper's keys only). Planted feet are held by the foot clean-up where it helps the method\n"
+    "(--feet none: as generated).\n\n"
     "Any BVH rig: a clip of another rig (or --skeleton clip) gets the transition on its own\n"
     "skeleton: keys at clip frames N and --end E (default: N + the model's duration in the\n"
     "clip's frames, e.g. N + 7 for f = 30 on a 30 fps clip), INTER and HERMITE on every joint,\n"
@@ -54,7 +55,7 @@ Status check_index(const FlagSet& set, int index, int f) {
 
 // The transition on the clip's own skeleton: every joint, file units and axes, clip frame numbers.
 int generate_on_clip(const RigInput& rig, const Model& model, Method method, const FlagSet& set, const GenerateFlags& g,
-                     const KeyVelocityFlag& key_velocity) {
+                     const KeyVelocityFlag& key_velocity, const FeetFlag& feet) {
   const Clip& clip = rig.clip;
   const int span = default_span_frames(model.info, clip.fps()) - 1;
   const int n = clip.frame_count();
@@ -80,6 +81,7 @@ int generate_on_clip(const RigInput& rig, const Model& model, Method method, con
   ClipTransitionOptions made;
   made.index = g.index;
   made.key_velocity = key_velocity.clip();
+  made.clean_feet = feet.clean();
   auto t = clip_transition(clip, rig.positions, retarget ? &*retarget : nullptr, gen ? &*gen : nullptr, &model.info,
                            g.start, end, made);
   if (!t) return fail("generate", t.message());
@@ -121,6 +123,7 @@ int cmd_generate(const Argv& argv) {
   const RigFlags rig_flags(set);
   const HandoverFlag handover(set);
   const KeyVelocityFlag key_velocity(set);
+  const FeetFlag feet(set);
   if (auto exit = parse_flags(set, argv, "generate")) return *exit;
   if (set.given("--model") && (set.given("--style") || set.given("--frames")))
     return usage_error("generate", "give either --model or --style/--frames (the model fixes both)");
@@ -136,7 +139,7 @@ int cmd_generate(const Argv& argv) {
   // A clip at another rate than the model's (a 120 fps acLSTM clip and the 30 fps general model)
   // goes the clip's way too, where the key span becomes the model's length at its own rate.
   const bool other_rate = std::abs(rig->clip.fps() - model->info.fps) > 1e-3 * model->info.fps;
-  if (skeleton == "clip" || set.given("--end") || other_rate) return generate_on_clip(*rig, *model, method, set, g, key_velocity);
+  if (skeleton == "clip" || set.given("--end") || other_rate) return generate_on_clip(*rig, *model, method, set, g, key_velocity, feet);
   if (!rig->mapping.by_name())
     return usage_error("generate", "flag --skeleton profile: " + g.clip +
                                        " is another rig; its transition comes on its own skeleton (--skeleton clip)");
@@ -155,7 +158,7 @@ int cmd_generate(const Argv& argv) {
   TransitionKeys keys = ck->keys;
   key_velocity.apply(keys);
   TransitionGenerator gen(*model);
-  const Transition t = gen.generate(keys, g.index);
+  const Transition t = gen.generate(keys, g.index, feet.clean());
   const JointPositions& out = method == Method::kInter     ? t.inter
                               : method == Method::kHermite ? t.hermite
                               : method == Method::kSlerp   ? t.slerp

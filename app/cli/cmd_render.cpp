@@ -62,7 +62,7 @@ const char* kHelp =
 // The command's flags, declared once in cmd_render(); 0 = not given where the default depends
 // on the clip or the layout.
 struct RenderFlags {
-  std::string clip, mode = "panel", out, methods, model, at, skeleton, key_velocity = "clip";
+  std::string clip, mode = "panel", out, methods, model, at, skeleton, key_velocity = "clip", feet = "default";
   int start = 0, frames = 0, every = 5, width = 0, height = 0, columns = 10;
   double yaw = 0, pitch = 12, fps = 0;
   bool no_onion = false;
@@ -216,6 +216,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
     Result<ClipTransition> t = ClipTransition{};
     ClipTransitionOptions made;
     made.key_velocity = r.key_velocity != "none";
+    made.clean_feet = r.feet != "none";
     if (truth_only)
       t->truth = rig.positions.middleRows(first, last - first + 1);
     else
@@ -268,7 +269,7 @@ Result<DrawnClip> clip_render_tracks(const RigInput& rig, const Model* model, bo
   const int f = keys->length.frames;
   TransitionKeys network_keys = keys->keys;
   if (r.key_velocity == "none") network_keys.velocities = {};
-  const Transition generated = TransitionGenerator(*model).generate(network_keys);
+  const Transition generated = TransitionGenerator(*model).generate(network_keys, 0, r.feet != "none");
   out.input.parents = model->info.profile.parents;
   out.input.keys.resize(2, window.cols());
   out.input.keys.row(0) = window.row(0);
@@ -388,6 +389,7 @@ int cmd_render(const Argv& argv) {
   const RigFlags rig_flags(set);
   const HandoverFlag handover(set);
   declare_key_velocity(set, r.key_velocity);
+  declare_feet(set, r.feet);
   if (auto exit = parse_flags(set, argv, "render")) return *exit;
   if (r.clip.empty()) return usage_error("render", "--clip is required (a .bvh file; see --help)");
   const std::string& mode = r.mode;

@@ -156,6 +156,11 @@ void declare_key_velocity(FlagSet& set, std::string& mode) {
              "clip: every method leaves and arrives with the clip's velocity at the keys (no jump); none: the paper's keys");
 }
 
+void declare_feet(FlagSet& set, std::string& mode) {
+  set.choice("--feet", mode, {"default", "none"},
+             "default: planted feet held by the foot clean-up where it helps each method; none: as generated");
+}
+
 void KeyVelocityFlag::apply(TransitionKeys& keys) const {
   if (!clip()) keys.velocities = {};
 }

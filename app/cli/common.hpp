@@ -103,4 +103,14 @@ struct KeyVelocityFlag {
   std::string mode = "clip";
 };
 
+// --feet default|none: the foot-contact clean-up (core/motion/foot_cleanup.hpp) with each method's
+// default options (foot_cleanup_default: where it lowers skate without raising Eq. 1 by more than
+// 2 % on the validation takes), or none. Default: default.
+void declare_feet(FlagSet& set, std::string& mode);
+struct FeetFlag {
+  explicit FeetFlag(FlagSet& set) { declare_feet(set, mode); }
+  bool clean() const { return mode != "none"; }
+  std::string mode = "default";
+};
+
 }  // namespace inbetween::cli

@@ -879,6 +879,7 @@ TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {
   // within a fraction of a centimetre of it; the flag comes back with the result.
   constexpr float kPreviewToleranceCm = 0.5f;
   StudioState s = state_with_clip();
+  s.set_key_velocity(false);  // ARTN's own frames (the key-velocity correction scales its last steps' drift)
   ASSERT_TRUE(s.set_keys_from_clip(0, 0).is_ok());
   GenerationWorker w;
   w.request({1, s.shared_model(), s.transition_keys(), /*preview=*/true});

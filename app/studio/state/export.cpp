@@ -33,6 +33,7 @@ Result<std::string> export_transition(const StudioState& s, const ExportChoice& 
   if (learned && rig.retarget) generator.emplace(*s.model());
   ClipTransitionOptions made;  // what the panes show: the studio's key-velocity setting
   made.key_velocity = s.key_velocity();
+  made.clean_feet = s.clean_feet();
   auto t = clip_transition(rig.clip, rig.positions, rig.retarget ? &*rig.retarget : nullptr, generator ? &*generator : nullptr,
                            &s.model()->info, k.start, k.end, made);
   if (!t) return t.error();

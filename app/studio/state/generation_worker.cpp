@@ -105,7 +105,7 @@ void GenerationWorker::run() {
       if (generator && r.keys.first.size() == model->info.profile.feature_dim() &&
           r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
         const auto t0 = std::chrono::steady_clock::now();
-        out.transition = generator->generate(r.keys);
+        out.transition = generator->generate(r.keys, 0, r.clean_feet && !r.preview);
         out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       }
       if (r.rig && !r.preview) {
@@ -113,6 +113,7 @@ void GenerationWorker::run() {
         const Retarget* retarget = r.rig->retarget ? &*r.rig->retarget : nullptr;
         ClipTransitionOptions made;
         made.key_velocity = r.key_velocity;
+        made.clean_feet = r.clean_feet;
         auto own = clip_transition(r.rig->clip, r.rig->positions, retarget, retarget ? exact.get() : nullptr,
                                    model ? &model->info : nullptr, r.clip_start, r.clip_end, made);
         if (own)

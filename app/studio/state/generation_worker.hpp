@@ -40,6 +40,9 @@ struct GenerationRequest {
   // The own-skeleton transition leaves and arrives with the clip's velocity at the keys
   // (StudioState::key_velocity; ClipTransitionOptions::key_velocity).
   bool key_velocity = true;
+  // The foot clean-up on every method (StudioState::clean_feet): the profile transition and the
+  // own-skeleton one (ClipTransitionOptions::clean_feet). Not while previewing a drag.
+  bool clean_feet = false;
 };
 
 struct GenerationResult {

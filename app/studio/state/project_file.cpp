@@ -101,6 +101,7 @@ Project project_of(const StudioState& s) {
   }
   p.keys = s.keys();
   p.key_velocity = s.key_velocity();
+  p.clean_feet = s.clean_feet();
   p.selection = s.selection;
   p.playback = s.playback;
   p.view = s.view;
@@ -134,6 +135,7 @@ Json project_to_json(const Project& p) {
   keys.set("root_velocity", numbers(p.keys.root_velocity.transpose()));
   keys.set("end_velocity", numbers(p.keys.end_velocity.transpose()));
   j.set("key_velocity", p.key_velocity);
+  j.set("clean_feet", p.clean_feet);
   if (p.keys.clip >= 0) {
     Json src = Json::object();
     src.set("clip", p.keys.clip);
@@ -183,6 +185,7 @@ Result<Project> project_from_json(const Json& j, const std::string& source) {
                           std::to_string(kProjectVersion) + ")");
   p.version = version;
   p.key_velocity = r.boolean(j, "key_velocity", "key_velocity", true);
+  p.clean_feet = r.boolean(j, "clean_feet", "clean_feet", true);
   if (const Json* m = r.member(j, "model", Json::Type::kString, "model")) p.model = m->as_string();
   if (const Json* clips = r.member(j, "clips", Json::Type::kArray, "clips")) {
     for (size_t i = 0; i < clips->as_array().size(); ++i) {
@@ -368,6 +371,7 @@ Status apply_project(StudioState& state, const Project& p) {
   }
   if (Status s = state.restore_keys(keys); !s) return s;
   state.set_key_velocity(p.key_velocity);
+  state.set_clean_feet(p.clean_feet);
   state.selection = p.selection;
   if (state.selection.joint >= state.profile().joint_count()) state.selection.joint = -1;
   state.playback = p.playback;

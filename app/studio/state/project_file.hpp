@@ -28,6 +28,7 @@ struct Project {
   std::vector<std::vector<std::pair<std::string, std::string>>> mappings;
   KeyState keys;
   bool key_velocity = true;  // StudioState::key_velocity (JSON "key_velocity"; absent = on)
+  bool clean_feet = true;    // StudioState::clean_feet (JSON "clean_feet"; absent = on)
   Selection selection;
   Playback playback;
   ViewSettings view;

@@ -462,6 +462,12 @@ void StudioState::set_end_velocity(const Eigen::Vector3f& velocity) {
   });
 }
 
+void StudioState::set_clean_feet(bool on) {
+  if (on == clean_feet_) return;
+  clean_feet_ = on;
+  ++revision_;
+}
+
 void StudioState::set_key_velocity(bool on) {
   if (on == key_velocity_) return;
   key_velocity_ = on;

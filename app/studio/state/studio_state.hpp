@@ -168,6 +168,11 @@ class StudioState {
   // default; saved with the project; not an undo step (a setting, like the model's hand-over).
   bool key_velocity() const { return key_velocity_; }
   void set_key_velocity(bool on);
+  // The foot-contact clean-up on every method with its default options (core/motion/foot_cleanup.hpp
+  // foot_cleanup_default): the panes, the curves and the export. On by default; saved with the
+  // project; not an undo step.
+  bool clean_feet() const { return clean_feet_; }
+  void set_clean_feet(bool on);
   // Posed keys: the transition length f; unedited clip keys: the span in file frames (end =
   // start + frames − 1).
   Status set_frames(int frames);
@@ -249,6 +254,7 @@ class StudioState {
   std::uint64_t revision_ = 1;
   std::uint64_t framing_revision_ = 1;
   bool key_velocity_ = true;
+  bool clean_feet_ = true;
 };
 
 // Posed keys moved onto another skeleton: both key poses as a two-frame clip of `from`'s joints,

@@ -124,6 +124,7 @@ void update_generation(App& app) {
   // generated once more exactly.
   if (s.revision() != app.requested_revision || (app.requested_preview && !s.dragging())) {
     GenerationRequest r{s.revision(), s.shared_model(), s.transition_keys(), s.dragging()};
+    r.clean_feet = s.clean_feet();
     // Clip keys: also on the clip's own skeleton (the panes draw every joint of the file).
     if (s.keys().clip >= 0 && !s.keys().edited && !s.dragging()) {
       r.rig = s.clips()[s.keys().clip].rig;

@@ -142,6 +142,9 @@ void draw_error_panel(App& app) {
                             render::method_colour(kCurveMethodIds[m])};
       // ARTN+ is ARTN up to the index: drawn wide and light underneath so both stay visible.
       if (m == kArtnPlusCurve) series.colour.a = 0.55f, series.width_px = 5.0f, series.underlay = true;
+      // SLERP often lies within a line's width of INTER (both lerp the root; on short spans the
+      // rotations' arcs are small): drawn the same way, so INTER stays visible over it.
+      if (kCurveMethodIds[m] == Method::kSlerp) series.colour.a = 0.55f, series.width_px = 5.0f, series.underlay = true;
       plot.series.push_back(std::move(series));
     }
     render::Overlay overlay;

@@ -367,6 +367,13 @@ void pose_section(App& app) {
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip(clip_keys ? "Clip keys arrive with the clip's own velocity at x_f" : "Every joint's velocity at x_f, cm per frame");
+  bool clean_feet = s.clean_feet();
+  if (ImGui::Checkbox("Clean up planted feet", &clean_feet)) s.set_clean_feet(clean_feet);
+  note_control(app, "keys.clean_feet");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Holds each planted foot in place (two-bone IK, blended in and out) where that lowers\n"
+                      "skate without raising the error by more than 2 %% (docs/metrics.md \"Foot clean-up\").\n"
+                      "The rings on the floor mark the planted feet.");
   ImGui::Checkbox("Velocity arrow (drag its tip)", &app.show_velocity_arrow);
 }
 

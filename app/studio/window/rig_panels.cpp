@@ -53,6 +53,9 @@ void draw_export_window(App& app) {
   bool key_velocity = s.key_velocity();
   if (ImGui::Checkbox("Arrive with the clip's velocity at the keys (no jump)", &key_velocity)) s.set_key_velocity(key_velocity);
   note_control(app, "export.key_velocity");
+  bool clean_feet = s.clean_feet();
+  if (ImGui::Checkbox("Clean up planted feet", &clean_feet)) s.set_clean_feet(clean_feet);
+  note_control(app, "export.clean_feet");
   ImGui::Checkbox("Also a CSV of joint positions (same name, .csv)", &c.csv);
   note_control(app, "export.csv");
   ImGui::BeginDisabled(!why.empty());
