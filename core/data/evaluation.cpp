@@ -89,8 +89,15 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         case Method::kArtnPlus: motions[k] = artn_plus_from_artn(artn, keys.last, ev.index, m.info.artn_plus_blend); break;
         case Method::kGroundTruth: motions[k] = truth_pos; break;  // not in kMethods
       }
-      if (given.velocities.any()) {
-        if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // as TransitionGenerator::generate
+    }
+    if (options.clean_feet)  // after ARTN+ is made from the raw ARTN frames, before any measure
+      for (int k = 0; k < kMethodCount; ++k)
+        motions[k] = clean_foot_contacts(motions[k], m.info.profile, d.clips[a.window.clip].fps,
+                                         options.feet_by_method ? foot_cleanup_default(kMethods[k], f) : options.foot_cleanup);
+    // The key velocities after the clean-up, as TransitionGenerator::generate does.
+    if (given.velocities.any())
+      for (int k = 0; k < kMethodCount; ++k) {
+        if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // their keys exactly, as in generate
           motions[k].row(0) = keys.first, motions[k].row(f - 1) = keys.last;
         motions[k] = match_key_velocities(
             motions[k], given.velocities,
@@ -98,11 +105,6 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
                                        options.key_velocity_window_s > 0 ? options.key_velocity_window_s
                                                                          : key_velocity_window_s(kMethods[k])));
       }
-    }
-    if (options.clean_feet)  // after ARTN+ is made from the raw ARTN frames, before any measure
-      for (int k = 0; k < kMethodCount; ++k)
-        motions[k] = clean_foot_contacts(motions[k], m.info.profile, d.clips[a.window.clip].fps,
-                                         options.feet_by_method ? foot_cleanup_default(kMethods[k], f) : options.foot_cleanup);
     for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
       for (int k = 0; k < kMethodCount; ++k) {

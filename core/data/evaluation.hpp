@@ -103,7 +103,7 @@ struct EvaluationOptions {
   bool feet_by_method = false;
   // Every method leaves x_1 and arrives at x_f with the clip's velocity there (core/key_velocity.hpp:
   // the clip's frames just before and after each window, turned and mirrored as the window is),
-  // before the foot clean-up. Windows at a clip's first or last frame keep the paper's keys.
+  // after the foot clean-up (the order of TransitionGenerator::generate). Windows at a clip's first or last frame keep the paper's keys.
   bool key_velocity = false;
   double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = each method's (key_velocity_window_s)
 };
