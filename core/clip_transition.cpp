@@ -113,8 +113,8 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   };
   // A motion on the profile ((f or n, 3J) model cm) fitted onto the clip's skeleton; `window` the
   // key-velocity correction's at the clip's rate.
-  auto fit = [&](const JointPositions& method, int window, ChannelMatrix& out_channels, JointPositions& out_positions,
-                 double& out_fit_cm, double& out_bones_cm) {
+  auto fit = [&](const JointPositions& method, int window, bool learned, ChannelMatrix& out_channels,
+                 JointPositions& out_positions, double& out_fit_cm, double& out_bones_cm) {
     JointPositions targets = on_clip_lengths(*retarget, positions.middleRows(start, 1), positions.middleRows(end, 1),
                                              from_model(*retarget, resample_rows(method, n)));
     // The round trip to the profile and back does not give the clip's own key positions exactly
@@ -131,7 +131,8 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
         }
       }
     // At the clip's rate after the resampling: the same velocities on the fit's targets.
-    if (velocities.any()) targets = match_key_velocities(targets, profile_velocities(targets), window);
+    if (velocities.any() && (!learned || key_velocity_applies(Method::kArtn, (n - 1) / clip.fps())))
+      targets = match_key_velocities(targets, profile_velocities(targets), window);
     out_channels = fit_channels(clip, *retarget, start, end, targets);
     out_positions = forward(out_channels);
     out_fit_cm = mean_target_distance(*retarget, out_positions, targets) * cm;
@@ -155,7 +156,7 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
       const JointPositions cleaned = clean(method, on_profile, clip.fps(), feet_frames);
       if (!(cleaned == on_profile)) {
         double bones = 0;
-        fit(cleaned, window, out_channels, out_positions, out_fit_cm, bones);
+        fit(cleaned, window, false, out_channels, out_positions, out_fit_cm, bones);
         return;
       }
     }
@@ -197,8 +198,8 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
       *m = clean(method, *m, model->fps, t.network_keys.frames);
   t.has_model = true;
   t.index = generated.index;
-  fit(generated.artn, learned_window, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
-  fit(generated.artn_plus, learned_window, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm,
+  fit(generated.artn, learned_window, true, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
+  fit(generated.artn_plus, learned_window, true, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm,
       t.artn_plus_bone_deviation_cm);
   return t;
 }

@@ -11,6 +11,9 @@
 //   1    10.37 / 27.03 / 32.11   15.96 / 45.00 / 56.10
 // The lowest mean over the three lengths: 0.1 s for ARTN+ (13.38 against 13.58 at 0.25 s), 0.25 s
 // for INTER (31.03) and HERMITE (31.09); SLERP, which knows the motion no better, takes INTER's.
+// Short transitions (key_velocity_applies), the same command with --length 5 and 10 (window 0.1 s
+// for the learned ones): ARTN+ 1.37 → 2.18 at 5 frames (1.83 with a 1-frame window), 4.51 → 4.37 at
+// 10; INTER 2.80 → 2.56 and 11.16 → 8.03.
 #include "core/key_velocity.hpp"
 
 #include <algorithm>
@@ -21,6 +24,10 @@ namespace inbetween {
 
 double key_velocity_window_s(Method method) {
   return method == Method::kArtn || method == Method::kArtnPlus ? kLearnedKeyVelocityWindowS : kClassicalKeyVelocityWindowS;
+}
+
+bool key_velocity_applies(Method method, double duration_s) {
+  return !(method == Method::kArtn || method == Method::kArtnPlus) || duration_s >= kLearnedKeyVelocityMinS;
 }
 
 int key_velocity_window_frames(double fps, int frames, double window_s) {

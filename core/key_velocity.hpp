@@ -30,6 +30,13 @@ struct KeyVelocities {
 inline constexpr double kLearnedKeyVelocityWindowS = 0.1;    // ARTN, ARTN+
 inline constexpr double kClassicalKeyVelocityWindowS = 0.25;  // INTER, HERMITE, SLERP
 double key_velocity_window_s(Method method);
+// Whether `method` takes the correction on a transition lasting `duration_s` ((f − 1) / fps): INTER,
+// HERMITE and SLERP always; ARTN and ARTN+ from kLearnedKeyVelocityMinS on. On very short ones the
+// network's own first and last steps beat the clip's previous step as an estimate (validation Eq. 1
+// of ARTN+ at 5 frames, 0.13 s: 1.37 cm with its own, 2.18 with the correction; at 10 frames,
+// 0.3 s: 4.51 and 4.37), so the threshold lies between the two measured lengths.
+inline constexpr double kLearnedKeyVelocityMinS = 0.23;
+bool key_velocity_applies(Method method, double duration_s);
 int key_velocity_window_frames(double fps, int frames, double window_s);
 
 // `motion` (f, 3 × joints): rows 0 and f − 1 the keys, returned bit for bit. At the end key, with

@@ -118,15 +118,18 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index, 
   t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index, model_.info.artn_plus_blend);
   if (clean_feet) clean_transition_feet(t, model_.info.profile, model_.info.fps);
   if (keys.velocities.any()) {
+    const double duration_s = (keys.frames - 1) / model_.info.fps;
     // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
     // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
-    for (JointPositions* m : {&t.artn, &t.artn_plus}) m->row(0) = keys.first, m->row(keys.frames - 1) = keys.last;
+    if (key_velocity_applies(Method::kArtn, duration_s))
+      for (JointPositions* m : {&t.artn, &t.artn_plus}) m->row(0) = keys.first, m->row(keys.frames - 1) = keys.last;
     const std::pair<Method, JointPositions*> methods[] = {{Method::kInter, &t.inter},     {Method::kHermite, &t.hermite},
                                                           {Method::kSlerp, &t.slerp},     {Method::kArtn, &t.artn},
                                                           {Method::kArtnPlus, &t.artn_plus}};
     for (const auto& [method, m] : methods)
-      *m = match_key_velocities(*m, keys.velocities,
-                                key_velocity_window_frames(model_.info.fps, keys.frames, key_velocity_window_s(method)));
+      if (key_velocity_applies(method, duration_s))
+        *m = match_key_velocities(*m, keys.velocities,
+                                  key_velocity_window_frames(model_.info.fps, keys.frames, key_velocity_window_s(method)));
   }
   return t;
 }

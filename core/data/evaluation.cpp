@@ -97,6 +97,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
     // The key velocities after the clean-up, as TransitionGenerator::generate does.
     if (given.velocities.any())
       for (int k = 0; k < kMethodCount; ++k) {
+        if (options.key_velocity_window_s <= 0 && !key_velocity_applies(kMethods[k], (f - 1) / m.info.fps)) continue;
         if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // their keys exactly, as in generate
           motions[k].row(0) = keys.first, motions[k].row(f - 1) = keys.last;
         motions[k] = match_key_velocities(

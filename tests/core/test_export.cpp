@@ -62,6 +62,19 @@ TEST(KeyVelocity, MatchedVelocitiesContinueTheClipsStepsAtBothKeys) {
   EXPECT_EQ(clip_key_velocities(along_x({0, 1, 3}), 0, 2).any(), false);  // no frame outside either key
 }
 
+// The learned methods take the correction from kLearnedKeyVelocityMinS on (validation: worse at
+// 5 frames, better at 10, at 30 fps); the classical ones always.
+TEST(KeyVelocity, ShortTransitionsKeepTheNetworksOwnSteps) {
+  EXPECT_FALSE(key_velocity_applies(Method::kArtnPlus, 4 / 30.0));
+  EXPECT_FALSE(key_velocity_applies(Method::kArtn, 4 / 30.0));
+  EXPECT_TRUE(key_velocity_applies(Method::kArtnPlus, 9 / 30.0));
+  for (Method m : {Method::kInter, Method::kHermite, Method::kSlerp}) EXPECT_TRUE(key_velocity_applies(m, 1 / 30.0));
+  EXPECT_EQ(key_velocity_window_s(Method::kArtn), kLearnedKeyVelocityWindowS);
+  EXPECT_EQ(key_velocity_window_s(Method::kInter), kClassicalKeyVelocityWindowS);
+  EXPECT_EQ(key_velocity_window_frames(30, 60, 0.25), 8);   // round(7.5)
+  EXPECT_EQ(key_velocity_window_frames(120, 10, 0.25), 7);  // f − 3
+}
+
 TEST(Export, AMatchedSpliceOfFastHandsDoesNotJumpAtTheKeys) {
   INBETWEEN_REQUIRE_ZOO();
   auto model = load_model(std::filesystem::path(INBETWEEN_SOURCE_DIR) / "assets/models/martial-30.safetensors");
