@@ -88,8 +88,7 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
   // The clip's steps into and out of the span (file units per clip frame), every clip joint.
   const KeyVelocities velocities = options.key_velocity ? clip_key_velocities(positions, start, end) : KeyVelocities{};
   t.key_velocity_matched = velocities.any();
-  const int window = key_velocity_window_frames(clip.fps(), n, kClassicalKeyVelocityWindowS);  // INTER, HERMITE, SLERP
-  const int learned_window = key_velocity_window_frames(clip.fps(), n, kLearnedKeyVelocityWindowS);
+  const int window = key_velocity_window_frames(clip.fps(), n, kKeyVelocityWindowS);
   auto matched = [&](JointPositions p) { return velocities.any() ? match_key_velocities(p, velocities, window) : p; };
   const double cm = retarget ? retarget->space.unit.cm : 1.0;  // fit errors in cm of the clip's unit
   auto forward = [&](const ChannelMatrix& channels) {
@@ -198,8 +197,8 @@ Result<ClipTransition> clip_transition(const Clip& clip, const JointPositions& p
       *m = clean(method, *m, model->fps, t.network_keys.frames);
   t.has_model = true;
   t.index = generated.index;
-  fit(generated.artn, learned_window, true, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
-  fit(generated.artn_plus, learned_window, true, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm,
+  fit(generated.artn, window, true, t.artn_channels, t.artn, t.artn_fit_cm, t.artn_bone_deviation_cm);
+  fit(generated.artn_plus, window, true, t.artn_plus_channels, t.artn_plus, t.artn_plus_fit_cm,
       t.artn_plus_bone_deviation_cm);
   return t;
 }

@@ -9,8 +9,14 @@
 //   0.25  7.60 / 12.67 / 20.47   13.98 / 35.55 / 43.57  13.44 / 35.52 / 44.30
 //   0.5  10.37 / 15.51 / 21.87   15.96 / 36.27 / 43.93  15.84 / 36.06 / 44.52
 //   1    10.37 / 27.03 / 32.11   15.96 / 45.00 / 56.10
-// The lowest mean over the three lengths: 0.1 s for ARTN+ (13.38 against 13.58 at 0.25 s), 0.25 s
-// for INTER (31.03) and HERMITE (31.09); SLERP, which knows the motion no better, takes INTER's.
+//   0.17  6.97 / 12.49 / 20.43   16.07 / 36.60 / 44.07
+//   0.2   7.07 / 12.50 / 20.41   15.24 / 36.20 / 43.87
+// ARTN+'s velocity change at its switch (÷ the clip's p95; the capture's own 0.50 / 0.50 / 0.53):
+//   0.1   0.80 / 1.50 / 0.62;  0.17  0.61 / 1.01 / 1.13;  0.2  0.59 / 0.89 / 1.03;  0.25  0.57 / 0.76 / 0.85
+// A short window bends the last steps hard (o(k) changes by about Δ a frame), a kink of its own
+// near ARTN+'s late switch. 0.25 s is the only window that keeps ARTN+ within the clip's p95 at
+// every length, and the lowest mean Eq. 1 for INTER (31.03) and HERMITE (31.09); for ARTN+ it costs
+// 2 % against 0.17 s (13.58 against 13.30).
 // Short transitions (key_velocity_applies), the same command with --length 5 and 10 (window 0.1 s
 // for the learned ones): ARTN+ 1.37 → 2.18 at 5 frames (1.83 with a 1-frame window), 4.51 → 4.37 at
 // 10; INTER 2.80 → 2.56 and 11.16 → 8.03.
@@ -21,10 +27,6 @@
 #include <cmath>
 
 namespace inbetween {
-
-double key_velocity_window_s(Method method) {
-  return method == Method::kArtn || method == Method::kArtnPlus ? kLearnedKeyVelocityWindowS : kClassicalKeyVelocityWindowS;
-}
 
 bool key_velocity_applies(Method method, double duration_s) {
   return !(method == Method::kArtn || method == Method::kArtnPlus) || duration_s >= kLearnedKeyVelocityMinS;

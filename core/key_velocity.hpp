@@ -22,14 +22,12 @@ struct KeyVelocities {
   bool any() const { return start.size() > 0 || end.size() > 0; }
 };
 
-// The correction window, in seconds at either key (W = round(window · fps) frames, at most f − 3
-// so the two sides never touch each other's first step), per kind of method: the learned methods
-// already move like the clip near the keys and take a short one; INTER, HERMITE and SLERP, which
-// know nothing of the motion around the keys, a longer one. Chosen on the general model's
-// validation takes (key_velocity.cpp gives the command and the numbers).
-inline constexpr double kLearnedKeyVelocityWindowS = 0.1;    // ARTN, ARTN+
-inline constexpr double kClassicalKeyVelocityWindowS = 0.25;  // INTER, HERMITE, SLERP
-double key_velocity_window_s(Method method);
+// The correction window, in seconds at either key (W = round(kKeyVelocityWindowS · fps) frames, at
+// most f − 3 so the two sides never touch each other's first step), every method alike. Chosen on
+// the general model's validation takes: the lowest mean Eq. 1 among the windows whose velocity
+// change inside the transition stays within the clip's own p95 (key_velocity.cpp gives the command
+// and the numbers).
+inline constexpr double kKeyVelocityWindowS = 0.25;
 // Whether `method` takes the correction on a transition lasting `duration_s` ((f − 1) / fps): INTER,
 // HERMITE and SLERP always; ARTN and ARTN+ from kLearnedKeyVelocityMinS on. On very short ones the
 // network's own first and last steps beat the clip's previous step as an estimate (validation Eq. 1

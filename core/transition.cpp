@@ -129,7 +129,7 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index, 
     for (const auto& [method, m] : methods)
       if (key_velocity_applies(method, duration_s))
         *m = match_key_velocities(*m, keys.velocities,
-                                  key_velocity_window_frames(model_.info.fps, keys.frames, key_velocity_window_s(method)));
+                                  key_velocity_window_frames(model_.info.fps, keys.frames, kKeyVelocityWindowS));
   }
   return t;
 }

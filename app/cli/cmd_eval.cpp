@@ -67,7 +67,7 @@ int cmd_eval(const Argv& argv) {
   declare_key_velocity(set, key_velocity);
   set.real("--key-velocity-window", eval_options.key_velocity_window_s, 0.01, 100,
            "with --key-velocity clip: the correction's window for every method, seconds")
-      ->default_str("each method's: 0.1 s learned, 0.25 s INTER/HERMITE/SLERP");
+      ->default_str("0.25 (kKeyVelocityWindowS)");
   set.positionals("DIR_OR_BVH", inputs, "the clips (folders or .bvh files)");
   if (auto exit = parse_flags(set, argv, "eval")) return *exit;
   if (model_path.empty()) return usage_error("eval", "--model is required");

@@ -104,7 +104,7 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
             motions[k], given.velocities,
             key_velocity_window_frames(m.info.fps, f,
                                        options.key_velocity_window_s > 0 ? options.key_velocity_window_s
-                                                                         : key_velocity_window_s(kMethods[k])));
+                                                                         : kKeyVelocityWindowS));
       }
     for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);

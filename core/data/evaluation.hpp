@@ -105,7 +105,7 @@ struct EvaluationOptions {
   // the clip's frames just before and after each window, turned and mirrored as the window is),
   // after the foot clean-up (the order of TransitionGenerator::generate). Windows at a clip's first or last frame keep the paper's keys.
   bool key_velocity = false;
-  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = each method's (key_velocity_window_s)
+  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = kKeyVelocityWindowS
 };
 
 // L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,

@@ -69,8 +69,6 @@ TEST(KeyVelocity, ShortTransitionsKeepTheNetworksOwnSteps) {
   EXPECT_FALSE(key_velocity_applies(Method::kArtn, 4 / 30.0));
   EXPECT_TRUE(key_velocity_applies(Method::kArtnPlus, 9 / 30.0));
   for (Method m : {Method::kInter, Method::kHermite, Method::kSlerp}) EXPECT_TRUE(key_velocity_applies(m, 1 / 30.0));
-  EXPECT_EQ(key_velocity_window_s(Method::kArtn), kLearnedKeyVelocityWindowS);
-  EXPECT_EQ(key_velocity_window_s(Method::kInter), kClassicalKeyVelocityWindowS);
   EXPECT_EQ(key_velocity_window_frames(30, 60, 0.25), 8);   // round(7.5)
   EXPECT_EQ(key_velocity_window_frames(120, 10, 0.25), 7);  // f − 3
 }
