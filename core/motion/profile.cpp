@@ -116,6 +116,19 @@ Result<ProfileMapping> map_profile(const Skeleton& s, const JointProfile& p, con
   return m;
 }
 
+JointPositions with_profile_bone_lengths(const JointProfile& p, const JointPositions& m) {
+  JointPositions out = m;
+  if (m.cols() != p.feature_dim()) return out;
+  for (Eigen::Index r = 1; r + 1 < m.rows(); ++r)
+    for (int k = 1; k < p.joint_count(); ++k) {
+      const int parent = p.parents[k];
+      const float rest = p.rest_offsets_cm.row(k).norm();
+      const Eigen::RowVector3f d = m.block<1, 3>(r, 3 * k) - m.block<1, 3>(r, 3 * parent);
+      out.block<1, 3>(r, 3 * k) = out.block<1, 3>(r, 3 * parent) + (rest > 0 && d.norm() > 0 ? Eigen::RowVector3f(rest * d.normalized()) : d);
+    }
+  return out;
+}
+
 JointPositions select_joints(const JointPositions& all, const ProfileMapping& m) {
   const int J = static_cast<int>(m.skeleton_joint.size());
   JointPositions out(all.rows(), 3 * J);

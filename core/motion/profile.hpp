@@ -41,6 +41,13 @@ Result<JointProfile> profile_from_skeleton(const Skeleton& s, const std::vector<
 // or whose parent differs ("skeleton of clip.bvh does not fit profile cmu-aclstm-22: ...").
 Result<ProfileMapping> map_profile(const Skeleton& s, const JointProfile& p, const std::string& source);
 
+// Positions (frames, 3J) cm laid out with the profile's own bone lengths: from the root down
+// (parent before child), each joint at its parent plus |rest offset| along the motion's own
+// parent → joint direction (a bone of rest length 0, or of no direction, keeps the motion's own
+// offset). The root's path is kept; rows 0 and frames − 1 (the keys, posed on the skeleton) are
+// returned bit for bit. What the studio's profile panes draw: the skeleton's lengths, as export.
+JointPositions with_profile_bone_lengths(const JointProfile& profile, const JointPositions& motion);
+
 // Keeps the profile's joints of all-joint positions: (frames, 3 * skeleton joints) -> (frames, 3J).
 JointPositions select_joints(const JointPositions& all, const ProfileMapping& m);
 

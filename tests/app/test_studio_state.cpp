@@ -874,6 +874,22 @@ TEST(GenerationWorker, EachResultCallsTheFinishedHook) {
   EXPECT_EQ(calls.load(), 1);
 }
 
+// The worker's transitions have the skeleton's bone lengths (what the panes draw), every method.
+TEST(GenerationWorker, PanesDrawTheSkeletonsBoneLengths) {
+  StudioState s = state_with_clip();
+  s.set_demo_keys();  // posed on the skeleton: the keys are rigid too
+  GenerationWorker w;
+  w.request({1, s.shared_model(), s.transition_keys()});
+  auto r = w.wait_for(1, kWorkerTimeoutMs);
+  ASSERT_TRUE(r.has_value());
+  const Transition& t = r->transition;
+  for (const JointPositions* m : {&t.inter, &t.hermite, &t.slerp, &t.artn, &t.artn_plus})
+    EXPECT_LT(bone_length_deviation_cm(s.profile(), *m), kBoneToleranceCm);
+  // Without the re-layout INTER would shorten the bones that turn between the keys.
+  const Transition raw = TransitionGenerator(*s.model()).generate(s.transition_keys());
+  EXPECT_GT(bone_length_deviation_cm(s.profile(), raw.inter), 10 * kBoneToleranceCm);
+}
+
 TEST(GenerationWorker, DragPreviewRunsWithHalfWeightsCloseToExact) {
   // A preview (drag open) runs ARTN with fp16 weights: not bit-identical to the exact result, but
   // within a fraction of a centimetre of it; the flag comes back with the result.

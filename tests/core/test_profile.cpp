@@ -73,3 +73,33 @@ TEST(Profile, MapsOntoRealSkeleton) {
 
 }  // namespace
 }  // namespace inbetween
+
+namespace inbetween {
+namespace {
+
+// A chain root → a → b (rest lengths 10 and 5 cm) whose middle frame is stretched (a at 20 cm, b
+// 8 cm further along x and 6 along y): laid out with the rest lengths along the same directions;
+// the keys (first and last rows) stay bit for bit.
+TEST(Profile, WithProfileBoneLengthsKeepsDirectionsAndTheKeys) {
+  constexpr float kTolCm = 1e-5f;
+  JointProfile p;
+  p.joint_names = {"root", "a", "b"};
+  p.parents = {-1, 0, 1};
+  p.rest_offsets_cm.resize(3, 3);
+  p.rest_offsets_cm << 0, 0, 0, 0, 10, 0, 0, 5, 0;
+  JointPositions m(3, 9);
+  m << 0, 0, 0, 0, 10, 0, 0, 15, 0,   //
+      1, 0, 0, 21, 0, 0, 29, 6, 0,   // stretched: |a − root| = 20, |b − a| = 10
+      2, 0, 0, 2, 9.5f, 0, 2, 14.3f, 0;  // a key off its lengths: kept as it is
+  const JointPositions out = with_profile_bone_lengths(p, m);
+  EXPECT_TRUE(out.row(0) == m.row(0));
+  EXPECT_TRUE(out.row(2) == m.row(2));
+  EXPECT_TRUE((out.block<1, 3>(1, 0) == m.block<1, 3>(1, 0)));  // the root's path
+  EXPECT_NEAR(out(1, 3), 11.0f, kTolCm);  // a: 10 cm along +x from the root at x = 1
+  EXPECT_NEAR(out(1, 4), 0.0f, kTolCm);
+  EXPECT_NEAR(out(1, 6), 11.0f + 5 * 0.8f, kTolCm);  // b: 5 cm along (8, 6)/10 from a
+  EXPECT_NEAR(out(1, 7), 5 * 0.6f, kTolCm);
+}
+
+}  // namespace
+}  // namespace inbetween

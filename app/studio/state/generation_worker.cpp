@@ -106,6 +106,10 @@ void GenerationWorker::run() {
           r.keys.last.size() == r.keys.first.size() && r.keys.frames >= 3) {
         const auto t0 = std::chrono::steady_clock::now();
         out.transition = generator->generate(r.keys, 0, r.clean_feet && !r.preview);
+        // The panes draw the skeleton's own bone lengths (what an export of the motion would have).
+        Transition& t = out.transition;
+        for (JointPositions* m : {&t.inter, &t.hermite, &t.slerp, &t.artn, &t.artn_plus})
+          *m = with_profile_bone_lengths(model->info.profile, *m);
         out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       }
       if (r.rig && !r.preview) {

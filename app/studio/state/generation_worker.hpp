@@ -1,4 +1,5 @@
-// Generates INTER, HERMITE, ARTN and ARTN+ off the UI thread: one std::thread with its own
+// Generates INTER, HERMITE, ARTN and ARTN+ off the UI thread (each laid out with the profile's bone
+// lengths, with_profile_bone_lengths, as the panes draw them): one std::thread with its own
 // TransitionGenerator, a latest-request-wins slot (a newer request replaces a pending one) and
 // results tagged with the revision they were requested for. The UI polls without blocking. An
 // exception inside a request becomes that request's result (GenerationResult::error), never the
