@@ -281,6 +281,21 @@ inbetween_cli_test(eval_feet_clean_json 0 "\"feet\": *\"clean\""
                    --on test --feet clean --json ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
 inbetween_cli_test(eval_bad_feet 2 "flag --feet: 'dirty' is not one of clean, default, none"
                    eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --feet dirty)
+# The clip's velocity at the keys and the foot clean-up: flags of generate, export and eval.
+inbetween_cli_test(eval_key_velocity_json 0 "\"key_velocity\": *\"clip\""
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors --length 15 --stride 60
+                   --on test --key-velocity clip --json ${INBETWEEN_DATA_DIR}/martial ${INBETWEEN_DATA_DIR}/indian)
+inbetween_cli_test(eval_key_velocity_window_alone 2 "flag --key-velocity-window needs --key-velocity clip"
+                   eval --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors x --key-velocity-window 0.2)
+inbetween_cli_test(generate_bad_feet 2 "flag --feet: 'bogus' is not one of default, none"
+                   generate --model ${PROJECT_SOURCE_DIR}/assets/models/general.safetensors
+                   --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 0 --feet bogus)
+inbetween_cli_test(export_match_velocity_against_none 2 "--match-velocity and --key-velocity none contradict each other"
+                   export --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 100 --out ${CMAKE_CURRENT_BINARY_DIR}/kv.bvh
+                   --match-velocity --key-velocity none)
+inbetween_cli_test(export_says_the_velocity_is_the_clips 0 "velocity at the keys: the clip's"
+                   export --clip ${INBETWEEN_DATA_DIR}/martial/03.bvh --start 100 --splice --method inter
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/kv.bvh)
 # Only --end given near the clip's end: the default span (which would run past the clip) is not checked.
 inbetween_cli_test(export_end_near_the_clips_end 0 "wrote .*frames 2740\\.\\.2749"
                    export --model ${PROJECT_SOURCE_DIR}/assets/models/martial-30.safetensors
