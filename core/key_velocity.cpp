@@ -14,8 +14,8 @@
 // ARTN+'s velocity change at its switch (÷ the clip's p95; the capture's own 0.50 / 0.50 / 0.53):
 //   0.1   0.80 / 1.50 / 0.62;  0.17  0.61 / 1.01 / 1.13;  0.2  0.59 / 0.89 / 1.03;  0.25  0.57 / 0.76 / 0.85
 // A short window bends the last steps hard (o(k) changes by about Δ a frame), a kink of its own
-// near ARTN+'s late switch. 0.25 s is the only window that keeps ARTN+ within the clip's p95 at
-// every length, and the lowest mean Eq. 1 for INTER (31.03) and HERMITE (31.09); for ARTN+ it costs
+// near ARTN+'s late switch. 0.25 s is the shortest window measured that keeps ARTN+ within the
+// clip's p95 at every length, and the lowest mean Eq. 1 for INTER (31.03) and HERMITE (31.09); for ARTN+ it costs
 // 2 % against 0.17 s (13.58 against 13.30).
 // Short transitions (key_velocity_applies), the same command with --length 5 and 10 (window 0.1 s
 // for the learned ones): ARTN+ 1.37 → 2.18 at 5 frames (1.83 with a 1-frame window), 4.51 → 4.37 at
@@ -47,8 +47,9 @@ JointPositions match_key_velocities(const JointPositions& m, const KeyVelocities
       v.start.size() ? Eigen::RowVectorXf(v.start - (m.row(1) - m.row(0))) : Eigen::RowVectorXf::Zero(n);
   const Eigen::RowVectorXf d_end =
       v.end.size() ? Eigen::RowVectorXf((m.row(f - 1) - m.row(f - 2)) - v.end) : Eigen::RowVectorXf::Zero(n);
-  if (f == 3) {  // one frame: the start wants +d_start, the end −(−d_end); the mean of the two
-    out.row(1) += 0.5f * (d_start + d_end);
+  if (f == 3) {  // one frame between the keys: each known side wants it moved by its Δ; the mean
+    const float sides = (v.start.size() ? 1.0f : 0.0f) + (v.end.size() ? 1.0f : 0.0f);
+    out.row(1) += (d_start + d_end) / sides;
     return out;
   }
   const int w = std::clamp(window_frames, 1, static_cast<int>(f) - 3);

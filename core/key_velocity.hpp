@@ -43,8 +43,8 @@ int key_velocity_window_frames(double fps, int frames, double window_s);
 // so the last step becomes exactly v_end (o(1) = Δ), the steps before it bend towards it and the
 // offset fades out smoothly (o and its slope are 0 at k = W + 1). The start key is the same
 // mirrored (Δ = v_start − (m_1 − x_1), k counted from row 0). `window_frames` W is clamped to
-// f − 3, so both sides are exact together; f = 3 moves its middle frame by the mean of the two
-// sides' wishes, f < 3 is returned as it is. Every joint alike, no other change: where a method
+// f − 3, so both sides are exact together; f = 3 moves its middle frame by the mean of the known
+// sides' Δ (exact with one side), f < 3 is returned as it is. Every joint alike, no other change: where a method
 // already has the key velocity, Δ = 0 and nothing moves.
 JointPositions match_key_velocities(const JointPositions& motion, const KeyVelocities& velocities, int window_frames);
 

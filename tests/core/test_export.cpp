@@ -55,6 +55,9 @@ TEST(KeyVelocity, MatchedVelocitiesContinueTheClipsStepsAtBothKeys) {
   // shrink by 1 − 3 = −2; the middle frame moves by the mean of the two wishes, (1 + (−2)) / 2.
   const JointPositions three = match_key_velocities(along_x({0, 1, 2}), v, 5);
   EXPECT_NEAR(three(1, 0), 1.0f + 0.5f * (1.0f - 2.0f), kTol);
+  KeyVelocities start_side;  // one side known: exactly its step
+  start_side.start = v.start;
+  EXPECT_NEAR(match_key_velocities(along_x({0, 1, 2}), start_side, 5)(1, 0), 2.0f, kTol);
   // Velocities taken from a clip's rows: the steps into frame 2 and out of frame 5.
   const KeyVelocities c = clip_key_velocities(along_x({0, 1, 3, 6, 10, 15, 21}), 2, 5);
   EXPECT_NEAR(c.start(0), 2.0f, kTol);
