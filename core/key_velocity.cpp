@@ -17,9 +17,9 @@
 // near ARTN+'s late switch. 0.25 s is the shortest window measured that keeps ARTN+ within the
 // clip's p95 at every length, and the lowest mean Eq. 1 for INTER (31.03) and HERMITE (31.09); for ARTN+ it costs
 // 2 % against 0.17 s (13.58 against 13.30).
-// Short transitions (key_velocity_applies), the same command with --length 5 and 10 (window 0.1 s
-// for the learned ones): ARTN+ 1.37 → 2.18 at 5 frames (1.83 with a 1-frame window), 4.51 → 4.37 at
-// 10; INTER 2.80 → 2.56 and 11.16 → 8.03.
+// Short transitions (key_velocity_applies): the same command with --length 5 and 10 and
+// --key-velocity-window 0.1 (a window given applies at every length): ARTN+ 1.37 → 2.18 at 5 frames
+// (1.83 with --key-velocity-window 0.034, one frame), 4.51 → 4.37 at 10.
 #include "core/key_velocity.hpp"
 
 #include <algorithm>

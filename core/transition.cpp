@@ -4,6 +4,7 @@
 #include "core/motion/foot_cleanup.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 #include "core/hermite.hpp"
@@ -21,6 +22,16 @@ TransitionKeys keys_of(const JointPositions& w) {
   k.frames = static_cast<int>(w.rows());
   return k;
 }
+
+namespace {
+
+// Every method's frames of `t` with its name.
+std::array<std::pair<Method, JointPositions*>, 5> method_frames(Transition& t) {
+  return {{{Method::kInter, &t.inter}, {Method::kHermite, &t.hermite}, {Method::kSlerp, &t.slerp},
+           {Method::kArtn, &t.artn}, {Method::kArtnPlus, &t.artn_plus}}};
+}
+
+}  // namespace
 
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
                                    int index, double blend) {
@@ -117,28 +128,22 @@ Transition TransitionGenerator::generate(const TransitionKeys& keys, int index, 
   t.index = std::clamp(index, 2, keys.frames);
   t.artn_plus = artn_plus_from_artn(t.artn, keys.last, t.index, model_.info.artn_plus_blend);
   if (clean_feet) clean_transition_feet(t, model_.info.profile, model_.info.fps);
-  if (keys.velocities.any()) {
-    const double duration_s = (keys.frames - 1) / model_.info.fps;
-    // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
-    // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
-    if (key_velocity_applies(Method::kArtn, duration_s))
-      for (JointPositions* m : {&t.artn, &t.artn_plus}) m->row(0) = keys.first, m->row(keys.frames - 1) = keys.last;
-    const std::pair<Method, JointPositions*> methods[] = {{Method::kInter, &t.inter},     {Method::kHermite, &t.hermite},
-                                                          {Method::kSlerp, &t.slerp},     {Method::kArtn, &t.artn},
-                                                          {Method::kArtnPlus, &t.artn_plus}};
-    for (const auto& [method, m] : methods)
-      if (key_velocity_applies(method, duration_s))
-        *m = match_key_velocities(*m, keys.velocities,
-                                  key_velocity_window_frames(model_.info.fps, keys.frames, kKeyVelocityWindowS));
-  }
+  for (auto [method, m] : method_frames(t)) arrive_with_key_velocities(method, *m, keys, model_.info.fps);
   return t;
 }
 
+void arrive_with_key_velocities(Method method, JointPositions& motion, const TransitionKeys& keys, double fps,
+                                double window_s, bool every_length) {
+  const int f = static_cast<int>(motion.rows());
+  if (!keys.velocities.any() || f < 3 || !(every_length || key_velocity_applies(method, (f - 1) / fps))) return;
+  // ARTN's own last frame is a prediction near x_f (ARTN+'s too at index f) and its first x_1
+  // turned to the canonical facing and back: both land on the keys exactly, as in a splice.
+  if (method == Method::kArtn || method == Method::kArtnPlus) motion.row(0) = keys.first, motion.row(f - 1) = keys.last;
+  motion = match_key_velocities(motion, keys.velocities, key_velocity_window_frames(fps, f, window_s));
+}
+
 void clean_transition_feet(Transition& t, const JointProfile& profile, double fps) {
-  const std::pair<Method, JointPositions*> methods[] = {{Method::kInter, &t.inter}, {Method::kHermite, &t.hermite},
-                                                        {Method::kSlerp, &t.slerp}, {Method::kArtn, &t.artn},
-                                                        {Method::kArtnPlus, &t.artn_plus}};
-  for (const auto& [method, m] : methods)
+  for (auto [method, m] : method_frames(t))
     if (m->rows() >= 3)
       *m = clean_foot_contacts(*m, profile, fps, foot_cleanup_default(method, static_cast<int>(m->rows())));
 }

@@ -48,6 +48,14 @@ struct Transition {
 JointPositions artn_plus_from_artn(const JointPositions& artn, const Eigen::Ref<const Eigen::RowVectorXf>& last,
                                    int index, double blend = 0);
 
+// One method's frames (f, 3J) given the keys' velocities (keys.velocities, when known; nothing
+// otherwise): where key_velocity_applies for the transition's duration at `fps` (or at any length
+// with `every_length`, eval's measurement of the rule), ARTN's and ARTN+'s first and last frames
+// land on the keys, then match_key_velocities over `window_s` seconds. Shared by
+// TransitionGenerator::generate and the evaluation.
+void arrive_with_key_velocities(Method method, JointPositions& motion, const TransitionKeys& keys, double fps,
+                                double window_s = kKeyVelocityWindowS, bool every_length = false);
+
 // The foot-contact clean-up (motion/foot_cleanup.hpp) on every method of `t` with the options the
 // studio and export apply by default (foot_cleanup_default(method, f)); `fps` the frames' rate.
 // The keys stay bit for bit.

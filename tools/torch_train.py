@@ -668,21 +668,20 @@ def selftest_cxx(args):
     return 0 if worst <= CXX_TOLERANCE * moved and abs(val_cxx - val_torch) <= 1e-5 * val_cxx else 1
 
 
+def skip_or_fail(message):
+    """What a selftest without its prerequisites returns: a skip (ctest's 77), a failure under CI=true."""
+    if os.environ.get("CI") != "true":
+        print(f"SKIP: {message} (set CI=true to make this a failure)")
+        return EXIT_SKIP
+    print(message)
+    return 1
+
+
 def cmd_selftest(args):
     if torch is None:
-        message = f"{sys.executable} cannot import numpy and torch: {artn_torch.TORCH_IMPORT_ERROR}"
-        if os.environ.get("CI") != "true":
-            print(f"SKIP: {message} (set CI=true to make this a failure)")
-            return EXIT_SKIP
-        print(message)
-        return 1
+        return skip_or_fail(f"{sys.executable} cannot import numpy and torch: {artn_torch.TORCH_IMPORT_ERROR}")
     if not os.path.isdir(os.path.join(args.data, "martial")):
-        message = f"{args.data}/martial: the shared data is missing"
-        if os.environ.get("CI") != "true":
-            print(f"SKIP: {message}")
-            return EXIT_SKIP
-        print(message)
-        return 1
+        return skip_or_fail(f"{args.data}/martial: the shared data is missing")
     os.makedirs(args.workdir, exist_ok=True)
     code = {"parity": selftest_parity, "ddp": selftest_ddp, "resume": selftest_resume,
             "cxx": selftest_cxx}[args.which](args)

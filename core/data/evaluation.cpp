@@ -95,17 +95,10 @@ Evaluation evaluate(const Model& m, const Dataset& d, const std::vector<Window>&
         motions[k] = clean_foot_contacts(motions[k], m.info.profile, d.clips[a.window.clip].fps,
                                          options.feet_by_method ? foot_cleanup_default(kMethods[k], f) : options.foot_cleanup);
     // The key velocities after the clean-up, as TransitionGenerator::generate does.
-    if (given.velocities.any())
-      for (int k = 0; k < kMethodCount; ++k) {
-        if (options.key_velocity_window_s <= 0 && !key_velocity_applies(kMethods[k], (f - 1) / m.info.fps)) continue;
-        if (kMethods[k] == Method::kArtn || kMethods[k] == Method::kArtnPlus)  // their keys exactly, as in generate
-          motions[k].row(0) = keys.first, motions[k].row(f - 1) = keys.last;
-        motions[k] = match_key_velocities(
-            motions[k], given.velocities,
-            key_velocity_window_frames(m.info.fps, f,
-                                       options.key_velocity_window_s > 0 ? options.key_velocity_window_s
-                                                                         : kKeyVelocityWindowS));
-      }
+    for (int k = 0; k < kMethodCount; ++k)
+      arrive_with_key_velocities(kMethods[k], motions[k], given, m.info.fps,
+                                 options.key_velocity_window_s > 0 ? options.key_velocity_window_s : kKeyVelocityWindowS,
+                                 options.key_velocity_window_s > 0);  // a window given: every length (the rule's own test)
     for (int s = 0; s < kSpaceCount; ++s) {
       const FeatureMatrix truth = in_space(truth_pos, kSpaces[s], &z);
       for (int k = 0; k < kMethodCount; ++k) {

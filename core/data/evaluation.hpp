@@ -105,7 +105,9 @@ struct EvaluationOptions {
   // the clip's frames just before and after each window, turned and mirrored as the window is),
   // after the foot clean-up (the order of TransitionGenerator::generate). Windows at a clip's first or last frame keep the paper's keys.
   bool key_velocity = false;
-  double key_velocity_window_s = 0;  // the correction's window (seconds); 0 = kKeyVelocityWindowS
+  // The correction's window (seconds); 0 = kKeyVelocityWindowS. Given (> 0), it also applies to
+  // the learned methods on short transitions (key_velocity_applies), to measure that rule.
+  double key_velocity_window_s = 0;
 };
 
 // L2P's statistics over `windows` of d (see Evaluation::position_mean); at most 4000 windows,

@@ -31,16 +31,6 @@ Json shape_json(const nn::ArtnShape& s) {
   return j;
 }
 
-Json profile_json(const JointProfile& p) {
-  Json names = Json::array(), parents = Json::array();
-  for (const auto& n : p.joint_names) names.push_back(n);
-  for (int q : p.parents) parents.push_back(q);
-  Json j = Json::object();
-  j.set("name", p.name);
-  j.set("joints", names);
-  j.set("parents", parents);
-  return j;
-}
 
 // Metadata field readers: errors name the file and the field.
 struct MetaReader {
@@ -78,6 +68,17 @@ Result<int> json_int(const Json& j, const char* key, const std::string& where) {
 }
 
 }  // namespace
+
+Json profile_json(const JointProfile& p) {
+  Json names = Json::array(), parents = Json::array();
+  for (const auto& n : p.joint_names) names.push_back(n);
+  for (int q : p.parents) parents.push_back(q);
+  Json j = Json::object();
+  j.set("name", p.name);
+  j.set("joints", names);
+  j.set("parents", parents);
+  return j;
+}
 
 Status validate(const ModelInfo& info, const nn::ArtnShape& shape, const std::string& source) {
   const JointProfile& p = info.profile;

@@ -16,6 +16,7 @@
 #include "core/motion/profile.hpp"
 #include "core/data/recipe.hpp"
 #include "core/result.hpp"
+#include "core/io/json.hpp"
 #include "core/io/safetensors.hpp"
 
 namespace inbetween {
@@ -84,6 +85,9 @@ Result<TensorDict> model_to_tensors(const Model& m, DType weights_dtype = DType:
 // run), for what runs without the network (INTER, HERMITE and SLERP on a clip: the profile maps
 // the rig).
 enum class ModelPart { kAll, kInfoOnly };
+// {"name", "joints", "parents"} of a profile (its rest offsets are tensors of the model file).
+Json profile_json(const JointProfile& p);
+
 Result<Model> model_from_tensors(const TensorDict& d, const std::string& source, ModelPart part = ModelPart::kAll);
 
 // Atomic write (temporary file, then rename); reading validates every tensor and field and names

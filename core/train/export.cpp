@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/io/json.hpp"
+#include "core/io/model_file.hpp"
 #include "core/io/safetensors.hpp"
 #include "core/io/text_file.hpp"
 #include "core/nn/artn_params.hpp"
@@ -284,14 +285,7 @@ Result<ExportSummary> export_training_data(const Dataset& d, const JointProfile&
   m.set("loss", loss_kind_name(batch.loss));
   m.set("loss_epsilon", nn::kFrameNormEpsilon);
   m.set("fps", plan.info.fps);
-  Json joints = Json::array(), parents = Json::array();
-  for (const auto& n : profile.joint_names) joints.push_back(n);
-  for (int q : profile.parents) parents.push_back(q);
-  Json prof = Json::object();
-  prof.set("name", profile.name);
-  prof.set("joints", joints);
-  prof.set("parents", parents);
-  m.set("profile", prof);  // rest offsets: init.safetensors, profile.rest_offsets_cm
+  m.set("profile", profile_json(profile));  // rest offsets: init.safetensors, profile.rest_offsets_cm
   m.set("recipe", recipe_json(o.recipe));
   auto config = parse_json(plan.info.training_config);
   m.set("training_config", config ? *config : Json::object());

@@ -4,6 +4,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -23,6 +25,18 @@ namespace inbetween::studio {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A velocity of the keys (cm per frame, x y z), one undo step per drag; a value that is not a
+// number is refused with a status message naming the field.
+void velocity_field(App& app, const char* label, const char* undo_label, Eigen::Vector3f value,
+                    const std::function<void(const Eigen::Vector3f&)>& set) {
+  ImGui::SetNextItemWidth(-110);
+  if (ImGui::DragFloat3(label, value.data(), 0.01f, -50, 50, "%.2f")) {
+    if (value.allFinite()) set(value);
+    else set_status(app, std::string(label) + ": the components must be numbers (cm per frame)", true);
+  }
+  undoable_item(app.state, undo_label);
+}
 
 void model_section(App& app) {
   StudioState& s = app.state;
@@ -338,13 +352,8 @@ void pose_section(App& app) {
     if (ImGui::Button("Copy pose"))
       if (Status st = s.copy_pose_from_clip(sel.key, app.copy_clip, app.copy_frame); !st) app.error_popup = st.message();
   }
-  Eigen::Vector3f v = s.keys().root_velocity;
-  ImGui::SetNextItemWidth(-110);
-  if (ImGui::DragFloat3("Root velocity", v.data(), 0.01f, -50, 50, "%.2f")) {
-    if (v.allFinite()) s.set_root_velocity(v);
-    else set_status(app, "Root velocity: the components must be numbers (cm per frame)", true);
-  }
-  undoable_item(s, "root velocity");
+  velocity_field(app, "Root velocity", "root velocity", s.keys().root_velocity,
+                 [&](const Eigen::Vector3f& v) { s.set_root_velocity(v); });
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("g_2 = x_2 - x_1 of the root, cm per frame");
   // The end key's velocity handle (posed keys; clip keys arrive with the clip's own velocity).
   const bool clip_keys = s.keys().clip >= 0 && !s.keys().edited;
@@ -356,13 +365,8 @@ void pose_section(App& app) {
                       "clip keys the clip's (its frames just outside the span: no jump when spliced),\n"
                       "posed keys the end velocity below (0 = the body comes to rest on x_f).");
   ImGui::BeginDisabled(clip_keys || !key_velocity);
-  Eigen::Vector3f e = s.keys().end_velocity;
-  ImGui::SetNextItemWidth(-110);
-  if (ImGui::DragFloat3("End velocity", e.data(), 0.01f, -50, 50, "%.2f")) {
-    if (e.allFinite()) s.set_end_velocity(e);
-    else set_status(app, "End velocity: the components must be numbers (cm per frame)", true);
-  }
-  undoable_item(s, "end velocity");
+  velocity_field(app, "End velocity", "end velocity", s.keys().end_velocity,
+                 [&](const Eigen::Vector3f& v) { s.set_end_velocity(v); });
   note_control(app, "keys.end_velocity");
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
